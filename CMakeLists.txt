@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.16)
+# VTK's config asks for MPI's C component, hence C as well as C++.
+project(GeoSketch VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(GEOSKETCH_KERNEL_ONLY
+  "Build only the plain C++ kernel and its unit tests (no VTK), e.g. for sanitizer builds" OFF)
+option(GEOSKETCH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(GEOSKETCH_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(GEOSKETCH_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
+
+include(GNUInstallDirs)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+# Installed programs and Python modules find the project's libraries beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..;$ORIGIN")
+
+if (GEOSKETCH_SANITIZE)
+  add_compile_options(-fsanitize=${GEOSKETCH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GEOSKETCH_SANITIZE})
+endif ()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CGAL REQUIRED)
+
+enable_testing()
+set(GEOSKETCH_DATA_DIR "${CMAKE_SOURCE_DIR}/Data")
+set(GEOSKETCH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+  "The shared folder with the specifications and worked examples")
+
+# The kernel: plain C++ on Eigen and CGAL, no VTK.
+add_subdirectory(Modules/Core/Kernel)
+add_subdirectory(Modules/Interpretation/Kernel)
+
+if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral
+    InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType IOImage TestingRendering
+    WrappingPythonCore Python)
+  find_package(CLI11 REQUIRED)
+
+  # The VTK adapters: one VTK module per kernel module.
+  vtk_module_find_modules(geosketch_module_files "${CMAKE_SOURCE_DIR}/Modules")
+  vtk_module_scan(
+    MODULE_FILES ${geosketch_module_files}
+    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation
+    PROVIDES_MODULES geosketch_modules
+    ENABLE_TESTS OFF)
+  vtk_module_build(
+    MODULES ${geosketch_modules}
+    INSTALL_EXPORT GeoSketch
+    ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/geosketch"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/geosketch"
+    VERSION "${PROJECT_VERSION}")
+
+  # Python: `import geosketch` from the build tree (PYTHONPATH) and once installed.
+  set(GEOSKETCH_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+  vtk_module_wrap_python(
+    MODULES ${geosketch_modules}
+    TARGET GeoSketch::Python
+    PYTHON_PACKAGE geosketch
+    MODULE_DESTINATION "${GEOSKETCH_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/geosketch"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF)
+  configure_file(Wrapping/Python/geosketch/__init__.py
+    "${CMAKE_BINARY_DIR}/${GEOSKETCH_PYTHON_DESTINATION}/geosketch/__init__.py" COPYONLY)
+  install(FILES Wrapping/Python/geosketch/__init__.py
+    DESTINATION "${GEOSKETCH_PYTHON_DESTINATION}/geosketch")
+
+  add_subdirectory(Applications)
+endif ()
+
+add_subdirectory(Testing)

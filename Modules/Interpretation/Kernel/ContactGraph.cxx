@@ -1,0 +1,1260 @@
+#include "ContactGraph.h"
+
+#include "SegmentPredicates.h"
+
+#include <CGAL/Arr_extended_dcel.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace geosketch
+{
+namespace
+{
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using Traits = CGAL::Arr_segment_traits_2<K>;
+using EPoint = K::Point_2;
+using ESegment = K::Segment_2;
+
+struct HalfedgeInfo
+{
+  int contact = -1;     // stroke index; -1 for the map boundary
+  bool closing = false; // this halfedge faces the region its contact closed
+  std::uint32_t visit = 0;
+};
+
+struct FaceInfo
+{
+  int rock = -1;
+  int series = -1;
+};
+
+using Dcel = CGAL::Arr_extended_dcel<Traits, int, HalfedgeInfo, FaceInfo>;
+using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
+using Curve = Traits::X_monotone_curve_2;
+using Halfedge = Arrangement::Halfedge_handle;
+using Vertex = Arrangement::Vertex_handle;
+using Face = Arrangement::Face_handle;
+
+Point2 approx(const EPoint& p)
+{
+  return Point2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+}
+
+EPoint exact(const Point2& p)
+{
+  return EPoint(p.x(), p.y());
+}
+
+ESegment segmentOf(Halfedge h)
+{
+  return ESegment(h->source()->point(), h->target()->point());
+}
+
+/// A uniform grid of the graph's edges over the map rectangle. Each edge is
+/// stored once per cell its bounding box overlaps, through one of its halfedges.
+class EdgeGrid
+{
+public:
+  explicit EdgeGrid(const Box2& box)
+    : Box(box)
+  {
+    const double larger = std::max(box.width(), box.height());
+    CellSize = larger / 256.0;
+    NX = std::max(1, static_cast<int>(std::ceil(box.width() / CellSize)));
+    NY = std::max(1, static_cast<int>(std::ceil(box.height() / CellSize)));
+    Cells.resize(static_cast<std::size_t>(NX) * NY);
+  }
+
+  void insert(Halfedge h)
+  {
+    forCells(bboxOf(h), [&](std::vector<Halfedge>& cell) { cell.push_back(h); });
+  }
+
+  void remove(Halfedge h)
+  {
+    Halfedge t = h->twin();
+    forCells(bboxOf(h),
+      [&](std::vector<Halfedge>& cell)
+      {
+        for (std::size_t i = 0; i < cell.size(); ++i)
+          if (cell[i] == h || cell[i] == t)
+          {
+            cell[i] = cell.back();
+            cell.pop_back();
+            return;
+          }
+      });
+  }
+
+  /// Calls f(halfedge) once for every edge whose cells overlap the box.
+  template <typename F>
+  void visit(double x0, double y0, double x1, double y1, F&& f) const
+  {
+    const std::uint32_t stamp = ++Stamp;
+    forCells({ x0, y0, x1, y1 },
+      [&](const std::vector<Halfedge>& cell)
+      {
+        for (Halfedge h : cell)
+        {
+          if (h->data().visit == stamp)
+            continue;
+          h->data().visit = stamp;
+          f(h);
+        }
+      });
+  }
+
+  /// Walks the cells crossed by the segment from a to b in order, calling
+  /// f(cellEntries, tExit) where tExit is the parameter (0..1) at which the
+  /// segment leaves the cell. f returns false to stop.
+  template <typename F>
+  void walk(const Point2& a, const Point2& b, F&& f) const
+  {
+    // Clip the segment to the grid box (Liang-Barsky).
+    double t0 = 0.0, t1 = 1.0;
+    const Point2 d = b - a;
+    auto clip = [&](double p, double q)
+    {
+      if (p == 0)
+        return q >= 0;
+      const double r = q / p;
+      if (p < 0)
+      {
+        if (r > t1)
+          return false;
+        t0 = std::max(t0, r);
+      }
+      else
+      {
+        if (r < t0)
+          return false;
+        t1 = std::min(t1, r);
+      }
+      return true;
+    };
+    if (!clip(-d.x(), a.x() - Box.xmin) || !clip(d.x(), Box.xmax - a.x()) ||
+      !clip(-d.y(), a.y() - Box.ymin) || !clip(d.y(), Box.ymax - a.y()))
+      return;
+    const Point2 start = a + t0 * d;
+    int i = cellX(start.x()), j = cellY(start.y());
+    const int stepX = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
+    const int stepY = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
+    auto boundaryT = [&](int cell, int step, double origin, double delta, double lo)
+    {
+      if (step == 0)
+        return std::numeric_limits<double>::infinity();
+      const double edge = lo + (cell + (step > 0 ? 1 : 0)) * CellSize;
+      return (edge - origin) / delta;
+    };
+    double tx = boundaryT(i, stepX, a.x(), d.x(), Box.xmin);
+    double ty = boundaryT(j, stepY, a.y(), d.y(), Box.ymin);
+    const double dtx = stepX ? CellSize / std::abs(d.x()) : 0.0;
+    const double dty = stepY ? CellSize / std::abs(d.y()) : 0.0;
+    for (int guard = 0; guard < 4 * (NX + NY) + 8; ++guard)
+    {
+      const double exitT = std::min({ tx, ty, t1 });
+      if (!f(Cells[static_cast<std::size_t>(j) * NX + i], exitT) || exitT >= t1)
+        return;
+      if (tx < ty)
+      {
+        i += stepX;
+        tx += dtx;
+      }
+      else
+      {
+        j += stepY;
+        ty += dty;
+      }
+      if (i < 0 || j < 0 || i >= NX || j >= NY)
+        return;
+    }
+  }
+
+  std::uint32_t nextStamp() const { return ++Stamp; }
+
+private:
+  struct Rect
+  {
+    double x0, y0, x1, y1;
+  };
+
+  static Rect bboxOf(Halfedge h)
+  {
+    const Point2 a = approx(h->source()->point()), b = approx(h->target()->point());
+    return { std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()),
+      std::max(a.y(), b.y()) };
+  }
+
+  int cellX(double x) const
+  {
+    return std::clamp(static_cast<int>(std::floor((x - Box.xmin) / CellSize)), 0, NX - 1);
+  }
+  int cellY(double y) const
+  {
+    return std::clamp(static_cast<int>(std::floor((y - Box.ymin) / CellSize)), 0, NY - 1);
+  }
+
+  template <typename F>
+  void forCells(const Rect& r, F&& f) const
+  {
+    if (r.x1 < Box.xmin - CellSize || r.x0 > Box.xmax + CellSize || r.y1 < Box.ymin - CellSize ||
+      r.y0 > Box.ymax + CellSize)
+      return;
+    // One cell of slack on each side absorbs rounding of exact coordinates.
+    const int i0 = cellX(r.x0 - 1e-9 * CellSize), i1 = cellX(r.x1 + 1e-9 * CellSize);
+    const int j0 = cellY(r.y0 - 1e-9 * CellSize), j1 = cellY(r.y1 + 1e-9 * CellSize);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        f(const_cast<std::vector<Halfedge>&>(Cells[static_cast<std::size_t>(j) * NX + i]));
+  }
+
+  Box2 Box;
+  double CellSize = 1.0;
+  int NX = 1, NY = 1;
+  std::vector<std::vector<Halfedge>> Cells;
+  mutable std::uint32_t Stamp = 0;
+};
+
+/// A point where a stroke meets the graph.
+struct Hit
+{
+  std::size_t segment = 0; // stroke segment index
+  EPoint point;
+};
+
+/// How to undo one edge split.
+struct SplitRecord
+{
+  Vertex vertex;
+  Curve original;
+  EPoint sourcePoint; // source of the halfedge that carried `info`
+  HalfedgeInfo info, twinInfo;
+};
+
+double ringArea(const Polyline2& ring)
+{
+  double a = 0.0;
+  for (std::size_t i = 0, n = ring.size(); i < n; ++i)
+  {
+    const Point2& p = ring[i];
+    const Point2& q = ring[(i + 1) % n];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+template <typename Circulator>
+Polyline2 ringOf(Circulator start)
+{
+  Polyline2 ring;
+  Circulator c = start;
+  do
+  {
+    ring.push_back(approx(c->source()->point()));
+  } while (++c != start);
+  return ring;
+}
+}
+
+struct ContactGraph::Impl
+{
+  Box2 Bounds;
+  mutable Arrangement Arr;
+  EdgeGrid Grid;
+  std::vector<std::string> RockNames;
+  std::unordered_map<std::string, int> RockIds;
+  std::set<int> Unconformities; // stroke indices
+  int SeriesLabels = 0;
+  // rock -> (series label -> number of faces)
+  std::unordered_map<int, std::map<int, int>> RockSeries;
+
+  struct Tree
+  {
+    bool valid = false;
+    std::vector<SeriesNode> nodes;
+    std::unordered_map<int, int> publicId; // label -> id
+    std::vector<std::string> errors;
+  };
+  mutable Tree Cache;
+
+  Impl(const Box2& bounds, const std::string& baseRock)
+    : Bounds(bounds)
+    , Grid(bounds)
+  {
+    const EPoint p0(bounds.xmin, bounds.ymin), p1(bounds.xmax, bounds.ymin),
+      p2(bounds.xmax, bounds.ymax), p3(bounds.xmin, bounds.ymax);
+    Halfedge e0 = Arr.insert_in_face_interior(Curve(p0, p1), Arr.unbounded_face());
+    Vertex v0 = e0->source()->point() == p0 ? e0->source() : e0->target();
+    Vertex v1 = e0->source()->point() == p1 ? e0->source() : e0->target();
+    Halfedge e1 = insertFromVertex(p2, v1);
+    Halfedge e2 = insertFromVertex(p3, e1->target());
+    Halfedge e3 = insertBetween(e2->target(), v0);
+    for (Halfedge h : { e0, e1, e2, e3 })
+      Grid.insert(h);
+    const int base = rockId(baseRock);
+    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
+      if (!f->is_unbounded())
+        f->set_data(FaceInfo{ base, 0 });
+    SeriesLabels = 1;
+    RockSeries[base][0] = 1;
+  }
+
+  int rockId(const std::string& name)
+  {
+    auto it = RockIds.find(name);
+    if (it != RockIds.end())
+      return it->second;
+    const int id = static_cast<int>(RockNames.size());
+    RockNames.push_back(name);
+    RockIds.emplace(name, id);
+    return id;
+  }
+
+  bool inMap(Face f) const { return !f->is_unbounded() && f->data().rock >= 0; }
+
+  // ---------------------------------------------------------------- queries
+
+  /// The first two distinct points where the polyline meets the graph, in
+  /// drawing order (the closing segment included when `closed`). `count` says
+  /// whether there were 0, 1 or at least 2.
+  std::vector<Hit> firstHits(const std::vector<EPoint>& pts, bool closed) const
+  {
+    std::vector<Hit> hits;
+    const std::size_t segments = closed ? pts.size() : pts.size() - 1;
+    for (std::size_t k = 0; k < segments && hits.size() < 2; ++k)
+    {
+      const EPoint& a = pts[k];
+      const EPoint& b = pts[(k + 1) % pts.size()];
+      if (a == b)
+        continue;
+      const ESegment s(a, b);
+      const Point2 pa = approx(a), pb = approx(b);
+      std::vector<EPoint> here;
+      Grid.visit(std::min(pa.x(), pb.x()), std::min(pa.y(), pb.y()), std::max(pa.x(), pb.x()),
+        std::max(pa.y(), pb.y()),
+        [&](Halfedge h)
+        {
+          const ESegment e = segmentOf(h);
+          if (!CGAL::do_intersect(s, e))
+            return;
+          const auto result = CGAL::intersection(s, e);
+          if (!result)
+            return;
+          if (const EPoint* p = boost::get<EPoint>(&*result))
+            here.push_back(*p);
+          else if (const ESegment* o = boost::get<ESegment>(&*result))
+            here.push_back(CGAL::has_smaller_distance_to_point(a, o->source(), o->target())
+                ? o->source()
+                : o->target());
+        });
+      std::sort(here.begin(), here.end(), [&](const EPoint& p, const EPoint& q)
+        { return CGAL::has_smaller_distance_to_point(a, p, q); });
+      for (const EPoint& p : here)
+      {
+        if (!hits.empty() && hits.back().point == p)
+          continue;
+        hits.push_back(Hit{ k, p });
+        if (hits.size() == 2)
+          break;
+      }
+    }
+    return hits;
+  }
+
+  /// Ray shooting: the nearest edge that the ray from p along dir meets.
+  /// Returns false when the ray passes exactly through a vertex (the caller
+  /// then tries another direction) or meets nothing.
+  bool shoot(const Point2& p, const Point2& dir, Halfedge& hitEdge, EPoint& hitPoint,
+    bool& degenerate) const
+  {
+    degenerate = false;
+    const double reach = 4.0 * Bounds.diagonal() + (p - Point2(Bounds.xmin, Bounds.ymin)).norm();
+    const Point2 far = p + dir.normalized() * reach;
+    const EPoint ep = exact(p);
+    const ESegment ray(ep, exact(far));
+    bool found = false;
+    double bestT = std::numeric_limits<double>::infinity();
+    const double length = (far - p).norm();
+    const std::uint32_t stamp = Grid.nextStamp();
+    Grid.walk(p, far,
+      [&](const std::vector<Halfedge>& cell, double exitT)
+      {
+        for (Halfedge h : cell)
+        {
+          if (h->data().visit == stamp)
+            continue;
+          h->data().visit = stamp;
+          const ESegment e = segmentOf(h);
+          if (!CGAL::do_intersect(ray, e))
+            continue;
+          const auto result = CGAL::intersection(ray, e);
+          if (!result)
+            continue;
+          EPoint q;
+          if (const EPoint* x = boost::get<EPoint>(&*result))
+            q = *x;
+          else
+          {
+            degenerate = true; // the ray runs along an edge
+            continue;
+          }
+          const double t = (approx(q) - p).norm() / length;
+          if (!found || CGAL::has_smaller_distance_to_point(ep, q, hitPoint))
+          {
+            if (found && q == hitPoint)
+              continue;
+            found = true;
+            hitEdge = h;
+            hitPoint = q;
+            bestT = t;
+          }
+        }
+        // A hit inside the cells walked so far cannot be beaten later.
+        return !(found && bestT <= exitT + 1e-12);
+      });
+    if (!found)
+      return false;
+    if (hitPoint == hitEdge->source()->point() || hitPoint == hitEdge->target()->point())
+      degenerate = true;
+    if (degenerate)
+      return false;
+    return true;
+  }
+
+  /// Directions tried for ray shooting; irrational-looking slopes avoid
+  /// passing through vertices of hand-drawn curves.
+  static const std::vector<Point2>& probeDirections()
+  {
+    static const std::vector<Point2> dirs = { { 0.8191520443, 0.5735764364 },
+      { -0.3090169944, 0.9510565163 }, { -0.9396926208, -0.3420201433 },
+      { 0.1736481777, -0.9848077530 }, { 0.6427876097, -0.7660444431 } };
+    return dirs;
+  }
+
+  Face faceOf(Halfedge h, const EPoint& p) const
+  {
+    // The incident face of a halfedge lies to its left.
+    const auto o = CGAL::orientation(h->source()->point(), h->target()->point(), p);
+    return o == CGAL::RIGHT_TURN ? h->twin()->face() : h->face();
+  }
+
+  Face locateFace(const Point2& p) const
+  {
+    if (!Bounds.contains(p))
+      return Arr.unbounded_face();
+    for (const Point2& dir : probeDirections())
+    {
+      Halfedge h;
+      EPoint q;
+      bool degenerate = false;
+      if (shoot(p, dir, h, q, degenerate))
+        return faceOf(h, exact(p));
+      if (!degenerate)
+        break;
+    }
+    // Every probe passed through a vertex: fall back on a tiny rotation.
+    for (int k = 1; k < 64; ++k)
+    {
+      const double a = 0.1 * k;
+      Halfedge h;
+      EPoint q;
+      bool degenerate = false;
+      if (shoot(p, Point2(std::cos(a), std::sin(a)), h, q, degenerate))
+        return faceOf(h, exact(p));
+    }
+    return Arr.unbounded_face();
+  }
+
+  // ---------------------------------------------------------------- editing
+
+  void setEdgeInfo(Halfedge h, const HalfedgeInfo& along, const HalfedgeInfo& against)
+  {
+    HalfedgeInfo a = along, b = against;
+    a.visit = b.visit = 0;
+    h->set_data(a);
+    h->twin()->set_data(b);
+  }
+
+  /// The vertex at p, which lies on the graph: an existing vertex or a new
+  /// one made by splitting the edge through p.
+  Vertex vertexOnGraph(const EPoint& p, std::vector<SplitRecord>& splits)
+  {
+    const Point2 ap = approx(p);
+    const double eps = 1e-9 * std::max(1.0, Bounds.diagonal());
+    Halfedge target;
+    bool haveTarget = false;
+    Vertex existing;
+    bool haveVertex = false;
+    Grid.visit(ap.x() - eps, ap.y() - eps, ap.x() + eps, ap.y() + eps,
+      [&](Halfedge h)
+      {
+        if (haveVertex)
+          return;
+        if (h->source()->point() == p)
+        {
+          existing = h->source();
+          haveVertex = true;
+        }
+        else if (h->target()->point() == p)
+        {
+          existing = h->target();
+          haveVertex = true;
+        }
+        else if (!haveTarget && segmentOf(h).has_on(p))
+        {
+          target = h;
+          haveTarget = true;
+        }
+      });
+    if (haveVertex)
+      return existing;
+    if (!haveTarget)
+      throw std::logic_error("contacts graph: an intersection point is on no edge");
+    return splitEdge(target, p, splits);
+  }
+
+  Vertex splitEdge(Halfedge e, const EPoint& p, std::vector<SplitRecord>& splits)
+  {
+    const Curve c = e->curve();
+    SplitRecord record{ Vertex(), c, e->source()->point(), e->data(), e->twin()->data() };
+    Grid.remove(e);
+    const bool sameDirection = c.source() == e->source()->point();
+    Halfedge first = Arr.split_edge(e, Curve(c.source(), p), Curve(p, c.target()));
+    // `first` runs from e's source to p; its next runs from p to e's target.
+    (void)sameDirection;
+    Halfedge second = first->next();
+    setEdgeInfo(first, record.info, record.twinInfo);
+    setEdgeInfo(second, record.info, record.twinInfo);
+    Grid.insert(first);
+    Grid.insert(second);
+    record.vertex = first->target();
+    splits.push_back(record);
+    return record.vertex;
+  }
+
+  void undoSplit(const SplitRecord& record)
+  {
+    Vertex v = record.vertex;
+    Halfedge in = v->incident_halfedges(); // target is v
+    Halfedge out = in->next();
+    Grid.remove(in);
+    Grid.remove(out);
+    Halfedge merged = Arr.merge_edge(in, out, record.original);
+    if (merged->source()->point() == record.sourcePoint)
+      setEdgeInfo(merged, record.info, record.twinInfo);
+    else
+      setEdgeInfo(merged, record.twinInfo, record.info);
+    Grid.insert(merged);
+  }
+
+  Halfedge insertFromVertex(const EPoint& next, Vertex from)
+  {
+    const Curve c(from->point(), next);
+    Halfedge h = CGAL::compare_xy(from->point(), next) == CGAL::SMALLER
+      ? Arr.insert_from_left_vertex(c, from)
+      : Arr.insert_from_right_vertex(c, from);
+    if (h->source() != from)
+      h = h->twin();
+    return h;
+  }
+
+  Halfedge insertBetween(Vertex from, Vertex to)
+  {
+    Halfedge h = Arr.insert_at_vertices(Curve(from->point(), to->point()), from, to);
+    if (h->source() != from)
+      h = h->twin();
+    return h;
+  }
+
+  /// Removes the chain (last edge first); returns the face that the removal
+  /// of the closing edge left (the two faces merged).
+  Face removeChain(std::vector<Halfedge>& chain)
+  {
+    Face merged;
+    bool first = true;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    {
+      Grid.remove(*it);
+      Face f = Arr.remove_edge(*it, true, true);
+      if (first)
+        merged = f;
+      first = false;
+    }
+    chain.clear();
+    return merged;
+  }
+
+  double faceArea(Face f) const
+  {
+    if (f->is_unbounded())
+      return std::numeric_limits<double>::infinity();
+    double a = ringArea(ringOf(f->outer_ccb()));
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
+      a += ringArea(ringOf(*h));
+    return std::abs(a);
+  }
+
+  template <typename F>
+  void forBoundary(Face f, F&& fn) const
+  {
+    auto walk = [&](auto start)
+    {
+      auto c = start;
+      do
+      {
+        fn(Halfedge(c));
+      } while (++c != start);
+    };
+    if (!f->is_unbounded())
+      walk(f->outer_ccb());
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
+      walk(*h);
+  }
+
+  /// Labels every map face with its series: faces connected without crossing
+  /// an unconformity (or leaving the map) share a label.
+  void relabelSeries()
+  {
+    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
+      if (inMap(f))
+        f->data().series = -1;
+    int next = 0;
+    std::vector<Face> stack;
+    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
+    {
+      if (!inMap(f) || f->data().series >= 0)
+        continue;
+      f->data().series = next;
+      stack.push_back(f);
+      while (!stack.empty())
+      {
+        Face g = stack.back();
+        stack.pop_back();
+        forBoundary(g,
+          [&](Halfedge h)
+          {
+            const int contact = h->data().contact;
+            if (contact < 0 || Unconformities.count(contact))
+              return;
+            Face n = h->twin()->face();
+            if (inMap(n) && n->data().series < 0)
+            {
+              n->data().series = next;
+              stack.push_back(n);
+            }
+          });
+      }
+      ++next;
+    }
+    SeriesLabels = next;
+    RockSeries.clear();
+    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
+      if (inMap(f))
+        ++RockSeries[f->data().rock][f->data().series];
+  }
+
+  /// A rock found in more than one series, if any (only `rock` when >= 0).
+  std::optional<int> rockInTwoSeries(int rock) const
+  {
+    for (const auto& [r, series] : RockSeries)
+    {
+      if (rock >= 0 && r != rock)
+        continue;
+      int present = 0;
+      for (const auto& [label, count] : series)
+        present += count > 0 ? 1 : 0;
+      if (present > 1)
+        return r;
+    }
+    return std::nullopt;
+  }
+
+  /// Contacts that pass through vertex v (two of its edges belong to them).
+  std::vector<int> contactsThrough(Vertex v) const
+  {
+    std::map<int, int> count;
+    auto c = v->incident_halfedges();
+    auto start = c;
+    do
+    {
+      ++count[c->data().contact];
+    } while (++c != start);
+    std::vector<int> out;
+    for (const auto& [contact, n] : count)
+      if (contact >= 0 && n >= 2)
+        out.push_back(contact);
+    return out;
+  }
+
+  // ---------------------------------------------------------------- insertion
+
+  ContactInsertion reject(const char* rule, std::string message) const
+  {
+    ContactInsertion r;
+    r.accepted = false;
+    r.rule = rule;
+    r.message = std::move(message);
+    return r;
+  }
+
+  bool touchesMap(const Polyline2& curve) const
+  {
+    for (const auto& p : curve)
+      if (Bounds.contains(p))
+        return true;
+    const Point2 c[4] = { { Bounds.xmin, Bounds.ymin }, { Bounds.xmax, Bounds.ymin },
+      { Bounds.xmax, Bounds.ymax }, { Bounds.xmin, Bounds.ymax } };
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i)
+      for (int k = 0; k < 4; ++k)
+        if (segmentsIntersect(curve[i], curve[i + 1], c[k], c[(k + 1) % 4]))
+          return true;
+    return false;
+  }
+
+  ContactInsertion insert(int stroke, const Polyline2& input, const std::string& rockName, Side side)
+  {
+    Polyline2 curve;
+    for (const auto& p : input)
+      if (curve.empty() || p != curve.back())
+        curve.push_back(p);
+    if (curve.size() < 2)
+      return reject(ContactRule::OutsideMap, "the curve has fewer than two distinct points");
+    if (!touchesMap(curve))
+      return reject(ContactRule::OutsideMap, "no part of the curve lies inside the map");
+    if (auto crossing = findSelfIntersection(curve, false))
+      return reject(ContactRule::SelfIntersection,
+        "the curve crosses itself (segments " + std::to_string(crossing->first) + " and " +
+          std::to_string(crossing->second) + " of the smoothed curve)");
+
+    std::vector<EPoint> pts;
+    pts.reserve(curve.size());
+    for (const auto& p : curve)
+      pts.push_back(exact(p));
+    const std::vector<Hit> hits = firstHits(pts, false);
+    if (hits.empty())
+    {
+      const double gap = (curve.front() - curve.back()).norm();
+      if (curve.size() < 3 || gap > 0.02 * Bounds.diagonal())
+        return reject(ContactRule::OpenCurve,
+          "the curve meets no contact and is not closed (its ends are " + std::to_string(gap) +
+            " apart, more than 2% of the map diagonal)");
+      return insertLoop(stroke, curve, rockName);
+    }
+    if (hits.size() == 1)
+      return reject(ContactRule::SingleIntersection,
+        "the curve meets the contacts only once, so it closes no region");
+    return insertPiece(stroke, pts, hits, rockName, side);
+  }
+
+  ContactInsertion insertLoop(int stroke, Polyline2 curve, const std::string& rockName)
+  {
+    if (curve.front() == curve.back())
+      curve.pop_back();
+    if (curve.size() < 3)
+      return reject(ContactRule::OpenCurve, "the closed curve has fewer than three points");
+    if (auto crossing = findSelfIntersection(curve, true))
+      return reject(ContactRule::SelfIntersection,
+        "the closed curve crosses itself where its ends meet");
+    std::vector<EPoint> pts;
+    for (const auto& p : curve)
+      pts.push_back(exact(p));
+    // The gap between the ends is closed by a segment; it must cross nothing.
+    {
+      std::vector<EPoint> gap = { pts.back(), pts.front() };
+      if (!firstHits(gap, false).empty())
+        return reject(ContactRule::OpenCurve,
+          "the curve's ends are close but the gap between them crosses a contact");
+    }
+    Face outer = locateFace(curve.front());
+    if (!inMap(outer))
+      return reject(ContactRule::OutsideMap, "the closed curve lies outside the map");
+
+    std::vector<Halfedge> chain;
+    Halfedge h0 = Arr.insert_in_face_interior(Curve(pts[0], pts[1]), outer);
+    if (h0->source()->point() != pts[0])
+      h0 = h0->twin();
+    chain.push_back(h0);
+    Vertex first = h0->source();
+    Vertex prev = h0->target();
+    for (std::size_t i = 2; i < pts.size(); ++i)
+    {
+      Halfedge h = insertFromVertex(pts[i], prev);
+      chain.push_back(h);
+      prev = h->target();
+    }
+    Halfedge last = insertBetween(prev, first);
+    chain.push_back(last);
+    const HalfedgeInfo info{ stroke, false, 0 };
+    for (Halfedge h : chain)
+    {
+      setEdgeInfo(h, info, info);
+      Grid.insert(h);
+    }
+    const bool ccw = ringArea(curve) > 0;
+    Face inside = ccw ? last->face() : last->twin()->face();
+    Face around = ccw ? last->twin()->face() : last->face();
+    const FaceInfo original = around->data();
+    inside->set_data(original);
+    return finish(chain, {}, inside, original, {}, rockName, curve, true);
+  }
+
+  ContactInsertion insertPiece(int stroke, const std::vector<EPoint>& pts,
+    const std::vector<Hit>& hits, const std::string& rockName, Side side)
+  {
+    // The piece between the first two intersections.
+    std::vector<EPoint> piece;
+    piece.push_back(hits[0].point);
+    for (std::size_t k = hits[0].segment + 1; k <= hits[1].segment; ++k)
+      if (pts[k] != piece.back())
+        piece.push_back(pts[k]);
+    if (piece.back() == hits[1].point)
+      piece.pop_back();
+    piece.push_back(hits[1].point);
+    if (piece.size() < 2)
+      return reject(ContactRule::SingleIntersection,
+        "the curve meets the contacts only once, so it closes no region");
+    const Point2 mid = 0.5 * (approx(piece[0]) + approx(piece[1]));
+    if (!Bounds.containsStrictly(mid))
+      return reject(ContactRule::OutsideMap,
+        "the part between its first two intersections lies outside the map");
+
+    Polyline2 kept;
+    for (const auto& p : piece)
+      kept.push_back(approx(p));
+
+    std::vector<SplitRecord> splits;
+    Vertex v1 = vertexOnGraph(piece.front(), splits);
+    Vertex v2 = vertexOnGraph(piece.back(), splits);
+    std::set<int> truncated;
+    for (Vertex v : { v1, v2 })
+      for (int c : contactsThrough(v))
+        truncated.insert(c);
+
+    std::vector<Halfedge> chain;
+    Vertex prev = v1;
+    for (std::size_t i = 1; i + 1 < piece.size(); ++i)
+    {
+      Halfedge h = insertFromVertex(piece[i], prev);
+      chain.push_back(h);
+      prev = h->target();
+    }
+    Halfedge last = insertBetween(prev, v2);
+    chain.push_back(last);
+    const HalfedgeInfo info{ stroke, false, 0 };
+    for (Halfedge h : chain)
+    {
+      setEdgeInfo(h, info, info);
+      Grid.insert(h);
+    }
+
+    Face left = last->face(), right = last->twin()->face();
+    if (left == right)
+    {
+      removeChain(chain);
+      for (auto it = splits.rbegin(); it != splits.rend(); ++it)
+        undoSplit(*it);
+      return reject(ContactRule::SingleIntersection,
+        "the part between its first two intersections joins two separate contacts and "
+        "closes no region");
+    }
+    // The face CGAL just created carries no rock yet; it inherits the old one.
+    Face fresh = left->data().rock < 0 ? left : right;
+    Face old = fresh == left ? right : left;
+    const FaceInfo original = old->data();
+    fresh->set_data(original);
+
+    Face region;
+    if (side == Side::Left)
+      region = left;
+    else if (side == Side::Right)
+      region = right;
+    else
+      region = faceArea(left) <= faceArea(right) ? left : right;
+    return finish(chain, splits, region, original, truncated, rockName, kept, false);
+  }
+
+  /// Labels the new region, checks the rules that need the split, and either
+  /// keeps the insertion or undoes it completely.
+  ContactInsertion finish(std::vector<Halfedge>& chain, const std::vector<SplitRecord>& splits,
+    Face region, const FaceInfo& original, const std::set<int>& truncated,
+    const std::string& rockName, const Polyline2& kept, bool loop)
+  {
+    Cache.valid = false;
+    const int rock = rockId(rockName);
+    region->data().rock = rock;
+    for (Halfedge h : chain)
+    {
+      if (h->face() == region)
+        h->data().closing = true;
+      else
+        h->twin()->data().closing = true;
+    }
+
+    auto undo = [&](std::vector<int> newUnconformities, bool relabelled)
+    {
+      for (int c : newUnconformities)
+        Unconformities.erase(c);
+      Face restored = removeChain(chain);
+      for (auto it = splits.rbegin(); it != splits.rend(); ++it)
+        undoSplit(*it);
+      restored->set_data(original);
+      if (relabelled)
+        relabelSeries();
+    };
+
+    // Rule 3: the new region must not border its own rock.
+    bool adjacent = false;
+    forBoundary(region,
+      [&](Halfedge h)
+      {
+        Face n = h->twin()->face();
+        if (inMap(n) && n->data().rock == rock)
+          adjacent = true;
+      });
+    if (adjacent)
+    {
+      undo({}, false);
+      return reject(ContactRule::RockAdjacentToItself,
+        "the new region of rock \"" + rockName + "\" would border a region of the same rock");
+    }
+
+    std::vector<int> newUnconformities;
+    for (int c : truncated)
+      if (Unconformities.insert(c).second)
+        newUnconformities.push_back(c);
+    if (!newUnconformities.empty())
+    {
+      relabelSeries();
+      if (auto r = rockInTwoSeries(-1))
+      {
+        const std::string name = RockNames[*r];
+        undo(newUnconformities, true);
+        return reject(ContactRule::RockInTwoSeries,
+          "the new unconformity would put rock \"" + name + "\" in two series");
+      }
+    }
+    else
+    {
+      ++RockSeries[rock][original.series];
+      if (auto r = rockInTwoSeries(rock))
+      {
+        --RockSeries[rock][original.series];
+        undo({}, false);
+        return reject(ContactRule::RockInTwoSeries,
+          "rock \"" + rockName + "\" already belongs to another series");
+      }
+    }
+    ContactInsertion result;
+    result.accepted = true;
+    result.kept = kept;
+    result.closedLoop = loop;
+    if (loop)
+      result.message = "closed curve: a new region of \"" + rockName + "\"";
+    else
+      result.message = "splits a region of \"" + RockNames[original.rock] + "\"; the new region is \"" +
+        rockName + "\"";
+    return result;
+  }
+
+  // ---------------------------------------------------------------- series tree
+
+  const Tree& tree() const
+  {
+    if (Cache.valid)
+      return Cache;
+    Tree t;
+    const int n = SeriesLabels;
+    std::vector<std::set<int>> overlies(n);
+    std::vector<int> unconformity(n, -1);
+    for (auto e = Arr.halfedges_begin(); e != Arr.halfedges_end(); ++e)
+    {
+      const int c = e->data().contact;
+      if (c < 0 || !e->data().closing || !Unconformities.count(c))
+        continue;
+      Face young = e->face(), old = e->twin()->face();
+      if (!inMap(young) || !inMap(old))
+        continue;
+      const int y = young->data().series, o = old->data().series;
+      if (y == o)
+        continue;
+      overlies[y].insert(o);
+      if (unconformity[y] < 0 || c < unconformity[y])
+        unconformity[y] = c;
+    }
+    // depth = length of the longest chain of series below; the parent is the
+    // deepest series a series overlies. Cycles are contradictions: broken.
+    std::vector<int> depth(n, -1), state(n, 0), parent(n, -1);
+    std::function<int(int)> visit = [&](int s) -> int
+    {
+      if (state[s] == 2)
+        return depth[s];
+      state[s] = 1;
+      int best = -1;
+      for (int o : overlies[s])
+      {
+        if (state[o] == 1)
+        {
+          t.errors.push_back("contradictory unconformities: two series each overlie the other");
+          continue;
+        }
+        const int d = visit(o);
+        if (d > best || (d == best && parent[s] > o))
+        {
+          best = d;
+          parent[s] = o;
+        }
+      }
+      depth[s] = best + 1;
+      state[s] = 2;
+      return depth[s];
+    };
+    for (int s = 0; s < n; ++s)
+      visit(s);
+
+    // Rocks of each series in order of first appearance (rock ids).
+    std::vector<std::set<int>> rocks(n);
+    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
+      if (inMap(f))
+        rocks[f->data().series].insert(f->data().rock);
+
+    std::vector<std::vector<int>> children(n);
+    std::vector<int> roots;
+    for (int s = 0; s < n; ++s)
+    {
+      if (rocks[s].empty())
+        continue;
+      if (parent[s] < 0)
+        roots.push_back(s);
+      else
+        children[parent[s]].push_back(s);
+    }
+    auto firstRock = [&](int s) { return rocks[s].empty() ? 1 << 30 : *rocks[s].begin(); };
+    std::sort(roots.begin(), roots.end(), [&](int a, int b) { return firstRock(a) < firstRock(b); });
+    for (auto& c : children)
+      std::sort(c.begin(), c.end(),
+        [&](int a, int b)
+        {
+          return std::make_pair(unconformity[a], firstRock(a)) <
+            std::make_pair(unconformity[b], firstRock(b));
+        });
+    std::vector<int> order = roots;
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (int c : children[order[i]])
+        order.push_back(c);
+    for (std::size_t i = 0; i < order.size(); ++i)
+      t.publicId[order[i]] = static_cast<int>(i);
+    for (int s : order)
+    {
+      SeriesNode node;
+      node.id = t.publicId[s];
+      for (int r : rocks[s])
+        node.rocks.push_back(RockNames[r]);
+      if (parent[s] >= 0)
+        node.parent = t.publicId[parent[s]];
+      if (unconformity[s] >= 0)
+        node.unconformity = unconformity[s];
+      t.nodes.push_back(std::move(node));
+    }
+    t.valid = true;
+    Cache = std::move(t);
+    return Cache;
+  }
+
+  int publicSeries(int label) const
+  {
+    const auto& t = tree();
+    auto it = t.publicId.find(label);
+    return it == t.publicId.end() ? -1 : it->second;
+  }
+};
+
+ContactGraph::ContactGraph(const Box2& bounds, const std::string& baseRock)
+  : D(std::make_unique<Impl>(bounds, baseRock))
+{
+}
+
+ContactGraph::~ContactGraph() = default;
+
+ContactInsertion ContactGraph::insertContact(
+  int stroke, const Polyline2& curve, const std::string& rock, Side side)
+{
+  return D->insert(stroke, curve, rock, side);
+}
+
+const Box2& ContactGraph::bounds() const
+{
+  return D->Bounds;
+}
+
+std::vector<MapRegion> ContactGraph::regions() const
+{
+  std::vector<MapRegion> out;
+  for (auto f = D->Arr.faces_begin(); f != D->Arr.faces_end(); ++f)
+  {
+    if (!D->inMap(f))
+      continue;
+    MapRegion region;
+    region.rings.push_back(ringOf(f->outer_ccb()));
+    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
+      region.rings.push_back(ringOf(*h));
+    region.rock = D->RockNames[f->data().rock];
+    region.series = D->publicSeries(f->data().series);
+    region.area = D->faceArea(f);
+    out.push_back(std::move(region));
+  }
+  return out;
+}
+
+std::vector<ContactCurve> ContactGraph::contacts() const
+{
+  std::vector<ContactCurve> out;
+  std::set<const void*> done;
+  auto key = [](Halfedge h)
+  {
+    const void* a = &*h;
+    const void* b = &*h->twin();
+    return std::min(a, b);
+  };
+  auto continuation = [](Halfedge h) -> std::optional<Halfedge>
+  {
+    // The edge after h (at its target) that continues the same contact.
+    Vertex v = h->target();
+    if (v->degree() != 2)
+      return std::nullopt;
+    Halfedge n = h->next();
+    if (n->data().contact != h->data().contact)
+      return std::nullopt;
+    return n;
+  };
+  for (auto e = D->Arr.edges_begin(); e != D->Arr.edges_end(); ++e)
+  {
+    Halfedge h = e;
+    if (h->data().contact < 0 || done.count(key(h)))
+      continue;
+    // Walk back to the start of the chain, then forward.
+    Halfedge start = h;
+    for (std::size_t guard = 0; guard < D->Arr.number_of_edges(); ++guard)
+    {
+      auto back = continuation(start->twin());
+      if (!back || (*back)->twin() == h)
+        break;
+      start = (*back)->twin();
+    }
+    ContactCurve curve;
+    curve.stroke = h->data().contact;
+    curve.unconformity = D->Unconformities.count(curve.stroke) > 0;
+    curve.points.push_back(approx(start->source()->point()));
+    Halfedge cur = start;
+    for (std::size_t guard = 0; guard <= D->Arr.number_of_edges(); ++guard)
+    {
+      done.insert(key(cur));
+      curve.points.push_back(approx(cur->target()->point()));
+      auto next = continuation(cur);
+      if (!next || done.count(key(*next)))
+        break;
+      cur = *next;
+    }
+    out.push_back(std::move(curve));
+  }
+  return out;
+}
+
+std::vector<SeriesNode> ContactGraph::series() const
+{
+  return D->tree().nodes;
+}
+
+std::vector<std::string> ContactGraph::seriesErrors() const
+{
+  return D->tree().errors;
+}
+
+std::optional<ContactGraph::Location> ContactGraph::locate(const Point2& p) const
+{
+  Face f = D->locateFace(p);
+  if (!D->inMap(f))
+    return std::nullopt;
+  return Location{ D->RockNames[f->data().rock], D->publicSeries(f->data().series) };
+}
+
+std::optional<RayCrossing> ContactGraph::firstCrossing(
+  const Point2& from, const Point2& direction) const
+{
+  if (!D->Bounds.contains(from) || direction.norm() == 0)
+    return std::nullopt;
+  Face start = D->locateFace(from);
+  if (!D->inMap(start))
+    return std::nullopt;
+  const Point2 dir = direction.normalized();
+  for (int k = 0; k < 16; ++k)
+  {
+    // A ray through a vertex is ambiguous; turn it by a hair and try again.
+    const double a = 1e-7 * k * (k % 2 ? 1 : -1);
+    const Point2 d(dir.x() * std::cos(a) - dir.y() * std::sin(a),
+      dir.x() * std::sin(a) + dir.y() * std::cos(a));
+    Halfedge h;
+    EPoint q;
+    bool degenerate = false;
+    if (!D->shoot(from, d, h, q, degenerate))
+    {
+      if (degenerate)
+        continue;
+      return std::nullopt;
+    }
+    RayCrossing c;
+    c.point = approx(q);
+    c.distance = (c.point - from).norm();
+    c.stroke = h->data().contact;
+    Face near = D->faceOf(h, exact(from));
+    Face beyond = near == h->face() ? h->twin()->face() : h->face();
+    if (c.stroke < 0 || !D->inMap(beyond))
+    {
+      c.mapBoundary = true;
+      return c;
+    }
+    c.unconformity = D->Unconformities.count(c.stroke) > 0;
+    c.rock = D->RockNames[beyond->data().rock];
+    c.series = D->publicSeries(beyond->data().series);
+    return c;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::pair<std::string, std::string>> ContactGraph::conformableNeighbours(
+  int series) const
+{
+  std::set<std::pair<int, int>> pairs;
+  for (auto e = D->Arr.edges_begin(); e != D->Arr.edges_end(); ++e)
+  {
+    const int c = e->data().contact;
+    if (c < 0 || D->Unconformities.count(c))
+      continue;
+    Face a = e->face(), b = e->twin()->face();
+    if (!D->inMap(a) || !D->inMap(b))
+      continue;
+    if (D->publicSeries(a->data().series) != series || a->data().series != b->data().series)
+      continue;
+    const int ra = a->data().rock, rb = b->data().rock;
+    if (ra != rb)
+      pairs.insert({ std::min(ra, rb), std::max(ra, rb) });
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [a, b] : pairs)
+    out.emplace_back(D->RockNames[a], D->RockNames[b]);
+  return out;
+}
+
+std::size_t ContactGraph::edgeCount() const
+{
+  return D->Arr.number_of_edges();
+}
+}

@@ -1,0 +1,310 @@
+#include "MapInterpretation.h"
+
+#include "AgeOrder.h"
+#include "PolylineFilters.h"
+#include "RockNames.h"
+#include "SymbolGroups.h"
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <set>
+
+namespace geosketch
+{
+namespace
+{
+using nlohmann::json;
+
+/// Applies the document's column (map-sketch.md "observations and column"):
+/// where given it decides the order; the sketch must agree with it.
+void applyColumn(const MapDocument& doc, MapInterpretation& out)
+{
+  if (doc.column.empty())
+    return;
+  std::map<std::string, std::pair<int, int>> where; // rock -> (column series, position)
+  for (std::size_t s = 0; s < doc.column.size(); ++s)
+    for (std::size_t r = 0; r < doc.column[s].rocks.size(); ++r)
+      where[doc.column[s].rocks[r]] = { static_cast<int>(s), static_cast<int>(r) };
+  for (auto& series : out.series)
+  {
+    std::set<int> columnSeries;
+    std::vector<std::string> missing;
+    for (const auto& rock : series.rocks)
+    {
+      auto it = where.find(rock);
+      if (it == where.end())
+        missing.push_back(rock);
+      else
+        columnSeries.insert(it->second.first);
+    }
+    if (!missing.empty())
+    {
+      out.errors.push_back({ "column-disagreement", std::nullopt,
+        "rock \"" + missing.front() + "\" of series " + std::to_string(series.id) +
+          " is not in the column" });
+      continue;
+    }
+    if (columnSeries.size() > 1)
+    {
+      auto it = columnSeries.begin();
+      const std::string a = doc.column[*it].series, b = doc.column[*std::next(it)].series;
+      out.errors.push_back({ "column-disagreement", std::nullopt,
+        "series " + std::to_string(series.id) + " of the sketch holds rocks of the column's series \"" +
+          a + "\" and \"" + b + "\"" });
+      continue;
+    }
+    std::vector<std::string> byColumn = series.rocks;
+    std::sort(byColumn.begin(), byColumn.end(),
+      [&](const std::string& x, const std::string& y) { return where[x].second < where[y].second; });
+    if (series.ordered && byColumn != series.rocks)
+      out.errors.push_back({ "column-disagreement", std::nullopt,
+        "the structures order series " + std::to_string(series.id) +
+          " differently from the column's series \"" + doc.column[*columnSeries.begin()].series +
+          "\"" });
+    series.rocks = byColumn;
+    series.ordered = true;
+    series.message.clear();
+  }
+}
+}
+
+bool MapInterpretation::anyOrdered() const
+{
+  for (const auto& s : series)
+    if (s.ordered)
+      return true;
+  return false;
+}
+
+MapInterpretation interpretMap(const MapDocument& doc)
+{
+  MapInterpretation out;
+  out.graph = std::make_shared<ContactGraph>(doc.map.bounds, doc.map.baseRock);
+  ContactGraph& graph = *out.graph;
+
+  RockNamer namer;
+  namer.reserve(doc.map.baseRock);
+  for (const auto& r : doc.rocks)
+    namer.reserve(r.name);
+  for (const auto& s : doc.strokes)
+    if (s.rock)
+      namer.reserve(*s.rock);
+
+  for (std::size_t i = 0; i < doc.strokes.size(); ++i)
+  {
+    const Stroke& s = doc.strokes[i];
+    StrokeOutcome outcome;
+    outcome.index = static_cast<int>(i);
+    outcome.pen = s.pen;
+    if (s.pen == Pen::Contact)
+    {
+      const std::string rock = s.rock ? *s.rock : namer.next();
+      outcome.rock = rock;
+      const double spacing = strokeSpacing(doc.map.bounds, s.zoom ? &*s.zoom : nullptr);
+      const Polyline2 curve = processStroke(s.points, spacing);
+      const ContactInsertion r = graph.insertContact(outcome.index, curve, rock, s.side);
+      outcome.accepted = r.accepted;
+      if (!r.accepted)
+      {
+        outcome.rule = r.rule;
+        outcome.message = r.message;
+        out.errors.push_back({ r.rule, outcome.index, r.message });
+        out.warnings.push_back("stroke " + std::to_string(i) + " rejected (" + r.rule + "): " + r.message);
+      }
+    }
+    out.strokes.push_back(std::move(outcome));
+  }
+  for (const auto& e : graph.seriesErrors())
+    out.errors.push_back({ "contradictory-unconformities", std::nullopt, e });
+
+  // Symbols: explicit structures now; recognized symbols in a later version.
+  for (const auto& st : doc.structures)
+  {
+    SymbolOutcome symbol;
+    symbol.structure = st;
+    out.symbols.push_back(symbol);
+    if (isFault(st.type))
+    {
+      FaultOutcome fault;
+      fault.structure = st;
+      fault.source = "structure";
+      fault.throwValue = st.throwValue ? *st.throwValue : doc.defaultThrow();
+      out.faults.push_back(fault);
+    }
+  }
+  for (const auto& group : groupSymbolStrokes(doc.strokes))
+  {
+    UnrecognizedSymbol u;
+    u.strokes = group.strokes;
+    out.unrecognized.push_back(u);
+    out.warnings.push_back("symbol strokes " + std::to_string(group.strokes.front()) + ".." +
+      std::to_string(group.strokes.back()) +
+      " not interpreted: symbol recognition is not available in this version; give the "
+      "structure in \"structures\"");
+  }
+
+  // Series and the age order inside each.
+  const auto constraints = ageConstraints(graph, doc.structures, &out.warnings);
+  for (const auto& node : graph.series())
+  {
+    std::vector<AgeConstraint> mine;
+    for (const auto& c : constraints)
+      if (c.series == node.id)
+        mine.push_back(c);
+    const SeriesAgeOrder order = orderSeries(node.rocks, graph.conformableNeighbours(node.id), mine);
+    SeriesOutcome series;
+    series.id = node.id;
+    series.rocks = order.rocks;
+    series.ordered = order.ordered;
+    series.parent = node.parent;
+    series.unconformity = node.unconformity;
+    series.message = order.message;
+    if (order.contradictory)
+      out.errors.push_back({ "contradictory-structures", std::nullopt,
+        "series " + std::to_string(node.id) + ": " + order.message });
+    out.series.push_back(std::move(series));
+  }
+  applyColumn(doc, out);
+  for (const auto& series : out.series)
+  {
+    if (!series.ordered)
+      out.warnings.push_back("series " + std::to_string(series.id) + " is not ordered: " +
+        series.message + "; no solid is built for it");
+    else if (!series.message.empty())
+      out.warnings.push_back("series " + std::to_string(series.id) + ": " + series.message);
+    for (std::size_t k = 0; k < series.rocks.size(); ++k)
+    {
+      RockOutcome rock;
+      rock.name = series.rocks[k];
+      rock.series = series.id;
+      if (series.ordered)
+        rock.age = static_cast<int>(k);
+      out.rocks.push_back(rock);
+    }
+  }
+  return out;
+}
+
+namespace
+{
+json point(const Point2& p)
+{
+  return json::array({ p.x(), p.y() });
+}
+
+json polyline(const Polyline2& points)
+{
+  json out = json::array();
+  for (const auto& p : points)
+    out.push_back(point(p));
+  return out;
+}
+
+template <typename T>
+json optionalJson(const std::optional<T>& v)
+{
+  return v ? json(*v) : json(nullptr);
+}
+
+json structureFields(const Structure& st)
+{
+  json j = { { "type", structureTypeName(st.type) } };
+  switch (st.type)
+  {
+    case StructureType::DipStrike:
+      j["at"] = point(st.at);
+      j["dip"] = st.dip;
+      j["dip_direction"] = st.dipDirection;
+      break;
+    case StructureType::Anticline:
+    case StructureType::Syncline:
+      j["trace"] = polyline(st.trace);
+      j["limb_dip"] = st.limbDip;
+      break;
+    case StructureType::Dome:
+    case StructureType::Basin:
+      j["at"] = point(st.at);
+      j["limb_dip"] = st.limbDip;
+      break;
+    case StructureType::NormalFault:
+    case StructureType::ReverseFault:
+      j["trace"] = polyline(st.trace);
+      j["dip"] = st.dip;
+      j["hanging_wall"] = sideName(st.hangingWall);
+      if (st.throwValue)
+        j["throw"] = *st.throwValue;
+      break;
+  }
+  return j;
+}
+}
+
+json interpretationReport(const MapInterpretation& in)
+{
+  json report;
+  json strokes = json::array();
+  for (const auto& s : in.strokes)
+  {
+    json j = { { "index", s.index }, { "pen", penName(s.pen) }, { "accepted", s.accepted } };
+    if (!s.accepted)
+    {
+      j["rule"] = s.rule;
+      j["message"] = s.message;
+    }
+    if (s.pen == Pen::Contact)
+      j["rock"] = s.rock;
+    strokes.push_back(j);
+  }
+  report["strokes"] = strokes;
+  json rocks = json::array();
+  for (const auto& r : in.rocks)
+    rocks.push_back({ { "name", r.name }, { "series", r.series }, { "age", optionalJson(r.age) } });
+  report["rocks"] = rocks;
+  json series = json::array();
+  for (const auto& s : in.series)
+  {
+    json j = { { "id", s.id }, { "rocks", s.rocks }, { "ordered", s.ordered },
+      { "parent", optionalJson(s.parent) }, { "unconformity", optionalJson(s.unconformity) } };
+    if (!s.message.empty())
+      j["message"] = s.message;
+    series.push_back(j);
+  }
+  report["series"] = series;
+  json symbols = json::array();
+  for (const auto& s : in.symbols)
+  {
+    json j = structureFields(s.structure);
+    j["strokes"] = s.strokes;
+    if (s.score)
+      j["score"] = *s.score;
+    symbols.push_back(j);
+  }
+  report["symbols"] = symbols;
+  json unrecognized = json::array();
+  for (const auto& u : in.unrecognized)
+    unrecognized.push_back(
+      { { "strokes", u.strokes }, { "best", optionalJson(u.best) }, { "score", optionalJson(u.score) } });
+  report["unrecognized"] = unrecognized;
+  json faults = json::array();
+  for (const auto& f : in.faults)
+  {
+    json j = structureFields(f.structure);
+    j["source"] = f.source;
+    j["throw"] = f.throwValue;
+    faults.push_back(j);
+  }
+  report["faults"] = faults;
+  json errors = json::array();
+  for (const auto& e : in.errors)
+  {
+    json j = { { "rule", e.rule }, { "message", e.message } };
+    if (e.stroke)
+      j["stroke"] = *e.stroke;
+    errors.push_back(j);
+  }
+  report["errors"] = errors;
+  report["warnings"] = in.warnings;
+  return report;
+}
+}

@@ -1,0 +1,94 @@
+// Interpretation of a whole map document: contacts graph, series tree, age
+// order, symbols and faults; the `geosketch interpret` report (cli.md).
+#pragma once
+
+#include "ContactGraph.h"
+#include "MapDocument.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace geosketch
+{
+struct StrokeOutcome
+{
+  int index = 0;
+  Pen pen = Pen::Contact;
+  bool accepted = true;
+  std::string rule;
+  std::string message;
+  std::string rock; // contacts: the rock of the region it closed (named or made)
+};
+
+struct RockOutcome
+{
+  std::string name;
+  int series = 0;
+  std::optional<int> age; // 0 = oldest in its series; empty when unordered
+};
+
+struct SeriesOutcome
+{
+  int id = 0;
+  std::vector<std::string> rocks; // oldest first when ordered
+  bool ordered = false;
+  std::optional<int> parent;
+  std::optional<int> unconformity;
+  std::string message;
+};
+
+struct SymbolOutcome
+{
+  Structure structure;
+  std::vector<int> strokes; // empty for explicit structures
+  std::optional<double> score;
+};
+
+struct UnrecognizedSymbol
+{
+  std::vector<int> strokes;
+  std::optional<std::string> best;
+  std::optional<double> score;
+};
+
+struct FaultOutcome
+{
+  Structure structure;
+  std::string source; // "structure" or "symbol"
+  double throwValue = 0.0;
+};
+
+struct InterpretationError
+{
+  std::string rule;
+  std::optional<int> stroke;
+  std::string message;
+};
+
+struct MapInterpretation
+{
+  std::vector<StrokeOutcome> strokes;
+  std::vector<RockOutcome> rocks;
+  std::vector<SeriesOutcome> series;
+  std::vector<SymbolOutcome> symbols;
+  std::vector<UnrecognizedSymbol> unrecognized;
+  std::vector<FaultOutcome> faults;
+  std::vector<InterpretationError> errors;
+  std::vector<std::string> warnings;
+  std::shared_ptr<ContactGraph> graph;
+
+  /// Whether at least one series is ordered (something can be built).
+  bool anyOrdered() const;
+};
+
+/// Interprets the document. Never throws for rule violations: they become
+/// rejected strokes and errors; the rest of the map is still interpreted.
+MapInterpretation interpretMap(const MapDocument& document);
+
+/// The report of cli.md ("interpret report"), plus a "warnings" array.
+nlohmann::json interpretationReport(const MapInterpretation& interpretation);
+}

@@ -1,0 +1,23 @@
+if (GEOSKETCH_FUZZ)
+  return()
+endif ()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(GeoSketchKernelTests
+  TestAgeOrder.cxx
+  TestContactGraph.cxx
+  TestDocuments.cxx
+  TestFuzzRegressions.cxx
+  TestMapInterpretation.cxx
+  TestPolylineFilters.cxx
+  TestSegmentPredicates.cxx
+  TestSymbolGroups.cxx)
+target_link_libraries(GeoSketchKernelTests PRIVATE
+  GeoSketch::InterpretationKernel GTest::gtest GTest::gtest_main)
+target_compile_definitions(GeoSketchKernelTests PRIVATE
+  GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
+  GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"
+  GEOSKETCH_TESTING_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+gtest_discover_tests(GeoSketchKernelTests DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS kernel)
