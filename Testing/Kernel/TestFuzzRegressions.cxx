@@ -1,1 +1,48 @@
+// Every input the fuzzers ever crashed on stays a test: each file of
+// Testing/Data/FuzzCrashes is read and, when it parses, interpreted; the only
+// acceptable failure is a DocumentError.
+#include "DocumentError.h"
+#include "MapDocumentIO.h"
+#include "MapInterpretation.h"
+#include "SectionDocument.h"
+#include "TextFile.h"
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+using namespace geosketch;
+
+TEST(FuzzRegressions, EveryKeptInputIsHandled)
+{
+  const std::filesystem::path dir = GEOSKETCH_TESTING_DATA_DIR "/FuzzCrashes";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+  {
+    if (!entry.is_regular_file() || entry.path().filename().string()[0] == '.')
+      continue;
+    ++files;
+    const std::string text = readTextFile(entry.path().string());
+    SCOPED_TRACE(entry.path().string());
+    try
+    {
+      const MapDocument doc = parseMapDocument(text, entry.path().string());
+      const MapInterpretation result = interpretMap(doc);
+      EXPECT_FALSE(interpretationReport(result).dump().empty());
+    }
+    catch (const DocumentError& e)
+    {
+      EXPECT_FALSE(std::string(e.what()).empty());
+    }
+    try
+    {
+      parseSectionDocument(text, entry.path().string());
+    }
+    catch (const DocumentError& e)
+    {
+      EXPECT_FALSE(std::string(e.what()).empty());
+    }
+  }
+  RecordProperty("files", files);
+}

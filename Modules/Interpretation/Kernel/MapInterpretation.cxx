@@ -77,44 +77,54 @@ bool MapInterpretation::anyOrdered() const
   return false;
 }
 
-MapInterpretation interpretMap(const MapDocument& doc)
+std::shared_ptr<ContactGraph> buildContactGraph(const MapFrame& map,
+  const std::vector<Stroke>& strokes, std::vector<StrokeOutcome>& outcomes,
+  const std::vector<std::string>& reservedNames)
 {
-  MapInterpretation out;
-  out.graph = std::make_shared<ContactGraph>(doc.map.bounds, doc.map.baseRock);
-  ContactGraph& graph = *out.graph;
-
+  auto graph = std::make_shared<ContactGraph>(map.bounds, map.baseRock);
   RockNamer namer;
-  namer.reserve(doc.map.baseRock);
-  for (const auto& r : doc.rocks)
-    namer.reserve(r.name);
-  for (const auto& s : doc.strokes)
+  namer.reserve(map.baseRock);
+  for (const auto& name : reservedNames)
+    namer.reserve(name);
+  for (const auto& s : strokes)
     if (s.rock)
       namer.reserve(*s.rock);
-
-  for (std::size_t i = 0; i < doc.strokes.size(); ++i)
+  for (std::size_t i = 0; i < strokes.size(); ++i)
   {
-    const Stroke& s = doc.strokes[i];
+    const Stroke& s = strokes[i];
     StrokeOutcome outcome;
     outcome.index = static_cast<int>(i);
     outcome.pen = s.pen;
     if (s.pen == Pen::Contact)
     {
-      const std::string rock = s.rock ? *s.rock : namer.next();
-      outcome.rock = rock;
-      const double spacing = strokeSpacing(doc.map.bounds, s.zoom ? &*s.zoom : nullptr);
-      const Polyline2 curve = processStroke(s.points, spacing);
-      const ContactInsertion r = graph.insertContact(outcome.index, curve, rock, s.side);
+      outcome.rock = s.rock ? *s.rock : namer.next();
+      const double spacing = strokeSpacing(map.bounds, s.zoom ? &*s.zoom : nullptr);
+      const ContactInsertion r =
+        graph->insertContact(outcome.index, processStroke(s.points, spacing), outcome.rock, s.side);
       outcome.accepted = r.accepted;
-      if (!r.accepted)
-      {
-        outcome.rule = r.rule;
-        outcome.message = r.message;
-        out.errors.push_back({ r.rule, outcome.index, r.message });
-        out.warnings.push_back("stroke " + std::to_string(i) + " rejected (" + r.rule + "): " + r.message);
-      }
+      outcome.rule = r.rule;
+      outcome.message = r.message;
     }
-    out.strokes.push_back(std::move(outcome));
+    outcomes.push_back(std::move(outcome));
   }
+  return graph;
+}
+
+MapInterpretation interpretMap(const MapDocument& doc)
+{
+  MapInterpretation out;
+  std::vector<std::string> legend;
+  for (const auto& r : doc.rocks)
+    legend.push_back(r.name);
+  out.graph = buildContactGraph(doc.map, doc.strokes, out.strokes, legend);
+  ContactGraph& graph = *out.graph;
+  for (const auto& s : out.strokes)
+    if (!s.accepted)
+    {
+      out.errors.push_back({ s.rule, s.index, s.message });
+      out.warnings.push_back(
+        "stroke " + std::to_string(s.index) + " rejected (" + s.rule + "): " + s.message);
+    }
   for (const auto& e : graph.seriesErrors())
     out.errors.push_back({ "contradictory-unconformities", std::nullopt, e });
 

@@ -85,6 +85,15 @@ struct MapInterpretation
   bool anyOrdered() const;
 };
 
+/// Inserts the contact strokes into a new contacts graph in drawing order:
+/// each is super-sampled at the spacing its zoom gives, filtered (reverse
+/// Chaikin, four times), given its rock (or a new name) and tested against
+/// the rules. `outcomes` gets one entry per stroke (all pens). Made names
+/// avoid `reservedNames` (the legend) and every name a stroke uses.
+std::shared_ptr<ContactGraph> buildContactGraph(const MapFrame& map,
+  const std::vector<Stroke>& strokes, std::vector<StrokeOutcome>& outcomes,
+  const std::vector<std::string>& reservedNames = {});
+
 /// Interprets the document. Never throws for rule violations: they become
 /// rejected strokes and errors; the rest of the map is still interpreted.
 MapInterpretation interpretMap(const MapDocument& document);

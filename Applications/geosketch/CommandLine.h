@@ -1,0 +1,31 @@
+// What every sub-command shares: exit codes (cli.md) and how failures are told.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CLI
+{
+class App;
+}
+
+namespace geosketch::cli
+{
+enum ExitCode
+{
+  Done = 0,
+  NothingBuilt = 1,
+  BadInput = 2
+};
+
+/// Runs a command body and turns exceptions into the exit codes of cli.md:
+/// DocumentError -> 2 (with the file and JSON pointer), anything else -> 1.
+int runGuarded(const std::function<int()>& body);
+
+/// Prints warnings to stderr, one per line, prefixed with "warning: ".
+void printWarnings(const std::vector<std::string>& warnings);
+
+/// Each sub-command registers itself; `run` is set to its body.
+void addInterpretCommand(CLI::App& app, std::function<int()>& run);
+}

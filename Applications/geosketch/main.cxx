@@ -1,0 +1,37 @@
+// geosketch: one executable, one sub-command per job (../shared/spec/cli.md).
+#include "CommandLine.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+  using namespace geosketch::cli;
+  CLI::App app("GeoSketch: geologic map and section sketches to 3D geological models.\n"
+               "Exit codes: 0 done, 1 nothing could be built, 2 the input cannot be used.",
+    "geosketch");
+  app.require_subcommand(1);
+  std::function<int()> run;
+  addInterpretCommand(app, run);
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::CallForAllHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    app.exit(e);
+    return BadInput;
+  }
+  if (!run)
+    return BadInput;
+  return runGuarded(run);
+}

@@ -1,0 +1,5 @@
+set(classes
+  vtkStrokeSource)
+vtk_module_add_module(GeoSketch::Core
+  CLASSES ${classes})
+vtk_module_link(GeoSketch::Core PRIVATE GeoSketch::CoreKernel)

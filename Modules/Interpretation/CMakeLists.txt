@@ -1,0 +1,5 @@
+set(classes
+  vtkContactGraphFilter)
+vtk_module_add_module(GeoSketch::Interpretation
+  CLASSES ${classes})
+vtk_module_link(GeoSketch::Interpretation PRIVATE GeoSketch::InterpretationKernel)

@@ -1,0 +1,19 @@
+# VTK-style tests of the adapters: one driver, one function per test.
+set(geosketch_cxx_tests
+  TestContactGraphFilter.cxx
+  TestStrokeSource.cxx)
+create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx ${geosketch_cxx_tests})
+add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})
+target_link_libraries(GeoSketchCxxTests PRIVATE
+  GeoSketch::Core GeoSketch::Interpretation
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
+vtk_module_autoinit(TARGETS GeoSketchCxxTests MODULES VTK::IOXML)
+foreach (test IN LISTS geosketch_cxx_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME GeoSketch.${name}
+    COMMAND GeoSketchCxxTests ${name}
+      -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
+      -S "${GEOSKETCH_SHARED_DIR}")
+  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS vtk)
+endforeach ()
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")

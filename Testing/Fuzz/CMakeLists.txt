@@ -1,0 +1,124 @@
+# libFuzzer targets for the kernel (GEOSKETCH_FUZZ=ON; clang only).
+#
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DGEOSKETCH_FUZZ=ON \
+#     -DGEOSKETCH_SANITIZE=address,undefined -DCMAKE_BUILD_TYPE=RelWithDebInfo
+#   cmake --build build-fuzz
+#   ctest --test-dir build-fuzz -R 'Fuzz.*\.regressions'   # the saved reproducers
+#   ctest --test-dir build-fuzz -R 'Fuzz.*\.run'           # GEOSKETCH_FUZZ_SECONDS each
+#
+# FuzzDocumentReader: parseMapDocument / parseSectionDocument must return or throw
+#   geosketch::DocumentError; a parsed map must parse again after formatMapDocument.
+# FuzzInterpret: interpretMap and interpretationReport(...).dump() on small maps.
+if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "GEOSKETCH_FUZZ needs clang (libFuzzer); configure with CC=clang CXX=clang++")
+endif ()
+
+set(GEOSKETCH_FUZZ_SECONDS 60 CACHE STRING
+  "How long each Fuzz*.run test fuzzes (libFuzzer -max_total_time, seconds)")
+option(GEOSKETCH_FUZZ_ASSERTIONS
+  "Keep assert(), CGAL_assertion and Eigen assertions on in the fuzzed kernel libraries (undefine NDEBUG)"
+  ON)
+
+# Coverage feedback: libFuzzer only sees the edges of code compiled with sanitizer
+# coverage, and the interesting code lives in the kernel libraries, not in the
+# small target files. Instrument them too (-fsanitize=fuzzer-no-link: coverage
+# without libFuzzer's main; the callbacks resolve against the fuzz executables).
+set(geosketch_fuzz_kernel_libraries GeoSketchCoreKernel GeoSketchInterpretationKernel)
+foreach (lib IN LISTS geosketch_fuzz_kernel_libraries)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  if (GEOSKETCH_FUZZ_ASSERTIONS)
+    # CGAL_assertion / CGAL_precondition are compiled out under NDEBUG
+    # (RelWithDebInfo); a failing one is a finding, so keep them.
+    target_compile_options(${lib} PRIVATE -UNDEBUG)
+  endif ()
+endforeach ()
+
+set(geosketch_fuzz_dict "${CMAKE_CURRENT_SOURCE_DIR}/json.dict")
+set(geosketch_fuzz_crashes "${CMAKE_SOURCE_DIR}/Testing/Data/FuzzCrashes")
+
+# The test driver, written into the build tree: runs a fuzzer on the saved
+# reproducers (MODE=regressions) or fuzzes for a bounded time from a seed corpus
+# gathered at test time (MODE=run). Globbing at test time picks up files added
+# to Data/ or FuzzCrashes/ without re-configuring.
+set(geosketch_fuzz_driver "${CMAKE_CURRENT_BINARY_DIR}/FuzzDriver.cmake")
+file(WRITE "${geosketch_fuzz_driver}" [==[
+# Arguments (-D): MODE, FUZZER, WORK (a folder of the build tree), CRASHES,
+# DICT; MODE=run also SECONDS, DATA, EXAMPLES.
+set(common -rss_limit_mb=2048 -timeout=10 "-dict=${DICT}")
+file(MAKE_DIRECTORY "${WORK}/artifacts")
+if (MODE STREQUAL "regressions")
+  file(GLOB inputs LIST_DIRECTORIES false "${CRASHES}/*")
+  list(FILTER inputs EXCLUDE REGEX "/(README[^/]*|\\.[^/]*)$")
+  if (NOT inputs)
+    message(STATUS "no reproducers in ${CRASHES}: running the empty input only")
+    file(REMOVE_RECURSE "${WORK}/empty")
+    file(MAKE_DIRECTORY "${WORK}/empty")
+    set(args -runs=0 "${WORK}/empty")
+  else ()
+    list(LENGTH inputs n)
+    message(STATUS "running ${n} reproducers from ${CRASHES}")
+    # libFuzzer runs each file argument once and exits non-zero at the first
+    # crash, leak or timeout.
+    set(args ${inputs})
+  endif ()
+elseif (MODE STREQUAL "run")
+  set(seeds "${WORK}/seeds")
+  set(corpus "${WORK}/corpus")
+  file(REMOVE_RECURSE "${seeds}")
+  file(MAKE_DIRECTORY "${seeds}" "${corpus}")
+  file(GLOB_RECURSE data LIST_DIRECTORIES false "${DATA}/*.json")
+  file(GLOB examples LIST_DIRECTORIES false "${EXAMPLES}/*.json")
+  file(GLOB crashes LIST_DIRECTORIES false "${CRASHES}/*")
+  list(FILTER crashes EXCLUDE REGEX "/(README[^/]*|\\.[^/]*)$")
+  set(k 0)
+  foreach (f IN LISTS data examples crashes)
+    get_filename_component(name "${f}" NAME)
+    # Numbered: files of different folders may share a name.
+    configure_file("${f}" "${seeds}/${k}-${name}" COPYONLY)
+    math(EXPR k "${k} + 1")
+  endforeach ()
+  message(STATUS "fuzzing ${SECONDS} s from ${k} seeds; working corpus ${corpus}")
+  # The first folder is the working corpus (new inputs are written there), the
+  # seeds folder is only read.
+  set(args -max_total_time=${SECONDS} -print_final_stats=1 "${corpus}" "${seeds}")
+else ()
+  message(FATAL_ERROR "MODE must be regressions or run")
+endif ()
+execute_process(
+  COMMAND "${FUZZER}" ${common} "-artifact_prefix=${WORK}/artifacts/" ${args}
+  WORKING_DIRECTORY "${WORK}"
+  RESULT_VARIABLE rc)
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "${FUZZER} failed (${rc}); reproducers are in ${WORK}/artifacts/")
+endif ()
+]==])
+
+foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE GeoSketch::InterpretationKernel)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  if (GEOSKETCH_FUZZ_ASSERTIONS)
+    target_compile_options(${name} PRIVATE -UNDEBUG)
+  endif ()
+
+  add_test(NAME ${name}.regressions
+    COMMAND "${CMAKE_COMMAND}" -DMODE=regressions "-DFUZZER=$<TARGET_FILE:${name}>"
+      "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}.regressions"
+      "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${geosketch_fuzz_dict}"
+      -P "${geosketch_fuzz_driver}")
+  set_tests_properties(${name}.regressions PROPERTIES LABELS "fuzz;fuzz-regressions" TIMEOUT 600)
+
+  add_test(NAME ${name}.run
+    COMMAND "${CMAKE_COMMAND}" -DMODE=run "-DFUZZER=$<TARGET_FILE:${name}>"
+      "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}.run"
+      "-DSECONDS=${GEOSKETCH_FUZZ_SECONDS}" "-DDATA=${GEOSKETCH_DATA_DIR}"
+      "-DEXAMPLES=${GEOSKETCH_SHARED_DIR}/examples"
+      "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${geosketch_fuzz_dict}"
+      -P "${geosketch_fuzz_driver}")
+  # -max_total_time is checked between inputs; leave room for a slow last one
+  # (-timeout) and for the seeds.
+  math(EXPR geosketch_fuzz_test_timeout "${GEOSKETCH_FUZZ_SECONDS} + 300")
+  set_tests_properties(${name}.run PROPERTIES
+    LABELS "fuzz;fuzz-run" TIMEOUT ${geosketch_fuzz_test_timeout} RUN_SERIAL ON)
+endforeach ()
