@@ -32,6 +32,15 @@ foreach (lib IN LISTS geosketch_fuzz_kernel_libraries)
     target_compile_options(${lib} PRIVATE -UNDEBUG)
   endif ()
 endforeach ()
+# CGAL's arrangement handles static_cast its DCEL records (Arr_face, ...) to the
+# derived Face/Halfedge/Vertex classes the objects never are; -fsanitize=vptr
+# reports that on the first use of any Arrangement_2 (arr.unbounded_face(),
+# CGAL/Arrangement_2/Arrangement_2_iterators.h:293, CGAL issues #5241, #9140),
+# i.e. on every input. Drop that one check where the arrangement is used; the
+# other UBSan checks and ASan stay on.
+if (GEOSKETCH_SANITIZE MATCHES "undefined|vptr")
+  target_compile_options(GeoSketchInterpretationKernel PRIVATE -fno-sanitize=vptr)
+endif ()
 
 set(geosketch_fuzz_dict "${CMAKE_CURRENT_SOURCE_DIR}/json.dict")
 set(geosketch_fuzz_crashes "${CMAKE_SOURCE_DIR}/Testing/Data/FuzzCrashes")
@@ -93,9 +102,11 @@ if (NOT rc EQUAL 0)
 endif ()
 ]==])
 
+set(FuzzDocumentReader_libraries GeoSketch::CoreKernel)
+set(FuzzInterpret_libraries GeoSketch::InterpretationKernel)
 foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret)
   add_executable(${name} ${name}.cxx)
-  target_link_libraries(${name} PRIVATE GeoSketch::InterpretationKernel)
+  target_link_libraries(${name} PRIVATE ${${name}_libraries})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   if (GEOSKETCH_FUZZ_ASSERTIONS)

@@ -1,18 +1,162 @@
+// Whole-map interpretation: the worked example of shared/examples gives
+// exactly its report, and the bundled figure maps give the interpretations
+// Data/maps/README.md states.
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
+#include "TextFile.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
-#include <iostream>
-
 using namespace geosketch;
+using nlohmann::json;
 
-TEST(MapInterpretation, WorkedExampleSmoke)
+namespace
+{
+/// Every key of `expected` is in `actual` with an equal value (recursively;
+/// arrays element by element); "message" and "score" texts are free.
+void expectSubset(const json& expected, const json& actual, const std::string& where)
+{
+  if (expected.is_object())
+  {
+    ASSERT_TRUE(actual.is_object()) << where;
+    for (auto it = expected.begin(); it != expected.end(); ++it)
+    {
+      if (it.key() == "message" || it.key() == "score")
+        continue;
+      ASSERT_TRUE(actual.contains(it.key())) << where << "/" << it.key();
+      expectSubset(*it, actual[it.key()], where + "/" + it.key());
+    }
+  }
+  else if (expected.is_array())
+  {
+    ASSERT_TRUE(actual.is_array()) << where;
+    ASSERT_EQ(expected.size(), actual.size()) << where;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      expectSubset(expected[i], actual[i], where + "/" + std::to_string(i));
+  }
+  else if (expected.is_number())
+  {
+    ASSERT_TRUE(actual.is_number()) << where;
+    EXPECT_DOUBLE_EQ(expected.get<double>(), actual.get<double>()) << where;
+  }
+  else
+    EXPECT_EQ(expected, actual) << where;
+}
+
+struct ExpectedSeries
+{
+  std::vector<std::string> rocks;
+  bool ordered;
+  int parent; // -1: none
+  int unconformity; // -1: none
+};
+
+struct ExpectedMap
+{
+  const char* file;
+  std::vector<ExpectedSeries> series;
+  std::size_t faults;
+};
+}
+
+TEST(MapInterpretation, WorkedExampleGivesExactlyItsReport)
 {
   const std::string dir = GEOSKETCH_SHARED_DIR "/examples/";
-  MapDocument doc = readMapDocument(dir + "unconformity.json");
-  MapInterpretation result = interpretMap(doc);
-  std::cout << interpretationReport(result).dump(1) << std::endl;
+  const MapDocument doc = readMapDocument(dir + "unconformity.json");
+  const json expected = json::parse(readTextFile(dir + "unconformity.interpret.json"));
+  const json actual = interpretationReport(interpretMap(doc));
+  expectSubset(expected, actual, "");
+}
+
+TEST(MapInterpretation, FigureMapsOfTheData)
+{
+  const std::vector<ExpectedMap> maps = {
+    { "fig09-anticline.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig09-syncline.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig09-dome.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig09-basin.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig10-normal-fault.json", { { { "Limestone", "Shale", "Siltstone", "Sandstone" }, true, -1, -1 } }, 1 },
+    { "fig10-reverse-fault.json", { { { "Dolomite", "Limestone", "Mudstone", "Sandstone" }, true, -1, -1 } }, 1 },
+    { "fig11-unconformity-step1.json", { { { "Shale", "Conglomerate" }, false, -1, -1 } }, 0 },
+    { "fig11-unconformity-step2.json",
+      { { { "Shale", "Limestone" }, false, -1, -1 }, { { "Conglomerate" }, true, 0, 0 } }, 0 },
+    { "fig11-unconformity-step3.json",
+      { { { "Dolomite", "Limestone", "Shale" }, true, -1, -1 },
+        { { "Conglomerate", "Sandstone", "Siltstone" }, true, 0, 0 } }, 0 },
+    { "fig12-plunging-w.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig12-plunging-syncline-w.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig13-plunging-v.json", { { { "Dolomite", "Limestone", "Shale", "Sandstone" }, true, -1, -1 } }, 0 },
+    { "fig14-complex.json",
+      { { { "Dolomite", "Limestone", "Shale", "Siltstone" }, true, -1, -1 },
+        { { "Conglomerate", "Sandstone", "Mudstone", "Chalk" }, true, 0, 0 } }, 2 },
+  };
+  for (const auto& m : maps)
+  {
+    SCOPED_TRACE(m.file);
+    const MapInterpretation r = interpretMap(readMapDocument(GEOSKETCH_DATA_DIR "/maps/" + std::string(m.file)));
+    for (const auto& s : r.strokes)
+      EXPECT_TRUE(s.accepted) << "stroke " << s.index << ": " << s.message;
+    EXPECT_TRUE(r.errors.empty());
+    ASSERT_EQ(r.series.size(), m.series.size());
+    for (std::size_t i = 0; i < m.series.size(); ++i)
+    {
+      const auto& e = m.series[i];
+      const auto& a = r.series[i];
+      EXPECT_EQ(a.ordered, e.ordered);
+      if (e.ordered)
+        EXPECT_EQ(a.rocks, e.rocks);
+      else
+      {
+        auto x = a.rocks, y = e.rocks;
+        std::sort(x.begin(), x.end());
+        std::sort(y.begin(), y.end());
+        EXPECT_EQ(x, y);
+      }
+      EXPECT_EQ(a.parent.value_or(-1), e.parent);
+      EXPECT_EQ(a.unconformity.value_or(-1), e.unconformity);
+    }
+    EXPECT_EQ(r.faults.size(), m.faults);
+  }
+}
+
+TEST(MapInterpretation, RejectedStrokesAreReportedAndTheRestBuilt)
+{
+  MapDocument doc;
+  doc.map.bounds = { 0, 0, 1000, 1000 };
+  doc.map.bottom = -100;
+  auto contact = [](Polyline2 p, const char* rock)
+  {
+    Stroke s;
+    s.points = std::move(p);
+    s.rock = rock;
+    return s;
+  };
+  doc.strokes.push_back(contact({ { 600, -10 }, { 600, 1010 } }, "B"));
+  doc.strokes.push_back(contact({ { 100, 500 }, { 300, 500 } }, "C")); // open curve
+  doc.strokes.push_back(contact({ { 800, -10 }, { 800, 1010 } }, "B")); // B next to B
+  doc.strokes.push_back(contact({ { 300, -10 }, { 300, 1010 } }, "D"));
+  const json report = interpretationReport(interpretMap(doc));
+  EXPECT_TRUE(report["strokes"][0]["accepted"].get<bool>());
+  EXPECT_EQ(report["strokes"][1]["rule"], "open-curve");
+  EXPECT_EQ(report["strokes"][2]["rule"], "rock-adjacent-to-itself");
+  EXPECT_TRUE(report["strokes"][3]["accepted"].get<bool>());
+  ASSERT_EQ(report["errors"].size(), 2u);
+  EXPECT_EQ(report["errors"][1]["stroke"], 2);
+  EXPECT_EQ(report["series"][0]["rocks"].size(), 3u);
+  EXPECT_FALSE(report["series"][0]["ordered"].get<bool>());
+  EXPECT_TRUE(report["rocks"][0]["age"].is_null());
+}
+
+TEST(MapInterpretation, UnnamedContactsGetNewNames)
+{
+  MapDocument doc;
+  doc.map.bounds = { 0, 0, 1000, 1000 };
+  doc.map.bottom = -100;
+  doc.rocks.push_back({ "B", std::nullopt, std::nullopt, std::nullopt });
+  Stroke s;
+  s.points = { { 600, -10 }, { 600, 1010 } };
+  doc.strokes.push_back(s);
+  const MapInterpretation r = interpretMap(doc);
+  EXPECT_EQ(r.strokes[0].rock, "C"); // A is the base rock, B is in the legend
 }

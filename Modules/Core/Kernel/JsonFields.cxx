@@ -79,6 +79,15 @@ nlohmann::json JsonFields::parse(const std::string& text) const
     fail("", "not JSON (line " + std::to_string(line) + ", column " + std::to_string(column) +
         "): " + detail);
   }
+  catch (const nlohmann::json::out_of_range& e)
+  {
+    // A number literal beyond the range of a double ("1e999"): the lexer
+    // reports it as out_of_range 406, not as a parse_error.
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    fail("", "not a usable JSON document: " +
+        (bracket == std::string::npos ? what : what.substr(bracket + 2)));
+  }
 }
 
 void JsonFields::fail(const std::string& pointer, const std::string& message) const

@@ -731,9 +731,22 @@ struct ContactGraph::Impl
     if (!touchesMap(curve))
       return reject(ContactRule::OutsideMap, "no part of the curve lies inside the map");
     if (auto crossing = findSelfIntersection(curve, false))
+    {
+      // A loop drawn by hand often ends on or across its start: when the
+      // crossing is within the closing tolerance of both ends, the overshoot
+      // is trimmed and the curve is a closed loop (if it meets nothing).
+      if (auto loop = closingOverlap(curve, *crossing))
+      {
+        std::vector<EPoint> loopPoints;
+        for (const auto& p : *loop)
+          loopPoints.push_back(exact(p));
+        if (firstHits(loopPoints, true).empty())
+          return insertLoop(stroke, *loop, rockName);
+      }
       return reject(ContactRule::SelfIntersection,
         "the curve crosses itself (segments " + std::to_string(crossing->first) + " and " +
           std::to_string(crossing->second) + " of the smoothed curve)");
+    }
 
     std::vector<EPoint> pts;
     pts.reserve(curve.size());
@@ -753,6 +766,35 @@ struct ContactGraph::Impl
       return reject(ContactRule::SingleIntersection,
         "the curve meets the contacts only once, so it closes no region");
     return insertPiece(stroke, pts, hits, rockName, side);
+  }
+
+  /// The closed loop of a curve whose only self-crossing (segments i < j) is
+  /// near both of its ends (within 2% of the map diagonal along the curve).
+  std::optional<Polyline2> closingOverlap(
+    const Polyline2& curve, const std::pair<std::size_t, std::size_t>& crossing) const
+  {
+    const auto [i, j] = crossing;
+    if (j <= i + 1 || j + 1 >= curve.size())
+      return std::nullopt;
+    const double tolerance = 0.02 * Bounds.diagonal();
+    double head = 0.0, tail = 0.0;
+    for (std::size_t k = 0; k < i; ++k)
+      head += (curve[k + 1] - curve[k]).norm();
+    for (std::size_t k = j + 1; k + 1 < curve.size(); ++k)
+      tail += (curve[k + 1] - curve[k]).norm();
+    if (head > tolerance || tail > tolerance || (curve.front() - curve.back()).norm() > tolerance)
+      return std::nullopt;
+    const auto x = segmentIntersectionPoint(curve[i], curve[i + 1], curve[j], curve[j + 1]);
+    if (!x)
+      return std::nullopt;
+    Polyline2 loop;
+    loop.push_back(*x);
+    for (std::size_t k = i + 1; k <= j; ++k)
+      if (curve[k] != loop.back())
+        loop.push_back(curve[k]);
+    if (loop.size() < 3 || findSelfIntersection(loop, true))
+      return std::nullopt;
+    return loop;
   }
 
   ContactInsertion insertLoop(int stroke, Polyline2 curve, const std::string& rockName)
