@@ -1,1 +1,75 @@
-int main(){}
+// `interpret` on generated maps of N contact strokes of 200 points each:
+// wavy layer contacts drawn edge to edge, south to north, each closing the
+// strip south of it, and one dip-strike that orders all N+1 rocks.
+// Reports the time per map and its growth with N (Google Benchmark's
+// complexity fit).
+#include "MapInterpretation.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+using namespace geosketch;
+
+namespace
+{
+MapDocument layeredMap(int strokes, int pointsPerStroke)
+{
+  MapDocument doc;
+  const double width = 10000.0, height = 10000.0;
+  doc.map.bounds = { 0, 0, width, height };
+  doc.map.bottom = -2000;
+  doc.map.baseRock = "Top";
+  const double spacing = height / (strokes + 1);
+  for (int i = 0; i < strokes; ++i)
+  {
+    Stroke s;
+    s.pen = Pen::Contact;
+    s.rock = "R" + std::to_string(i);
+    s.side = Side::Right; // south of an eastward stroke
+    const double y0 = spacing * (i + 1);
+    for (int k = 0; k < pointsPerStroke; ++k)
+    {
+      const double t = double(k) / (pointsPerStroke - 1);
+      const double x = -0.02 * width + 1.04 * width * t;
+      const double y = y0 + 0.25 * spacing * std::sin(2 * M_PI * (3 * t + 0.37 * i));
+      s.points.emplace_back(x, y);
+    }
+    doc.strokes.push_back(std::move(s));
+  }
+  Structure dip;
+  dip.type = StructureType::DipStrike;
+  dip.at = { 0.5 * width, 0.5 * spacing };
+  dip.dip = 20;
+  dip.dipDirection = 0; // younger to the north
+  doc.structures.push_back(dip);
+  return doc;
+}
+
+void BM_Interpret(benchmark::State& state)
+{
+  const MapDocument doc = layeredMap(static_cast<int>(state.range(0)), 200);
+  std::size_t edges = 0;
+  bool ordered = false;
+  for (auto _ : state)
+  {
+    MapInterpretation result = interpretMap(doc);
+    edges = result.graph->edgeCount();
+    ordered = result.series.size() == 1 && result.series[0].ordered;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["graph_edges"] = static_cast<double>(edges);
+  state.counters["ordered"] = ordered ? 1 : 0;
+  state.SetComplexityN(state.range(0));
+}
+}
+
+BENCHMARK(BM_Interpret)
+  ->Arg(100)
+  ->Arg(200)
+  ->Arg(500)
+  ->Arg(1000)
+  ->Unit(benchmark::kMillisecond)
+  ->Complexity();
+
+BENCHMARK_MAIN();

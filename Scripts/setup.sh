@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# GeoSketch on a fresh Debian 12 machine: installs what is missing, builds,
+# and then either runs the main job on a bundled sample (`sample`) or runs
+# the whole test suite (`test`): the kernel under AddressSanitizer and
+# UndefinedBehaviorSanitizer, the document fuzzers for a bounded time, and
+# every unit, pipeline, Python and rendering test under xvfb-run.
+set -euo pipefail
+
+mode="${1:-sample}"
+top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="${GEOSKETCH_JOBS:-2}"
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libvtk9-dev python3-vtk9 libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
+  nlohmann-json3-dev libcli11-dev libtbb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "== installing: ${missing[*]}"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+echo "== building GeoSketch"
+cmake -S "$top" -B "$top/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$top/build" -j "$jobs"
+
+case "$mode" in
+  sample)
+    echo "== geosketch interpret Data/maps/fig14-complex.json"
+    "$top/build/bin/geosketch" interpret "$top/Data/maps/fig14-complex.json"
+    ;;
+  test)
+    echo "== kernel unit tests with AddressSanitizer and UndefinedBehaviorSanitizer"
+    cmake -S "$top" -B "$top/build-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DGEOSKETCH_KERNEL_ONLY=ON -DGEOSKETCH_SANITIZE=address,undefined
+    cmake --build "$top/build-sanitize" -j "$jobs"
+    (cd "$top/build-sanitize" && ctest --output-on-failure -j "$jobs")
+
+    echo "== document and interpretation fuzzers (libFuzzer, bounded time)"
+    CC=clang CXX=clang++ cmake -S "$top" -B "$top/build-fuzz" -G Ninja \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined
+    cmake --build "$top/build-fuzz" -j "$jobs"
+    (cd "$top/build-fuzz" && ctest --output-on-failure)
+
+    echo "== the whole suite"
+    cd "$top/build"
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: $0 sample|test" >&2
+    exit 2
+    ;;
+esac
