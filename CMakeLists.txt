@@ -43,7 +43,7 @@ add_subdirectory(Modules/Interpretation/Kernel)
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral
+    CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral FiltersGeometry
     InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType IOImage TestingRendering
     WrappingPythonCore Python)
   find_package(CLI11 REQUIRED)

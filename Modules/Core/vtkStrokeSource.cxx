@@ -104,7 +104,21 @@ int vtkStrokeSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
   vtkNew<vtkStringArray> baseRock;
   baseRock->SetName("BaseRock");
   baseRock->InsertNextValue(doc.map.baseRock);
+  // The legend: rock names with their colours and patterns ("" when absent).
+  vtkNew<vtkStringArray> legendRocks, legendColors, legendPatterns;
+  legendRocks->SetName("LegendRocks");
+  legendColors->SetName("LegendColors");
+  legendPatterns->SetName("LegendPatterns");
+  for (const auto& r : doc.rocks)
+  {
+    legendRocks->InsertNextValue(r.name);
+    legendColors->InsertNextValue(r.color ? *r.color : std::string());
+    legendPatterns->InsertNextValue(r.pattern ? *r.pattern : std::string());
+  }
   vtkFieldData* fd = output->GetFieldData();
+  fd->AddArray(legendRocks);
+  fd->AddArray(legendColors);
+  fd->AddArray(legendPatterns);
   fd->AddArray(bounds);
   fd->AddArray(top);
   fd->AddArray(bottom);

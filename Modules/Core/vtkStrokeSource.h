@@ -9,7 +9,9 @@
  * (string: left, right or empty), `Zoom` (double, NaN when absent) and
  * `Order` (int, the stroke's index in the document). Point data: `Time`
  * (seconds, NaN when the stroke has no times). Field data describe the map:
- * `MapBounds` (xmin, ymin, xmax, ymax), `MapTop`, `MapBottom` and `BaseRock`.
+ * `MapBounds` (xmin, ymin, xmax, ymax), `MapTop`, `MapBottom` and `BaseRock`,
+ * and the legend: `LegendRocks`, `LegendColors` ("#rrggbb" or "") and
+ * `LegendPatterns` (a lithology name or ""), one value per legend entry.
  * The output can be written to .vtp and read back; vtkContactGraphFilter
  * takes either.
  *

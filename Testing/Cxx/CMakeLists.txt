@@ -2,12 +2,19 @@
 set(geosketch_cxx_tests
   TestContactGraphFilter.cxx
   TestStrokeSource.cxx)
-create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx ${geosketch_cxx_tests})
+# Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).
+set(geosketch_image_tests
+  TestContactGraphRender.cxx)
+create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
+  ${geosketch_cxx_tests} ${geosketch_image_tests})
 add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})
 target_link_libraries(GeoSketchCxxTests PRIVATE
   GeoSketch::Core GeoSketch::Interpretation
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
-vtk_module_autoinit(TARGETS GeoSketchCxxTests MODULES VTK::IOXML)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
+  VTK::TestingRendering)
+vtk_module_autoinit(TARGETS GeoSketchCxxTests MODULES
+  VTK::IOXML VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 foreach (test IN LISTS geosketch_cxx_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME GeoSketch.${name}
@@ -15,5 +22,13 @@ foreach (test IN LISTS geosketch_cxx_tests)
       -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
       -S "${GEOSKETCH_SHARED_DIR}")
   set_tests_properties(GeoSketch.${name} PROPERTIES LABELS vtk)
+endforeach ()
+foreach (test IN LISTS geosketch_image_tests)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME GeoSketch.${name}
+    COMMAND GeoSketchCxxTests ${name}
+      -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
+      -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
+  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image")
 endforeach ()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
