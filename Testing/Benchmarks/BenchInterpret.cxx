@@ -62,7 +62,54 @@ void BM_Interpret(benchmark::State& state)
   state.counters["ordered"] = ordered ? 1 : 0;
   state.SetComplexityN(state.range(0));
 }
+/// N closed loops (islands) in a grid inside one region: every loop splits
+/// the same big face, whose holes CGAL must relocate on each split.
+MapDocument islandMap(int loops, int pointsPerLoop)
+{
+  MapDocument doc;
+  doc.map.bounds = { 0, 0, 10000, 10000 };
+  doc.map.bottom = -2000;
+  doc.map.baseRock = "Host";
+  const int side = static_cast<int>(std::ceil(std::sqrt(double(loops))));
+  const double cell = 10000.0 / side;
+  for (int i = 0; i < loops; ++i)
+  {
+    Stroke s;
+    s.pen = Pen::Contact;
+    s.rock = "Inlier";
+    const double cx = cell * (i % side + 0.5), cy = cell * (i / side + 0.5);
+    for (int k = 0; k < pointsPerLoop; ++k)
+    {
+      const double a = 2 * M_PI * k / pointsPerLoop;
+      s.points.emplace_back(cx + 0.3 * cell * std::cos(a), cy + 0.3 * cell * std::sin(a));
+    }
+    doc.strokes.push_back(std::move(s));
+  }
+  return doc;
 }
+
+void BM_InterpretIslands(benchmark::State& state)
+{
+  const MapDocument doc = islandMap(static_cast<int>(state.range(0)), 200);
+  std::size_t regions = 0;
+  for (auto _ : state)
+  {
+    MapInterpretation result = interpretMap(doc);
+    regions = result.graph->regions().size();
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["regions"] = static_cast<double>(regions);
+  state.SetComplexityN(state.range(0));
+}
+}
+
+BENCHMARK(BM_InterpretIslands)
+  ->Arg(100)
+  ->Arg(200)
+  ->Arg(500)
+  ->Arg(1000)
+  ->Unit(benchmark::kMillisecond)
+  ->Complexity();
 
 BENCHMARK(BM_Interpret)
   ->Arg(100)

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -75,6 +76,12 @@ struct MalformedCase
   std::string pointer;
   std::vector<std::string> messageParts = {};
 };
+
+// How gtest shows a case (instead of its bytes).
+void PrintTo(const MalformedCase& c, std::ostream* os)
+{
+  *os << c.name << " (expected pointer \"" << c.pointer << "\")";
+}
 
 std::string caseName(const testing::TestParamInfo<MalformedCase>& info)
 {
@@ -202,6 +209,8 @@ std::vector<MalformedCase> malformedMapCases()
       { "A" } },
     { "rock_bad_colour", withRocks(R"({"name": "A", "color": "#12345g"})"), "/rocks/0/color" },
     { "rock_short_colour", withRocks(R"({"name": "A", "color": "#12345"})"), "/rocks/0/color" },
+    { "rock_long_colour", withRocks(R"({"name": "A", "color": "#1234567"})"), "/rocks/0/color" },
+    { "rock_colour_without_hash", withRocks(R"({"name": "A", "color": "1234567"})"), "/rocks/0/color" },
     { "rock_colour_name", withRocks(R"({"name": "A", "color": "red"})"), "/rocks/0/color" },
     { "rock_unknown_pattern", withRocks(R"({"name": "A", "pattern": "marble"})"), "/rocks/0/pattern",
       { "marble", "sandstone", "limestone", "gneiss" } },

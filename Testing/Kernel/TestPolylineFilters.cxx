@@ -103,6 +103,15 @@ TEST(PolylineFilters, ResampleCountIsCeilOfLengthOverSpacingPlusOne)
   }
 }
 
+TEST(PolylineFilters, ResampleCountWhenSpacingDividesTheLength)
+{
+  // In doubles 2.1 / 0.7 = 3.0000000000000004 and 2.1 / 0.3 = 7.000000000000001;
+  // the spacing divides the length, so 3 and 7 intervals.
+  const Polyline2 line = { { 0, 0 }, { 2.1, 0 } };
+  EXPECT_EQ(resampleEquidistant(line, 0.7).size(), 4u);
+  EXPECT_EQ(resampleEquidistant(line, 0.3).size(), 8u);
+}
+
 TEST(PolylineFilters, ResampleFollowsCornersAtEqualArcLength)
 {
   // Length 8, spacing 1.5: ceil(5.33) = 6 intervals of 4/3 along the path.
@@ -166,12 +175,14 @@ TEST(PolylineFilters, ChaikinCutsCornersAtQuarters)
 
 TEST(PolylineFilters, ReverseChaikinOfEquallySpacedPointsOnALine)
 {
-  // f_k = (k, 0), k = 0..9: c_j = (-(2j-1) + 3(2j) + 3(2j+1) - (2j+2)) / 4 = 2j + 0.5
+  // f_k = (k, 0), k = 0..9; c0 = 0 and c4 = 9 are kept; the normal equations
+  // 1.25 c_j + 0.375 (c_{j-1} + c_{j+1}) = f_{2j-1}/4 + 3 f_{2j}/4 + 3 f_{2j+1}/4 + f_{2j+2}/4 = 4j + 1
+  // give c1 = 4 - 0.3 c2, c3 = 7.7 - 0.3 c2, 1.025 c2 = 4.6125: c = (0, 2.65, 4.5, 6.35, 9).
   Polyline2 fine;
   for (int k = 0; k < 10; ++k)
     fine.emplace_back(k, 0);
   expectPolylineNear(
-    reverseChaikin(fine), { { 0, 0 }, { 2.5, 0 }, { 4.5, 0 }, { 6.5, 0 }, { 9, 0 } }, 1e-12);
+    reverseChaikin(fine), { { 0, 0 }, { 2.65, 0 }, { 4.5, 0 }, { 6.35, 0 }, { 9, 0 } }, 1e-12);
 }
 
 TEST(PolylineFilters, ReverseChaikinInvertsChaikinOnOpenCurves)
@@ -296,8 +307,19 @@ TEST(PolylineFilters, ProcessStrokeReducesRandomNoise)
   EXPECT_EQ(out.front(), stroke.front());
   EXPECT_EQ(out.back(), stroke.back());
   const double after = maxDeviationFromXAxis(out);
-  EXPECT_LE(after, before / 3.0) << "max deviation from the line: before " << before
+  // The least-squares reverse Chaikin projects the curve on smoother curves:
+  // measured 0.999 -> 0.588 (max) here. (The local reversal rule
+  // -1/4, 3/4, 3/4, -1/4 instead amplifies such noise, to 1.64.)
+  EXPECT_LE(after, before / 1.5) << "max deviation from the line: before " << before
                                  << ", after processStroke " << after;
+  auto rms = [](const Polyline2& p)
+  {
+    double sum = 0.0;
+    for (const auto& q : p)
+      sum += q.y() * q.y();
+    return std::sqrt(sum / p.size());
+  };
+  EXPECT_LE(rms(out), rms(stroke) / 2.0) << "rms " << rms(stroke) << " -> " << rms(out);
 }
 
 // --- strokeSpacing ---------------------------------------------------------

@@ -52,35 +52,106 @@ Polyline2 resampleEquidistant(const Polyline2& input, double spacing)
   return out;
 }
 
-Polyline2 reverseChaikin(const Polyline2& f, bool closed)
+namespace
 {
+/// Solves the symmetric tridiagonal Toeplitz system with `diagonal` and
+/// `offDiagonal` (Thomas algorithm); rhs is overwritten with the solution.
+void solveTridiagonal(double diagonal, double offDiagonal, std::vector<Point2>& rhs)
+{
+  const std::size_t n = rhs.size();
+  std::vector<double> c(n);
+  double denominator = diagonal;
+  c[0] = offDiagonal / denominator;
+  rhs[0] /= denominator;
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    denominator = diagonal - offDiagonal * c[i - 1];
+    c[i] = offDiagonal / denominator;
+    rhs[i] = (rhs[i] - offDiagonal * rhs[i - 1]) / denominator;
+  }
+  for (std::size_t i = n - 1; i-- > 0;)
+    rhs[i] -= c[i] * rhs[i + 1];
+}
+
+/// The same with the two corner entries (periodic), by Sherman-Morrison.
+void solveCyclicTridiagonal(double diagonal, double offDiagonal, std::vector<Point2>& rhs)
+{
+  const std::size_t n = rhs.size();
+  // A = T + u v^T with T tridiagonal whose first and last diagonal entries are
+  // changed, u = (gamma, 0, ..., 0, offDiagonal), v = (1, 0, ..., 0, offDiagonal / gamma).
+  const double gamma = -diagonal;
+  std::vector<double> lower(n, offDiagonal), diag(n, diagonal), upper(n, offDiagonal);
+  diag[0] -= gamma;
+  diag[n - 1] -= offDiagonal * offDiagonal / gamma;
+  auto solve = [&](auto& x)
+  {
+    std::vector<double> c(n);
+    double d = diag[0];
+    c[0] = upper[0] / d;
+    x[0] = x[0] / d;
+    for (std::size_t i = 1; i < n; ++i)
+    {
+      d = diag[i] - lower[i] * c[i - 1];
+      c[i] = upper[i] / d;
+      x[i] = (x[i] - lower[i] * x[i - 1]) / d;
+    }
+    for (std::size_t i = n - 1; i-- > 0;)
+      x[i] = x[i] - c[i] * x[i + 1];
+  };
+  solve(rhs);
+  std::vector<double> z(n, 0.0);
+  z[0] = gamma;
+  z[n - 1] = offDiagonal;
+  solve(z);
+  const double factorDenominator = 1.0 + z[0] + offDiagonal * z[n - 1] / gamma;
+  const Point2 factor = (rhs[0] + offDiagonal * rhs[n - 1] / gamma) / factorDenominator;
+  for (std::size_t i = 0; i < n; ++i)
+    rhs[i] -= factor * z[i];
+}
+}
+
+Polyline2 reverseChaikin(const Polyline2& input, bool closed)
+{
+  if (input.size() < 8)
+    return input;
+  Polyline2 f = input;
+  // Chaikin doubles a count; an odd count loses the point next to the end
+  // (for a closed curve, its last point) so that the data match a subdivision.
+  if (f.size() % 2)
+    f.erase(closed ? f.end() - 1 : f.end() - 2);
   const std::size_t n = f.size();
-  if (n < 8)
-    return f;
-  Polyline2 c;
+  // Least squares: the coarse points c whose Chaikin subdivision P c is
+  // closest to f, from the normal equations (P^T P) c = P^T f. Every coarse
+  // point enters four fine points (weights 1/4, 3/4, 3/4, 1/4), so P^T P is
+  // tridiagonal: 20/16 on the diagonal, 6/16 beside it.
+  constexpr double Diagonal = 1.25, Beside = 0.375;
   if (closed)
   {
     const std::size_t m = n / 2;
-    c.reserve(m);
-    for (std::size_t i = 0; i < m; ++i)
+    std::vector<Point2> c(m);
+    for (std::size_t j = 0; j < m; ++j)
     {
-      const std::size_t base = (2 * i + n - 2) % n;
-      const Point2& a = f[base];
-      const Point2& b = f[(base + 1) % n];
-      const Point2& d = f[(base + 2) % n];
-      const Point2& e = f[(base + 3) % n];
-      c.push_back(-0.25 * a + 0.75 * b + 0.75 * d - 0.25 * e);
+      const std::size_t e = 2 * j, b = (2 * j + n - 2) % n;
+      c[j] = 0.75 * f[e] + 0.25 * f[e + 1] + 0.25 * f[b] + 0.75 * f[b + 1];
     }
-    return c;
+    solveCyclicTridiagonal(Diagonal, Beside, c);
+    return Polyline2(c.begin(), c.end());
   }
-  c.reserve(n / 2 + 2);
-  c.push_back(f.front());
-  // Interior coarse point j from fine points 2j-1 .. 2j+2; the ends are kept.
-  for (std::size_t j = 1; 2 * j + 2 <= n - 1; ++j)
-    c.push_back(-0.25 * f[2 * j - 1] + 0.75 * f[2 * j] + 0.75 * f[2 * j + 1] - 0.25 * f[2 * j + 2]);
-  if (c.back() != f.back())
-    c.push_back(f.back());
-  return c;
+  // Open: fine f[0] = c[0], f[2i+1] = 3/4 c[i] + 1/4 c[i+1],
+  // f[2i+2] = 1/4 c[i] + 3/4 c[i+1], f[2m+1] = c[m]; the ends are kept.
+  const std::size_t m = n / 2 - 1;
+  std::vector<Point2> c(m - 1);
+  for (std::size_t j = 1; j < m; ++j)
+    c[j - 1] = 0.25 * f[2 * j - 1] + 0.75 * f[2 * j] + 0.75 * f[2 * j + 1] + 0.25 * f[2 * j + 2];
+  c.front() -= Beside * f.front();
+  c.back() -= Beside * f.back();
+  solveTridiagonal(Diagonal, Beside, c);
+  Polyline2 out;
+  out.reserve(m + 1);
+  out.push_back(f.front());
+  out.insert(out.end(), c.begin(), c.end());
+  out.push_back(f.back());
+  return out;
 }
 
 Polyline2 chaikin(const Polyline2& c, bool closed)

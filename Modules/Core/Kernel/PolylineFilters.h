@@ -15,11 +15,15 @@ double polylineLength(const Polyline2& points, bool closed = false);
 /// input has two distinct points.
 Polyline2 resampleEquidistant(const Polyline2& points, double spacing);
 
-/// One level of reverse Chaikin subdivision (Bartels and Samavati): the coarse
-/// polyline whose Chaikin corner cutting reproduces `fine` best, by the local
-/// rule c[j] = -1/4 f[2j-1] + 3/4 f[2j] + 3/4 f[2j+1] - 1/4 f[2j+2]. For an open
-/// curve the end points are kept; a closed curve (last point not repeated) is
-/// treated periodically. Returns `fine` unchanged when it has fewer than 8 points.
+/// One level of reverse Chaikin subdivision (Samavati and Bartels, reversing
+/// subdivision by least-squares data fitting): the coarse polyline c whose
+/// Chaikin corner cutting P c is closest to `fine` in the least-squares sense,
+/// from the tridiagonal normal equations (P^T P) c = P^T f. It reproduces c
+/// exactly from chaikin(c), and it removes noise: the fine curve is projected
+/// on the curves that one Chaikin step can make from half as many points. For
+/// an open curve the end points are kept; a closed curve (last point not
+/// repeated) is treated periodically. An odd count first drops the point next
+/// to the end. Returns `fine` unchanged when it has fewer than 8 points.
 Polyline2 reverseChaikin(const Polyline2& fine, bool closed = false);
 
 /// The forward rule (Chaikin corner cutting) for an open curve with kept end

@@ -527,10 +527,8 @@ struct ContactGraph::Impl
     const Curve c = e->curve();
     SplitRecord record{ Vertex(), c, e->source()->point(), e->data(), e->twin()->data() };
     Grid.remove(e);
-    const bool sameDirection = c.source() == e->source()->point();
     Halfedge first = Arr.split_edge(e, Curve(c.source(), p), Curve(p, c.target()));
     // `first` runs from e's source to p; its next runs from p to e's target.
-    (void)sameDirection;
     Halfedge second = first->next();
     setEdgeInfo(first, record.info, record.twinInfo);
     setEdgeInfo(second, record.info, record.twinInfo);
