@@ -1,5 +1,7 @@
 #include "JsonFields.h"
 
+#include "Lithology.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -224,6 +226,14 @@ std::string JsonFields::choice(const nlohmann::json& value, const std::string& p
     list += std::string("\"") + c + "\"";
   }
   fail(pointer, "\"" + s + "\" is not one of " + list);
+}
+
+std::string JsonFields::lithology(const nlohmann::json& value, const std::string& pointer) const
+{
+  std::string name = string(value, pointer);
+  if (!isLithologyName(name))
+    fail(pointer, "unknown lithology \"" + name + "\"; known: " + lithologyNameList());
+  return name;
 }
 
 std::string JsonFields::color(const nlohmann::json& value, const std::string& pointer) const

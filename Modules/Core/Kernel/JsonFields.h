@@ -56,6 +56,8 @@ public:
   /// One of `choices`; the message lists them.
   std::string choice(const nlohmann::json& value, const std::string& pointer,
     std::initializer_list<const char*> choices) const;
+  /// A lithology name of lithology.md; the message lists the known names.
+  std::string lithology(const nlohmann::json& value, const std::string& pointer) const;
   /// "#rrggbb"
   std::string color(const nlohmann::json& value, const std::string& pointer) const;
   Point2 point(const nlohmann::json& value, const std::string& pointer) const;

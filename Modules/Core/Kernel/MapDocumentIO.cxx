@@ -1,7 +1,6 @@
 #include "MapDocumentIO.h"
 
 #include "JsonFields.h"
-#include "Lithology.h"
 #include "TextFile.h"
 
 #include <cmath>
@@ -67,13 +66,7 @@ void readRocks(const JsonFields& f, const json& root, MapDocument& doc)
     if (const json* c = f.optional(r, "color"))
       rock.color = f.color(*c, ptr + "/color");
     if (const json* p = f.optional(r, "pattern"))
-    {
-      std::string pattern = f.string(*p, ptr + "/pattern");
-      if (!isLithologyName(pattern))
-        f.fail(ptr + "/pattern",
-          "unknown lithology \"" + pattern + "\"; known: " + lithologyNameList());
-      rock.pattern = pattern;
-    }
+      rock.pattern = f.lithology(*p, ptr + "/pattern");
     if (const json* t = f.optional(r, "thickness"))
     {
       const double thickness = f.number(*t, ptr + "/thickness");

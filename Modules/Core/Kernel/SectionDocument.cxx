@@ -1,7 +1,6 @@
 #include "SectionDocument.h"
 
 #include "JsonFields.h"
-#include "Lithology.h"
 #include "TextFile.h"
 
 namespace geosketch
@@ -92,13 +91,7 @@ SectionDocument parseSectionDocument(
       f.warnUnknownKeys(l, ptr, { "pattern", "color", "opacity" });
       SectionLayer layer;
       if (const json* p = f.optional(l, "pattern"))
-      {
-        std::string pattern = f.string(*p, ptr + "/pattern");
-        if (!isLithologyName(pattern))
-          f.fail(ptr + "/pattern",
-            "unknown lithology \"" + pattern + "\"; known: " + lithologyNameList());
-        layer.pattern = pattern;
-      }
+        layer.pattern = f.lithology(*p, ptr + "/pattern");
       if (const json* c = f.optional(l, "color"))
         layer.color = f.color(*c, ptr + "/color");
       if (const json* o = f.optional(l, "opacity"))

@@ -573,6 +573,31 @@ struct ContactGraph::Impl
     return h;
   }
 
+  /// Inserts the polyline from vertex `from` through the points [first, last)
+  /// to vertex `to` (which closes it), as edges of contact `stroke`, appending
+  /// the halfedges (in drawing direction) to `chain`. The points must not lie
+  /// on the graph and the segments must cross nothing.
+  template <typename Iterator>
+  void insertChain(int stroke, Vertex from, Iterator first, Iterator last, Vertex to,
+    std::vector<Halfedge>& chain)
+  {
+    const HalfedgeInfo info{ stroke, false, 0 };
+    auto add = [&](Halfedge h)
+    {
+      setEdgeInfo(h, info, info);
+      Grid.insert(h);
+      chain.push_back(h);
+    };
+    Vertex prev = from;
+    for (Iterator it = first; it != last; ++it)
+    {
+      Halfedge h = insertFromVertex(*it, prev);
+      add(h);
+      prev = h->target();
+    }
+    add(insertBetween(prev, to));
+  }
+
   /// Removes the chain (last edge first); returns the face that the removal
   /// of the closing edge left (the two faces merged).
   Face removeChain(std::vector<Halfedge>& chain)
@@ -823,22 +848,10 @@ struct ContactGraph::Impl
     if (h0->source()->point() != pts[0])
       h0 = h0->twin();
     chain.push_back(h0);
-    Vertex first = h0->source();
-    Vertex prev = h0->target();
-    for (std::size_t i = 2; i < pts.size(); ++i)
-    {
-      Halfedge h = insertFromVertex(pts[i], prev);
-      chain.push_back(h);
-      prev = h->target();
-    }
-    Halfedge last = insertBetween(prev, first);
-    chain.push_back(last);
-    const HalfedgeInfo info{ stroke, false, 0 };
-    for (Halfedge h : chain)
-    {
-      setEdgeInfo(h, info, info);
-      Grid.insert(h);
-    }
+    setEdgeInfo(h0, HalfedgeInfo{ stroke, false, 0 }, HalfedgeInfo{ stroke, false, 0 });
+    Grid.insert(h0);
+    insertChain(stroke, h0->target(), pts.begin() + 2, pts.end(), h0->source(), chain);
+    Halfedge last = chain.back();
     const bool ccw = ringArea(curve) > 0;
     Face inside = ccw ? last->face() : last->twin()->face();
     Face around = ccw ? last->twin()->face() : last->face();
@@ -880,21 +893,8 @@ struct ContactGraph::Impl
         truncated.insert(c);
 
     std::vector<Halfedge> chain;
-    Vertex prev = v1;
-    for (std::size_t i = 1; i + 1 < piece.size(); ++i)
-    {
-      Halfedge h = insertFromVertex(piece[i], prev);
-      chain.push_back(h);
-      prev = h->target();
-    }
-    Halfedge last = insertBetween(prev, v2);
-    chain.push_back(last);
-    const HalfedgeInfo info{ stroke, false, 0 };
-    for (Halfedge h : chain)
-    {
-      setEdgeInfo(h, info, info);
-      Grid.insert(h);
-    }
+    insertChain(stroke, v1, piece.begin() + 1, piece.end() - 1, v2, chain);
+    Halfedge last = chain.back();
 
     Face left = last->face(), right = last->twin()->face();
     if (left == right)
