@@ -32,15 +32,7 @@ foreach (lib IN LISTS geosketch_fuzz_kernel_libraries)
     target_compile_options(${lib} PRIVATE -UNDEBUG)
   endif ()
 endforeach ()
-# CGAL's arrangement handles static_cast its DCEL records (Arr_face, ...) to the
-# derived Face/Halfedge/Vertex classes the objects never are; -fsanitize=vptr
-# reports that on the first use of any Arrangement_2 (arr.unbounded_face(),
-# CGAL/Arrangement_2/Arrangement_2_iterators.h:293, CGAL issues #5241, #9140),
-# i.e. on every input. Drop that one check where the arrangement is used; the
-# other UBSan checks and ASan stay on.
-if (GEOSKETCH_SANITIZE MATCHES "undefined|vptr")
-  target_compile_options(GeoSketchInterpretationKernel PRIVATE -fno-sanitize=vptr)
-endif ()
+# (CGAL's arrangement and UBSan's vptr check: see Modules/Interpretation/Kernel/CMakeLists.txt.)
 
 set(geosketch_fuzz_dict "${CMAKE_CURRENT_SOURCE_DIR}/json.dict")
 set(geosketch_fuzz_crashes "${CMAKE_SOURCE_DIR}/Testing/Data/FuzzCrashes")
@@ -52,7 +44,8 @@ set(geosketch_fuzz_crashes "${CMAKE_SOURCE_DIR}/Testing/Data/FuzzCrashes")
 set(geosketch_fuzz_driver "${CMAKE_CURRENT_BINARY_DIR}/FuzzDriver.cmake")
 file(WRITE "${geosketch_fuzz_driver}" [==[
 # Arguments (-D): MODE, FUZZER, WORK (a folder of the build tree), CRASHES,
-# DICT; MODE=run also SECONDS, DATA, EXAMPLES.
+# DICT; MODE=run also SECONDS, DATA, EXAMPLES, SEEDS (small hand-written maps
+# of degenerate contacts: along the boundary, through corners, overlaps).
 set(common -rss_limit_mb=2048 -timeout=10 "-dict=${DICT}")
 file(MAKE_DIRECTORY "${WORK}/artifacts")
 if (MODE STREQUAL "regressions")
@@ -77,10 +70,11 @@ elseif (MODE STREQUAL "run")
   file(MAKE_DIRECTORY "${seeds}" "${corpus}")
   file(GLOB_RECURSE data LIST_DIRECTORIES false "${DATA}/*.json")
   file(GLOB examples LIST_DIRECTORIES false "${EXAMPLES}/*.json")
+  file(GLOB small LIST_DIRECTORIES false "${SEEDS}/*.json")
   file(GLOB crashes LIST_DIRECTORIES false "${CRASHES}/*")
   list(FILTER crashes EXCLUDE REGEX "/(README[^/]*|\\.[^/]*)$")
   set(k 0)
-  foreach (f IN LISTS data examples crashes)
+  foreach (f IN LISTS data examples small crashes)
     get_filename_component(name "${f}" NAME)
     # Numbered: files of different folders may share a name.
     configure_file("${f}" "${seeds}/${k}-${name}" COPYONLY)
@@ -125,6 +119,7 @@ foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret)
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}.run"
       "-DSECONDS=${GEOSKETCH_FUZZ_SECONDS}" "-DDATA=${GEOSKETCH_DATA_DIR}"
       "-DEXAMPLES=${GEOSKETCH_SHARED_DIR}/examples"
+      "-DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/Seeds"
       "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${geosketch_fuzz_dict}"
       -P "${geosketch_fuzz_driver}")
   # -max_total_time is checked between inputs; leave room for a slow last one

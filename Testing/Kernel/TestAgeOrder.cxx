@@ -209,3 +209,14 @@ TEST(AgeOrder, OneRockIsOrdered)
   SeriesAgeOrder o = orderSeries({ "A" }, {}, {});
   EXPECT_TRUE(o.ordered);
 }
+
+TEST(AgeOrder, FoldTraceFarBeyondTheMapIsClippedToIt)
+{
+  // Fuzz finding: a trace 2e9 long was sampled every 1/200 of the diagonal.
+  MapDocument doc = fold();
+  Structure s;
+  s.type = StructureType::Anticline;
+  s.trace = { { 500, -1e9 }, { 500, 1e9 } };
+  doc.structures.push_back(s);
+  EXPECT_EQ(order(doc), (Rocks{ "A", "B", "C" }));
+}

@@ -359,3 +359,21 @@ TEST(ContactGraph, CrossingThroughAVertexCountsOnce)
   EXPECT_NEAR(r.kept.back().x(), 500.0, 1e-9);
   EXPECT_NEAR(totalArea(g), 1e6, 1e-6);
 }
+
+TEST(ContactGraph, ContactAlongAnExistingContactClosesNothing)
+{
+  ContactGraph g(Map, "A");
+  const Polyline2 first = line({ -10, 500 }, { 1010, 500 }, 102);
+  ASSERT_TRUE(g.insertContact(0, first, "B").accepted);
+  const std::size_t edges = g.edgeCount();
+  // The same contact again (fuzz finding: CGAL assertion before the fix).
+  auto again = g.insertContact(1, first, "C");
+  EXPECT_FALSE(again.accepted);
+  EXPECT_EQ(again.rule, ContactRule::SingleIntersection);
+  // Along the map's south edge: the kept part is not inside the map.
+  auto edge = g.insertContact(2, line({ -10, 0 }, { 1010, 0 }, 102), "C");
+  EXPECT_FALSE(edge.accepted);
+  EXPECT_EQ(edge.rule, ContactRule::OutsideMap);
+  EXPECT_EQ(g.edgeCount(), edges);
+  EXPECT_NEAR(totalArea(g), 1e6, 1e-6);
+}

@@ -148,6 +148,9 @@ std::vector<MalformedCase> malformedMapCases()
     { "bounds_ymax_null", mapFrame(R"({"bounds": [0, 0, 1, null], "bottom": -1})"), "/map/bounds/3" },
     { "bounds_xmin_above_xmax", mapFrame(R"({"bounds": [100, 0, 0, 100], "bottom": -1})"), "/map/bounds" },
     { "bounds_ymin_above_ymax", mapFrame(R"({"bounds": [0, 100, 100, 0], "bottom": -1})"), "/map/bounds" },
+    // Fuzz finding: a map 5e-324 wide cannot hold a contacts graph.
+    { "bounds_too_narrow", mapFrame(R"({"bounds": [0, 0, 5e-324, 1], "bottom": -1})"), "/map/bounds" },
+    { "bounds_narrow_for_their_magnitude", mapFrame(R"({"bounds": [1e8, 0, 100000000.00001, 1], "bottom": -1})"), "/map/bounds" },
     { "bounds_zero_width", mapFrame(R"({"bounds": [5, 0, 5, 100], "bottom": -1})"), "/map/bounds" },
     { "bottom_equals_top", mapFrame(R"({"bounds": [0, 0, 1, 1], "top": 10, "bottom": 10})"), "/map/bottom" },
     { "bottom_above_top", mapFrame(R"({"bounds": [0, 0, 1, 1], "top": 10, "bottom": 20})"), "/map/bottom" },

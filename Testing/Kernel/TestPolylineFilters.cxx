@@ -344,3 +344,21 @@ TEST(PolylineFilters, StrokeSpacingFromZoomOrMapSize)
   EXPECT_DOUBLE_EQ(strokeSpacing(tall, &coarse), 7.5);
 }
 }
+
+namespace geosketch
+{
+TEST(PolylineFilters, AbsurdSpacingsAreBounded)
+{
+  // Fuzz findings: a denormal zoom made length/spacing infinite before the cap.
+  const Polyline2 stroke = { { 0, 0 }, { 1000, 0 } };
+  const Polyline2 capped = resampleEquidistant(stroke, 1e-320);
+  EXPECT_EQ(capped.size(), MaximumResampledPoints + 1);
+  EXPECT_EQ(capped.back(), stroke.back());
+  // The stroke spacing never goes below 1e-5 of the map diagonal.
+  const Box2 map{ 0, 0, 1000, 1000 };
+  const double tiny = 1e-9;
+  EXPECT_DOUBLE_EQ(strokeSpacing(map, &tiny), map.diagonal() * 1e-5);
+  const double normal = 2.0;
+  EXPECT_DOUBLE_EQ(strokeSpacing(map, &normal), 2.0);
+}
+}

@@ -3,6 +3,7 @@
 #include "JsonFields.h"
 #include "TextFile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -13,6 +14,8 @@ namespace
 using nlohmann::json;
 
 const char* const Format = "geosketch-map/1";
+/// Width and height of the map relative to its coordinates' magnitude.
+constexpr double MinimumMapExtent = 1e-6;
 
 Side readSide(const JsonFields& f, const json& value, const std::string& ptr)
 {
@@ -38,6 +41,11 @@ void readMap(const JsonFields& f, const json& root, MapDocument& doc)
     f.fail(bptr, "xmin must be less than xmax");
   if (!(b.ymin < b.ymax))
     f.fail(bptr, "ymin must be less than ymax");
+  // A map too narrow for double precision cannot hold a contacts graph.
+  const double scale = std::max({ 1.0, std::abs(b.xmin), std::abs(b.xmax), std::abs(b.ymin), std::abs(b.ymax) });
+  if (b.width() < MinimumMapExtent * scale || b.height() < MinimumMapExtent * scale)
+    f.fail(bptr, "the map is too small: width and height must be at least " +
+        std::to_string(MinimumMapExtent) + " times the largest coordinate magnitude (or 1)");
   if (const json* top = f.optional(map, "top"))
     doc.map.top = f.number(*top, ptr + "/top");
   doc.map.bottom = f.number(f.required(map, ptr, "bottom"), ptr + "/bottom");

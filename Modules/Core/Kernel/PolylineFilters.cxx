@@ -25,10 +25,12 @@ Polyline2 resampleEquidistant(const Polyline2& input, double spacing)
   if (points.size() < 2 || !(spacing > 0))
     return points;
   const double length = polylineLength(points);
-  const std::size_t intervals =
-    std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / spacing - 1e-9)));
-  // Cap the count so that absurd zooms cannot exhaust memory.
-  const std::size_t count = std::min<std::size_t>(intervals, 1000000);
+  // Cap the count (before any cast: length / spacing may be infinite) so that
+  // absurd spacings cannot exhaust memory.
+  const double intervals = std::ceil(length / spacing - 1e-9);
+  const std::size_t count = intervals >= MaximumResampledPoints
+    ? MaximumResampledPoints
+    : std::max<std::size_t>(1, static_cast<std::size_t>(intervals));
   const double step = length / static_cast<double>(count);
   Polyline2 out;
   out.reserve(count + 1);
@@ -186,8 +188,10 @@ Polyline2 processStroke(const Polyline2& points, double spacing, int levels)
 
 double strokeSpacing(const Box2& bounds, const double* zoom)
 {
-  if (zoom && *zoom > 0)
-    return *zoom;
-  return std::max(bounds.width(), bounds.height()) / 1000.0;
+  // One pixel; never finer than 1/100000 of the map's diagonal (a 1000-pixel
+  // canvas zoomed in a hundred times), which bounds the work per stroke.
+  const double finest = bounds.diagonal() * 1e-5;
+  const double pixel = (zoom && *zoom > 0) ? *zoom : std::max(bounds.width(), bounds.height()) / 1000.0;
+  return std::max(pixel, finest);
 }
 }

@@ -4,10 +4,15 @@
 
 #include "Geometry2.h"
 
+#include <cstddef>
+
 namespace geosketch
 {
 /// Total length of the polyline (closing segment included when `closed`).
 double polylineLength(const Polyline2& points, bool closed = false);
+
+/// The most points resampleEquidistant makes from one polyline.
+constexpr std::size_t MaximumResampledPoints = 1000000;
 
 /// Points at equal arc-length spacing (at most `spacing`) along the polyline,
 /// first and last point kept. Consecutive duplicate input points are ignored.
@@ -36,6 +41,7 @@ Polyline2 processStroke(const Polyline2& points, double spacing, int levels = 4)
 
 /// The super-sampling spacing of a stroke drawn at `zoom` map units per
 /// screen pixel (one pixel). Without a zoom the map is taken as drawn on a
-/// canvas 1000 pixels across its larger side.
+/// canvas 1000 pixels across its larger side. Never below 1e-5 of the map's
+/// diagonal, however small the zoom.
 double strokeSpacing(const Box2& bounds, const double* zoom);
 }

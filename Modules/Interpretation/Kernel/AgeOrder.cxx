@@ -34,16 +34,57 @@ void probe(const ContactGraph& graph, const ContactGraph::Location& here, const 
   out.push_back(std::move(c));
 }
 
-Polyline2 sampleTrace(const Polyline2& trace, double spacing)
+/// The part of segment a-b inside the box (Liang-Barsky), if any.
+bool clipToBox(const Box2& box, Point2& a, Point2& b)
 {
-  Polyline2 out;
+  double t0 = 0.0, t1 = 1.0;
+  const Point2 d = b - a;
+  auto clip = [&](double p, double q)
+  {
+    if (p == 0)
+      return q >= 0;
+    const double r = q / p;
+    if (p < 0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
+    return t0 <= t1;
+  };
+  if (!clip(-d.x(), a.x() - box.xmin) || !clip(d.x(), box.xmax - a.x()) ||
+    !clip(-d.y(), a.y() - box.ymin) || !clip(d.y(), box.ymax - a.y()))
+    return false;
+  const Point2 start = a + t0 * d, end = a + t1 * d;
+  a = start;
+  b = end;
+  return true;
+}
+
+/// Sample points along the parts of the trace inside the map: every 1/200 of
+/// the map's diagonal, and never more than MaximumTraceSamples in all.
+Polyline2 sampleTrace(const Polyline2& trace, const Box2& box)
+{
+  constexpr double MaximumTraceSamples = 2000.0;
+  std::vector<std::pair<Point2, Point2>> inside;
+  double length = 0.0;
   for (std::size_t i = 0; i + 1 < trace.size(); ++i)
   {
-    const Point2 a = trace[i], b = trace[i + 1];
-    const double length = (b - a).norm();
-    const int n = std::max(1, static_cast<int>(std::ceil(length / spacing)));
-    for (int k = 0; k < n; ++k)
-      out.push_back(a + (b - a) * ((k + 0.5) / n));
+    Point2 a = trace[i], b = trace[i + 1];
+    if (a != b && clipToBox(box, a, b) && a != b)
+    {
+      inside.emplace_back(a, b);
+      length += (b - a).norm();
+    }
+  }
+  const double spacing = std::max(box.diagonal() / 200.0, length / MaximumTraceSamples);
+  // Samples at arc lengths spacing/2, 3 spacing/2, ... along the clipped parts.
+  Polyline2 out;
+  double start = 0.0, next = 0.5 * std::min(spacing, length);
+  for (const auto& [a, b] : inside)
+  {
+    const double segment = (b - a).norm();
+    for (; next <= start + segment; next += spacing)
+      out.push_back(a + (b - a) * ((next - start) / segment));
+    start += segment;
   }
   return out;
 }
@@ -82,7 +123,7 @@ std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph,
         // Oldest (anticline) or youngest (syncline) in the core: from the
         // trace outwards the rocks get younger (anticline) or older.
         const bool outwardYounger = st.type == StructureType::Anticline;
-        const Polyline2 samples = sampleTrace(st.trace, box.diagonal() / 200.0);
+        const Polyline2 samples = sampleTrace(st.trace, box);
         bool inside = false;
         for (std::size_t k = 0; k < samples.size(); ++k)
         {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <set>
 #include <unordered_map>
 
@@ -69,8 +70,10 @@ public:
   {
     const double larger = std::max(box.width(), box.height());
     CellSize = larger / 256.0;
-    NX = std::max(1, static_cast<int>(std::ceil(box.width() / CellSize)));
-    NY = std::max(1, static_cast<int>(std::ceil(box.height() / CellSize)));
+    if (!(CellSize > 0) || !std::isfinite(CellSize))
+      throw std::invalid_argument("contacts graph: the map rectangle is empty or not finite");
+    NX = std::clamp(static_cast<int>(std::ceil(std::min(256.0, box.width() / CellSize))), 1, 256);
+    NY = std::clamp(static_cast<int>(std::ceil(std::min(256.0, box.height() / CellSize))), 1, 256);
     Cells.resize(static_cast<std::size_t>(NX) * NY);
   }
 
@@ -484,6 +487,17 @@ struct ContactGraph::Impl
     h->twin()->set_data(b);
   }
 
+  /// Whether p lies on an edge or vertex of the graph (exactly).
+  bool onGraph(const EPoint& p) const
+  {
+    const Point2 ap = approx(p);
+    const double eps = 1e-9 * std::max(1.0, Bounds.diagonal());
+    bool on = false;
+    Grid.visit(ap.x() - eps, ap.y() - eps, ap.x() + eps, ap.y() + eps,
+      [&](Halfedge h) { on = on || segmentOf(h).has_on(p); });
+    return on;
+  }
+
   /// The vertex at p, which lies on the graph: an existing vertex or a new
   /// one made by splitting the edge through p.
   Vertex vertexOnGraph(const EPoint& p, std::vector<SplitRecord>& splits)
@@ -879,6 +893,15 @@ struct ContactGraph::Impl
     if (!Bounds.containsStrictly(mid))
       return reject(ContactRule::OutsideMap,
         "the part between its first two intersections lies outside the map");
+
+    // Only the first and last segments of the piece touch the graph (at their
+    // outer ends); if either lies along an existing edge, the curve runs
+    // along a contact there and closes no new region.
+    for (std::size_t s : { std::size_t(0), piece.size() - 2 })
+      if (onGraph(CGAL::midpoint(piece[s], piece[s + 1])))
+        return reject(ContactRule::SingleIntersection,
+          "the curve runs along an existing contact between its first two intersections, so "
+          "it closes no new region");
 
     Polyline2 kept;
     for (const auto& p : piece)
