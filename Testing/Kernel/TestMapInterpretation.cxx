@@ -160,3 +160,32 @@ TEST(MapInterpretation, UnnamedContactsGetNewNames)
   const MapInterpretation r = interpretMap(doc);
   EXPECT_EQ(r.strokes[0].rock, "C"); // A is the base rock, B is in the legend
 }
+
+TEST(MapInterpretation, ColumnDecidesAndMustAgree)
+{
+  MapDocument doc = readMapDocument(GEOSKETCH_SHARED_DIR "/examples/unconformity.json");
+  doc.structures.clear(); // nothing orders series 0 but the column
+  doc.column = { { "Lower", { "Limestone", "Shale" }, std::nullopt },
+    { "Upper", { "Sandstone" }, std::string("Lower") } };
+  MapInterpretation agreed = interpretMap(doc);
+  EXPECT_TRUE(agreed.errors.empty());
+  ASSERT_EQ(agreed.series.size(), 2u);
+  EXPECT_TRUE(agreed.series[0].ordered);
+  EXPECT_EQ(agreed.series[0].rocks, (std::vector<std::string>{ "Limestone", "Shale" }));
+
+  // The structures order Limestone below Shale; a column saying otherwise disagrees.
+  MapDocument reversed = readMapDocument(GEOSKETCH_SHARED_DIR "/examples/unconformity.json");
+  reversed.column = { { "Lower", { "Shale", "Limestone" }, std::nullopt },
+    { "Upper", { "Sandstone" }, std::string("Lower") } };
+  MapInterpretation r = interpretMap(reversed);
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0].rule, "column-disagreement");
+  EXPECT_NE(r.errors[0].message.find("Lower"), std::string::npos);
+
+  // The column has no unconformity where the sketch has one.
+  doc.column = { { "All", { "Limestone", "Shale", "Sandstone" }, std::nullopt } };
+  MapInterpretation merged = interpretMap(doc);
+  ASSERT_FALSE(merged.errors.empty());
+  EXPECT_EQ(merged.errors[0].rule, "column-disagreement");
+  EXPECT_NE(merged.errors[0].message.find("All"), std::string::npos);
+}

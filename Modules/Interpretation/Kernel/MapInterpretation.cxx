@@ -26,6 +26,7 @@ void applyColumn(const MapDocument& doc, MapInterpretation& out)
   for (std::size_t s = 0; s < doc.column.size(); ++s)
     for (std::size_t r = 0; r < doc.column[s].rocks.size(); ++r)
       where[doc.column[s].rocks[r]] = { static_cast<int>(s), static_cast<int>(r) };
+  std::map<int, int> columnOf; // sketch series id -> column series index
   for (auto& series : out.series)
   {
     std::set<int> columnSeries;
@@ -54,6 +55,7 @@ void applyColumn(const MapDocument& doc, MapInterpretation& out)
           a + "\" and \"" + b + "\"" });
       continue;
     }
+    columnOf[series.id] = *columnSeries.begin();
     std::vector<std::string> byColumn = series.rocks;
     std::sort(byColumn.begin(), byColumn.end(),
       [&](const std::string& x, const std::string& y) { return where[x].second < where[y].second; });
@@ -65,6 +67,39 @@ void applyColumn(const MapDocument& doc, MapInterpretation& out)
     series.rocks = byColumn;
     series.ordered = true;
     series.message.clear();
+  }
+  // The unconformities must agree too: one sketch series per column series,
+  // and a series' parent is the series its column entry overlies.
+  std::map<int, int> sketchOf;
+  for (const auto& [sketch, column] : columnOf)
+  {
+    auto [it, fresh] = sketchOf.emplace(column, sketch);
+    if (!fresh)
+      out.errors.push_back({ "column-disagreement", std::nullopt,
+        "series " + std::to_string(it->second) + " and " + std::to_string(sketch) +
+          " of the sketch are separated by an unconformity, but the column has them in one series \"" +
+          doc.column[column].series + "\"" });
+  }
+  for (const auto& series : out.series)
+  {
+    auto it = columnOf.find(series.id);
+    if (it == columnOf.end())
+      continue;
+    const ColumnSeries& entry = doc.column[it->second];
+    std::optional<std::string> sketchParent;
+    if (series.parent)
+    {
+      auto p = columnOf.find(*series.parent);
+      if (p == columnOf.end())
+        continue;
+      sketchParent = doc.column[p->second].series;
+    }
+    if (sketchParent != entry.overlies)
+      out.errors.push_back({ "column-disagreement", std::nullopt,
+        "in the sketch, series " + std::to_string(series.id) + " (\"" + entry.series + "\") " +
+          (sketchParent ? "overlies \"" + *sketchParent + "\"" : std::string("overlies nothing")) +
+          "; in the column it " +
+          (entry.overlies ? "overlies \"" + *entry.overlies + "\"" : std::string("overlies nothing")) });
   }
 }
 }
