@@ -793,7 +793,9 @@ struct ContactGraph::Impl
     if (hits.empty())
     {
       const double gap = (curve.front() - curve.back()).norm();
-      if (curve.size() < 3 || gap > 0.02 * Bounds.diagonal())
+      if (curve.size() < 3)
+        return reject(ContactRule::OpenCurve, "the curve meets no contact and is a single segment");
+      if (gap > 0.02 * Bounds.diagonal())
         return reject(ContactRule::OpenCurve,
           "the curve meets no contact and is not closed (its ends are " + std::to_string(gap) +
             " apart, more than 2% of the map diagonal)");
