@@ -40,6 +40,7 @@ set(GEOSKETCH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 # The kernel: plain C++ on Eigen and CGAL, no VTK.
 add_subdirectory(Modules/Core/Kernel)
 add_subdirectory(Modules/Interpretation/Kernel)
+add_subdirectory(Modules/Implicit/Kernel)
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -9,12 +9,13 @@ add_executable(GeoSketchKernelTests
   TestContactGraph.cxx
   TestDocuments.cxx
   TestFuzzRegressions.cxx
+  TestHbrbf.cxx
   TestMapInterpretation.cxx
   TestPolylineFilters.cxx
   TestSegmentPredicates.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
-  GeoSketch::InterpretationKernel GTest::gtest GTest::gtest_main)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GTest::gtest GTest::gtest_main)
 target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"
