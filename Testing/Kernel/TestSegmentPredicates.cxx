@@ -290,4 +290,25 @@ TEST(SegmentPredicates, SweepAgreesWithBruteForce)
   EXPECT_GT(found, 50);
   EXPECT_GT(none, 50);
 }
+
+TEST(Geometry2, ClipSegmentToABox)
+{
+  const Box2 box{ 0, 0, 10, 10 };
+  double t0 = -1, t1 = -1;
+  // Crosses the box from x = -10 to x = 20 at y = 5: inside for t in [1/3, 2/3].
+  ASSERT_TRUE(clipSegment(box, { -10, 5 }, { 20, 5 }, t0, t1));
+  EXPECT_NEAR(t0, 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(t1, 2.0 / 3.0, 1e-15);
+  // Wholly inside.
+  ASSERT_TRUE(clipSegment(box, { 1, 1 }, { 9, 2 }, t0, t1));
+  EXPECT_EQ(t0, 0.0);
+  EXPECT_EQ(t1, 1.0);
+  // Outside, beside it, and a vertical segment outside.
+  EXPECT_FALSE(clipSegment(box, { -5, -5 }, { -1, 20 }, t0, t1));
+  EXPECT_FALSE(clipSegment(box, { 11, 0 }, { 11, 10 }, t0, t1));
+  // Diagonal through a corner only: touches at one parameter.
+  ASSERT_TRUE(clipSegment(box, { 5, -5 }, { 15, 5 }, t0, t1));
+  EXPECT_NEAR(t0, 0.5, 1e-15);
+  EXPECT_NEAR(t1, 0.5, 1e-15);
+}
 }

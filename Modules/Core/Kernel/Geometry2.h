@@ -29,4 +29,8 @@ struct Box2
     return p.x() > xmin && p.x() < xmax && p.y() > ymin && p.y() < ymax;
   }
 };
+
+/// The parameter interval [t0, t1] (within [0, 1]) of the segment a + t (b - a)
+/// that lies in the box (Liang-Barsky); false when no part does.
+bool clipSegment(const Box2& box, const Point2& a, const Point2& b, double& t0, double& t1);
 }

@@ -34,31 +34,6 @@ void probe(const ContactGraph& graph, const ContactGraph::Location& here, const 
   out.push_back(std::move(c));
 }
 
-/// The part of segment a-b inside the box (Liang-Barsky), if any.
-bool clipToBox(const Box2& box, Point2& a, Point2& b)
-{
-  double t0 = 0.0, t1 = 1.0;
-  const Point2 d = b - a;
-  auto clip = [&](double p, double q)
-  {
-    if (p == 0)
-      return q >= 0;
-    const double r = q / p;
-    if (p < 0)
-      t0 = std::max(t0, r);
-    else
-      t1 = std::min(t1, r);
-    return t0 <= t1;
-  };
-  if (!clip(-d.x(), a.x() - box.xmin) || !clip(d.x(), box.xmax - a.x()) ||
-    !clip(-d.y(), a.y() - box.ymin) || !clip(d.y(), box.ymax - a.y()))
-    return false;
-  const Point2 start = a + t0 * d, end = a + t1 * d;
-  a = start;
-  b = end;
-  return true;
-}
-
 /// Sample points along the parts of the trace inside the map: every 1/200 of
 /// the map's diagonal, and never more than MaximumTraceSamples in all.
 Polyline2 sampleTrace(const Polyline2& trace, const Box2& box)
@@ -68,11 +43,12 @@ Polyline2 sampleTrace(const Polyline2& trace, const Box2& box)
   double length = 0.0;
   for (std::size_t i = 0; i + 1 < trace.size(); ++i)
   {
-    Point2 a = trace[i], b = trace[i + 1];
-    if (a != b && clipToBox(box, a, b) && a != b)
+    double t0, t1;
+    const Point2 a = trace[i], b = trace[i + 1];
+    if (a != b && clipSegment(box, a, b, t0, t1) && t0 < t1)
     {
-      inside.emplace_back(a, b);
-      length += (b - a).norm();
+      inside.emplace_back(a + t0 * (b - a), a + t1 * (b - a));
+      length += (t1 - t0) * (b - a).norm();
     }
   }
   const double spacing = std::max(box.diagonal() / 200.0, length / MaximumTraceSamples);

@@ -122,31 +122,10 @@ public:
   template <typename F>
   void walk(const Point2& a, const Point2& b, F&& f) const
   {
-    // Clip the segment to the grid box (Liang-Barsky).
-    double t0 = 0.0, t1 = 1.0;
-    const Point2 d = b - a;
-    auto clip = [&](double p, double q)
-    {
-      if (p == 0)
-        return q >= 0;
-      const double r = q / p;
-      if (p < 0)
-      {
-        if (r > t1)
-          return false;
-        t0 = std::max(t0, r);
-      }
-      else
-      {
-        if (r < t0)
-          return false;
-        t1 = std::min(t1, r);
-      }
-      return true;
-    };
-    if (!clip(-d.x(), a.x() - Box.xmin) || !clip(d.x(), Box.xmax - a.x()) ||
-      !clip(-d.y(), a.y() - Box.ymin) || !clip(d.y(), Box.ymax - a.y()))
+    double t0, t1;
+    if (!clipSegment(Box, a, b, t0, t1))
       return;
+    const Point2 d = b - a;
     const Point2 start = a + t0 * d;
     int i = cellX(start.x()), j = cellY(start.y());
     const int stepX = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
