@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(BenchInterpret BenchInterpret.cxx)
 target_link_libraries(BenchInterpret PRIVATE GeoSketch::InterpretationKernel benchmark::benchmark)
+add_executable(BenchHbrbf BenchHbrbf.cxx)
+target_link_libraries(BenchHbrbf PRIVATE GeoSketch::ImplicitKernel benchmark::benchmark)
