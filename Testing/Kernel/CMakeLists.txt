@@ -8,6 +8,7 @@ add_executable(GeoSketchKernelTests
   TestAgeOrder.cxx
   TestContactGraph.cxx
   TestDocuments.cxx
+  TestFaultSurface.cxx
   TestFuzzRegressions.cxx
   TestHbrbf.cxx
   TestMapInterpretation.cxx

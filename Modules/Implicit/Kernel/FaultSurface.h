@@ -1,0 +1,35 @@
+// A fault's own implicit function (the map-sketch paper, section 7): zero on
+// the fault surface, its gradient the fault normal pointing to the hanging
+// wall, so the sign of the function tells on which side a point lies.
+#pragma once
+
+#include "Hbrbf.h"
+#include "MapDocument.h"
+
+namespace geosketch
+{
+struct FaultConstraints
+{
+  std::vector<ValueConstraint> values;       // 0 on the fault surface
+  std::vector<GradientConstraint> gradients; // the unit normal, toward the hanging wall
+};
+
+/// The unit normal of a fault plane with this dip under a trace segment of
+/// horizontal direction `along` (any length), hanging wall on `side` of it:
+/// sin(dip) m + cos(dip) z, with m the horizontal unit vector toward the
+/// hanging wall (the fault dips under its hanging wall).
+Eigen::Vector3d faultNormal(const Point2& along, Side hangingWall, double dipDegrees);
+
+/// Constraints from the fault's trace (on the map surface, z = map.top) and
+/// dip: points along the trace every `spacing` and the same points carried
+/// down the dip to mid-depth and to the model's base, all at value 0, and the
+/// normal at the middle of every trace segment. Throws std::invalid_argument
+/// (naming the structure) for a fault that is not a fault, dips 0 degrees, or
+/// has no hanging wall.
+FaultConstraints faultConstraints(
+  const Structure& fault, const MapFrame& map, double spacing, int structureIndex = -1);
+
+/// The fault's HBRBF in the model box of the map.
+Hbrbf solveFaultSurface(const Structure& fault, const MapFrame& map, int structureIndex = -1,
+  HbrbfReport* report = nullptr);
+}

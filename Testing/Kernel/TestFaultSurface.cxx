@@ -1,0 +1,101 @@
+// A fault's implicit function: zero on the fault plane, positive on the
+// hanging wall, its gradient the normal.
+#include "FaultSurface.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace geosketch;
+
+namespace
+{
+MapFrame frame()
+{
+  MapFrame map;
+  map.bounds = { 0, 0, 1000, 1000 };
+  map.top = 0;
+  map.bottom = -400;
+  return map;
+}
+
+Structure normalFault(Polyline2 trace, double dip, Side hangingWall)
+{
+  Structure s;
+  s.type = StructureType::NormalFault;
+  s.trace = std::move(trace);
+  s.dip = dip;
+  s.hangingWall = hangingWall;
+  return s;
+}
+}
+
+TEST(FaultSurface, NormalPointsToTheHangingWallAndUp)
+{
+  // Trace drawn northwards; hanging wall right = east; dip 60.
+  const Eigen::Vector3d n = faultNormal({ 0, 1 }, Side::Right, 60);
+  EXPECT_NEAR(n.x(), std::sin(M_PI / 3), 1e-15);
+  EXPECT_NEAR(n.y(), 0.0, 1e-15);
+  EXPECT_NEAR(n.z(), 0.5, 1e-15);
+  EXPECT_NEAR(n.norm(), 1.0, 1e-15);
+  EXPECT_NEAR(faultNormal({ 0, 1 }, Side::Left, 60).x(), -std::sin(M_PI / 3), 1e-15);
+  // Vertical fault: horizontal normal.
+  EXPECT_NEAR(faultNormal({ 1, 0 }, Side::Left, 90).y(), 1.0, 1e-15);
+}
+
+TEST(FaultSurface, StraightTraceGivesThePlane)
+{
+  const MapFrame map = frame();
+  const Structure fault = normalFault({ { 500, -50 }, { 500, 1050 } }, 60, Side::Right);
+  HbrbfReport report;
+  const Hbrbf f = solveFaultSurface(fault, map, 3, &report);
+  EXPECT_LT(report.maxValueResidual, 1e-6 * 1000);
+  const Eigen::Vector3d n = faultNormal({ 0, 1 }, Side::Right, 60);
+  // The plane through (500, y, 0) with normal n: f = n . (p - (500, 0, 0)).
+  for (double y : { 100.0, 500.0, 900.0 })
+    for (double z : { 0.0, -150.0, -400.0 })
+    {
+      const Point3 onFault(500 + (-z) / std::tan(M_PI / 3), y, z);
+      EXPECT_NEAR(f.value(onFault), 0.0, 1e-6 * 1000) << y << " " << z;
+      EXPECT_GT(f.value(onFault + 20 * n), 0.0);  // hanging wall
+      EXPECT_LT(f.value(onFault - 20 * n), 0.0);  // footwall
+      EXPECT_NEAR(f.value(onFault + 20 * n), 20.0, 1e-3);
+    }
+}
+
+TEST(FaultSurface, CurvedTraceIsHonoured)
+{
+  const MapFrame map = frame();
+  const Structure fault =
+    normalFault({ { 200, -20 }, { 350, 300 }, { 420, 600 }, { 380, 1020 } }, 70, Side::Left);
+  const FaultConstraints c = faultConstraints(fault, map, 50.0);
+  EXPECT_EQ(c.gradients.size(), 3u);
+  const Hbrbf f = solveFaultSurface(fault, map);
+  // Every trace point at the surface is on the fault.
+  for (const auto& p : fault.trace)
+    if (p.y() >= 0 && p.y() <= 1000)
+      EXPECT_NEAR(f.value(Point3(p.x(), p.y(), 0)), 0.0, 1e-6 * 1000);
+  // West of the trace (left of a northward trace) is the hanging wall.
+  EXPECT_GT(f.value(Point3(100, 500, -10)), 0.0);
+  EXPECT_LT(f.value(Point3(700, 500, -10)), 0.0);
+}
+
+TEST(FaultSurface, BadFaultsAreNamed)
+{
+  const MapFrame map = frame();
+  Structure flat = normalFault({ { 0, 0 }, { 1000, 1000 } }, 0, Side::Left);
+  try
+  {
+    faultConstraints(flat, map, 10.0, 4);
+    FAIL() << "a 0-degree fault was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("structure 4"), std::string::npos);
+  }
+  Structure noSide = normalFault({ { 0, 0 }, { 1000, 1000 } }, 60, Side::Unspecified);
+  EXPECT_THROW(faultConstraints(noSide, map, 10.0), std::invalid_argument);
+  Structure dip;
+  dip.type = StructureType::DipStrike;
+  EXPECT_THROW(faultConstraints(dip, map, 10.0), std::invalid_argument);
+}
