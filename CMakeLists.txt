@@ -38,6 +38,7 @@ set(GEOSKETCH_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
   "The shared folder with the specifications and worked examples")
 
 # The kernel: plain C++ on Eigen and CGAL, no VTK.
+include(CMake/GeoSketchKernel.cmake)
 add_subdirectory(Modules/Core/Kernel)
 add_subdirectory(Modules/Interpretation/Kernel)
 add_subdirectory(Modules/Implicit/Kernel)
