@@ -104,14 +104,6 @@ void applyColumn(const MapDocument& doc, MapInterpretation& out)
 }
 }
 
-bool MapInterpretation::anyOrdered() const
-{
-  for (const auto& s : series)
-    if (s.ordered)
-      return true;
-  return false;
-}
-
 std::shared_ptr<ContactGraph> buildContactGraph(const MapFrame& map,
   const std::vector<Stroke>& strokes, std::vector<StrokeOutcome>& outcomes,
   const std::vector<std::string>& reservedNames)

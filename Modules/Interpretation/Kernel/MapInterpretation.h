@@ -80,9 +80,6 @@ struct MapInterpretation
   std::vector<InterpretationError> errors;
   std::vector<std::string> warnings;
   std::shared_ptr<ContactGraph> graph;
-
-  /// Whether at least one series is ordered (something can be built).
-  bool anyOrdered() const;
 };
 
 /// Inserts the contact strokes into a new contacts graph in drawing order:
