@@ -2,7 +2,11 @@
 # source file per sub-command.
 add_executable(geosketch
   CommandLine.cxx
+  ImportCommand.cxx
   InterpretCommand.cxx
+  MapModel.cxx
+  QueryCommand.cxx
   main.cxx)
-target_link_libraries(geosketch PRIVATE GeoSketch::InterpretationKernel CLI11::CLI11)
+target_link_libraries(geosketch PRIVATE
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel VTK::CommonCore CLI11::CLI11)
 install(TARGETS geosketch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

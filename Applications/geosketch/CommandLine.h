@@ -28,4 +28,6 @@ void printWarnings(const std::vector<std::string>& warnings);
 
 /// Each sub-command registers itself; `run` is set to its body.
 void addInterpretCommand(CLI::App& app, std::function<int()>& run);
+void addQueryCommand(CLI::App& app, std::function<int()>& run);
+void addImportCommand(CLI::App& app, std::function<int()>& run);
 }

@@ -14,6 +14,8 @@ int main(int argc, char** argv)
   app.require_subcommand(1);
   std::function<int()> run;
   addInterpretCommand(app, run);
+  addQueryCommand(app, run);
+  addImportCommand(app, run);
   try
   {
     app.parse(argc, argv);

@@ -325,7 +325,7 @@ std::vector<MalformedCase> malformedMapCases()
     { "observation_contact_rock_empty", withObservations(R"({"contacts": [[1, 2, 3, ""]]})"),
       "/observations/contacts/0/3" },
     { "observation_orientation_dip_out_of_range",
-      withObservations(R"({"orientations": [[1, 2, 3, 91, 45, "A"]]})"), "/observations/orientations/0/3" },
+      withObservations(R"({"orientations": [[1, 2, 3, 181, 45, "A"]]})"), "/observations/orientations/0/3" },
     { "observation_orientation_direction_out_of_range",
       withObservations(R"({"orientations": [[1, 2, 3, 30, 361, "A"]]})"), "/observations/orientations/0/4" },
     { "observation_orientation_five_items", withObservations(R"({"orientations": [[1, 2, 3, 30, 40]]})"),

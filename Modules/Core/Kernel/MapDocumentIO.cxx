@@ -347,7 +347,8 @@ void readObservations(const JsonFields& f, const json& root, MapDocument& doc)
             std::to_string(row.size()));
       OrientationObservation o;
       o.position = readPoint3(f, row, rptr);
-      o.dip = f.numberIn(row[3], rptr + "/3", 0.0, 90.0);
+      // Above 90 degrees: overturned bedding (its normal points down).
+      o.dip = f.numberIn(row[3], rptr + "/3", 0.0, 180.0);
       o.dipDirection = f.numberIn(row[4], rptr + "/4", 0.0, 360.0);
       o.rock = f.nonEmptyString(row[5], rptr + "/5");
       doc.orientationObservations.push_back(std::move(o));

@@ -1,6 +1,6 @@
-# GeoSketch implicit kernel: HBRBF interpolation (more of the implicit model
-# follows: constraints from the map, faults, the geologic model).
+# GeoSketch implicit kernel: HBRBF interpolation, constraints from the map,
+# fault surfaces and displacements, the geologic model (rock at a point).
 geosketch_add_kernel(Implicit
-  SOURCES FaultSurface.cxx Hbrbf.cxx
-  HEADERS FaultSurface.h Hbrbf.h
-  PUBLIC_LINK GeoSketchCoreKernel)
+  SOURCES FaultDisplacement.cxx FaultSurface.cxx GeologicModel.cxx Hbrbf.cxx MapConstraints.cxx
+  HEADERS FaultDisplacement.h FaultSurface.h GeologicModel.h Hbrbf.h MapConstraints.h
+  PUBLIC_LINK GeoSketchCoreKernel GeoSketchInterpretationKernel)

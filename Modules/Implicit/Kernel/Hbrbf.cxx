@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -33,9 +34,9 @@ inline Eigen::Matrix3d hessPhi(const Eigen::Vector3d& x)
 }
 
 /// Merges constraints closer than `distance` to an earlier one (cell hashing).
-template <typename C, typename Accumulate>
+template <typename C, typename Compatible, typename Accumulate>
 std::vector<C> mergeNear(const std::vector<C>& input, double distance, std::size_t& merged,
-  Accumulate&& accumulate)
+  Compatible&& compatible, Accumulate&& accumulate)
 {
   std::vector<C> out;
   std::vector<int> counts;
@@ -73,7 +74,8 @@ std::vector<C> mergeNear(const std::vector<C>& input, double distance, std::size
         {
           auto range = cells.equal_range(Key{ k.x + dx, k.y + dy, k.z + dz });
           for (auto it = range.first; it != range.second; ++it)
-            if ((out[it->second].position - c.position).norm() < distance)
+            if ((out[it->second].position - c.position).norm() < distance &&
+              compatible(out[it->second], c))
             {
               found = it->second;
               break;
@@ -96,10 +98,28 @@ std::vector<C> mergeNear(const std::vector<C>& input, double distance, std::size
 }
 }
 
-Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
-  const std::vector<GradientConstraint>& gradientsIn, const Box3& box, double mergeDistance,
+Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& values,
+  const std::vector<GradientConstraint>& gradients, const Box3& box, double mergeDistance,
   HbrbfReport* report)
 {
+  HbrbfOptions options;
+  options.mergeDistance = mergeDistance;
+  return solve(values, gradients, box, options, report);
+}
+
+Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
+  const std::vector<GradientConstraint>& gradientsIn, const Box3& box,
+  const HbrbfOptions& options, HbrbfReport* report)
+{
+  const double mergeDistance = options.mergeDistance;
+  const std::size_t nUnknowns = static_cast<std::size_t>(std::max(options.unknowns, 0));
+  const std::size_t nDrifts = options.drifts.size();
+  for (const auto& d : options.drifts)
+    if (d.size() != valuesIn.size())
+      throw std::invalid_argument("HBRBF: a drift needs one value per value constraint");
+  for (const auto& v : valuesIn)
+    if (v.unknown >= static_cast<int>(nUnknowns))
+      throw std::invalid_argument("HBRBF: a value constraint names an unknown offset out of range");
   if (valuesIn.empty() && gradientsIn.empty())
     throw std::invalid_argument("HBRBF: no constraints");
   Hbrbf h;
@@ -110,21 +130,39 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   h.InverseScale = 1.0 / scale;
 
   // Normalise: positions to the unit box; gradients scale with the length unit.
-  std::vector<ValueConstraint> values;
-  for (const auto& v : valuesIn)
-    values.push_back({ h.normalise(v.position), v.value });
+  struct Value
+  {
+    Point3 position;
+    double value;
+    int unknown;
+    std::size_t origin; // index in valuesIn (for the drift values)
+  };
+  std::vector<Value> values;
+  for (std::size_t i = 0; i < valuesIn.size(); ++i)
+    values.push_back({ h.normalise(valuesIn[i].position), valuesIn[i].value, valuesIn[i].unknown, i });
   std::vector<GradientConstraint> gradients;
   for (const auto& g : gradientsIn)
     gradients.push_back({ h.normalise(g.position), g.gradient * scale });
   std::size_t merged = 0;
   values = mergeNear(values, mergeDistance, merged,
-    [](ValueConstraint& into, const ValueConstraint& c, int n) { into.value = (into.value * n + c.value) / (n + 1); });
+    [&](const Value& a, const Value& b)
+    {
+      if (a.unknown != b.unknown)
+        return false;
+      for (const auto& d : options.drifts)
+        if (d[a.origin] != d[b.origin])
+          return false;
+      return true;
+    },
+    [](Value& into, const Value& c, int n) { into.value = (into.value * n + c.value) / (n + 1); });
   gradients = mergeNear(gradients, mergeDistance, merged,
+    [](const GradientConstraint&, const GradientConstraint&) { return true; },
     [](GradientConstraint& into, const GradientConstraint& c, int n)
     { into.gradient = (into.gradient * n + c.gradient) / (n + 1); });
 
   const std::size_t n = values.size(), m = gradients.size();
-  const std::size_t size = n + 3 * m + 4;
+  const std::size_t extra = 4 + nUnknowns + nDrifts; // polynomial, offsets, drifts
+  const std::size_t size = n + 3 * m + extra;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(size, size);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
   const std::size_t poly = n + 3 * m;
@@ -137,6 +175,10 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
       A.block<1, 3>(k, n + 3 * j) = -gradPhi(p - gradients[j].position).transpose();
     A(k, poly) = 1.0;
     A.block<1, 3>(k, poly + 1) = p.transpose();
+    if (values[k].unknown >= 0)
+      A(k, poly + 4 + static_cast<std::size_t>(values[k].unknown)) = -1.0;
+    for (std::size_t d = 0; d < nDrifts; ++d)
+      A(k, poly + 4 + nUnknowns + d) = options.drifts[d][values[k].origin];
     rhs(k) = values[k].value;
   }
   for (std::size_t l = 0; l < m; ++l)
@@ -151,18 +193,27 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     rhs.segment<3>(row) = gradients[l].gradient;
   }
   // Side conditions (orthogonality to the linear polynomials): the transpose.
-  A.block(poly, 0, 4, poly) = A.block(0, poly, poly, 4).transpose();
+  A.block(poly, 0, extra, poly) = A.block(0, poly, poly, extra).transpose();
 
   // The kernel is conditionally positive definite: the system is regular
   // exactly when the polynomial block has full rank (the linear trend is
   // determined), e.g. not when all value points lie in one plane and no
   // gradient is given.
   {
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A.block(0, poly, poly, 4));
-    qr.setThreshold(1e-10);
-    if (qr.rank() < 4)
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr4(A.block(0, poly, poly, 4));
+    qr4.setThreshold(1e-10);
+    if (qr4.rank() < 4)
       throw std::runtime_error("HBRBF: the constraints do not determine a linear trend (the value "
                                "points are collinear or coplanar and no gradient is given)");
+    if (extra > 4)
+    {
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A.block(0, poly, poly, extra));
+      qr.setThreshold(1e-10);
+      if (qr.rank() < static_cast<Eigen::Index>(extra))
+        throw std::runtime_error("HBRBF: the unknown surface values or drift terms are not "
+                                 "determined by the constraints (a surface without points, or "
+                                 "no surface with a known value)");
+    }
   }
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
   const double rcond = lu.rcond();
@@ -182,6 +233,10 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   }
   h.Constant = x(poly);
   h.Linear = x.segment<3>(poly + 1);
+  for (std::size_t k = 0; k < nUnknowns; ++k)
+    h.UnknownValues.push_back(x(poly + 4 + k));
+  for (std::size_t d = 0; d < nDrifts; ++d)
+    h.DriftCoefficients.push_back(x(poly + 4 + nUnknowns + d));
 
   if (report)
   {
@@ -195,7 +250,12 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     for (const auto& v : values)
     {
       const Point3 p = h.Centre + v.position * scale;
-      report->maxValueResidual = std::max(report->maxValueResidual, std::abs(h.value(p) - v.value));
+      double target = v.value;
+      if (v.unknown >= 0)
+        target += h.UnknownValues[static_cast<std::size_t>(v.unknown)];
+      for (std::size_t d = 0; d < nDrifts; ++d)
+        target -= h.DriftCoefficients[d] * options.drifts[d][v.origin];
+      report->maxValueResidual = std::max(report->maxValueResidual, std::abs(h.value(p) - target));
     }
     for (const auto& g : gradients)
     {

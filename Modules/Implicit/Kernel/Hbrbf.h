@@ -10,6 +10,20 @@
 // and gradients scaled accordingly, so value and gradient constraints hold in
 // the caller's units. The symmetric indefinite system is solved by LU with
 // partial pivoting (Eigen), with an estimate of its reciprocal condition.
+//
+// Two kinds of extra unknowns make the same system serve a geologic series:
+// - unknown offsets u_k: a value constraint may ask f(p) = value + u_k, so
+//   points of one surface share a value that the solve chooses (GemPy's
+//   "same potential on one interface"); with unit gradient constraints the
+//   distance between surfaces then comes out of the data;
+// - drift terms: known functions D_d (given at the value constraints, with
+//   zero gradient, such as a fault-block indicator) added with a solved
+//   coefficient c_d, f(p) + sum_d c_d D_d(p) = value.
+// Both enter as extra columns of the polynomial block, with the matching
+// side conditions (sum of the weights on each surface = 0, weights
+// orthogonal to each drift), so the system stays symmetric. The returned
+// interpolant evaluates the RBF and the polynomial only; offsets and drift
+// coefficients are read with unknownValue() and driftCoefficient().
 #pragma once
 
 #include "Geometry2.h"
@@ -25,6 +39,7 @@ struct ValueConstraint
 {
   Point3 position = Point3::Zero();
   double value = 0.0;
+  int unknown = -1; // >= 0: f(position) = value + u_unknown
 };
 
 struct GradientConstraint
@@ -37,6 +52,18 @@ struct Box3
 {
   Point3 min = Point3::Zero();
   Point3 max = Point3::Ones();
+};
+
+struct HbrbfOptions
+{
+  /// Constraints closer than this (a fraction of the box's larger side) to an
+  /// earlier one of the same kind (same unknown, same drift values) are merged.
+  double mergeDistance = 1e-9;
+  /// Number of unknown offsets; every one must be used by a value constraint.
+  int unknowns = 0;
+  /// Drift functions at the value constraints: drifts[d][i] = D_d(p_i), in
+  /// the order of the value constraints given.
+  std::vector<std::vector<double>> drifts;
 };
 
 /// What a solve says about itself.
@@ -66,6 +93,17 @@ public:
     const std::vector<GradientConstraint>& gradients, const Box3& box,
     double mergeDistance = 1e-9, HbrbfReport* report = nullptr);
 
+  /// The same with unknown offsets and drift terms (see above). Throws
+  /// std::runtime_error when the extra columns are dependent (an offset no
+  /// constraint uses, or offsets that the constant term already gives).
+  static Hbrbf solve(const std::vector<ValueConstraint>& values,
+    const std::vector<GradientConstraint>& gradients, const Box3& box,
+    const HbrbfOptions& options, HbrbfReport* report = nullptr);
+
+  /// The solved offset u_k and drift coefficient c_d.
+  double unknownValue(int k) const { return UnknownValues.at(static_cast<std::size_t>(k)); }
+  double driftCoefficient(int d) const { return DriftCoefficients.at(static_cast<std::size_t>(d)); }
+
   double value(const Point3& x) const;
   Eigen::Vector3d gradient(const Point3& x) const;
   /// Value and gradient together (one pass over the centres).
@@ -90,5 +128,7 @@ private:
   std::vector<Eigen::Vector3d> GradientWeights;
   double Constant = 0.0;
   Eigen::Vector3d Linear = Eigen::Vector3d::Zero();
+  std::vector<double> UnknownValues;
+  std::vector<double> DriftCoefficients;
 };
 }

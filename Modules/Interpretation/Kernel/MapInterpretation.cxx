@@ -64,9 +64,47 @@ void applyColumn(const MapDocument& doc, MapInterpretation& out)
         "the structures order series " + std::to_string(series.id) +
           " differently from the column's series \"" + doc.column[*columnSeries.begin()].series +
           "\"" });
-    series.rocks = byColumn;
+    // The column's series holds the rocks the map shows and those it does
+    // not (buried, or known from field data only), oldest first.
+    series.rocks = doc.column[*columnSeries.begin()].rocks;
     series.ordered = true;
     series.message.clear();
+  }
+  // Column series the map does not show at all (field data only) join the
+  // tree above the series they overlie.
+  {
+    std::set<int> shown;
+    for (const auto& [sketch, column] : columnOf)
+      shown.insert(column);
+    std::map<std::string, int> idOf;
+    for (const auto& [sketch, column] : columnOf)
+      idOf[doc.column[column].series] = sketch;
+    int nextId = 0;
+    for (const auto& series : out.series)
+      nextId = std::max(nextId, series.id + 1);
+    bool added = true;
+    while (added) // parents before children, whatever the column's order
+    {
+      added = false;
+      for (std::size_t c = 0; c < doc.column.size(); ++c)
+      {
+        const ColumnSeries& entry = doc.column[c];
+        if (shown.count(static_cast<int>(c)))
+          continue;
+        if (entry.overlies && !idOf.count(*entry.overlies))
+          continue;
+        SeriesOutcome series;
+        series.id = nextId++;
+        series.rocks = entry.rocks;
+        series.ordered = true;
+        if (entry.overlies)
+          series.parent = idOf[*entry.overlies];
+        idOf[entry.series] = series.id;
+        shown.insert(static_cast<int>(c));
+        out.series.push_back(series);
+        added = true;
+      }
+    }
   }
   // The unconformities must agree too: one sketch series per column series,
   // and a series' parent is the series its column entry overlies.

@@ -1,0 +1,101 @@
+// `geosketch query MAP.json [--points FILE]`: the rock at each point, asked
+// of the implicit model itself (cli.md). "x y z" per line in, one rock name
+// per line out; "-" outside the model box, "?" where the series the point
+// lies in could not be built (unordered, or no solution).
+#include "CommandLine.h"
+#include "MapModel.h"
+
+#include "DocumentError.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace geosketch::cli
+{
+namespace
+{
+std::vector<Point3> readPoints(std::istream& in, const std::string& name)
+{
+  std::vector<Point3> points;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line))
+  {
+    ++number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos)
+      line.erase(hash);
+    std::istringstream fields(line);
+    std::string first;
+    if (!(fields >> first))
+      continue; // blank line
+    fields.clear();
+    fields.str(line);
+    double x, y, z;
+    std::string extra;
+    if (!(fields >> x >> y >> z) || (fields >> extra) || !std::isfinite(x) || !std::isfinite(y) ||
+      !std::isfinite(z))
+      throw DocumentError(name, "", "line " + std::to_string(number) + ": expected \"x y z\" (three numbers), found \"" + line + "\"");
+    points.emplace_back(x, y, z);
+  }
+  if (in.bad())
+    throw DocumentError(name, "", "cannot be read");
+  return points;
+}
+}
+
+void addQueryCommand(CLI::App& app, std::function<int()>& run)
+{
+  auto path = std::make_shared<std::string>();
+  auto pointsPath = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("query",
+    "The rock at points, from the implicit geologic model of a map: \"x y z\" per line in "
+    "(stdin by default), one rock name per line out; \"-\" for a point outside the model box, "
+    "\"?\" for a point in a series that could not be built.");
+  cmd->add_option("MAP.json", *path, "a geosketch-map/1 document")->required();
+  cmd->add_option("--points", *pointsPath, "a file of points, \"x y z\" per line (default: stdin)");
+  cmd->callback(
+    [path, pointsPath, &run]()
+    {
+      run = [path, pointsPath]()
+      {
+        std::vector<Point3> points;
+        if (pointsPath->empty())
+          points = readPoints(std::cin, "<stdin>");
+        else
+        {
+          std::ifstream file(*pointsPath);
+          if (!file)
+            throw DocumentError(*pointsPath, "", "cannot be opened");
+          points = readPoints(file, *pointsPath);
+        }
+        const MapModel m = loadMapModel(*path);
+        if (!m.anythingBuilt())
+        {
+          std::cerr << "error: " << *path << ": no series of the map could be modelled\n";
+          return NothingBuilt;
+        }
+        std::vector<int> rocks;
+        classifyPoints(m.model, points, rocks);
+        std::string out;
+        for (int r : rocks)
+        {
+          if (r == GeologicModel::Outside)
+            out += "-";
+          else if (r == GeologicModel::Undecided)
+            out += "?";
+          else
+            out += m.model.rockNames()[static_cast<std::size_t>(r)];
+          out += '\n';
+        }
+        std::cout << out << std::flush;
+        return Done;
+      };
+    });
+}
+}

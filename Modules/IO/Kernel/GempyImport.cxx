@@ -1,0 +1,287 @@
+#include "GempyImport.h"
+
+#include "CsvTable.h"
+#include "DocumentError.h"
+#include "GeologicModel.h"
+#include "ImportGeometry.h"
+#include "MapInterpretation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace geosketch
+{
+namespace
+{
+std::string trimmed(const std::string& s)
+{
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos)
+    return {};
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> splitOn(const std::string& s, char c)
+{
+  std::vector<std::string> out;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, c))
+    out.push_back(trimmed(part));
+  if (!s.empty() && s.back() == c)
+    out.push_back("");
+  return out;
+}
+
+struct Extent
+{
+  Point3 min = Point3::Constant(std::numeric_limits<double>::infinity());
+  Point3 max = Point3::Constant(-std::numeric_limits<double>::infinity());
+  void add(const Point3& p)
+  {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+};
+}
+
+std::vector<std::vector<std::string>> parseColumnOption(const std::string& column)
+{
+  std::vector<std::vector<std::string>> series;
+  std::set<std::string> seen;
+  for (const auto& group : splitOn(column, '/'))
+  {
+    std::vector<std::string> rocks;
+    for (const auto& rock : splitOn(group, ','))
+    {
+      if (rock.empty())
+        throw std::invalid_argument("--column \"" + column + "\": an empty rock name");
+      if (!seen.insert(rock).second)
+        throw std::invalid_argument("--column \"" + column + "\": rock \"" + rock + "\" is named twice");
+      rocks.push_back(rock);
+    }
+    if (rocks.empty())
+      throw std::invalid_argument("--column \"" + column + "\": an empty series");
+    series.push_back(rocks);
+  }
+  if (series.empty())
+    throw std::invalid_argument("--column is empty");
+  return series;
+}
+
+void inferThrows(MapDocument& doc, std::vector<std::string>* warnings)
+{
+  bool any = false;
+  for (const auto& st : doc.structures)
+    any = any || (isFault(st.type) && !st.throwValue);
+  if (!any)
+    return;
+  const MapInterpretation interpretation = interpretMap(doc);
+  for (const auto& e : inferFaultThrows(doc, interpretation))
+  {
+    Structure& st = doc.structures[static_cast<std::size_t>(e.structure)];
+    if (st.throwValue)
+      continue;
+    if (!e.estimated)
+    {
+      if (warnings)
+        warnings->push_back("fault (structure " + std::to_string(e.structure) +
+          "): no series has data on both sides, so its throw cannot be inferred; the default "
+          "throw (10% of the model height) applies");
+      continue;
+    }
+    if (e.signedThrow < 0)
+      st.type = st.type == StructureType::NormalFault ? StructureType::ReverseFault : StructureType::NormalFault;
+    st.throwValue = std::abs(e.signedThrow);
+    if (warnings)
+      warnings->push_back("fault (structure " + std::to_string(e.structure) + "): throw " +
+        std::to_string(*st.throwValue) + " inferred from " + std::to_string(e.hangingWallPoints) +
+        " hanging-wall and " + std::to_string(e.footwallPoints) + " footwall contact points (" +
+        structureTypeName(st.type) + ")");
+  }
+}
+
+MapDocument importGempy(const std::string& pointsPath, const std::string& orientationsPath,
+  const GempyImportOptions& options, std::vector<std::string>* warnings)
+{
+  std::vector<std::vector<std::string>> series;
+  try
+  {
+    series = parseColumnOption(options.column);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw DocumentError("--column", "", e.what());
+  }
+  std::map<std::string, int> rockSeries;
+  for (std::size_t s = 0; s < series.size(); ++s)
+    for (const auto& r : series[s])
+      rockSeries[r] = static_cast<int>(s);
+  const std::set<std::string> faults(options.faults.begin(), options.faults.end());
+  for (const auto& f : faults)
+    if (rockSeries.count(f))
+      throw DocumentError("--faults", "", "\"" + f + "\" is named both as a rock and as a fault");
+  if (rockSeries.count(options.basement))
+    throw DocumentError("--basement", "", "the basement \"" + options.basement + "\" is also in the column");
+
+  const CsvTable points = CsvTable::read(pointsPath);
+  const CsvTable orientations = CsvTable::read(orientationsPath);
+  const std::vector<std::string> surfaceNames = { "surface", "formation", "Formation", "surfaces" };
+  auto surfaceOf = [&](const CsvTable& t, std::size_t row, int column)
+  {
+    const std::string& name = t.text(row, column);
+    if (!rockSeries.count(name) && !faults.count(name))
+      throw DocumentError(t.name(), t.where(row, column),
+        "surface \"" + name + "\" is neither in --column nor in --faults");
+    return name;
+  };
+
+  MapDocument doc;
+  Extent extent;
+  std::map<std::string, std::vector<Point3>> faultPoints;
+  std::map<std::string, std::vector<std::pair<Point3, Eigen::Vector3d>>> faultPoles;
+  {
+    const int x = points.requireColumn({ "X" }), y = points.requireColumn({ "Y" }),
+              z = points.requireColumn({ "Z" }), s = points.requireColumn(surfaceNames);
+    for (std::size_t r = 0; r < points.rows(); ++r)
+    {
+      const Point3 p(points.number(r, x), points.number(r, y), points.number(r, z));
+      const std::string name = surfaceOf(points, r, s);
+      extent.add(p);
+      if (faults.count(name))
+        faultPoints[name].push_back(p);
+      else
+        doc.contactObservations.push_back({ p, name });
+    }
+  }
+  {
+    const CsvTable& t = orientations;
+    const int x = t.requireColumn({ "X" }), y = t.requireColumn({ "Y" }), z = t.requireColumn({ "Z" }),
+              s = t.requireColumn(surfaceNames);
+    const int gx = t.column({ "G_x", "Gx" }), gy = t.column({ "G_y", "Gy" }), gz = t.column({ "G_z", "Gz" });
+    const bool poles = gx >= 0 && gy >= 0 && gz >= 0;
+    int az = -1, dip = -1, pol = -1;
+    if (!poles)
+    {
+      az = t.requireColumn({ "azimuth" });
+      dip = t.requireColumn({ "dip" });
+      pol = t.column({ "polarity" });
+    }
+    for (std::size_t r = 0; r < t.rows(); ++r)
+    {
+      const Point3 p(t.number(r, x), t.number(r, y), t.number(r, z));
+      const std::string name = surfaceOf(t, r, s);
+      extent.add(p);
+      Eigen::Vector3d g;
+      if (poles)
+        g = Eigen::Vector3d(t.number(r, gx), t.number(r, gy), t.number(r, gz));
+      else
+        g = gempyPole(t.number(r, az), t.number(r, dip), pol >= 0 ? t.number(r, pol) : 1.0);
+      if (!(g.norm() > 0))
+        throw DocumentError(t.name(), "line " + std::to_string(t.line(r)), "the orientation has no direction");
+      if (faults.count(name))
+      {
+        faultPoles[name].push_back({ p, g.normalized() });
+        continue;
+      }
+      OrientationObservation o;
+      o.position = p;
+      o.rock = name;
+      dipOfNormal(g, o.dip, o.dipDirection);
+      doc.orientationObservations.push_back(o);
+    }
+  }
+  if (!(extent.min.array() <= extent.max.array()).all() && !options.bounds)
+    throw DocumentError(pointsPath, "", "no points: the tables give no extent; pass --bounds");
+
+  // The map frame: --bounds or the data's extent (a flat extent padded).
+  Point3 lo = extent.min, hi = extent.max;
+  if (options.bounds)
+  {
+    const auto& b = *options.bounds;
+    lo = Point3(b[0], b[1], b[2]);
+    hi = Point3(b[3], b[4], b[5]);
+    if (!(lo.array() < hi.array()).all())
+      throw DocumentError("--bounds", "", "expected xmin,ymin,zmin,xmax,ymax,zmax with each min below its max");
+  }
+  else
+  {
+    const double size = std::max((hi - lo).maxCoeff(), 1.0);
+    for (int k = 0; k < 3; ++k)
+      if (!(hi(k) - lo(k) > 1e-6 * size))
+      {
+        lo(k) -= 0.05 * size;
+        hi(k) += 0.05 * size;
+      }
+  }
+  doc.map.bounds = { lo.x(), lo.y(), hi.x(), hi.y() };
+  doc.map.top = hi.z();
+  doc.map.bottom = lo.z();
+  doc.map.baseRock = options.basement;
+
+  // Column and legend.
+  for (std::size_t s = 0; s < series.size(); ++s)
+  {
+    ColumnSeries c;
+    c.series = "series" + std::to_string(s + 1);
+    if (s == 0)
+      c.rocks.push_back(options.basement);
+    c.rocks.insert(c.rocks.end(), series[s].begin(), series[s].end());
+    if (s > 0)
+      c.overlies = "series" + std::to_string(s);
+    doc.column.push_back(c);
+  }
+  for (const auto& c : doc.column)
+    for (const auto& r : c.rocks)
+      doc.rocks.push_back({ r, std::nullopt, std::nullopt, std::nullopt });
+
+  // Faults, in the order named (the last is the youngest).
+  for (const auto& name : options.faults)
+  {
+    const auto& pts = faultPoints[name];
+    const auto& poles = faultPoles[name];
+    Point3 centre;
+    Eigen::Vector3d normal;
+    if (!poles.empty())
+    {
+      normal = Eigen::Vector3d::Zero();
+      for (const auto& [p, g] : poles)
+        normal += g.z() < 0 ? -g : g;
+      centre = Point3::Zero();
+      if (!pts.empty())
+      {
+        for (const auto& p : pts)
+          centre += p;
+        centre /= double(pts.size());
+      }
+      else
+      {
+        for (const auto& [p, g] : poles)
+          centre += p;
+        centre /= double(poles.size());
+      }
+    }
+    else if (!fitPlane(pts, centre, normal))
+      throw DocumentError(orientationsPath, "",
+        "fault \"" + name + "\" has no orientation and fewer than three points off one line: its plane is not known");
+    Structure st;
+    try
+    {
+      st = faultFromPlane(centre, normal, doc.map);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw DocumentError(orientationsPath, "", "fault \"" + name + "\": " + e.what());
+    }
+    doc.structures.push_back(st);
+  }
+  inferThrows(doc, warnings);
+  return doc;
+}
+}

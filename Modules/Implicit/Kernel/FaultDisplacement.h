@@ -1,0 +1,52 @@
+// The displacement field of one fault (map-sketch.md "What the orientation
+// data mean"; the map-sketch paper, section 7): the fault's own HBRBF tells
+// the side of a point (positive on the hanging wall); the hanging wall moves
+// down the dip (normal fault) or up it (reverse fault) by the throw, measured
+// vertically. The throw is full along the trace and tapers smoothly to zero
+// over the last quarter of the trace toward an end that lies inside the map
+// (a fault tip); beyond such an end nothing moves. An end on the map's edge
+// does not taper: the fault goes on outside the map.
+//
+// `restore` undoes the fault: it moves a present-day point of the hanging
+// wall back to where it was before the fault moved. A series displaced by
+// the fault is interpolated and evaluated in restored coordinates, so its
+// surfaces are offset across the fault by exactly the throw.
+#pragma once
+
+#include "Hbrbf.h"
+#include "MapDocument.h"
+
+namespace geosketch
+{
+class FaultDisplacement
+{
+public:
+  FaultDisplacement() = default;
+  /// `surface` is the fault's HBRBF (solveFaultSurface), `throwValue` >= 0.
+  FaultDisplacement(const Structure& fault, const MapFrame& map, Hbrbf surface, double throwValue);
+
+  /// The fault's function (> 0 on the hanging wall).
+  const Hbrbf& surface() const { return Surface; }
+  double throwValue() const { return Throw; }
+  /// +1 for a normal fault (hanging wall down), -1 for a reverse fault.
+  double sense() const { return Sense; }
+
+  /// 1 along the trace, tapering to 0 toward a trace end inside the map.
+  double taper(const Point3& x) const;
+  /// The vector that carries a hanging-wall point back by one unit of
+  /// throw (vertical component +1 for a normal fault), at x; zero on the
+  /// footwall.
+  Eigen::Vector3d unitRestoration(const Point3& x) const;
+  /// The pre-fault position of x.
+  Point3 restore(const Point3& x) const;
+
+private:
+  Hbrbf Surface;
+  Polyline2 Trace;
+  std::vector<double> Arc; // arc length at each trace vertex
+  double Length = 0.0;
+  bool TaperStart = false, TaperEnd = false;
+  double Throw = 0.0;
+  double Sense = 1.0;
+};
+}

@@ -1,0 +1,167 @@
+// The geologic model of a map (the map-sketch paper, section 7): one HBRBF
+// per series through its contacts and orientations, one per fault with its
+// displacement field, and the rocks combined by CSG along the series tree.
+//
+// - A series' function grows toward younger rocks; the base of its rock of
+//   age a is the iso-surface f = v_a. Where the legend gives a rock's
+//   thickness, v_{a+1} - v_a is that thickness (gradients are unit normals,
+//   so f measures distance across the beds); otherwise v_a is solved with
+//   the field (all points of a surface share one unknown value), so the
+//   thickness comes from the data: on a flat map, outcrop width times the
+//   sine of the dip.
+// - The order of the v_a is the age order read from the field; it must
+//   agree with the interpretation's order, or the series is not built.
+// - Faults act youngest first (the last in the document is the youngest). A
+//   fault displaces the youngest series its trace crosses on the map and
+//   every older series (every series when the map has no contacts); a
+//   series is interpolated and evaluated at points restored through the
+//   faults that displace it, youngest first, and every older fault is
+//   itself restored through the younger ones.
+// - CSG: a point belongs to the youngest series (other than the oldest)
+//   whose function is at or above its base v_0 at that point; otherwise to
+//   the oldest series. Its rock is the one of the highest base below it.
+// Series that are unordered or cannot be solved are left out: their volume
+// goes to the series below them; a point of an oldest series that cannot be
+// built has no rock (Undecided).
+#pragma once
+
+#include "FaultDisplacement.h"
+#include "Hbrbf.h"
+#include "MapConstraints.h"
+#include "MapDocument.h"
+#include "MapInterpretation.h"
+
+#include <string>
+#include <vector>
+
+namespace geosketch
+{
+struct SeriesModelReport
+{
+  int series = 0; // index into MapInterpretation::series
+  std::vector<std::string> rocks; // oldest first
+  bool built = false;
+  std::string message;             // why it was not built
+  std::vector<double> surfaceValues; // v_a per rock (NaN for the oldest rock of the oldest series)
+  std::vector<bool> surfaceFromData; // false: v_a filled in (no contact of that rock)
+  std::size_t contactPoints = 0;
+  std::size_t gradients = 0;
+  HbrbfReport solve;
+  std::vector<int> faults; // structures displacing it, youngest first
+};
+
+struct FaultModelReport
+{
+  int structure = 0;
+  bool built = false;
+  std::string message;
+  double throwValue = 0.0;
+  HbrbfReport solve;
+};
+
+struct GeologicModelReport
+{
+  std::vector<SeriesModelReport> series;
+  std::vector<FaultModelReport> faults;
+  std::vector<std::string> warnings;
+  std::vector<std::string> errors;
+};
+
+struct GeologicModelOptions
+{
+  double contactSpacing = 0.0; // 0: 1% of the map diagonal
+  /// Merge constraints closer than this fraction of the box's larger side.
+  double mergeDistance = 1e-6;
+};
+
+class GeologicModel
+{
+public:
+  static constexpr int Outside = -1;   // the point lies outside the model box
+  static constexpr int Undecided = -2; // the point lies in a series that could not be built
+
+  GeologicModel() = default;
+
+  /// Builds the model. Never throws for bad geology: a series or fault that
+  /// cannot be built is reported (with its reason) and left out.
+  static GeologicModel build(const MapDocument& document, const MapInterpretation& interpretation,
+    GeologicModelReport* report = nullptr, const GeologicModelOptions& options = {});
+
+  const Box3& box() const { return Box; }
+  /// All rocks of the model: series in the interpretation's order, each oldest first.
+  const std::vector<std::string>& rockNames() const { return RockNames; }
+  int rockIndex(const std::string& name) const;
+  /// The series (index into the interpretation) of each rock.
+  int seriesOfRock(int rock) const { return RockSeries.at(static_cast<std::size_t>(rock)); }
+  /// The age of a rock in its series (0 = oldest).
+  int ageOfRock(int rock) const { return RockAge.at(static_cast<std::size_t>(rock)); }
+  /// Series indices from oldest to youngest.
+  const std::vector<int>& seriesByAge() const { return Order; }
+
+  /// The rock index at x, Outside or Undecided.
+  int rockAt(const Point3& x) const;
+  /// rockAt for points[0..count). Reentrant: callers may split ranges across threads.
+  void classify(const Point3* points, std::size_t count, int* rocks) const;
+
+  /// Whether series s was built, its function at x (in present-day
+  /// coordinates: restored through its faults) and the base value of its rock `age`.
+  bool seriesBuilt(int s) const;
+  double seriesValue(int s, const Point3& x) const;
+  double surfaceValue(int s, int age) const;
+  /// x carried back through the faults that displace series s.
+  Point3 restoreForSeries(int s, const Point3& x) const;
+
+  const std::vector<FaultDisplacement>& faults() const { return Faults; }
+
+private:
+  struct SeriesField
+  {
+    bool built = false;
+    bool root = false;
+    Hbrbf field;
+    std::vector<double> base; // v_a; -inf for the oldest rock of the oldest series
+    std::vector<int> rocks;   // global rock indices, oldest first
+    std::vector<int> faults;  // indices into Faults, youngest first
+  };
+  int rockInSeries(const SeriesField& s, double f) const;
+
+  Box3 Box;
+  std::vector<std::string> RockNames;
+  std::vector<int> RockSeries;
+  std::vector<int> RockAge;
+  std::vector<int> Order; // oldest first
+  std::vector<SeriesField> Series;
+  std::vector<FaultDisplacement> Faults; // youngest first
+};
+
+/// A fault's offset inferred from the data on both sides of it, as GemPy
+/// does: the series are solved with a fault-block drift (the hanging-wall
+/// indicator times the taper) instead of a displacement, and the jump c of
+/// the field across the fault is turned into a throw by the field's rate of
+/// change along the fault's restoration vector: throw = c / (grad f . r).
+/// Positive: the fault moves as its type says; negative: the other way.
+struct ThrowEstimate
+{
+  int structure = 0;
+  bool estimated = false;     // false: no series has data on both sides
+  double signedThrow = 0.0;
+  std::size_t hangingWallPoints = 0;
+  std::size_t footwallPoints = 0;
+};
+
+std::vector<ThrowEstimate> inferFaultThrows(const MapDocument& document,
+  const MapInterpretation& interpretation, const GeologicModelOptions& options = {});
+
+/// How well the model honours the contact observations: a point labelled R
+/// is honoured when the rock just above it (by `step` map units) is R and
+/// the rock just below is the next older rock of R's series (for the oldest
+/// rock of a series, any rock of an older series).
+struct ContactHonour
+{
+  std::size_t observations = 0;
+  std::size_t honoured = 0;
+  double share() const { return observations ? double(honoured) / double(observations) : 1.0; }
+};
+
+ContactHonour honouredContacts(const GeologicModel& model, const MapDocument& document, double step);
+}
