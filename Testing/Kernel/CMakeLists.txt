@@ -10,13 +10,15 @@ add_executable(GeoSketchKernelTests
   TestDocuments.cxx
   TestFaultSurface.cxx
   TestFuzzRegressions.cxx
+  TestGeologicModel.cxx
   TestHbrbf.cxx
   TestMapInterpretation.cxx
+  TestPeerModels.cxx
   TestPolylineFilters.cxx
   TestSegmentPredicates.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GTest::gtest GTest::gtest_main)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GTest::gtest GTest::gtest_main)
 target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"

@@ -407,6 +407,11 @@ double GeologicModel::seriesValue(int s, const Point3& x) const
   return Series.at(static_cast<std::size_t>(s)).field.value(restoreForSeries(s, x));
 }
 
+Eigen::Vector3d GeologicModel::seriesGradient(int s, const Point3& x) const
+{
+  return Series.at(static_cast<std::size_t>(s)).field.gradient(restoreForSeries(s, x));
+}
+
 double GeologicModel::surfaceValue(int s, int age) const
 {
   return Series.at(static_cast<std::size_t>(s)).base.at(static_cast<std::size_t>(age));
@@ -550,9 +555,26 @@ ContactHonour honouredContacts(const GeologicModel& model, const MapDocument& do
     const int rock = model.rockIndex(o.rock);
     if (rock < 0)
       continue;
+    if (model.rockAt(o.position) == GeologicModel::Outside)
+    {
+      ++out.outside;
+      continue;
+    }
     ++out.observations;
-    const int above = model.rockAt(o.position + Point3(0, 0, step));
-    const int below = model.rockAt(o.position - Point3(0, 0, step));
+    // Stratigraphically above: along the series' gradient (up for upright
+    // beds, down on an overturned limb).
+    Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    const int s = model.seriesOfRock(rock);
+    if (model.seriesBuilt(s))
+    {
+      const Eigen::Vector3d g = model.seriesGradient(s, o.position);
+      if (g.norm() > 0)
+        up = g.normalized();
+    }
+    // Points on the side of the box stay in it.
+    const auto inBox = [&](const Point3& p) { return Point3(p.cwiseMax(model.box().min).cwiseMin(model.box().max)); };
+    const int above = model.rockAt(inBox(o.position + step * up));
+    const int below = model.rockAt(inBox(o.position - step * up));
     if (above != rock || below < 0)
       continue;
     const int series = model.seriesOfRock(rock), age = model.ageOfRock(rock);

@@ -107,6 +107,9 @@ public:
   /// coordinates: restored through its faults) and the base value of its rock `age`.
   bool seriesBuilt(int s) const;
   double seriesValue(int s, const Point3& x) const;
+  /// The gradient of the series' function at the restored point (its
+  /// direction is stratigraphic up: toward younger beds).
+  Eigen::Vector3d seriesGradient(int s, const Point3& x) const;
   double surfaceValue(int s, int age) const;
   /// x carried back through the faults that displace series s.
   Point3 restoreForSeries(int s, const Point3& x) const;
@@ -153,13 +156,16 @@ std::vector<ThrowEstimate> inferFaultThrows(const MapDocument& document,
   const MapInterpretation& interpretation, const GeologicModelOptions& options = {});
 
 /// How well the model honours the contact observations: a point labelled R
-/// is honoured when the rock just above it (by `step` map units) is R and
-/// the rock just below is the next older rock of R's series (for the oldest
-/// rock of a series, any rock of an older series).
+/// is honoured when the rock just above it (`step` map units along R's
+/// series gradient: stratigraphically above, which is vertically above
+/// except on overturned limbs) is R and the rock just below is the next
+/// older rock of R's series (for the oldest rock of a series, any rock of an
+/// older series).
 struct ContactHonour
 {
-  std::size_t observations = 0;
+  std::size_t observations = 0; // inside the model box
   std::size_t honoured = 0;
+  std::size_t outside = 0; // observations outside the model box (not counted)
   double share() const { return observations ? double(honoured) / double(observations) : 1.0; }
 };
 
