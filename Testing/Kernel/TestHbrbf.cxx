@@ -101,7 +101,8 @@ TEST(Hbrbf, GradientIsTheDerivativeOfTheValue)
   f.evaluate(points.data(), points.size(), out.data(), grads.data());
   for (std::size_t k = 0; k < points.size(); ++k)
   {
-    EXPECT_DOUBLE_EQ(out[k], f.value(points[k]));
+    // The two paths sum in different orders: equal to rounding.
+    EXPECT_NEAR(out[k], f.value(points[k]), 1e-12 * std::max(1.0, std::abs(out[k])));
     EXPECT_LT((grads[k] - f.gradient(points[k])).norm(), 1e-12);
   }
 }

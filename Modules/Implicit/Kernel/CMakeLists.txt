@@ -4,3 +4,12 @@ geosketch_add_kernel(Implicit
   SOURCES FaultDisplacement.cxx FaultSurface.cxx GeologicModel.cxx Hbrbf.cxx MapConstraints.cxx
   HEADERS FaultDisplacement.h FaultSurface.h GeologicModel.h Hbrbf.h MapConstraints.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchInterpretationKernel)
+# Eigen runs its dense products (the bulk of the LU of a large system) on
+# OpenMP threads when it is compiled with OpenMP.
+find_package(OpenMP COMPONENTS CXX)
+if (OpenMP_CXX_FOUND)
+  target_link_libraries(GeoSketchImplicitKernel PRIVATE OpenMP::OpenMP_CXX)
+endif ()
+# sqrt without errno lets the evaluation loops vectorise.
+target_compile_options(GeoSketchImplicitKernel PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)

@@ -47,7 +47,7 @@ struct SeriesSolution
 /// Solves one series: unknown surface values chained by the legend's
 /// thicknesses (see GeologicModel.h), the positions restored first.
 SeriesSolution solveSeries(const std::string& label, const SeriesOutcome& series,
-  const SeriesConstraints& c, const MapDocument& doc, const Box3& box, double mergeDistance,
+  const SeriesConstraints& c, const MapDocument& doc, const Box3& box, const GeologicModelOptions& modelOptions,
   const Restore& restore, const std::vector<Drift>& drifts)
 {
   SeriesSolution out;
@@ -138,7 +138,8 @@ SeriesSolution solveSeries(const std::string& label, const SeriesOutcome& series
     }
   }
   HbrbfOptions options;
-  options.mergeDistance = mergeDistance;
+  options.mergeDistance = modelOptions.mergeDistance;
+  options.denseLimit = modelOptions.denseLimit;
   options.unknowns = unknowns;
   for (const auto& d : drifts)
   {
@@ -363,7 +364,7 @@ GeologicModel GeologicModel::build(const MapDocument& doc, const MapInterpretati
     }
     const Restore restore = [&](const Point3& x) { return model.restoreForSeries(static_cast<int>(s), x); };
     SeriesSolution solution = solveSeries(seriesLabel(in.series[s]), in.series[s], constraints[s], doc,
-      model.Box, options.mergeDistance, restore, {});
+      model.Box, options, restore, {});
     sr.contactPoints = constraints[s].points.size();
     sr.gradients = constraints[s].gradients.size();
     sr.solve = solution.report;
@@ -496,7 +497,7 @@ std::vector<ThrowEstimate> inferFaultThrows(
     if (mine.empty())
       continue;
     const SeriesSolution solution = solveSeries(seriesLabel(in.series[s]), in.series[s], constraints[s],
-      doc, box, options.mergeDistance, [](const Point3& x) { return x; }, drifts);
+      doc, box, options, [](const Point3& x) { return x; }, drifts);
     if (!solution.ok)
       continue;
     for (std::size_t d = 0; d < mine.size(); ++d)

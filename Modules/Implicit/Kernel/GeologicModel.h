@@ -72,6 +72,9 @@ struct GeologicModelOptions
   double contactSpacing = 0.0; // 0: 1% of the map diagonal
   /// Merge constraints closer than this fraction of the box's larger side.
   double mergeDistance = 1e-6;
+  /// Unknowns above which a series is solved by greedy centre selection
+  /// (HbrbfOptions::denseLimit).
+  std::size_t denseLimit = HbrbfOptions().denseLimit;
 };
 
 class GeologicModel

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -162,153 +163,316 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
 
   const std::size_t n = values.size(), m = gradients.size();
   const std::size_t extra = 4 + nUnknowns + nDrifts; // polynomial, offsets, drifts
-  const std::size_t size = n + 3 * m + extra;
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(size, size);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
-  const std::size_t poly = n + 3 * m;
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    const Point3& p = values[k].position;
-    for (std::size_t i = 0; i < n; ++i)
-      A(k, i) = phi(p - values[i].position);
-    for (std::size_t j = 0; j < m; ++j)
-      A.block<1, 3>(k, n + 3 * j) = -gradPhi(p - gradients[j].position).transpose();
-    A(k, poly) = 1.0;
-    A.block<1, 3>(k, poly + 1) = p.transpose();
-    if (values[k].unknown >= 0)
-      A(k, poly + 4 + static_cast<std::size_t>(values[k].unknown)) = -1.0;
-    for (std::size_t d = 0; d < nDrifts; ++d)
-      A(k, poly + 4 + nUnknowns + d) = options.drifts[d][values[k].origin];
-    rhs(k) = values[k].value;
-  }
-  for (std::size_t l = 0; l < m; ++l)
-  {
-    const Point3& q = gradients[l].position;
-    const std::size_t row = n + 3 * l;
-    for (std::size_t i = 0; i < n; ++i)
-      A.block<3, 1>(row, i) = gradPhi(q - values[i].position);
-    for (std::size_t j = 0; j < m; ++j)
-      A.block<3, 3>(row, n + 3 * j) = -hessPhi(q - gradients[j].position);
-    A.block<3, 3>(row, poly + 1) = Eigen::Matrix3d::Identity();
-    rhs.segment<3>(row) = gradients[l].gradient;
-  }
-  // Side conditions (orthogonality to the linear polynomials): the transpose.
-  A.block(poly, 0, extra, poly) = A.block(0, poly, poly, extra).transpose();
 
-  // The kernel is conditionally positive definite: the system is regular
-  // exactly when the polynomial block has full rank (the linear trend is
-  // determined), e.g. not when all value points lie in one plane and no
-  // gradient is given.
+  // The dense system on a subset of the constraints (all of them when small).
+  auto solveSubset = [&](const std::vector<std::size_t>& vi, const std::vector<std::size_t>& gi)
   {
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr4(A.block(0, poly, poly, 4));
-    qr4.setThreshold(1e-10);
-    if (qr4.rank() < 4)
-      throw std::runtime_error("HBRBF: the constraints do not determine a linear trend (the value "
-                               "points are collinear or coplanar and no gradient is given)");
-    if (extra > 4)
+    const std::size_t sn = vi.size(), sm = gi.size();
+    const std::size_t size = sn + 3 * sm + extra;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(size, size);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
+    const std::size_t poly = sn + 3 * sm;
+    for (std::size_t k = 0; k < sn; ++k)
     {
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A.block(0, poly, poly, extra));
-      qr.setThreshold(1e-10);
-      if (qr.rank() < static_cast<Eigen::Index>(extra))
-        throw std::runtime_error("HBRBF: the unknown surface values or drift terms are not "
-                                 "determined by the constraints (a surface without points, or "
-                                 "no surface with a known value)");
+      const Value& vk = values[vi[k]];
+      const Point3& p = vk.position;
+      for (std::size_t i = 0; i < sn; ++i)
+        A(k, i) = phi(p - values[vi[i]].position);
+      for (std::size_t j = 0; j < sm; ++j)
+        A.block<1, 3>(k, sn + 3 * j) = -gradPhi(p - gradients[gi[j]].position).transpose();
+      A(k, poly) = 1.0;
+      A.block<1, 3>(k, poly + 1) = p.transpose();
+      if (vk.unknown >= 0)
+        A(k, poly + 4 + static_cast<std::size_t>(vk.unknown)) = -1.0;
+      for (std::size_t d = 0; d < nDrifts; ++d)
+        A(k, poly + 4 + nUnknowns + d) = options.drifts[d][vk.origin];
+      rhs(k) = vk.value;
+    }
+    for (std::size_t l = 0; l < sm; ++l)
+    {
+      const Point3& q = gradients[gi[l]].position;
+      const std::size_t row = sn + 3 * l;
+      for (std::size_t i = 0; i < sn; ++i)
+        A.block<3, 1>(row, i) = gradPhi(q - values[vi[i]].position);
+      for (std::size_t j = 0; j < sm; ++j)
+        A.block<3, 3>(row, sn + 3 * j) = -hessPhi(q - gradients[gi[j]].position);
+      A.block<3, 3>(row, poly + 1) = Eigen::Matrix3d::Identity();
+      rhs.segment<3>(row) = gradients[gi[l]].gradient;
+    }
+    // Side conditions (orthogonality to the polynomial, offsets and drifts): the transpose.
+    A.block(poly, 0, extra, poly) = A.block(0, poly, poly, extra).transpose();
+
+    // The kernel is conditionally positive definite: the system is regular
+    // exactly when the polynomial block has full rank (the linear trend is
+    // determined), e.g. not when all value points lie in one plane and no
+    // gradient is given.
+    {
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr4(A.block(0, poly, poly, 4));
+      qr4.setThreshold(1e-10);
+      if (qr4.rank() < 4)
+        throw std::runtime_error("HBRBF: the constraints do not determine a linear trend (the value "
+                                 "points are collinear or coplanar and no gradient is given)");
+      if (extra > 4)
+      {
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A.block(0, poly, poly, extra));
+        qr.setThreshold(1e-10);
+        if (qr.rank() < static_cast<Eigen::Index>(extra))
+          throw std::runtime_error("HBRBF: the unknown surface values or drift terms are not "
+                                   "determined by the constraints (a surface without points, or "
+                                   "no surface with a known value)");
+      }
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    const double rcond = lu.rcond();
+    // r^3 systems grow ill-conditioned with the number of points (the
+    // estimate falls to 1e-13 near 3,000 constraints) and still solve to
+    // 1e-10; a singular one (the same point on two surfaces) falls to the
+    // rounding level, or its solution does not satisfy the system.
+    const auto singular = [&](double r)
+    {
+      std::ostringstream s;
+      s << "HBRBF: the interpolation system is singular (reciprocal condition " << r
+        << "): the constraints contradict each other or do not determine a function";
+      return std::runtime_error(s.str());
+    };
+    if (!(rcond > 10 * std::numeric_limits<double>::epsilon()))
+      throw singular(rcond);
+    const Eigen::VectorXd x = lu.solve(rhs);
+    if (!x.allFinite() || !((A * x - rhs).norm() <= 1e-8 * std::max(1.0, rhs.norm())))
+      throw singular(rcond);
+
+    h.VX.clear(), h.VY.clear(), h.VZ.clear(), h.VW.clear();
+    h.GX.clear(), h.GY.clear(), h.GZ.clear(), h.BX.clear(), h.BY.clear(), h.BZ.clear();
+    h.UnknownValues.clear();
+    h.DriftCoefficients.clear();
+    for (std::size_t i = 0; i < sn; ++i)
+    {
+      const Point3& c = values[vi[i]].position;
+      h.VX.push_back(c.x()), h.VY.push_back(c.y()), h.VZ.push_back(c.z());
+      h.VW.push_back(x(i));
+    }
+    for (std::size_t j = 0; j < sm; ++j)
+    {
+      const Point3& c = gradients[gi[j]].position;
+      h.GX.push_back(c.x()), h.GY.push_back(c.y()), h.GZ.push_back(c.z());
+      h.BX.push_back(x(sn + 3 * j)), h.BY.push_back(x(sn + 3 * j + 1)), h.BZ.push_back(x(sn + 3 * j + 2));
+    }
+    h.Constant = x(poly);
+    h.Linear = x.segment<3>(poly + 1);
+    for (std::size_t k = 0; k < nUnknowns; ++k)
+      h.UnknownValues.push_back(x(poly + 4 + k));
+    for (std::size_t d = 0; d < nDrifts; ++d)
+      h.DriftCoefficients.push_back(x(poly + 4 + nUnknowns + d));
+    return rcond;
+  };
+
+  // Residuals in the caller's units (gradients per unit length).
+  auto valueResidual = [&](const Value& v)
+  {
+    double target = v.value;
+    if (v.unknown >= 0)
+      target += h.UnknownValues[static_cast<std::size_t>(v.unknown)];
+    for (std::size_t d = 0; d < nDrifts; ++d)
+      target -= h.DriftCoefficients[d] * options.drifts[d][v.origin];
+    return std::abs(h.value(h.Centre + v.position * scale) - target);
+  };
+  auto gradientResidual = [&](const GradientConstraint& g)
+  { return (h.gradient(h.Centre + g.position * scale) - g.gradient / scale).norm(); };
+
+  std::vector<std::size_t> vi, gi;
+  double rcond = 0.0;
+  bool greedy = false;
+  const std::size_t limit = std::max<std::size_t>(options.denseLimit, 64);
+  if (n + 3 * m + extra <= limit)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+      vi.push_back(i);
+    for (std::size_t j = 0; j < m; ++j)
+      gi.push_back(j);
+    rcond = solveSubset(vi, gi);
+  }
+  else
+  {
+    // Greedy centre selection (Carr et al. 2001): solve on a spread subset,
+    // add the constraints the solution misses most, repeat until every
+    // constraint is met to the tolerance or the subset reaches the limit.
+    greedy = true;
+    std::vector<char> chosen(n, 0), chosenG(m, 0);
+    auto takeValue = [&](std::size_t i)
+    {
+      if (!chosen[i])
+      {
+        chosen[i] = 1;
+        vi.push_back(i);
+      }
+    };
+    // Every offset and drift needs its points in the subset.
+    for (std::size_t k = 0; k < nUnknowns; ++k)
+      for (std::size_t i = 0; i < n; ++i)
+        if (values[i].unknown == static_cast<int>(k))
+        {
+          takeValue(i);
+          break;
+        }
+    for (std::size_t d = 0; d < nDrifts; ++d)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        if (options.drifts[d][values[i].origin] != 0.0)
+        {
+          takeValue(i);
+          break;
+        }
+      for (std::size_t i = 0; i < n; ++i)
+        if (options.drifts[d][values[i].origin] == 0.0)
+        {
+          takeValue(i);
+          break;
+        }
+    }
+    // A spread start: every k-th constraint of each kind (fixed, so solves repeat).
+    const std::size_t start = limit / 4;
+    const std::size_t gStart = std::min(m, start / 6);
+    for (std::size_t j = 0; j < gStart; ++j)
+    {
+      const std::size_t g = j * m / gStart;
+      chosenG[g] = 1;
+      gi.push_back(g);
+    }
+    const std::size_t vStart = std::min(n, start - 3 * gi.size());
+    for (std::size_t i = 0; i < vStart; ++i)
+      takeValue(i * n / vStart);
+    const double valueTolerance = options.greedyTolerance * scale;
+    const double gradientTolerance = options.greedyGradientTolerance;
+    while (true)
+    {
+      rcond = solveSubset(vi, gi);
+      // The worst misses, measured against their tolerance.
+      std::vector<std::pair<double, std::size_t>> misses; // (residual / tolerance, index; >= n: gradient)
+      for (std::size_t i = 0; i < n; ++i)
+        if (!chosen[i])
+        {
+          const double r = valueResidual(values[i]) / valueTolerance;
+          if (r > 1.0)
+            misses.emplace_back(r, i);
+        }
+      for (std::size_t j = 0; j < m; ++j)
+        if (!chosenG[j])
+        {
+          const double r = gradientResidual(gradients[j]) / gradientTolerance;
+          if (r > 1.0)
+            misses.emplace_back(r, n + j);
+        }
+      const std::size_t size = vi.size() + 3 * gi.size() + extra;
+      if (misses.empty() || size >= limit)
+        break;
+      const std::size_t room = limit - size;
+      std::size_t add = std::min({ misses.size(), std::max<std::size_t>(64, size / 2), room });
+      std::partial_sort(misses.begin(), misses.begin() + static_cast<std::ptrdiff_t>(add), misses.end(),
+        [](const auto& a, const auto& b) { return a.first > b.first; });
+      std::size_t used = 0;
+      for (std::size_t k = 0; k < add && used < room; ++k)
+      {
+        const std::size_t idx = misses[k].second;
+        if (idx < n)
+        {
+          takeValue(idx);
+          used += 1;
+        }
+        else if (used + 3 <= room)
+        {
+          chosenG[idx - n] = 1;
+          gi.push_back(idx - n);
+          used += 3;
+        }
+      }
+      if (used == 0)
+        break;
     }
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
-  const double rcond = lu.rcond();
-  if (!(rcond > 1e3 * std::numeric_limits<double>::epsilon()))
-    throw std::runtime_error("HBRBF: the interpolation system is singular (reciprocal condition " +
-      std::to_string(rcond) + "); the constraints do not determine a function");
-  const Eigen::VectorXd x = lu.solve(rhs);
-
-  for (const auto& v : values)
-    h.ValueCentres.push_back(v.position);
-  for (std::size_t i = 0; i < n; ++i)
-    h.ValueWeights.push_back(x(i));
-  for (std::size_t j = 0; j < m; ++j)
-  {
-    h.GradientCentres.push_back(gradients[j].position);
-    h.GradientWeights.push_back(x.segment<3>(n + 3 * j));
-  }
-  h.Constant = x(poly);
-  h.Linear = x.segment<3>(poly + 1);
-  for (std::size_t k = 0; k < nUnknowns; ++k)
-    h.UnknownValues.push_back(x(poly + 4 + k));
-  for (std::size_t d = 0; d < nDrifts; ++d)
-    h.DriftCoefficients.push_back(x(poly + 4 + nUnknowns + d));
 
   if (report)
   {
     report->valueConstraints = n;
     report->gradientConstraints = m;
+    report->valueCentres = vi.size();
+    report->gradientCentres = gi.size();
+    report->greedy = greedy;
     report->merged = merged;
     report->reciprocalCondition = rcond;
     report->maxValueResidual = 0.0;
     report->maxGradientResidual = 0.0;
-    // Residuals in the caller's units, at the merged constraints.
+    // Residuals at every (merged) constraint, chosen as a centre or not.
     for (const auto& v : values)
-    {
-      const Point3 p = h.Centre + v.position * scale;
-      double target = v.value;
-      if (v.unknown >= 0)
-        target += h.UnknownValues[static_cast<std::size_t>(v.unknown)];
-      for (std::size_t d = 0; d < nDrifts; ++d)
-        target -= h.DriftCoefficients[d] * options.drifts[d][v.origin];
-      report->maxValueResidual = std::max(report->maxValueResidual, std::abs(h.value(p) - target));
-    }
+      report->maxValueResidual = std::max(report->maxValueResidual, valueResidual(v));
     for (const auto& g : gradients)
-    {
-      const Point3 q = h.Centre + g.position * scale;
-      report->maxGradientResidual =
-        std::max(report->maxGradientResidual, (h.gradient(q) - g.gradient / scale).norm());
-    }
+      report->maxGradientResidual = std::max(report->maxGradientResidual, gradientResidual(g));
   }
   return h;
 }
 
+// The loops below run over plain arrays (structure of arrays) without
+// branches, so the compiler vectorises them (with -fno-math-errno for sqrt).
 double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) const
 {
   const Point3 x = normalise(xIn);
+  const double px = x.x(), py = x.y(), pz = x.z();
   double f = Constant + Linear.dot(x);
-  Eigen::Vector3d g = Linear;
-  for (std::size_t i = 0; i < ValueCentres.size(); ++i)
+  double gx = Linear.x(), gy = Linear.y(), gz = Linear.z();
+  const std::size_t nv = VW.size(), ng = BX.size();
+  const double *vx = VX.data(), *vy = VY.data(), *vz = VZ.data(), *vw = VW.data();
+  for (std::size_t i = 0; i < nv; ++i)
   {
-    const Eigen::Vector3d d = x - ValueCentres[i];
-    const double r = d.norm();
-    f += ValueWeights[i] * r * r * r;
-    g += ValueWeights[i] * 3.0 * r * d;
+    const double dx = px - vx[i], dy = py - vy[i], dz = pz - vz[i];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double wr = vw[i] * r;
+    f += wr * r * r;
+    gx += 3.0 * wr * dx;
+    gy += 3.0 * wr * dy;
+    gz += 3.0 * wr * dz;
   }
-  for (std::size_t j = 0; j < GradientCentres.size(); ++j)
+  const double *cx = GX.data(), *cy = GY.data(), *cz = GZ.data();
+  const double *bx = BX.data(), *by = BY.data(), *bz = BZ.data();
+  for (std::size_t j = 0; j < ng; ++j)
   {
-    const Eigen::Vector3d d = x - GradientCentres[j];
-    const double r = d.norm();
-    const Eigen::Vector3d& b = GradientWeights[j];
-    const double bd = b.dot(d);
+    const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double r = std::sqrt(r2);
+    const double bd = bx[j] * dx + by[j] * dy + bz[j] * dz;
     f -= 3.0 * r * bd;
-    // -H(d) b = -3 (r b + d (d.b) / r)
-    if (r > 0)
-      g -= 3.0 * (r * b + d * (bd / r));
+    // -H(d) b = -3 (r b + d (d.b) / r); 0 at r = 0.
+    const double q = r2 > 0 ? bd / r : 0.0;
+    gx -= 3.0 * (r * bx[j] + dx * q);
+    gy -= 3.0 * (r * by[j] + dy * q);
+    gz -= 3.0 * (r * bz[j] + dz * q);
   }
-  gradient = g * InverseScale;
+  gradient = Eigen::Vector3d(gx, gy, gz) * InverseScale;
   return f;
 }
 
 double Hbrbf::value(const Point3& xIn) const
 {
   const Point3 x = normalise(xIn);
+  const double px = x.x(), py = x.y(), pz = x.z();
   double f = Constant + Linear.dot(x);
-  for (std::size_t i = 0; i < ValueCentres.size(); ++i)
+  const std::size_t nv = VW.size(), ng = BX.size();
+  const double *vx = VX.data(), *vy = VY.data(), *vz = VZ.data(), *vw = VW.data();
+  double fv = 0.0;
+  for (std::size_t i = 0; i < nv; ++i)
   {
-    const double r = (x - ValueCentres[i]).norm();
-    f += ValueWeights[i] * r * r * r;
+    const double dx = px - vx[i], dy = py - vy[i], dz = pz - vz[i];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    fv += vw[i] * r * r * r;
   }
-  for (std::size_t j = 0; j < GradientCentres.size(); ++j)
+  const double *cx = GX.data(), *cy = GY.data(), *cz = GZ.data();
+  const double *bx = BX.data(), *by = BY.data(), *bz = BZ.data();
+  double fg = 0.0;
+  for (std::size_t j = 0; j < ng; ++j)
   {
-    const Eigen::Vector3d d = x - GradientCentres[j];
-    f -= 3.0 * d.norm() * GradientWeights[j].dot(d);
+    const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    fg += r * (bx[j] * dx + by[j] * dy + bz[j] * dz);
   }
-  return f;
+  return f + fv - 3.0 * fg;
 }
 
 Eigen::Vector3d Hbrbf::gradient(const Point3& x) const

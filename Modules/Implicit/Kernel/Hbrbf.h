@@ -64,6 +64,17 @@ struct HbrbfOptions
   /// Drift functions at the value constraints: drifts[d][i] = D_d(p_i), in
   /// the order of the value constraints given.
   std::vector<std::vector<double>> drifts;
+  /// Above this many unknowns (about 4,000: a 128 MB system solved in a few
+  /// seconds) the dense solve gives way to greedy centre selection: the
+  /// system is solved on a spread subset of the constraints, the ones the
+  /// solution misses most are added, and so on until every constraint is met
+  /// to the tolerances below or the subset reaches this size.
+  std::size_t denseLimit = 4000;
+  /// Greedy selection: value residual allowed, as a fraction of the box's
+  /// larger side (values in units of length, as a series' field is), and
+  /// gradient residual allowed (the gradients being unit normals).
+  double greedyTolerance = 1e-5;
+  double greedyGradientTolerance = 1e-2;
 };
 
 /// What a solve says about itself.
@@ -71,9 +82,12 @@ struct HbrbfReport
 {
   std::size_t valueConstraints = 0;    // after merging
   std::size_t gradientConstraints = 0; // after merging
+  std::size_t valueCentres = 0;        // used as centres (all of them unless greedy)
+  std::size_t gradientCentres = 0;
+  bool greedy = false;                 // greedy centre selection was used
   std::size_t merged = 0;              // constraints merged into a near-duplicate
-  double maxValueResidual = 0.0;       // |f(p) - v| at the value constraints
-  double maxGradientResidual = 0.0;    // |grad f(q) - g| at the gradient constraints
+  double maxValueResidual = 0.0;       // |f(p) - v| at every value constraint
+  double maxGradientResidual = 0.0;    // |grad f(q) - g| at every gradient constraint
   double reciprocalCondition = 0.0;    // LU estimate of 1 / cond_1 of the system
 };
 
@@ -114,18 +128,16 @@ public:
   void evaluate(const Point3* points, std::size_t count, double* values,
     Eigen::Vector3d* gradients = nullptr) const;
 
-  std::size_t numberOfCentres() const { return ValueCentres.size() + GradientCentres.size(); }
+  std::size_t numberOfCentres() const { return VW.size() + BX.size(); }
 
 private:
   Point3 normalise(const Point3& x) const { return (x - Centre) * InverseScale; }
 
   Point3 Centre = Point3::Zero();
   double InverseScale = 1.0;
-  // In normalised coordinates:
-  std::vector<Point3> ValueCentres;
-  std::vector<double> ValueWeights;
-  std::vector<Point3> GradientCentres;
-  std::vector<Eigen::Vector3d> GradientWeights;
+  // In normalised coordinates, as arrays (the evaluation loops vectorise):
+  std::vector<double> VX, VY, VZ, VW;         // value centres and weights
+  std::vector<double> GX, GY, GZ, BX, BY, BZ; // gradient centres and weights
   double Constant = 0.0;
   Eigen::Vector3d Linear = Eigen::Vector3d::Zero();
   std::vector<double> UnknownValues;
