@@ -85,7 +85,7 @@ TEST(Hbrbf, GradientIsTheDerivativeOfTheValue)
     const Point3 x = randomPoint(rng);
     Eigen::Vector3d g;
     const double v = f.valueAndGradient(x, g);
-    EXPECT_DOUBLE_EQ(v, f.value(x));
+    EXPECT_NEAR(v, f.value(x), 1e-12 * std::max(1.0, std::abs(v))); // summed in another order
     for (int a = 0; a < 3; ++a)
     {
       Point3 dx = Point3::Zero();
