@@ -1,4 +1,5 @@
 set(classes
+  vtkGeologicFieldImplicit
   vtkHBRBFImplicit)
 vtk_module_add_module(GeoSketch::Implicit
   CLASSES ${classes})

@@ -1,4 +1,4 @@
-"""The GeoSketch VTK classes from Python: strokes to the contacts graph."""
+"""The GeoSketch VTK classes from Python: strokes to the contacts graph, a series function contoured."""
 import sys
 
 import geosketch
@@ -17,4 +17,24 @@ names = {rocks.GetValue(i) for i in range(rocks.GetNumberOfValues())}
 assert names == {"Shale", "Limestone", "Sandstone"}, names
 flags = contacts.GetCellData().GetArray("unconformity")
 assert any(flags.GetValue(i) == 1 for i in range(flags.GetNumberOfTuples()))
+
+# A series function of the geologic model drives vtkSampleFunction and a contour.
+from vtkmodules.vtkImagingHybrid import vtkSampleFunction
+from vtkmodules.vtkFiltersCore import vtkContourFilter
+
+field = geosketch.vtkGeologicFieldImplicit()
+field.SetFileName(shared + "/examples/unconformity.json")
+field.SetSeries(0)
+assert field.Update(), field.GetLastError()
+bounds = [0.0] * 6
+field.GetModelBounds(bounds)
+sample = vtkSampleFunction()
+sample.SetImplicitFunction(field)
+sample.SetModelBounds(bounds)
+sample.SetSampleDimensions(30, 30, 12)
+contour = vtkContourFilter()
+contour.SetInputConnection(sample.GetOutputPort())
+contour.SetValue(0, field.GetSurfaceValue(field.GetNumberOfRocks() - 1))
+contour.Update()
+assert contour.GetOutput().GetNumberOfPoints() > 0
 print("geosketch from", geosketch.__file__, "OK")

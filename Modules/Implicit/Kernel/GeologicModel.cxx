@@ -337,6 +337,7 @@ GeologicModel GeologicModel::build(const MapDocument& doc, const MapInterpretati
   // Faults, youngest first.
   BuiltFaults faults = buildFaults(doc, std::vector<std::optional<double>>(doc.structures.size()), report.errors);
   model.Faults = std::move(faults.faults);
+  model.FaultStructure = faults.structureOf;
   report.faults = std::move(faults.reports);
   const auto displaced = seriesDisplaced(doc, in, rank);
 
@@ -396,6 +397,30 @@ Point3 GeologicModel::restoreForSeries(int s, const Point3& x) const
   for (int f : Series.at(static_cast<std::size_t>(s)).faults)
     p = Faults[static_cast<std::size_t>(f)].restore(p);
   return p;
+}
+
+double GeologicModel::faultValue(int structure, const Point3& x) const
+{
+  Point3 p = x;
+  for (std::size_t f = 0; f < Faults.size(); ++f)
+  {
+    if (FaultStructure[f] == structure)
+      return Faults[f].surface().value(p);
+    p = Faults[f].restore(p); // a younger fault
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+Eigen::Vector3d GeologicModel::faultGradient(int structure, const Point3& x) const
+{
+  Point3 p = x;
+  for (std::size_t f = 0; f < Faults.size(); ++f)
+  {
+    if (FaultStructure[f] == structure)
+      return Faults[f].surface().gradient(p);
+    p = Faults[f].restore(p);
+  }
+  return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
 bool GeologicModel::seriesBuilt(int s) const

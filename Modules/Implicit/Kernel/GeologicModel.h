@@ -117,7 +117,14 @@ public:
   /// x carried back through the faults that displace series s.
   Point3 restoreForSeries(int s, const Point3& x) const;
 
+  /// The faults that were built, youngest first, and the structure index of each.
   const std::vector<FaultDisplacement>& faults() const { return Faults; }
+  const std::vector<int>& faultStructures() const { return FaultStructure; }
+  /// The function of the fault given by its structure index (> 0 on the
+  /// hanging wall), at x restored through the younger faults; NaN when that
+  /// fault was not built.
+  double faultValue(int structure, const Point3& x) const;
+  Eigen::Vector3d faultGradient(int structure, const Point3& x) const;
 
 private:
   struct SeriesField
@@ -138,6 +145,7 @@ private:
   std::vector<int> Order; // oldest first
   std::vector<SeriesField> Series;
   std::vector<FaultDisplacement> Faults; // youngest first
+  std::vector<int> FaultStructure;       // the structure index of each
 };
 
 /// A fault's offset inferred from the data on both sides of it, as GemPy
