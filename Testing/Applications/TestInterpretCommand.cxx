@@ -1,47 +1,14 @@
 // `geosketch interpret` as a user runs it: the report on stdout, exit codes,
 // and every malformed document answered with exit 2 and its JSON pointer.
+#include "CliRun.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
-#include <fstream>
-#include <sys/wait.h>
+using namespace geosketch::clitest;
 
 namespace
 {
-struct Outcome
-{
-  int code = -1;
-  std::string out, err;
-};
-
-Outcome run(const std::string& arguments)
-{
-  const std::string errFile = testing::TempDir() + "/geosketch-stderr.txt";
-  const std::string command = std::string(GEOSKETCH_EXECUTABLE) + " " + arguments + " 2>" + errFile;
-  Outcome r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe)
-    return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(errFile);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
-}
-
-std::string writeTemp(const std::string& name, const std::string& text)
-{
-  const std::string path = testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 const char* const Valid = R"({"format": "geosketch-map/1",
   "map": {"bounds": [0, 0, 1000, 1000], "bottom": -400},
   "strokes": [{"pen": "contact", "rock": "B", "points": [[600, -10], [600, 1010]]}]})";

@@ -373,7 +373,7 @@ GeologicModel GeologicModel::build(const MapDocument& doc, const MapInterpretati
     sr.surfaceFromData = solution.fromData;
     sr.built = solution.ok;
     sr.message = solution.message;
-    if (!solution.ok)
+    if (!solution.ok && in.series[s].ordered) // the interpretation warns of unordered ones
       report.errors.push_back(solution.message + "; no solid is built for it");
     field.built = solution.ok;
     field.field = std::move(solution.field);
