@@ -12,6 +12,8 @@ add_executable(GeoSketchKernelTests
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
   TestHbrbf.cxx
+  TestImportTables.cxx
+  TestMapConstraints.cxx
   TestMapInterpretation.cxx
   TestPeerModels.cxx
   TestPolylineFilters.cxx

@@ -99,3 +99,48 @@ TEST(FaultSurface, BadFaultsAreNamed)
   dip.type = StructureType::DipStrike;
   EXPECT_THROW(faultConstraints(dip, map, 10.0), std::invalid_argument);
 }
+
+#include "FaultDisplacement.h"
+
+TEST(FaultDisplacement, RestoresTheHangingWallAlongTheDip)
+{
+  // N-S fault at x = 500 dipping 60 east (hanging wall east: right of a
+  // south-to-north trace), throw 100.
+  const MapFrame map = frame();
+  const Structure s = normalFault({ { 500, -10 }, { 500, 1010 } }, 60, Side::Right);
+  FaultDisplacement normal(s, map, solveFaultSurface(s, map), 100);
+  // A footwall point stays.
+  EXPECT_EQ(normal.restore(Point3(300, 500, -100)), Point3(300, 500, -100));
+  // A hanging-wall point goes back up the dip: 100 up and 100 / tan 60 west.
+  const Point3 r = normal.restore(Point3(800, 500, -300));
+  EXPECT_NEAR(r.z(), -200, 1e-6);
+  EXPECT_NEAR(r.x(), 800 - 100 / std::tan(60 * M_PI / 180), 1e-6);
+  EXPECT_NEAR(r.y(), 500, 1e-6);
+  // A reverse fault moves it the other way.
+  Structure rs = s;
+  rs.type = StructureType::ReverseFault;
+  FaultDisplacement reverse(rs, map, solveFaultSurface(rs, map), 100);
+  EXPECT_NEAR(reverse.restore(Point3(800, 500, -300)).z(), -400, 1e-6);
+  EXPECT_DOUBLE_EQ(normal.taper(Point3(800, 500, 0)), 1.0); // both ends on the map's edge
+}
+
+TEST(FaultDisplacement, TapersTowardATipInsideTheMap)
+{
+  const MapFrame map = frame();
+  const Structure s = normalFault({ { 500, -10 }, { 500, 600 } }, 60, Side::Right); // tip at y = 600
+  FaultDisplacement f(s, map, solveFaultSurface(s, map), 100);
+  EXPECT_DOUBLE_EQ(f.taper(Point3(700, 100, -50)), 1.0);
+  EXPECT_DOUBLE_EQ(f.taper(Point3(700, 650, -50)), 0.0); // beyond the tip
+  EXPECT_DOUBLE_EQ(f.taper(Point3(700, 600, -50)), 0.0); // at the tip
+  // Smooth and monotone over the last quarter (length 610: from y = 447.5).
+  double previous = 1.0;
+  for (double y = 440; y <= 600; y += 10)
+  {
+    const double t = f.taper(Point3(700, y, -50));
+    EXPECT_LE(t, previous + 1e-12);
+    previous = t;
+  }
+  const double half = f.taper(Point3(700, 600 - 0.5 * 0.25 * 610, -50));
+  EXPECT_NEAR(half, 0.5, 1e-9);
+  EXPECT_NEAR(f.restore(Point3(700, 650, -300)).z(), -300, 1e-12);
+}

@@ -137,3 +137,89 @@ TEST(Hbrbf, SingularSystemsAreReported)
   const Hbrbf flat = Hbrbf::solve(plane, { { Point3(500, 500, -100), { 0, 0, 1 } } }, Box);
   EXPECT_NEAR(flat.value(Point3(300, 600, -150)), 50.0, 1e-6);
 }
+
+TEST(Hbrbf, UnknownOffsetsComeOutOfTheData)
+{
+  // Two parallel planes 70 apart along a unit normal; the second's value is
+  // unknown: the solve finds 70 (the distance), since the gradient is unit.
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.1, 1.0).normalized();
+  std::mt19937 rng(9);
+  std::vector<ValueConstraint> values;
+  for (int i = 0; i < 12; ++i)
+  {
+    Point3 p = randomPoint(rng);
+    p -= n * (n.dot(p) + 300); // onto n.x = -300
+    values.push_back({ p, 0.0, -1 });
+    Point3 q = randomPoint(rng);
+    q -= n * (n.dot(q) + 230); // onto n.x = -230
+    values.push_back({ q, 0.0, 0 });
+  }
+  HbrbfOptions options;
+  options.unknowns = 1;
+  HbrbfReport report;
+  const Hbrbf f = Hbrbf::solve(values, { { Point3(500, 500, -200), n } }, Box, options, &report);
+  EXPECT_NEAR(f.unknownValue(0), 70.0, 1e-8);
+  EXPECT_LT(report.maxValueResidual, 1e-8);
+  EXPECT_NEAR(f.value(Point3(100, 200, 0)) - f.value(Point3(100, 200, 0) - 35 * n), 35.0, 1e-8);
+  // An offset that no constraint uses is not determined.
+  options.unknowns = 2;
+  EXPECT_THROW(Hbrbf::solve(values, { { Point3(500, 500, -200), n } }, Box, options), std::runtime_error);
+}
+
+TEST(Hbrbf, DriftTakesAStep)
+{
+  // A flat surface at z = -200 west of x = 500, at z = -260 east of it:
+  // with the east indicator as a drift, the RBF stays planar and the drift
+  // coefficient is the step of the field, 60 (unit gradient).
+  std::vector<ValueConstraint> values;
+  std::vector<double> east;
+  for (double x : { 100.0, 250.0, 400.0, 600.0, 750.0, 900.0 })
+    for (double y : { 100.0, 500.0, 900.0 })
+    {
+      values.push_back({ Point3(x, y, x < 500 ? -200 : -260), 0.0 });
+      east.push_back(x > 500 ? 1.0 : 0.0);
+    }
+  HbrbfOptions options;
+  options.drifts = { east };
+  const Hbrbf f = Hbrbf::solve(values, { { Point3(200, 500, -200), { 0, 0, 1 } } }, Box, options);
+  EXPECT_NEAR(f.driftCoefficient(0), 60.0, 1e-8);
+  EXPECT_NEAR(f.value(Point3(800, 300, -100)), 100.0 + f.value(Point3(800, 300, -200)), 1e-8);
+  options.drifts[0].pop_back();
+  EXPECT_THROW(Hbrbf::solve(values, {}, Box, options), std::invalid_argument);
+}
+
+TEST(Hbrbf, GreedySelectionMeetsEveryConstraintToTheTolerance)
+{
+  // 3,000 points on a smooth folded surface and its normals: above the
+  // dense limit the greedy solve uses fewer centres and still meets them all.
+  auto z = [](double x, double y) { return -200 + 30 * std::sin(x / 150) * std::cos(y / 200); };
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  std::vector<ValueConstraint> values;
+  std::vector<GradientConstraint> gradients;
+  for (int i = 0; i < 3000; ++i)
+  {
+    const double x = u(rng), y = u(rng);
+    values.push_back({ Point3(x, y, z(x, y)), 0.0 });
+  }
+  for (int j = 0; j < 60; ++j)
+  {
+    const double x = u(rng), y = u(rng), h = 1e-4;
+    const Eigen::Vector3d g(-(z(x + h, y) - z(x - h, y)) / (2 * h), -(z(x, y + h) - z(x, y - h)) / (2 * h), 1);
+    gradients.push_back({ Point3(x, y, z(x, y)), g.normalized() });
+  }
+  HbrbfOptions options;
+  options.denseLimit = 1500;
+  HbrbfReport report;
+  const Hbrbf f = Hbrbf::solve(values, gradients, Box, options, &report);
+  EXPECT_TRUE(report.greedy);
+  EXPECT_LT(report.valueCentres + 3 * report.gradientCentres, 1500u);
+  EXPECT_LE(report.maxValueResidual, options.greedyTolerance * 1000);
+  EXPECT_LE(report.maxGradientResidual, options.greedyGradientTolerance);
+  // Dense, for comparison, meets them exactly.
+  options.denseLimit = 100000;
+  HbrbfReport dense;
+  Hbrbf::solve(values, gradients, Box, options, &dense);
+  EXPECT_FALSE(dense.greedy);
+  EXPECT_LT(dense.maxValueResidual, 1e-6 * 1000);
+}
