@@ -5,6 +5,7 @@ add_executable(geosketch
   ImportCommand.cxx
   InterpretCommand.cxx
   MapModel.cxx
+  Progress.cxx
   QueryCommand.cxx
   main.cxx)
 target_link_libraries(geosketch PRIVATE

@@ -98,6 +98,7 @@ TEST(MapConstraints, ObservationsAreMarkedAndCheckedByName)
   ASSERT_EQ(warnings.size(), 3u);
   EXPECT_NE(warnings[0].find("/observations/contacts/1"), std::string::npos);
   EXPECT_NE(warnings[0].find("\"Z\""), std::string::npos);
-  EXPECT_NE(warnings[1].find("/observations/contacts/2"), std::string::npos); // above the top
-  EXPECT_NE(warnings[2].find("oldest rock"), std::string::npos);              // A has no base
+  EXPECT_NE(warnings[1].find("oldest rock"), std::string::npos); // A has no base
+  EXPECT_NE(warnings[2].find("1 contact observation(s) lies outside the model box"), std::string::npos);
+  EXPECT_NE(warnings[2].find("/observations/contacts/2"), std::string::npos); // above the top
 }

@@ -251,6 +251,21 @@ std::vector<SeriesConstraints> mapConstraints(const MapDocument& doc,
     const double tol = 1e-9 * diagonal;
     return (p.array() >= box.min.array() - tol).all() && (p.array() <= box.max.array() + tol).all();
   };
+  // Points outside the box are told in one line per kind (field data often
+  // run past the modelled area).
+  std::vector<std::string> outsideContacts, outsideOrientations;
+  auto tellOutside = [&](const std::vector<std::string>& where, const char* what)
+  {
+    if (where.empty())
+      return;
+    std::string list;
+    for (std::size_t k = 0; k < where.size() && k < 5; ++k)
+      list += (k ? ", " : "") + where[k];
+    if (where.size() > 5)
+      list += ", ...";
+    warn(std::to_string(where.size()) + " " + what + (where.size() == 1 ? " lies" : " lie") +
+      " outside the model box and " + (where.size() == 1 ? "is" : "are") + " not used (" + list + ")");
+  };
   for (std::size_t k = 0; k < doc.contactObservations.size(); ++k)
   {
     const auto& o = doc.contactObservations[k];
@@ -263,7 +278,7 @@ std::vector<SeriesConstraints> mapConstraints(const MapDocument& doc,
     }
     if (!inBox(o.position))
     {
-      warn(where + ": the point lies outside the model box and is not used");
+      outsideContacts.push_back(where);
       continue;
     }
     const RockPlace& place = it->second;
@@ -289,7 +304,7 @@ std::vector<SeriesConstraints> mapConstraints(const MapDocument& doc,
     }
     if (!inBox(o.position))
     {
-      warn(where + ": the point lies outside the model box and is not used");
+      outsideOrientations.push_back(where);
       continue;
     }
     auto& c = out[static_cast<std::size_t>(it->second.series)];
@@ -297,6 +312,8 @@ std::vector<SeriesConstraints> mapConstraints(const MapDocument& doc,
     c.gradientSources.push_back("orientation " + std::to_string(k));
     c.gradientObserved.push_back(true);
   }
+  tellOutside(outsideContacts, "contact observation(s)");
+  tellOutside(outsideOrientations, "orientation observation(s)");
   return out;
 }
 }
