@@ -39,6 +39,9 @@ case "$mode" in
   sample)
     echo "== geosketch interpret Data/maps/fig14-complex.json"
     "$top/build/bin/geosketch" interpret "$top/Data/maps/fig14-complex.json"
+    echo "== geosketch query Data/maps/fig14-complex.json: the rock every 100 m down at (300, 500)"
+    for z in 0 -100 -200 -300 -399; do echo "300 500 $z"; done |
+      "$top/build/bin/geosketch" query "$top/Data/maps/fig14-complex.json"
     ;;
   test)
     echo "== kernel unit tests with AddressSanitizer and UndefinedBehaviorSanitizer"

@@ -86,7 +86,8 @@ void BM_SeriesSolve(benchmark::State& state)
     benchmark::DoNotOptimize(GeologicModel::build(doc, in, &report, options));
   const auto& s = report.series.at(0);
   state.counters["constraints"] = double(s.contactPoints + s.gradients);
-  state.counters["centres"] = double(s.solve.valueConstraints + s.solve.gradientConstraints);
+  state.counters["centres"] = double(s.solve.valueCentres + s.solve.gradientCentres);
+  state.counters["unknowns"] = double(s.solve.valueCentres + 3 * s.solve.gradientCentres);
   state.counters["residual"] = s.solve.maxValueResidual;
   state.SetComplexityN(state.range(0));
 }

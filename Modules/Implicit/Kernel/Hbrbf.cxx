@@ -1,5 +1,7 @@
 #include "Hbrbf.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Householder>
 #include <Eigen/LU>
 #include <Eigen/QR>
 
@@ -32,6 +34,49 @@ inline Eigen::Matrix3d hessPhi(const Eigen::Vector3d& x)
   if (r == 0.0)
     return Eigen::Matrix3d::Zero();
   return 3.0 * (r * Eigen::Matrix3d::Identity() + (x * x.transpose()) / r);
+}
+
+/// Solves the symmetric saddle system [[A, P], [P^T, 0]] [w; c] = [b; 0]
+/// (A: n x n, P: n x e of full column rank) by the null-space method: with
+/// P = QR, w = Q2 y for Q2 the last n - e columns of Q (so P^T w = 0), and
+/// Q2^T A Q2 is positive definite because the kernel is conditionally
+/// positive definite of order 2 and P holds the linear polynomial. Cholesky
+/// of it costs half the flops of an LU of the whole system. When the reduced
+/// matrix is not numerically positive definite, LU with partial pivoting of
+/// the whole system decides. `rcond` is the reciprocal condition estimate of
+/// the matrix factorised.
+Eigen::VectorXd solveSaddle(const Eigen::MatrixXd& M, const Eigen::VectorXd& rhs, std::size_t nIn,
+  std::size_t eIn, double& rcond)
+{
+  const Eigen::Index n = static_cast<Eigen::Index>(nIn), e = static_cast<Eigen::Index>(eIn);
+  if (n > e)
+  {
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(M.block(0, n, n, e));
+    const auto Q = qr.householderQ();
+    Eigen::MatrixXd B = M.topLeftCorner(n, n);
+    B.applyOnTheLeft(Q.adjoint());
+    B.applyOnTheRight(Q);
+    const Eigen::LLT<Eigen::MatrixXd> llt(B.bottomRightCorner(n - e, n - e));
+    if (llt.info() == Eigen::Success)
+    {
+      Eigen::VectorXd qb = rhs.head(n);
+      qb.applyOnTheLeft(Q.adjoint());
+      Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+      w.tail(n - e) = llt.solve(qb.tail(n - e));
+      w.applyOnTheLeft(Q);
+      // R c = Q1^T (b - A w)
+      Eigen::VectorXd t = rhs.head(n) - M.topLeftCorner(n, n) * w;
+      t.applyOnTheLeft(Q.adjoint());
+      Eigen::VectorXd x(n + e);
+      x.head(n) = w;
+      x.tail(e) = qr.matrixQR().topLeftCorner(e, e).triangularView<Eigen::Upper>().solve(t.head(e));
+      rcond = llt.rcond();
+      return x;
+    }
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(M);
+  rcond = lu.rcond();
+  return lu.solve(rhs);
 }
 
 /// Merges constraints closer than `distance` to an earlier one (cell hashing).
@@ -222,12 +267,6 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
                                    "no surface with a known value)");
       }
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
-    const double rcond = lu.rcond();
-    // r^3 systems grow ill-conditioned with the number of points (the
-    // estimate falls to 1e-13 near 3,000 constraints) and still solve to
-    // 1e-10; a singular one (the same point on two surfaces) falls to the
-    // rounding level, or its solution does not satisfy the system.
     const auto singular = [&](double r)
     {
       std::ostringstream s;
@@ -235,9 +274,14 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
         << "): the constraints contradict each other or do not determine a function";
       return std::runtime_error(s.str());
     };
+    double rcond = 0.0;
+    const Eigen::VectorXd x = solveSaddle(A, rhs, poly, extra, rcond);
+    // r^3 systems grow ill-conditioned with the number of points (the
+    // estimate falls below 1e-13 near 3,000 constraints) and still solve to
+    // 1e-10; a singular one (the same point on two surfaces) falls to the
+    // rounding level, or its solution does not satisfy the system.
     if (!(rcond > 10 * std::numeric_limits<double>::epsilon()))
       throw singular(rcond);
-    const Eigen::VectorXd x = lu.solve(rhs);
     if (!x.allFinite() || !((A * x - rhs).norm() <= 1e-8 * std::max(1.0, rhs.norm())))
       throw singular(rcond);
 
