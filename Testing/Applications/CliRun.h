@@ -10,9 +10,17 @@
 #include <iterator>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace geosketch::clitest
 {
+/// A path in the test's temporary folder private to this process (ctest runs
+/// the tests of this executable in parallel processes).
+inline std::string tempPath(const std::string& name)
+{
+  return testing::TempDir() + "/geosketch-" + std::to_string(getpid()) + "-" + name;
+}
+
 struct Outcome
 {
   int code = -1;
@@ -22,7 +30,7 @@ struct Outcome
 /// Runs `geosketch ARGUMENTS` through the shell (so "< file" works).
 inline Outcome run(const std::string& arguments)
 {
-  const std::string errFile = testing::TempDir() + "/geosketch-stderr.txt";
+  const std::string errFile = tempPath("stderr.txt");
   const std::string command = std::string(GEOSKETCH_EXECUTABLE) + " " + arguments + " 2>" + errFile;
   Outcome r;
   FILE* pipe = popen(command.c_str(), "r");
@@ -41,7 +49,7 @@ inline Outcome run(const std::string& arguments)
 
 inline std::string writeTemp(const std::string& name, const std::string& text)
 {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string path = tempPath(name);
   std::ofstream(path) << text;
   return path;
 }

@@ -27,7 +27,7 @@ TEST(ImportCommand, HelpExitsZero)
 
 TEST(ImportCommand, GempyFaultModelThenQuery)
 {
-  const std::string out = testing::TempDir() + "/model5.json";
+  const std::string out = tempPath("model5.json");
   std::remove(out.c_str());
   const Outcome r = run("import gempy " + Peers + "model5_fault/model5_surface_points.csv " + Peers +
     "model5_fault/model5_orientations.csv --column rock1,rock2 --faults fault --bounds 0,0,0,1000,1000,1000 -o " +
@@ -51,7 +51,7 @@ TEST(ImportCommand, GempyFaultModelThenQuery)
 
 TEST(ImportCommand, GempyUnconformityMakesTwoSeries)
 {
-  const std::string out = testing::TempDir() + "/model6.json";
+  const std::string out = tempPath("model6.json");
   const Outcome r = run("import gempy " + Peers + "model6_unconformity/model6_surface_points.csv " + Peers +
     "model6_unconformity/model6_orientations.csv --column rock1,rock2/rock3 --basement Granite -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -71,7 +71,7 @@ TEST(ImportCommand, GempyUnconformityMakesTwoSeries)
 
 TEST(ImportCommand, LoopHamersley)
 {
-  const std::string out = testing::TempDir() + "/hamersley.json";
+  const std::string out = tempPath("hamersley.json");
   const Outcome r = run("import loop " + Peers + "loopstructural_geological_map --faults -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = readJson(out);
@@ -91,7 +91,7 @@ TEST(ImportCommand, LoopHamersley)
 TEST(ImportCommand, BadTablesExitTwoNamingFileAndLine)
 {
   const std::string orientations = Peers + "model1_horizontal/model1_orientations.csv";
-  const std::string out = testing::TempDir() + "/never.json";
+  const std::string out = tempPath("never.json");
   std::remove(out.c_str());
   struct Case
   {
