@@ -10,9 +10,7 @@
 
 namespace geosketch
 {
-namespace
-{
-std::string trim(const std::string& s)
+std::string trimBlanks(const std::string& s)
 {
   std::size_t b = 0, e = s.size();
   while (b < e && std::isspace(static_cast<unsigned char>(s[b])))
@@ -21,6 +19,9 @@ std::string trim(const std::string& s)
     --e;
   return s.substr(b, e - b);
 }
+
+namespace
+{
 
 std::vector<std::string> split(const std::string& line, char delimiter)
 {
@@ -46,13 +47,13 @@ std::vector<std::string> split(const std::string& line, char delimiter)
       quoted = true;
     else if (c == delimiter)
     {
-      out.push_back(trim(field));
+      out.push_back(trimBlanks(field));
       field.clear();
     }
     else
       field += c;
   }
-  out.push_back(trim(field));
+  out.push_back(trimBlanks(field));
   return out;
 }
 
@@ -100,7 +101,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& name)
       line.pop_back();
     if (lineNumber == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
       line.erase(0, 3); // UTF-8 byte order mark
-    if (trim(line).empty())
+    if (trimBlanks(line).empty())
     {
       if (end == text.size())
         break;

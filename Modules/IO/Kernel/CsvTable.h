@@ -9,6 +9,9 @@
 
 namespace geosketch
 {
+/// `s` without leading and trailing blanks (spaces, tabs, carriage returns).
+std::string trimBlanks(const std::string& s);
+
 class CsvTable
 {
 public:

@@ -18,22 +18,13 @@ namespace geosketch
 {
 namespace
 {
-std::string trimmed(const std::string& s)
-{
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos)
-    return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
 std::vector<std::string> splitOn(const std::string& s, char c)
 {
   std::vector<std::string> out;
   std::string part;
   std::istringstream in(s);
   while (std::getline(in, part, c))
-    out.push_back(trimmed(part));
+    out.push_back(trimBlanks(part));
   if (!s.empty() && s.back() == c)
     out.push_back("");
   return out;

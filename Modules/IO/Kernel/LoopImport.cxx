@@ -28,15 +28,6 @@ bool exists(const std::string& path)
   return bool(f);
 }
 
-std::string trimmed(const std::string& s)
-{
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos)
-    return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 /// bbox.csv: "origin, x, y, z" and "maximum, x, y, z" (no header).
 void readBox(const std::string& path, Point3& lo, Point3& hi)
 {
@@ -52,7 +43,7 @@ void readBox(const std::string& path, Point3& lo, Point3& hi)
     std::string part;
     std::istringstream fields(line);
     while (std::getline(fields, part, ','))
-      f.push_back(trimmed(part));
+      f.push_back(trimBlanks(part));
     if (f.empty() || f[0].empty())
       continue;
     if (f.size() != 4)
@@ -252,7 +243,7 @@ MapDocument importLoop(const std::string& dir, bool withFaults, std::vector<std:
         const auto comma = line.find(',');
         if (comma == std::string::npos)
           continue;
-        edges.emplace_back(trimmed(line.substr(0, comma)), trimmed(line.substr(comma + 1)));
+        edges.emplace_back(trimBlanks(line.substr(0, comma)), trimBlanks(line.substr(comma + 1)));
       }
       // Stable topological sort: repeatedly move a fault after the one it abuts.
       for (std::size_t pass = 0; pass < names.size(); ++pass)
