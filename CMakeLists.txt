@@ -43,6 +43,7 @@ add_subdirectory(Modules/Core/Kernel)
 add_subdirectory(Modules/Interpretation/Kernel)
 add_subdirectory(Modules/Implicit/Kernel)
 add_subdirectory(Modules/IO/Kernel)
+add_subdirectory(Modules/Meshing/Kernel)
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -55,7 +56,7 @@ if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   vtk_module_find_modules(geosketch_module_files "${CMAKE_SOURCE_DIR}/Modules")
   vtk_module_scan(
     MODULE_FILES ${geosketch_module_files}
-    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit
+    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::Meshing
     PROVIDES_MODULES geosketch_modules
     ENABLE_TESTS OFF)
   vtk_module_build(

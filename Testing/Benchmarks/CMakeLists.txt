@@ -6,3 +6,5 @@ target_link_libraries(BenchHbrbf PRIVATE GeoSketch::ImplicitKernel benchmark::be
 add_executable(BenchModel BenchModel.cxx)
 target_link_libraries(BenchModel PRIVATE GeoSketch::ImplicitKernel GeoSketch::IOKernel VTK::CommonCore benchmark::benchmark)
 target_compile_definitions(BenchModel PRIVATE GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}")
+add_executable(BenchMeshing BenchMeshing.cxx)
+target_link_libraries(BenchMeshing PRIVATE GeoSketch::Meshing VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore benchmark::benchmark)

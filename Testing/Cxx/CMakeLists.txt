@@ -3,6 +3,7 @@ set(geosketch_cxx_tests
   TestContactGraphFilter.cxx
   TestGeologicFieldImplicit.cxx
   TestHBRBFImplicit.cxx
+  TestMarchingTetrahedra.cxx
   TestStrokeSource.cxx)
 # Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).
 set(geosketch_image_tests
@@ -11,7 +12,7 @@ create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
   ${geosketch_cxx_tests} ${geosketch_image_tests})
 add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})
 target_link_libraries(GeoSketchCxxTests PRIVATE
-  GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel VTK::ImagingHybrid
+  GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel GeoSketch::Meshing VTK::ImagingHybrid
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
   VTK::TestingRendering)

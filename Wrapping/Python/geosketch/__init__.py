@@ -10,3 +10,4 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401  (our modules build on i
 from .GeoSketchCore import *  # noqa: F401,F403
 from .GeoSketchInterpretation import *  # noqa: F401,F403
 from .GeoSketchImplicit import *  # noqa: F401,F403
+from .GeoSketchMeshing import *  # noqa: F401,F403

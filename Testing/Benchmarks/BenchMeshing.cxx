@@ -1,0 +1,81 @@
+// vtkMarchingTetrahedra against vtkFlyingEdges3D on the same field: a wavy
+// layered field (a folded bed surface crossing the grid) sampled on
+// 200 x 200 x 72 and 50 x 50 x 18 grids, the resolutions of `build`.
+#include "vtkMarchingTetrahedra.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace
+{
+vtkSmartPointer<vtkImageData> wavyField(int nx, int ny, int nz)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(nx, ny, nz);
+  image->SetSpacing(1000.0 / (nx - 1), 1000.0 / (ny - 1), 400.0 / (nz - 1));
+  image->SetOrigin(0, 0, -400);
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  f->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * nz);
+  vtkIdType n = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+      {
+        const double x = i * 1000.0 / (nx - 1), y = j * 1000.0 / (ny - 1), z = -400 + k * 400.0 / (nz - 1);
+        // Four folded beds: the field's fractional part crosses 0.5 on each.
+        f->SetValue(n++, std::sin((z + 40 * std::sin(x / 150) * std::cos(y / 210)) / 45.0));
+      }
+  image->GetPointData()->SetScalars(f);
+  return image;
+}
+
+void BM_MarchingTetrahedra(benchmark::State& state)
+{
+  vtkSMPTools::Initialize(static_cast<int>(state.range(3)));
+  auto image = wavyField(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  vtkNew<vtkMarchingTetrahedra> filter;
+  filter->SetInputData(image);
+  filter->SetValue(0.0);
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  state.counters["triangles"] = double(filter->GetOutput()->GetNumberOfCells());
+}
+
+void BM_FlyingEdges3D(benchmark::State& state)
+{
+  vtkSMPTools::Initialize(static_cast<int>(state.range(3)));
+  auto image = wavyField(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  vtkNew<vtkFlyingEdges3D> filter;
+  filter->SetInputData(image);
+  filter->SetValue(0, 0.0);
+  filter->ComputeNormalsOff();
+  filter->ComputeGradientsOff();
+  filter->ComputeScalarsOff();
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  state.counters["triangles"] = double(filter->GetOutput()->GetNumberOfCells());
+}
+}
+
+BENCHMARK(BM_MarchingTetrahedra)->Args({ 200, 200, 72, 2 })->Args({ 200, 200, 72, 1 })->Args({ 50, 50, 18, 2 })
+  ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FlyingEdges3D)->Args({ 200, 200, 72, 2 })->Args({ 200, 200, 72, 1 })->Args({ 50, 50, 18, 2 })
+  ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();

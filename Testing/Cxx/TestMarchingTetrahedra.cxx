@@ -1,0 +1,117 @@
+// vtkMarchingTetrahedra in a pipeline: a sampled sphere gives a closed,
+// 2-manifold, consistently oriented surface (no boundary or non-manifold
+// edges; vtkMassProperties finds the sphere's volume), the same surface as
+// vtkFlyingEdges3D within sampling, and normals toward higher values.
+#include "vtkMarchingTetrahedra.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFeatureEdges.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkMassProperties.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSampleFunction.h"
+#include "vtkSphere.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace
+{
+int check(bool ok, const std::string& what)
+{
+  if (!ok)
+    std::cerr << "FAILED: " << what << "\n";
+  return ok ? 0 : 1;
+}
+}
+
+int TestMarchingTetrahedra(int, char*[])
+{
+  int failures = 0;
+  vtkNew<vtkSphere> sphere;
+  sphere->SetRadius(0.8);
+  vtkNew<vtkSampleFunction> sample;
+  sample->SetImplicitFunction(sphere);
+  sample->SetModelBounds(-1, 1, -1, 1, -1, 1);
+  sample->SetSampleDimensions(48, 44, 40);
+  sample->ComputeNormalsOff();
+  vtkNew<vtkMarchingTetrahedra> tets;
+  tets->SetInputConnection(sample->GetOutputPort());
+  tets->SetValue(0.0);
+  tets->ComputeNormalsOn();
+  tets->Update();
+  vtkPolyData* surface = tets->GetOutput();
+  failures += check(surface->GetNumberOfCells() > 1000, "a surface");
+
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputData(surface);
+  edges->BoundaryEdgesOn();
+  edges->NonManifoldEdgesOn();
+  edges->FeatureEdgesOff();
+  edges->ManifoldEdgesOff();
+  edges->Update();
+  failures += check(edges->GetOutput()->GetNumberOfCells() == 0, "closed and 2-manifold");
+
+  // Consistent orientation: vtkPolyDataNormals with consistency on flips nothing.
+  vtkNew<vtkPolyDataNormals> consistent;
+  consistent->SetInputData(surface);
+  consistent->ConsistencyOn();
+  consistent->AutoOrientNormalsOff();
+  consistent->SplittingOff();
+  consistent->ComputeCellNormalsOn();
+  consistent->Update();
+  vtkDataArray* cellNormals = consistent->GetOutput()->GetCellData()->GetNormals();
+  int agree = 0;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    double p[3][3];
+    vtkIdType npts;
+    const vtkIdType* ids;
+    surface->GetCellPoints(c, npts, ids);
+    for (int k = 0; k < 3; ++k)
+      surface->GetPoint(ids[k], p[k]);
+    const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+    const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const double* m = cellNormals->GetTuple3(c);
+    agree += n[0] * m[0] + n[1] * m[1] + n[2] * m[2] > 0;
+  }
+  failures += check(agree == surface->GetNumberOfCells() || agree == 0, "orientation consistent over the surface");
+
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(surface);
+  mass->Update();
+  const double exact = 4.0 / 3.0 * M_PI * 0.8 * 0.8 * 0.8;
+  failures += check(std::abs(mass->GetVolume() - exact) < 0.02 * exact, "the sphere's volume");
+
+  vtkNew<vtkFlyingEdges3D> flying;
+  flying->SetInputConnection(sample->GetOutputPort());
+  flying->SetValue(0, 0.0);
+  flying->Update();
+  vtkNew<vtkMassProperties> flyingMass;
+  flyingMass->SetInputConnection(flying->GetOutputPort());
+  flyingMass->Update();
+  failures += check(std::abs(mass->GetSurfaceArea() - flyingMass->GetSurfaceArea()) < 0.02 * flyingMass->GetSurfaceArea(),
+    "the same area as vtkFlyingEdges3D");
+
+  // vtkSphere grows outward: the normals point away from the centre.
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  failures += check(normals != nullptr, "normals");
+  if (normals)
+  {
+    int outward = 0;
+    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      surface->GetPoint(p, x);
+      const double* n = normals->GetTuple3(p);
+      outward += (x[0] * n[0] + x[1] * n[1] + x[2] * n[2]) / 0.8 > 0.99;
+    }
+    failures += check(outward == surface->GetNumberOfPoints(), "normals along the gradient");
+  }
+  return failures == 0 ? 0 : 1;
+}
