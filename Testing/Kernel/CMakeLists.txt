@@ -18,6 +18,7 @@ add_executable(GeoSketchKernelTests
   TestMarchingTetrahedra.cxx
   TestPeerModels.cxx
   TestPolylineFilters.cxx
+  TestRockSolids.cxx
   TestSegmentPredicates.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE

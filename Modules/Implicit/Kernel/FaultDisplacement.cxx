@@ -76,10 +76,12 @@ double FaultDisplacement::taper(const Point3& x) const
 
 Eigen::Vector3d FaultDisplacement::unitRestoration(const Point3& x) const
 {
-  Eigen::Vector3d g;
-  const double f = Surface.valueAndGradient(x, g);
-  if (!(f > 0.0))
-    return Eigen::Vector3d::Zero();
+  return Surface.value(x) > 0.0 ? hangingWallRestoration(x) : Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d FaultDisplacement::hangingWallRestoration(const Point3& x) const
+{
+  const Eigen::Vector3d g = Surface.gradient(x);
   const double norm = g.norm();
   if (!(norm > 0))
     return Eigen::Vector3d::Zero();
@@ -97,5 +99,12 @@ Point3 FaultDisplacement::restore(const Point3& x) const
   if (!(Throw > 0))
     return x;
   return x + Throw * unitRestoration(x);
+}
+
+Point3 FaultDisplacement::restoreAs(const Point3& x, bool hangingWall) const
+{
+  if (!hangingWall || !(Throw > 0))
+    return x;
+  return x + Throw * hangingWallRestoration(x);
 }
 }

@@ -37,8 +37,15 @@ public:
   /// throw (vertical component +1 for a normal fault), at x; zero on the
   /// footwall.
   Eigen::Vector3d unitRestoration(const Point3& x) const;
+  /// The same as if x were on the hanging wall, whichever side it is on
+  /// (the hanging wall's motion continued across the fault).
+  Eigen::Vector3d hangingWallRestoration(const Point3& x) const;
   /// The pre-fault position of x.
   Point3 restore(const Point3& x) const;
+  /// The pre-fault position of x taken as a point of the given side: the
+  /// geometry of one fault block continued beyond the fault (for meshing
+  /// each block with sharp fault faces).
+  Point3 restoreAs(const Point3& x, bool hangingWall) const;
 
 private:
   Hbrbf Surface;

@@ -423,6 +423,61 @@ Eigen::Vector3d GeologicModel::faultGradient(int structure, const Point3& x) con
   return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
+std::uint64_t GeologicModel::blockOf(const Point3& x) const
+{
+  std::uint64_t mask = 0;
+  Point3 p = x;
+  for (std::size_t f = 0; f < Faults.size() && f < 64; ++f)
+  {
+    if (Faults[f].surface().value(p) > 0)
+      mask |= std::uint64_t(1) << f;
+    p = Faults[f].restore(p);
+  }
+  return mask;
+}
+
+namespace
+{
+bool inBlock(std::uint64_t mask, std::size_t f)
+{
+  return f < 64 && ((mask >> f) & 1);
+}
+}
+
+double GeologicModel::seriesValueInBlock(int s, const Point3& x, std::uint64_t mask) const
+{
+  const SeriesField& series = Series.at(static_cast<std::size_t>(s));
+  Point3 p = x;
+  for (int f : series.faults)
+    p = Faults[static_cast<std::size_t>(f)].restoreAs(p, inBlock(mask, static_cast<std::size_t>(f)));
+  return series.field.value(p);
+}
+
+Eigen::Vector3d GeologicModel::seriesGradientInBlock(int s, const Point3& x, std::uint64_t mask) const
+{
+  const SeriesField& series = Series.at(static_cast<std::size_t>(s));
+  Point3 p = x;
+  for (int f : series.faults)
+    p = Faults[static_cast<std::size_t>(f)].restoreAs(p, inBlock(mask, static_cast<std::size_t>(f)));
+  return series.field.gradient(p);
+}
+
+double GeologicModel::faultValueInBlock(int f, const Point3& x, std::uint64_t mask) const
+{
+  Point3 p = x;
+  for (int g = 0; g < f; ++g)
+    p = Faults[static_cast<std::size_t>(g)].restoreAs(p, inBlock(mask, static_cast<std::size_t>(g)));
+  return Faults.at(static_cast<std::size_t>(f)).surface().value(p);
+}
+
+Eigen::Vector3d GeologicModel::faultGradientInBlock(int f, const Point3& x, std::uint64_t mask) const
+{
+  Point3 p = x;
+  for (int g = 0; g < f; ++g)
+    p = Faults[static_cast<std::size_t>(g)].restoreAs(p, inBlock(mask, static_cast<std::size_t>(g)));
+  return Faults.at(static_cast<std::size_t>(f)).surface().gradient(p);
+}
+
 bool GeologicModel::seriesBuilt(int s) const
 {
   return Series.at(static_cast<std::size_t>(s)).built;

@@ -31,6 +31,7 @@
 #include "MapDocument.h"
 #include "MapInterpretation.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -119,6 +120,25 @@ public:
 
   /// The faults that were built, youngest first, and the structure index of each.
   const std::vector<FaultDisplacement>& faults() const { return Faults; }
+
+  ///@{
+  /// Fault blocks, for meshing each block with sharp fault faces. A block is
+  /// a bit mask over faults() (bit f set: the hanging wall of fault f), the
+  /// side of each fault taken at the point restored through the younger
+  /// ones. `blockOf` gives the block of x; the *InBlock functions evaluate
+  /// as if x lay in block `mask`, continuing each block's geometry across
+  /// its faults (so they are smooth where the real functions jump).
+  std::uint64_t blockOf(const Point3& x) const;
+  double seriesValueInBlock(int s, const Point3& x, std::uint64_t mask) const;
+  Eigen::Vector3d seriesGradientInBlock(int s, const Point3& x, std::uint64_t mask) const;
+  /// Fault f's function (index into faults()) at x restored through the
+  /// younger faults as block `mask` says.
+  double faultValueInBlock(int f, const Point3& x, std::uint64_t mask) const;
+  Eigen::Vector3d faultGradientInBlock(int f, const Point3& x, std::uint64_t mask) const;
+  ///@}
+  /// Whether series s has no parent (its oldest rock has no base).
+  bool seriesIsOldest(int s) const { return Series.at(static_cast<std::size_t>(s)).root; }
+  std::size_t numberOfSeries() const { return Series.size(); }
   const std::vector<int>& faultStructures() const { return FaultStructure; }
   /// The function of the fault given by its structure index (> 0 on the
   /// hanging wall), at x restored through the younger faults; NaN when that

@@ -1,6 +1,6 @@
-# GeoSketch meshing kernel: marching tetrahedra (more follows: rock solids by
-# CSG, cuts, volumes).
+# GeoSketch meshing kernel: marching tetrahedra and rock solids by CSG (more
+# follows: cuts, volumes).
 geosketch_add_kernel(Meshing
-  SOURCES MarchingTetrahedra.cxx
-  HEADERS MarchingTetrahedra.h
-  PUBLIC_LINK GeoSketchCoreKernel)
+  SOURCES MarchingTetrahedra.cxx RockSolids.cxx
+  HEADERS MarchingTetrahedra.h RockSolids.h
+  PUBLIC_LINK GeoSketchCoreKernel GeoSketchImplicitKernel)

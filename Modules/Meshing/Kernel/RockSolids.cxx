@@ -1,0 +1,371 @@
+#include "RockSolids.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace geosketch
+{
+void sequentialFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  body(0, count);
+}
+
+double enclosedVolume(const TriangleMesh& m)
+{
+  double v = 0;
+  for (const auto& t : m.triangles)
+    v += m.points[static_cast<std::size_t>(t[0])].dot(
+           m.points[static_cast<std::size_t>(t[1])].cross(m.points[static_cast<std::size_t>(t[2])])) /
+      6.0;
+  return v;
+}
+
+namespace
+{
+/// One term of a rock's CSG field: sign * (value - offset), where value is a
+/// series function, a fault function or a coordinate.
+struct Term
+{
+  enum Kind
+  {
+    Series,
+    Fault,
+    Coordinate
+  } kind;
+  int index;  // series, fault (into faults()) or axis
+  double sign;
+  double offset;
+};
+
+/// The functions of one block sampled on a sub-grid.
+struct BlockSamples
+{
+  std::uint64_t mask = 0;
+  int lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 }; // node range [lo, hi] of the full grid
+  std::vector<std::vector<double>> series;        // per series (empty when not built)
+  std::vector<std::vector<double>> faults;        // per fault
+};
+
+struct FullGrid
+{
+  Point3 origin;
+  Point3 spacing;
+  int n[3];
+  Point3 node(int i, int j, int k) const
+  {
+    return origin + Point3(i * spacing.x(), j * spacing.y(), k * spacing.z());
+  }
+};
+
+Point3 clampToBox(const Point3& p, const Box3& box)
+{
+  return p.cwiseMax(box.min).cwiseMin(box.max);
+}
+}
+
+std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel)
+{
+  if (options.nx < 2 || options.ny < 2 || options.nz < 2)
+    throw std::invalid_argument("rock solids: the resolution needs at least 2 points along each axis");
+  if (model.faults().size() > 64)
+    throw std::invalid_argument("rock solids: more than 64 faults");
+  const Box3& box = model.box();
+  FullGrid grid;
+  const int res[3] = { options.nx, options.ny, options.nz };
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.spacing(a) = (box.max(a) - box.min(a)) / (res[a] - 1);
+    grid.n[a] = res[a] + 2; // one node outside the box on each side
+  }
+  grid.origin = box.min - grid.spacing;
+  const std::size_t nodes = static_cast<std::size_t>(grid.n[0]) * grid.n[1] * grid.n[2];
+  auto nodeIndex = [&](int i, int j, int k)
+  { return static_cast<std::size_t>(i) + grid.n[0] * (static_cast<std::size_t>(j) + grid.n[1] * static_cast<std::size_t>(k)); };
+
+  // The block of every node (of the nearest point of the box).
+  std::vector<std::uint64_t> mask(nodes, 0);
+  if (!model.faults().empty())
+    parallel(nodes,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t p = b; p < e; ++p)
+        {
+          const int i = static_cast<int>(p % grid.n[0]);
+          const int j = static_cast<int>((p / grid.n[0]) % grid.n[1]);
+          const int k = static_cast<int>(p / (static_cast<std::size_t>(grid.n[0]) * grid.n[1]));
+          mask[p] = model.blockOf(clampToBox(grid.node(i, j, k), box));
+        }
+      });
+  std::map<std::uint64_t, BlockSamples> blocks;
+  for (int k = 0; k < grid.n[2]; ++k)
+    for (int j = 0; j < grid.n[1]; ++j)
+      for (int i = 0; i < grid.n[0]; ++i)
+      {
+        const std::uint64_t m = mask[nodeIndex(i, j, k)];
+        auto [it, fresh] = blocks.try_emplace(m);
+        BlockSamples& b = it->second;
+        const int c[3] = { i, j, k };
+        for (int a = 0; a < 3; ++a)
+        {
+          b.lo[a] = fresh ? c[a] : std::min(b.lo[a], c[a]);
+          b.hi[a] = fresh ? c[a] : std::max(b.hi[a], c[a]);
+        }
+        b.mask = m;
+      }
+
+  // The rocks and their terms (the block's fault sides are added per block).
+  const auto& order = model.seriesByAge();
+  std::vector<int> rank(model.numberOfSeries(), 0);
+  for (std::size_t r = 0; r < order.size(); ++r)
+    rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+  const int rocks = static_cast<int>(model.rockNames().size());
+  std::vector<std::vector<Term>> rockTerms(static_cast<std::size_t>(rocks));
+  std::vector<char> rockBuilt(static_cast<std::size_t>(rocks), 0);
+  for (int r = 0; r < rocks; ++r)
+  {
+    const int s = model.seriesOfRock(r), a = model.ageOfRock(r);
+    if (!model.seriesBuilt(s))
+      continue;
+    rockBuilt[static_cast<std::size_t>(r)] = 1;
+    auto& terms = rockTerms[static_cast<std::size_t>(r)];
+    int count = 0;
+    for (int q = 0; q < rocks; ++q)
+      count += model.seriesOfRock(q) == s;
+    if (a > 0 || !model.seriesIsOldest(s))
+      terms.push_back({ Term::Series, s, 1.0, model.surfaceValue(s, a) });
+    if (a + 1 < count)
+      terms.push_back({ Term::Series, s, -1.0, model.surfaceValue(s, a + 1) });
+    for (std::size_t t = 0; t < model.numberOfSeries(); ++t)
+      if (rank[t] > rank[static_cast<std::size_t>(s)] && model.seriesBuilt(static_cast<int>(t)) &&
+        !model.seriesIsOldest(static_cast<int>(t)))
+        terms.push_back({ Term::Series, static_cast<int>(t), -1.0, model.surfaceValue(static_cast<int>(t), 0) });
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      terms.push_back({ Term::Coordinate, axis, 1.0, box.min(axis) });
+      terms.push_back({ Term::Coordinate, axis, -1.0, box.max(axis) });
+    }
+  }
+
+  std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
+  for (int r = 0; r < rocks; ++r)
+  {
+    solids[static_cast<std::size_t>(r)].rock = r;
+    solids[static_cast<std::size_t>(r)].series = model.seriesOfRock(r);
+  }
+  const double hmin = grid.spacing.minCoeff();
+  const std::size_t faultCount = model.faults().size();
+
+  for (auto& [m, block] : blocks)
+  {
+    // The block's sub-grid, two nodes wider than the nodes that lie in it.
+    int lo[3], hi[3], dims[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::max(0, block.lo[a] - 2);
+      hi[a] = std::min(grid.n[a] - 1, block.hi[a] + 2);
+      dims[a] = hi[a] - lo[a] + 1;
+    }
+    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+      continue;
+    const std::size_t count = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+    auto subPoint = [&](std::size_t p)
+    {
+      const int i = static_cast<int>(p % dims[0]);
+      const int j = static_cast<int>((p / dims[0]) % dims[1]);
+      const int k = static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1]));
+      return grid.node(lo[0] + i, lo[1] + j, lo[2] + k);
+    };
+    block.series.assign(model.numberOfSeries(), {});
+    for (std::size_t s = 0; s < model.numberOfSeries(); ++s)
+    {
+      if (!model.seriesBuilt(static_cast<int>(s)))
+        continue;
+      auto& v = block.series[s];
+      v.resize(count);
+      parallel(count,
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t p = b; p < e; ++p)
+            v[p] = model.seriesValueInBlock(static_cast<int>(s), subPoint(p), m);
+        });
+    }
+    block.faults.assign(faultCount, {});
+    for (std::size_t f = 0; f < faultCount; ++f)
+    {
+      auto& v = block.faults[f];
+      v.resize(count);
+      parallel(count,
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t p = b; p < e; ++p)
+            v[p] = model.faultValueInBlock(static_cast<int>(f), subPoint(p), m);
+        });
+    }
+    GridGeometry sub;
+    sub.origin = grid.node(lo[0], lo[1], lo[2]);
+    sub.spacing = grid.spacing;
+    sub.nx = dims[0], sub.ny = dims[1], sub.nz = dims[2];
+
+    for (int r = 0; r < rocks; ++r)
+    {
+      if (!rockBuilt[static_cast<std::size_t>(r)])
+        continue;
+      std::vector<Term> terms = rockTerms[static_cast<std::size_t>(r)];
+      for (std::size_t f = 0; f < faultCount; ++f)
+        terms.push_back({ Term::Fault, static_cast<int>(f), ((m >> f) & 1) ? 1.0 : -1.0, 0.0 });
+      // The CSG field at the nodes.
+      std::vector<double> phi(count);
+      parallel(count,
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t p = b; p < e; ++p)
+          {
+            const Point3 x = subPoint(p);
+            double v = std::numeric_limits<double>::infinity();
+            for (const Term& t : terms)
+            {
+              const double value = t.kind == Term::Series ? block.series[static_cast<std::size_t>(t.index)][p]
+                : t.kind == Term::Fault                    ? block.faults[static_cast<std::size_t>(t.index)][p]
+                                                           : x(t.index);
+              v = std::min(v, t.sign * (value - t.offset));
+            }
+            phi[p] = v;
+          }
+        });
+      if (*std::max_element(phi.begin(), phi.end()) < 0)
+        continue; // the rock is not in this block
+      const int layers = sub.nz - 1;
+      std::vector<SlabSurface> slabs(static_cast<std::size_t>(layers));
+      parallel(static_cast<std::size_t>(layers),
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t k = b; k < e; ++k)
+            slabs[k] = extractSlab(sub, phi.data(), 0.0, static_cast<int>(k), static_cast<int>(k) + 1);
+        });
+      TriangleMesh piece = mergeSlabs(slabs);
+      if (piece.triangles.empty())
+        continue;
+
+      if (options.snap)
+      {
+        // Exact term values and gradients at a point.
+        auto evaluate = [&](const Term& t, const Point3& x, Eigen::Vector3d& g)
+        {
+          double value;
+          if (t.kind == Term::Series)
+          {
+            value = model.seriesValueInBlock(t.index, x, m);
+            g = model.seriesGradientInBlock(t.index, x, m);
+          }
+          else if (t.kind == Term::Fault)
+          {
+            value = model.faultValueInBlock(t.index, x, m);
+            g = model.faultGradientInBlock(t.index, x, m);
+          }
+          else
+          {
+            value = x(t.index);
+            g = Eigen::Vector3d::Unit(t.index);
+          }
+          g *= t.sign;
+          return t.sign * (value - t.offset);
+        };
+        // Trilinear interpolation of a sampled function at x.
+        auto interpolate = [&](const std::vector<double>& v, const Point3& x)
+        {
+          int c[3];
+          double w[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            const double u = (x(a) - sub.origin(a)) / sub.spacing(a);
+            c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, dims[a] - 2);
+            w[a] = std::clamp(u - c[a], 0.0, 1.0);
+          }
+          double out = 0;
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+            const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
+            out += weight *
+              v[static_cast<std::size_t>(c[0] + d[0]) +
+                dims[0] * (static_cast<std::size_t>(c[1] + d[1]) + dims[1] * static_cast<std::size_t>(c[2] + d[2]))];
+          }
+          return out;
+        };
+        parallel(piece.points.size(),
+          [&](std::size_t b, std::size_t e)
+          {
+            for (std::size_t p = b; p < e; ++p)
+            {
+              Point3& x = piece.points[p];
+              // The terms near zero here, from the samples.
+              std::vector<std::pair<double, std::size_t>> near;
+              for (std::size_t q = 0; q < terms.size(); ++q)
+              {
+                const Term& t = terms[q];
+                const double value = t.kind == Term::Series ? interpolate(block.series[static_cast<std::size_t>(t.index)], x)
+                  : t.kind == Term::Fault                    ? interpolate(block.faults[static_cast<std::size_t>(t.index)], x)
+                                                             : x(t.index);
+                const double d = std::abs(t.sign * (value - t.offset));
+                if (d < hmin)
+                  near.emplace_back(d, q);
+              }
+              if (near.size() < 2)
+                continue;
+              std::sort(near.begin(), near.end());
+              if (near.size() > 3)
+                near.resize(3);
+              // Gauss-Newton onto the intersection of the active terms.
+              Point3 y = x;
+              bool ok = true;
+              for (int iteration = 0; iteration < 4 && ok; ++iteration)
+              {
+                Eigen::Matrix<double, Eigen::Dynamic, 3> J(near.size(), 3);
+                Eigen::VectorXd r(near.size());
+                for (std::size_t a = 0; a < near.size(); ++a)
+                {
+                  Eigen::Vector3d g;
+                  r(static_cast<Eigen::Index>(a)) = evaluate(terms[near[a].second], y, g);
+                  J.row(static_cast<Eigen::Index>(a)) = g.transpose();
+                }
+                const Eigen::MatrixXd JJ = J * J.transpose();
+                const Eigen::FullPivLU<Eigen::MatrixXd> lu(JJ);
+                if (lu.rank() < static_cast<Eigen::Index>(near.size()))
+                {
+                  ok = false;
+                  break;
+                }
+                y -= J.transpose() * lu.solve(r);
+              }
+              if (ok && y.allFinite() && (y - x).norm() < 2.0 * grid.spacing.maxCoeff())
+                x = y;
+            }
+          });
+      }
+      // Marching tetrahedra orient toward higher values, into the rock: turn
+      // the triangles outward.
+      for (auto& t : piece.triangles)
+        std::swap(t[1], t[2]);
+      TriangleMesh& mesh = solids[static_cast<std::size_t>(r)].mesh;
+      const std::int64_t offset = static_cast<std::int64_t>(mesh.points.size());
+      mesh.points.insert(mesh.points.end(), piece.points.begin(), piece.points.end());
+      for (const auto& t : piece.triangles)
+        mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+    }
+  }
+  std::vector<RockSolid> out;
+  for (auto& s : solids)
+    if (!s.mesh.triangles.empty())
+    {
+      s.volume = enclosedVolume(s.mesh);
+      out.push_back(std::move(s));
+    }
+  return out;
+}
+}

@@ -1,0 +1,103 @@
+// Rock solids: every rock a closed, 2-manifold, outward surface; the volumes
+// tile the model box; a planar dip gives the analytic volumes; CSG edges are
+// sharp (vertices on the crease of the contact and the map surface); faults
+// give closed blocks.
+#include "MapDocumentIO.h"
+#include "ModelProbes.h"
+#include "RockSolids.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace geosketch;
+using namespace geosketch::testing;
+
+namespace
+{
+void expectClosedAndOriented(const TriangleMesh& m, const std::string& what)
+{
+  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
+  for (const auto& t : m.triangles)
+    for (int e = 0; e < 3; ++e)
+      ++directed[{ t[e], t[(e + 1) % 3] }];
+  int bad = 0;
+  for (const auto& [edge, count] : directed)
+    bad += count != 1 || directed.count({ edge.second, edge.first }) != 1;
+  EXPECT_EQ(bad, 0) << what << ": edges not shared by exactly two oppositely oriented triangles";
+}
+
+double boxVolume(const GeologicModel& model)
+{
+  const Point3 d = model.box().max - model.box().min;
+  return d.x() * d.y() * d.z();
+}
+}
+
+TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
+{
+  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
+    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
+    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  RockSolidsOptions options;
+  options.nx = 41, options.ny = 11, options.nz = 17;
+  const auto solids = rockSolids(m.model, options);
+  ASSERT_EQ(solids.size(), 2u);
+  double total = 0;
+  for (const auto& s : solids)
+  {
+    expectClosedAndOriented(s.mesh, m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
+    EXPECT_GT(s.volume, 0);
+    total += s.volume;
+  }
+  EXPECT_NEAR(total, boxVolume(m.model), 0.005 * boxVolume(m.model));
+  // B: above the plane z = -(x - 500) tan 30 inside the box.
+  const double b = std::tan(M_PI / 6) * 500 * 500 / 2 * 1000;
+  const auto& B = solids[1].rock == m.model.rockIndex("B") ? solids[1] : solids[0];
+  EXPECT_NEAR(B.volume, b, 0.002 * boxVolume(m.model));
+  // The crease where the contact meets the map surface is sharp: some
+  // vertices lie on both (x = 500, z = 0) to well below the grid spacing.
+  int onCrease = 0;
+  for (const auto& p : B.mesh.points)
+    onCrease += std::abs(p.z()) < 1e-6 && std::abs(p.x() - 500) < 1e-3;
+  EXPECT_GE(onCrease, 5);
+}
+
+TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
+{
+  for (const char* file : { "fig10-normal-fault.json", "fig11-unconformity-step3.json", "fig14-complex.json" })
+  {
+    const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
+    // The default resolution of `build` (100 x 100 x 36): the thinnest layers
+    // (25 m) span two grid layers; wedges thinner than that are lost.
+    const RockSolidsOptions options;
+    const auto solids = rockSolids(m.model, options);
+    EXPECT_EQ(solids.size(), m.model.rockNames().size()) << file;
+    double total = 0;
+    for (const auto& s : solids)
+    {
+      expectClosedAndOriented(s.mesh, std::string(file) + " " + m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
+      total += s.volume;
+    }
+    EXPECT_NEAR(total, boxVolume(m.model), 0.005 * boxVolume(m.model)) << file;
+    // Each rock's volume against a count of rockAt at cell centres.
+    std::vector<double> count(m.model.rockNames().size(), 0.0);
+    const int n = 40;
+    const Point3 d = m.model.box().max - m.model.box().min;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+        {
+          const Point3 p = m.model.box().min + Point3((i + 0.5) * d.x() / n, (j + 0.5) * d.y() / n, (k + 0.5) * d.z() / n);
+          const int r = m.model.rockAt(p);
+          if (r >= 0)
+            count[static_cast<std::size_t>(r)] += boxVolume(m.model) / (n * n * n);
+        }
+    for (const auto& s : solids)
+      EXPECT_NEAR(s.volume, count[static_cast<std::size_t>(s.rock)], 0.02 * boxVolume(m.model))
+        << file << " " << m.model.rockNames()[static_cast<std::size_t>(s.rock)];
+  }
+}
