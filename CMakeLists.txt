@@ -42,8 +42,8 @@ include(CMake/GeoSketchKernel.cmake)
 add_subdirectory(Modules/Core/Kernel)
 add_subdirectory(Modules/Interpretation/Kernel)
 add_subdirectory(Modules/Implicit/Kernel)
-add_subdirectory(Modules/IO/Kernel)
 add_subdirectory(Modules/Meshing/Kernel)
+add_subdirectory(Modules/IO/Kernel)
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS

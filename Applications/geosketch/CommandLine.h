@@ -30,4 +30,5 @@ void printWarnings(const std::vector<std::string>& warnings);
 void addInterpretCommand(CLI::App& app, std::function<int()>& run);
 void addQueryCommand(CLI::App& app, std::function<int()>& run);
 void addImportCommand(CLI::App& app, std::function<int()>& run);
+void addBuildCommand(CLI::App& app, std::function<int()>& run);
 }

@@ -15,6 +15,7 @@ int main(int argc, char** argv)
   std::function<int()> run;
   addInterpretCommand(app, run);
   addQueryCommand(app, run);
+  addBuildCommand(app, run);
   addImportCommand(app, run);
   try
   {

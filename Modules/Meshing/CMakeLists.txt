@@ -1,5 +1,6 @@
 set(classes
-  vtkMarchingTetrahedra)
+  vtkMarchingTetrahedra
+  vtkSeriesCSG)
 vtk_module_add_module(GeoSketch::Meshing
   CLASSES ${classes})
 vtk_module_link(GeoSketch::Meshing PRIVATE GeoSketch::MeshingKernel)

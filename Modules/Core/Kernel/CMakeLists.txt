@@ -2,9 +2,9 @@
 geosketch_add_kernel(Core
   SOURCES
     DocumentError.cxx Geometry2.cxx JsonFields.cxx Lithology.cxx MapDocument.cxx
-    MapDocumentIO.cxx PolylineFilters.cxx SectionDocument.cxx SegmentPredicates.cxx TextFile.cxx
+    MapDocumentIO.cxx PolylineFilters.cxx SectionDocument.cxx RockColors.cxx SegmentPredicates.cxx TextFile.cxx
   HEADERS
     DocumentError.h Geometry2.h JsonFields.h Lithology.h MapDocument.h MapDocumentIO.h
-    PolylineFilters.h SectionDocument.h SegmentPredicates.h TextFile.h
+    PolylineFilters.h SectionDocument.h RockColors.h SegmentPredicates.h TextFile.h
   PUBLIC_LINK Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_LINK CGAL::CGAL)

@@ -254,29 +254,13 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
 
       if (options.snap)
       {
-        // Exact term values and gradients at a point.
-        auto evaluate = [&](const Term& t, const Point3& x, Eigen::Vector3d& g)
-        {
-          double value;
-          if (t.kind == Term::Series)
-          {
-            value = model.seriesValueInBlock(t.index, x, m);
-            g = model.seriesGradientInBlock(t.index, x, m);
-          }
-          else if (t.kind == Term::Fault)
-          {
-            value = model.faultValueInBlock(t.index, x, m);
-            g = model.faultGradientInBlock(t.index, x, m);
-          }
-          else
-          {
-            value = x(t.index);
-            g = Eigen::Vector3d::Unit(t.index);
-          }
-          g *= t.sign;
-          return t.sign * (value - t.offset);
-        };
-        // Trilinear interpolation of a sampled function at x.
+        // Sharp CSG edges by splitting at creases: every vertex takes the
+        // term that is smallest there (the surface it lies on); an edge
+        // between vertices on different terms crosses their crease, so it
+        // is split at the point where the two terms are equal, projected
+        // onto the crease (both zero) with the exact functions; triangles
+        // are re-triangulated around their split edges. Split edges are
+        // shared by both their triangles, so the surface stays closed.
         auto interpolate = [&](const std::vector<double>& v, const Point3& x)
         {
           int c[3];
@@ -298,55 +282,166 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           }
           return out;
         };
-        parallel(piece.points.size(),
+        auto sampled = [&](const Term& t, const Point3& x)
+        {
+          const double value = t.kind == Term::Series ? interpolate(block.series[static_cast<std::size_t>(t.index)], x)
+            : t.kind == Term::Fault                    ? interpolate(block.faults[static_cast<std::size_t>(t.index)], x)
+                                                       : x(t.index);
+          return t.sign * (value - t.offset);
+        };
+        auto exact = [&](const Term& t, const Point3& x, Eigen::Vector3d& g)
+        {
+          double value;
+          if (t.kind == Term::Series)
+          {
+            value = model.seriesValueInBlock(t.index, x, m);
+            g = model.seriesGradientInBlock(t.index, x, m);
+          }
+          else if (t.kind == Term::Fault)
+          {
+            value = model.faultValueInBlock(t.index, x, m);
+            g = model.faultGradientInBlock(t.index, x, m);
+          }
+          else
+          {
+            value = x(t.index);
+            g = Eigen::Vector3d::Unit(t.index);
+          }
+          g *= t.sign;
+          return t.sign * (value - t.offset);
+        };
+        const std::size_t original = piece.points.size();
+        std::vector<int> on(original, 0);
+        parallel(original,
           [&](std::size_t b, std::size_t e)
           {
-            for (std::size_t p = b; p < e; ++p)
+            for (std::size_t v = b; v < e; ++v)
             {
-              Point3& x = piece.points[p];
-              // The terms near zero here, from the samples.
-              std::vector<std::pair<double, std::size_t>> near;
+              double best = std::numeric_limits<double>::infinity();
               for (std::size_t q = 0; q < terms.size(); ++q)
               {
-                const Term& t = terms[q];
-                const double value = t.kind == Term::Series ? interpolate(block.series[static_cast<std::size_t>(t.index)], x)
-                  : t.kind == Term::Fault                    ? interpolate(block.faults[static_cast<std::size_t>(t.index)], x)
-                                                             : x(t.index);
-                const double d = std::abs(t.sign * (value - t.offset));
-                if (d < hmin)
-                  near.emplace_back(d, q);
+                const double d = sampled(terms[q], piece.points[v]);
+                if (d < best)
+                  best = d, on[v] = static_cast<int>(q);
               }
-              if (near.size() < 2)
-                continue;
-              std::sort(near.begin(), near.end());
-              if (near.size() > 3)
-                near.resize(3);
-              // Gauss-Newton onto the intersection of the active terms.
-              Point3 y = x;
-              bool ok = true;
-              for (int iteration = 0; iteration < 4 && ok; ++iteration)
-              {
-                Eigen::Matrix<double, Eigen::Dynamic, 3> J(near.size(), 3);
-                Eigen::VectorXd r(near.size());
-                for (std::size_t a = 0; a < near.size(); ++a)
-                {
-                  Eigen::Vector3d g;
-                  r(static_cast<Eigen::Index>(a)) = evaluate(terms[near[a].second], y, g);
-                  J.row(static_cast<Eigen::Index>(a)) = g.transpose();
-                }
-                const Eigen::MatrixXd JJ = J * J.transpose();
-                const Eigen::FullPivLU<Eigen::MatrixXd> lu(JJ);
-                if (lu.rank() < static_cast<Eigen::Index>(near.size()))
-                {
-                  ok = false;
-                  break;
-                }
-                y -= J.transpose() * lu.solve(r);
-              }
-              if (ok && y.allFinite() && (y - x).norm() < 2.0 * grid.spacing.maxCoeff())
-                x = y;
             }
           });
+        std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> split;
+        std::vector<Point3> fallback; // each split point on its edge, unprojected
+        auto crossingPoint = [&](std::int64_t a, std::int64_t b)
+        {
+          const Term& A = terms[static_cast<std::size_t>(on[static_cast<std::size_t>(a)])];
+          const Term& B = terms[static_cast<std::size_t>(on[static_cast<std::size_t>(b)])];
+          const Point3 pa = piece.points[static_cast<std::size_t>(a)], pb = piece.points[static_cast<std::size_t>(b)];
+          const double da = sampled(A, pa) - sampled(B, pa), db = sampled(A, pb) - sampled(B, pb);
+          double s = da != db ? da / (da - db) : 0.5;
+          s = std::clamp(s, 0.05, 0.95);
+          const Point3 q = pa + s * (pb - pa);
+          fallback.push_back(q);
+          // Onto the crease: both terms zero (minimum-norm Gauss-Newton steps).
+          Point3 y = q;
+          for (int iteration = 0; iteration < 4; ++iteration)
+          {
+            Eigen::Matrix<double, 2, 3> J;
+            Eigen::Vector2d r;
+            Eigen::Vector3d g;
+            r(0) = exact(A, y, g);
+            J.row(0) = g.transpose();
+            r(1) = exact(B, y, g);
+            J.row(1) = g.transpose();
+            const Eigen::Matrix2d JJ = J * J.transpose();
+            if (!(std::abs(JJ.determinant()) > 1e-12 * JJ.squaredNorm()))
+              return q; // parallel surfaces: no crease to find
+            y -= J.transpose() * JJ.inverse() * r;
+          }
+          return y.allFinite() && (y - q).norm() <= 0.5 * (pb - pa).norm() ? y : q;
+        };
+        auto splitVertex = [&](std::int64_t a, std::int64_t b) -> std::int64_t
+        {
+          if (on[static_cast<std::size_t>(a)] == on[static_cast<std::size_t>(b)])
+            return -1;
+          const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+          auto it = split.find(key);
+          if (it != split.end())
+            return it->second;
+          const std::int64_t id = static_cast<std::int64_t>(piece.points.size());
+          piece.points.push_back(crossingPoint(key.first, key.second));
+          split.emplace(key, id);
+          return id;
+        };
+        std::vector<std::array<std::int64_t, 3>> triangles;
+        std::vector<Eigen::Vector3d> parentNormal; // of the triangle each one comes from
+        triangles.reserve(piece.triangles.size() * 2);
+        for (const auto& t : piece.triangles)
+        {
+          const Eigen::Vector3d normal = (piece.points[static_cast<std::size_t>(t[1])] - piece.points[static_cast<std::size_t>(t[0])])
+                                           .cross(piece.points[static_cast<std::size_t>(t[2])] - piece.points[static_cast<std::size_t>(t[0])]);
+          const std::size_t before = triangles.size();
+          const std::int64_t m01 = splitVertex(t[0], t[1]), m12 = splitVertex(t[1], t[2]), m20 = splitVertex(t[2], t[0]);
+          const int splits = (m01 >= 0) + (m12 >= 0) + (m20 >= 0);
+          if (splits == 0)
+            triangles.push_back(t);
+          else if (splits == 3)
+          {
+            triangles.push_back({ t[0], m01, m20 });
+            triangles.push_back({ m01, t[1], m12 });
+            triangles.push_back({ m20, m12, t[2] });
+            triangles.push_back({ m01, m12, m20 });
+          }
+          else
+          {
+          // The polygon with its split points, fanned from the first split point.
+          std::vector<std::int64_t> polygon;
+          int first = -1;
+          const std::int64_t mids[3] = { m01, m12, m20 };
+          for (int k = 0; k < 3; ++k)
+          {
+            polygon.push_back(t[static_cast<std::size_t>(k)]);
+            if (mids[k] >= 0)
+            {
+              if (first < 0)
+                first = static_cast<int>(polygon.size());
+              polygon.push_back(mids[k]);
+            }
+          }
+          const int n = static_cast<int>(polygon.size());
+          for (int k = 1; k + 1 < n; ++k)
+            triangles.push_back({ polygon[static_cast<std::size_t>(first)],
+              polygon[static_cast<std::size_t>((first + k) % n)], polygon[static_cast<std::size_t>((first + k + 1) % n)] });
+          }
+          parentNormal.resize(triangles.size(), normal);
+          (void)before;
+        }
+        // A projected split point may land on another one or fold a
+        // triangle where a crease passes near a vertex: put the split points
+        // of such triangles back on their edges (where nothing degenerates).
+        for (int pass = 0; pass < 4; ++pass)
+        {
+          bool changed = false;
+          for (std::size_t k = 0; k < triangles.size(); ++k)
+          {
+            const auto& t = triangles[k];
+            const Point3 &a = piece.points[static_cast<std::size_t>(t[0])], &b = piece.points[static_cast<std::size_t>(t[1])],
+                         &c = piece.points[static_cast<std::size_t>(t[2])];
+            const Eigen::Vector3d n = (b - a).cross(c - a);
+            const Eigen::Vector3d reference = parentNormal[k];
+            if (0.5 * n.norm() >= 1e-6 * hmin * hmin && n.dot(reference) > 0)
+              continue;
+            for (auto v : t)
+              if (static_cast<std::size_t>(v) >= original)
+              {
+                const Point3& back = fallback[static_cast<std::size_t>(v) - original];
+                if (piece.points[static_cast<std::size_t>(v)] != back)
+                {
+                  piece.points[static_cast<std::size_t>(v)] = back;
+                  changed = true;
+                }
+              }
+          }
+          if (!changed)
+            break;
+        }
+        piece.triangles = std::move(triangles);
       }
       // Marching tetrahedra orient toward higher values, into the rock: turn
       // the triangles outward.

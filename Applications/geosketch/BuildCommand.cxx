@@ -1,0 +1,182 @@
+// `geosketch build MAP.json -o MODEL.vtm|MODEL.ts|MODEL.obj [--resolution NXxNYxNZ]`
+// (cli.md): the rock solids of the map's geologic model, written to a
+// temporary name and renamed.
+#include "CommandLine.h"
+#include "MapModel.h"
+#include "Progress.h"
+
+#include "DocumentError.h"
+#include "RockColors.h"
+#include "SurfaceFiles.h"
+#include "TextFile.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSeriesCSG.h"
+#include "vtkXMLMultiBlockDataWriter.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <regex>
+#include <unistd.h>
+
+namespace geosketch::cli
+{
+namespace
+{
+std::array<int, 3> parseResolution(const std::string& text)
+{
+  static const std::regex form("^([0-9]+)x([0-9]+)x([0-9]+)$");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw DocumentError("--resolution", "", "expected NXxNYxNZ (for example 100x100x36), found \"" + text + "\"");
+  std::array<int, 3> r{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const long v = std::stol(m[static_cast<std::size_t>(a + 1)].str());
+    if (v < 2 || v > 2000)
+      throw DocumentError("--resolution", "", "each of NX, NY and NZ must lie in [2, 2000], found \"" + text + "\"");
+    r[static_cast<std::size_t>(a)] = static_cast<int>(v);
+  }
+  return r;
+}
+
+std::string extensionOf(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return "";
+  return path.substr(dot);
+}
+
+/// The solids of a vtkSeriesCSG output as kernel meshes with names.
+std::vector<TriangleMesh> meshesOf(vtkMultiBlockDataSet* blocks, std::vector<std::string>& names)
+{
+  std::vector<TriangleMesh> meshes;
+  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    auto* surface = vtkPolyData::SafeDownCast(blocks->GetBlock(b));
+    if (!surface)
+      continue;
+    names.push_back(blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
+    TriangleMesh mesh;
+    mesh.points.resize(static_cast<std::size_t>(surface->GetNumberOfPoints()));
+    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+      surface->GetPoint(p, mesh.points[static_cast<std::size_t>(p)].data());
+    vtkCellArray* polys = surface->GetPolys();
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+      if (n == 3)
+        mesh.triangles.push_back({ ids[0], ids[1], ids[2] });
+    meshes.push_back(std::move(mesh));
+  }
+  return meshes;
+}
+
+/// A VTK XML multiblock (OUT.vtm and its folder OUT/) written into a
+/// temporary folder beside it and moved into place.
+void writeMultiBlock(vtkMultiBlockDataSet* blocks, const std::string& path)
+{
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string stem = target.stem().string();
+  const fs::path temporary = folder / (".geosketch-" + stem + "-" + std::to_string(getpid()));
+  std::error_code ec;
+  fs::remove_all(temporary, ec);
+  fs::create_directories(temporary);
+  vtkNew<vtkXMLMultiBlockDataWriter> writer;
+  writer->SetInputData(blocks);
+  writer->SetFileName((temporary / target.filename()).string().c_str());
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  const int ok = writer->Write();
+  if (!ok || writer->GetErrorCode() != 0)
+  {
+    fs::remove_all(temporary, ec);
+    throw std::runtime_error(path + ": cannot be written");
+  }
+  // The pieces' folder first, then the file that refers to it.
+  const fs::path pieces = folder / stem;
+  if (fs::exists(temporary / stem))
+  {
+    fs::remove_all(pieces, ec);
+    fs::rename(temporary / stem, pieces);
+  }
+  fs::rename(temporary / target.filename(), target);
+  fs::remove_all(temporary, ec);
+}
+}
+
+void addBuildCommand(CLI::App& app, std::function<int()>& run)
+{
+  struct Options
+  {
+    std::string map, output, resolution = "100x100x36";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("build",
+    "Build the rock solids of a map: one closed surface per rock, capped at the model box, written as "
+    ".vtm (VTK XML multiblock, cell data rock and series), .ts (GOCAD TSurf, one TSURF per rock) or "
+    ".obj (one object per rock).");
+  cmd->add_option("MAP.json", o->map, "a geosketch-map/1 document")->required();
+  cmd->add_option("-o,--output", o->output, "MODEL.vtm, MODEL.ts or MODEL.obj")->required();
+  cmd->add_option("--resolution", o->resolution, "grid points across the model box, NXxNYxNZ (default 100x100x36)");
+  cmd->callback(
+    [o, &run]()
+    {
+      run = [o]()
+      {
+        const std::string ext = extensionOf(o->output);
+        if (ext != ".vtm" && ext != ".ts" && ext != ".obj")
+          throw DocumentError(o->output, "", "the output must end in .vtm, .ts or .obj");
+        const std::array<int, 3> resolution = parseResolution(o->resolution);
+        MapModel m = loadMapModel(o->map);
+        if (!m.anythingBuilt())
+        {
+          std::cerr << "error: " << o->map << ": no series of the map could be modelled\n";
+          return NothingBuilt;
+        }
+        std::vector<int> ids;
+        for (const auto& s : m.interpretation.series)
+          ids.push_back(s.id);
+        vtkNew<vtkSeriesCSG> csg;
+        csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
+        csg->SetResolution(resolution[0], resolution[1], resolution[2]);
+        Progress progress("meshing " + o->map);
+        vtkNew<vtkCallbackCommand> onProgress;
+        onProgress->SetClientData(&progress);
+        onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
+          { static_cast<Progress*>(client)->update(static_cast<vtkAlgorithm*>(caller)->GetProgress()); });
+        csg->AddObserver(vtkCommand::ProgressEvent, onProgress);
+        csg->Update();
+        progress.finish();
+        if (*csg->GetLastError())
+          throw std::runtime_error(csg->GetLastError());
+        vtkMultiBlockDataSet* blocks = csg->GetOutput();
+        if (ext == ".vtm")
+          writeMultiBlock(blocks, o->output);
+        else
+        {
+          std::vector<std::string> names;
+          const std::vector<TriangleMesh> meshes = meshesOf(blocks, names);
+          std::vector<NamedSurface> surfaces;
+          for (std::size_t k = 0; k < meshes.size(); ++k)
+            surfaces.push_back({ names[k], rockColor(m.document, names[k], m.model.rockIndex(names[k])), &meshes[k] });
+          writeTextFileAtomically(o->output, ext == ".obj" ? formatObj(surfaces) : formatTSurf(surfaces));
+        }
+        return Done;
+      };
+    });
+}
+}

@@ -1,0 +1,27 @@
+// Closed rock surfaces as text files other tools read (cli.md `build`):
+// - Wavefront OBJ: one object ("o NAME") per rock, vertices numbered across
+//   the file, triangles as "f a b c";
+// - GOCAD TSurf: one `GOCAD TSurf 1` object per rock (HEADER with name and
+//   solid colour, a coordinate system with Z up in the map's units, TFACE
+//   with VRTX and TRGL records), as Petrel, SKUA-GOCAD and GemPy users load.
+// Numbers are written with 17 significant digits (round-trip exact).
+#pragma once
+
+#include "MarchingTetrahedra.h"
+#include "RockColors.h"
+
+#include <string>
+#include <vector>
+
+namespace geosketch
+{
+struct NamedSurface
+{
+  std::string name;
+  Rgb color{ 0.7, 0.7, 0.7 };
+  const TriangleMesh* mesh = nullptr;
+};
+
+std::string formatObj(const std::vector<NamedSurface>& surfaces);
+std::string formatTSurf(const std::vector<NamedSurface>& surfaces);
+}

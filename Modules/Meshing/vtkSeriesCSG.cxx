@@ -1,0 +1,139 @@
+#include "vtkSeriesCSG.h"
+
+#include "GeologicModel.h"
+#include "MapDocumentIO.h"
+#include "MapInterpretation.h"
+#include "RockSolids.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+
+vtkStandardNewMacro(vtkSeriesCSG);
+
+vtkSeriesCSG::vtkSeriesCSG()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkSeriesCSG::~vtkSeriesCSG() = default;
+
+void vtkSeriesCSG::SetModel(std::shared_ptr<const geosketch::GeologicModel> model, std::vector<int> seriesIds)
+{
+  this->Model = std::move(model);
+  this->SeriesIds = std::move(seriesIds);
+  this->Modified();
+}
+
+int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
+  this->LastError.clear();
+  try
+  {
+    std::shared_ptr<const geosketch::GeologicModel> built = this->Model;
+    std::vector<int> ids = this->SeriesIds;
+    if (!built)
+    {
+      const geosketch::MapDocument doc = geosketch::readMapDocument(this->FileName);
+      const geosketch::MapInterpretation in = geosketch::interpretMap(doc);
+      this->UpdateProgress(0.05);
+      geosketch::GeologicModelReport report;
+      built = std::make_shared<geosketch::GeologicModel>(geosketch::GeologicModel::build(doc, in, &report));
+      bool any = false;
+      for (const auto& s : report.series)
+        any = any || s.built;
+      if (!any)
+        throw std::runtime_error(this->FileName + ": no series of the map could be modelled");
+      ids.clear();
+      for (const auto& s : in.series)
+        ids.push_back(s.id);
+    }
+    const geosketch::GeologicModel& model = *built;
+    this->UpdateProgress(0.2);
+    geosketch::RockSolidsOptions options;
+    options.nx = this->Resolution[0];
+    options.ny = this->Resolution[1];
+    options.nz = this->Resolution[2];
+    options.snap = this->Snap;
+    const geosketch::ParallelFor parallel =
+      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType b, vtkIdType e)
+        { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
+    };
+    const auto solids = geosketch::rockSolids(model, options, parallel);
+    this->UpdateProgress(0.9);
+
+    output->SetNumberOfBlocks(static_cast<unsigned int>(solids.size()));
+    for (std::size_t b = 0; b < solids.size(); ++b)
+    {
+      const auto& solid = solids[b];
+      const std::string& name = model.rockNames()[static_cast<std::size_t>(solid.rock)];
+      vtkNew<vtkPolyData> surface;
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      points->SetNumberOfPoints(static_cast<vtkIdType>(solid.mesh.points.size()));
+      for (std::size_t p = 0; p < solid.mesh.points.size(); ++p)
+        points->SetPoint(static_cast<vtkIdType>(p), solid.mesh.points[p].data());
+      vtkNew<vtkCellArray> triangles;
+      const vtkIdType n = static_cast<vtkIdType>(solid.mesh.triangles.size());
+      triangles->AllocateExact(n, 3 * n);
+      for (const auto& t : solid.mesh.triangles)
+      {
+        const vtkIdType ids[3] = { t[0], t[1], t[2] };
+        triangles->InsertNextCell(3, ids);
+      }
+      surface->SetPoints(points);
+      surface->SetPolys(triangles);
+      vtkNew<vtkStringArray> rock;
+      rock->SetName("rock");
+      rock->SetNumberOfValues(n);
+      vtkNew<vtkIntArray> series;
+      series->SetName("series");
+      series->SetNumberOfValues(n);
+      const int id = static_cast<std::size_t>(solid.series) < ids.size() ? ids[static_cast<std::size_t>(solid.series)] : solid.series;
+      for (vtkIdType c = 0; c < n; ++c)
+      {
+        rock->SetValue(c, name);
+        series->SetValue(c, id);
+      }
+      surface->GetCellData()->AddArray(rock);
+      surface->GetCellData()->AddArray(series);
+      vtkNew<vtkDoubleArray> volume;
+      volume->SetName("Volume");
+      volume->InsertNextValue(solid.volume);
+      surface->GetFieldData()->AddArray(volume);
+      output->SetBlock(static_cast<unsigned int>(b), surface);
+      output->GetMetaData(static_cast<unsigned int>(b))->Set(vtkCompositeDataSet::NAME(), name.c_str());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->LastError = e.what();
+    vtkErrorMacro(<< this->LastError);
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSeriesCSG::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "Resolution: " << this->Resolution[0] << " " << this->Resolution[1] << " " << this->Resolution[2]
+     << "\n";
+  os << indent << "Snap: " << (this->Snap ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,91 @@
+/**
+ * @class   vtkSeriesCSG
+ * @brief   closed solids of the rocks of a map's geologic model
+ *
+ * A source: reads a geosketch-map/1 document (SetFileName), interprets it,
+ * builds its geologic model and meshes every rock as a closed, outward
+ * oriented triangle surface capped at the model box (the CSG of the
+ * map-sketch paper along the series tree, per fault block, see
+ * Modules/Meshing/Kernel/RockSolids.h). The output is a vtkMultiBlockDataSet
+ * with one vtkPolyData block per rock that the sampling finds, in the
+ * model's rock order (series by series, oldest first), each block named by
+ * its rock (vtkCompositeDataSet::NAME()) and carrying cell data `rock` (the
+ * name, vtkStringArray) and `series` (the series id of the interpret report),
+ * and field data `Volume` (the volume the surface encloses). Resolution is
+ * the number of grid points across the model box (default 100 x 100 x 36).
+ * The sampling and extraction run in parallel (vtkSMPTools); progress is
+ * reported through UpdateProgress. A document that cannot be read, or a map
+ * of which no series can be modelled, is an error (GetLastError()).
+ */
+#ifndef vtkSeriesCSG_h
+#define vtkSeriesCSG_h
+
+#include "GeoSketchMeshingModule.h" // For export macro
+#include "vtkMultiBlockDataSetAlgorithm.h"
+
+#include <memory> // For std::shared_ptr
+#include <string> // For std::string
+#include <vector> // For std::vector
+
+namespace geosketch
+{
+class GeologicModel;
+}
+
+class GEOSKETCHMESHING_EXPORT vtkSeriesCSG : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkSeriesCSG* New();
+  vtkTypeMacro(vtkSeriesCSG, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The map document. */
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /** Grid points across the model box along x, y and z (each at least 2). */
+  vtkSetVector3Macro(Resolution, int);
+  vtkGetVector3Macro(Resolution, int);
+  ///@}
+
+  ///@{
+  /** Project vertices onto CSG edges (default on). */
+  vtkSetMacro(Snap, bool);
+  vtkGetMacro(Snap, bool);
+  vtkBooleanMacro(Snap, bool);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /**
+   * Meshes a model built elsewhere instead of reading FileName (C++ only);
+   * `seriesIds` are the interpret report's ids of its series. Null: read
+   * FileName again.
+   */
+  void SetModel(std::shared_ptr<const geosketch::GeologicModel> model, std::vector<int> seriesIds);
+#endif
+
+  /** Why the last update failed (empty when it did not). */
+  const char* GetLastError() { return this->LastError.c_str(); }
+
+protected:
+  vtkSeriesCSG();
+  ~vtkSeriesCSG() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string FileName;
+  int Resolution[3] = { 100, 100, 36 };
+  bool Snap = true;
+  std::string LastError;
+  std::shared_ptr<const geosketch::GeologicModel> Model;
+  std::vector<int> SeriesIds;
+
+private:
+  vtkSeriesCSG(const vtkSeriesCSG&) = delete;
+  void operator=(const vtkSeriesCSG&) = delete;
+};
+
+#endif
