@@ -16,6 +16,7 @@ add_executable(GeoSketchKernelTests
   TestMapConstraints.cxx
   TestMapInterpretation.cxx
   TestMarchingTetrahedra.cxx
+  TestNarrowBandSampling.cxx
   TestPeerModels.cxx
   TestPolylineFilters.cxx
   TestRockSolids.cxx

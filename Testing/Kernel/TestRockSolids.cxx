@@ -70,6 +70,25 @@ TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
   EXPECT_GE(onCrease, 5);
 }
 
+TEST(RockSolids, NarrowBandSamplingChangesNothing)
+{
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
+  RockSolidsOptions options;
+  options.nx = 50, options.ny = 50, options.nz = 18;
+  RockSolidsReport band, all;
+  const auto a = rockSolids(m.model, options, sequentialFor, &band);
+  options.coarseStep = 1;
+  const auto b = rockSolids(m.model, options, sequentialFor, &all);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    EXPECT_EQ(a[k].mesh.triangles.size(), b[k].mesh.triangles.size());
+    EXPECT_NEAR(a[k].volume, b[k].volume, 1e-6 * a[k].volume);
+  }
+  EXPECT_EQ(all.interpolated, 0u);
+  EXPECT_LT(band.exact, all.exact);
+}
+
 TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
 {
   // Wedges thinner than the grid spacing (a 25 m bed meeting the map surface

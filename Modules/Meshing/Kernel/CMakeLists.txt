@@ -1,6 +1,6 @@
 # GeoSketch meshing kernel: marching tetrahedra and rock solids by CSG (more
 # follows: cuts, volumes).
 geosketch_add_kernel(Meshing
-  SOURCES MarchingTetrahedra.cxx RockSolids.cxx
-  HEADERS MarchingTetrahedra.h RockSolids.h
+  SOURCES MarchingTetrahedra.cxx NarrowBandSampling.cxx RockSolids.cxx
+  HEADERS MarchingTetrahedra.h NarrowBandSampling.h RockSolids.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchImplicitKernel)

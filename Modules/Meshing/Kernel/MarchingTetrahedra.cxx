@@ -43,19 +43,22 @@ SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int 
   SlabSurface out;
   const std::int64_t nx = g.nx, ny = g.ny;
   auto index = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return i + nx * (j + ny * k); };
-  std::unordered_map<std::int64_t, std::int64_t> seen; // edge id -> local point
+  // Local point of each edge starting in layers k0..k1 (dense: no hashing).
+  const std::int64_t first = index(0, 0, k0);
+  std::vector<std::int32_t> seen(static_cast<std::size_t>(nx * ny * (k1 - k0 + 1) * 7), -1);
+  auto local = [&](std::int64_t id) -> std::int32_t& { return seen[static_cast<std::size_t>(id - first * 7)]; };
   auto crossing = [&](std::int64_t base, const int ci[3], int a, int b, const double fa, const double fb)
   {
     // a is the corner with the lower bits (the edge starts there).
     const std::int64_t ia = base + (a & 1) + nx * (((a >> 1) & 1) + ny * ((a >> 2) & 1));
     const std::int64_t id = ia * 7 + direction(a, b);
-    if (seen.find(id) == seen.end())
+    if (local(id) < 0)
     {
       double t = (iso - fa) / (fb - fa);
       t = std::clamp(t, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
       const Point3 pa = g.point(ci[0] + (a & 1), ci[1] + ((a >> 1) & 1), ci[2] + ((a >> 2) & 1));
       const Point3 pb = g.point(ci[0] + (b & 1), ci[1] + ((b >> 1) & 1), ci[2] + ((b >> 2) & 1));
-      seen.emplace(id, static_cast<std::int64_t>(out.points.size()));
+      local(id) = static_cast<std::int32_t>(out.points.size());
       out.edges.push_back(id);
       out.points.push_back(pa + t * (pb - pa));
     }
@@ -97,12 +100,13 @@ SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int 
           const Point3 towardHigh = highCentre / nu - lowCentre / nd;
           auto emit = [&](std::int64_t a, std::int64_t b, std::int64_t c)
           {
-            const Point3& pa = out.points[static_cast<std::size_t>(seen[a])];
-            const Point3& pb = out.points[static_cast<std::size_t>(seen[b])];
-            const Point3& pc = out.points[static_cast<std::size_t>(seen[c])];
+            const Point3& pa = out.points[static_cast<std::size_t>(local(a))];
+            const Point3& pb = out.points[static_cast<std::size_t>(local(b))];
+            const Point3& pc = out.points[static_cast<std::size_t>(local(c))];
+            std::int64_t la = local(a), lb = local(b), lc = local(c);
             if ((pb - pa).cross(pc - pa).dot(towardHigh) < 0)
-              std::swap(b, c);
-            out.triangles.push_back({ a, b, c });
+              std::swap(lb, lc);
+            out.triangles.push_back({ la, lb, lc });
           };
           if (nu == 1 || nd == 1)
           {
@@ -117,10 +121,10 @@ SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int 
             // order, split along its shorter diagonal.
             const std::int64_t e00 = edge(up[0], down[0]), e01 = edge(up[0], down[1]);
             const std::int64_t e11 = edge(up[1], down[1]), e10 = edge(up[1], down[0]);
-            const Point3& p00 = out.points[static_cast<std::size_t>(seen[e00])];
-            const Point3& p01 = out.points[static_cast<std::size_t>(seen[e01])];
-            const Point3& p11 = out.points[static_cast<std::size_t>(seen[e11])];
-            const Point3& p10 = out.points[static_cast<std::size_t>(seen[e10])];
+            const Point3& p00 = out.points[static_cast<std::size_t>(local(e00))];
+            const Point3& p01 = out.points[static_cast<std::size_t>(local(e01))];
+            const Point3& p11 = out.points[static_cast<std::size_t>(local(e11))];
+            const Point3& p10 = out.points[static_cast<std::size_t>(local(e10))];
             if ((p00 - p11).squaredNorm() <= (p01 - p10).squaredNorm())
             {
               emit(e00, e01, e11);
@@ -139,20 +143,40 @@ SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int 
 
 TriangleMesh mergeSlabs(const std::vector<SlabSurface>& slabs)
 {
-  TriangleMesh mesh;
-  std::unordered_map<std::int64_t, std::int64_t> point;
+  // One point per edge id: sort (edge, slab, point) and keep the first of
+  // each edge; slabs share only the edges of their common layer.
+  struct Entry
+  {
+    std::int64_t edge;
+    std::uint32_t slab, point;
+  };
+  std::vector<Entry> entries;
   std::size_t total = 0;
   for (const auto& s : slabs)
     total += s.points.size();
-  point.reserve(total);
+  entries.reserve(total);
+  for (std::size_t s = 0; s < slabs.size(); ++s)
+    for (std::size_t p = 0; p < slabs[s].points.size(); ++p)
+      entries.push_back({ slabs[s].edges[p], static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(p) });
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b)
+    { return a.edge < b.edge || (a.edge == b.edge && a.slab < b.slab); });
+  TriangleMesh mesh;
   mesh.points.reserve(total);
-  for (const auto& s : slabs)
-    for (std::size_t p = 0; p < s.points.size(); ++p)
-      if (point.emplace(s.edges[p], static_cast<std::int64_t>(mesh.points.size())).second)
-        mesh.points.push_back(s.points[p]);
-  for (const auto& s : slabs)
-    for (const auto& t : s.triangles)
-      mesh.triangles.push_back({ point.at(t[0]), point.at(t[1]), point.at(t[2]) });
+  std::vector<std::vector<std::int64_t>> id(slabs.size());
+  for (std::size_t s = 0; s < slabs.size(); ++s)
+    id[s].assign(slabs[s].points.size(), -1);
+  for (std::size_t k = 0; k < entries.size(); ++k)
+  {
+    const Entry& e = entries[k];
+    if (k == 0 || entries[k - 1].edge != e.edge)
+      mesh.points.push_back(slabs[e.slab].points[e.point]);
+    id[e.slab][e.point] = static_cast<std::int64_t>(mesh.points.size()) - 1;
+  }
+  // Triangles refer to their slab's points.
+  for (std::size_t s = 0; s < slabs.size(); ++s)
+    for (const auto& t : slabs[s].triangles)
+      mesh.triangles.push_back({ id[s][static_cast<std::size_t>(t[0])], id[s][static_cast<std::size_t>(t[1])],
+        id[s][static_cast<std::size_t>(t[2])] });
   return mesh;
 }
 

@@ -52,13 +52,13 @@ struct TriangleMesh
   std::vector<std::array<std::int64_t, 3>> triangles;
 };
 
-/// What one slab found: its crossing points keyed by global edge id, and its
-/// triangles in terms of those keys.
+/// What one slab found: its crossing points with their global edge ids, and
+/// its triangles (indices into its points).
 struct SlabSurface
 {
   std::vector<std::int64_t> edges; // edge id of each point
   std::vector<Point3> points;
-  std::vector<std::array<std::int64_t, 3>> triangles; // edge ids
+  std::vector<std::array<std::int64_t, 3>> triangles;
 };
 
 constexpr double MarchingTetrahedraSnap = 1e-3;

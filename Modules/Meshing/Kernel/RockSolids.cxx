@@ -1,5 +1,7 @@
 #include "RockSolids.h"
 
+#include "NarrowBandSampling.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -69,8 +71,10 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 }
 }
 
-std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel)
+std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
+  RockSolidsReport* report)
 {
+  RockSolidsReport evaluated;
   if (options.nx < 2 || options.ny < 2 || options.nz < 2)
     throw std::invalid_argument("rock solids: the resolution needs at least 2 points along each axis");
   if (model.faults().size() > 64)
@@ -181,51 +185,137 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       const int k = static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1]));
       return grid.node(lo[0] + i, lo[1] + j, lo[2] + k);
     };
+    GridGeometry sub;
+    sub.origin = grid.node(lo[0], lo[1], lo[2]);
+    sub.spacing = grid.spacing;
+    sub.nx = dims[0], sub.ny = dims[1], sub.nz = dims[2];
+    // Exact near the surfaces, interpolated far from them.
+    NarrowBandOptions band;
+    band.step = options.coarseStep;
+    NarrowBandStatistics statistics;
     block.series.assign(model.numberOfSeries(), {});
     for (std::size_t s = 0; s < model.numberOfSeries(); ++s)
     {
       if (!model.seriesBuilt(static_cast<int>(s)))
         continue;
-      auto& v = block.series[s];
-      v.resize(count);
-      parallel(count,
-        [&](std::size_t b, std::size_t e)
+      std::vector<double> isoValues;
+      int count = 0;
+      for (int q = 0; q < rocks; ++q)
+        count += model.seriesOfRock(q) == static_cast<int>(s);
+      for (int a = 0; a < count; ++a)
+        if (std::isfinite(model.surfaceValue(static_cast<int>(s), a)))
+          isoValues.push_back(model.surfaceValue(static_cast<int>(s), a));
+      const int series = static_cast<int>(s);
+      block.series[s] = sampleNarrowBand(
+        [&](const Point3& x, Eigen::Vector3d& g)
         {
-          for (std::size_t p = b; p < e; ++p)
-            v[p] = model.seriesValueInBlock(static_cast<int>(s), subPoint(p), m);
-        });
+          g = model.seriesGradientInBlock(series, x, m);
+          return model.seriesValueInBlock(series, x, m);
+        },
+        sub, isoValues, band, parallel, &statistics);
+      evaluated.exact += statistics.evaluations;
+      evaluated.interpolated += statistics.interpolated;
     }
     block.faults.assign(faultCount, {});
     for (std::size_t f = 0; f < faultCount; ++f)
     {
-      auto& v = block.faults[f];
-      v.resize(count);
-      parallel(count,
-        [&](std::size_t b, std::size_t e)
+      const int fault = static_cast<int>(f);
+      block.faults[f] = sampleNarrowBand(
+        [&](const Point3& x, Eigen::Vector3d& g)
         {
-          for (std::size_t p = b; p < e; ++p)
-            v[p] = model.faultValueInBlock(static_cast<int>(f), subPoint(p), m);
-        });
+          g = model.faultGradientInBlock(fault, x, m);
+          return model.faultValueInBlock(fault, x, m);
+        },
+        sub, { 0.0 }, band, parallel, &statistics);
+      evaluated.exact += statistics.evaluations;
+      evaluated.interpolated += statistics.interpolated;
     }
-    GridGeometry sub;
-    sub.origin = grid.node(lo[0], lo[1], lo[2]);
-    sub.spacing = grid.spacing;
-    sub.nx = dims[0], sub.ny = dims[1], sub.nz = dims[2];
+
+    // The rock at every node of the block (from the samples, as rockAt
+    // decides), and so the range of nodes each rock occupies here.
+    std::vector<int> label(count, -1);
+    parallel(count,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t p = b; p < e; ++p)
+        {
+          const int i = static_cast<int>(p % dims[0]);
+          const int j = static_cast<int>((p / dims[0]) % dims[1]);
+          const int k = static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1]));
+          if (mask[nodeIndex(lo[0] + i, lo[1] + j, lo[2] + k)] != m)
+            continue;
+          for (auto it = order.rbegin(); it != order.rend(); ++it)
+          {
+            const int s = *it;
+            if (!model.seriesBuilt(s))
+            {
+              if (model.seriesIsOldest(s))
+                break;
+              continue;
+            }
+            const double f = block.series[static_cast<std::size_t>(s)][p];
+            if (!model.seriesIsOldest(s) && f < model.surfaceValue(s, 0))
+              continue;
+            // The series' rock whose base is the highest at or below f.
+            int chosen = -1;
+            for (int q = 0, a = 0; q < rocks; ++q)
+              if (model.seriesOfRock(q) == s)
+              {
+                if (a == 0 || f >= model.surfaceValue(s, a))
+                  chosen = q;
+                ++a;
+              }
+            label[p] = chosen;
+            break;
+          }
+        }
+      });
+    std::vector<std::array<int, 6>> range(static_cast<std::size_t>(rocks), { dims[0], dims[1], dims[2], -1, -1, -1 });
+    for (std::size_t p = 0; p < count; ++p)
+      if (label[p] >= 0)
+      {
+        auto& box6 = range[static_cast<std::size_t>(label[p])];
+        const int c[3] = { static_cast<int>(p % dims[0]), static_cast<int>((p / dims[0]) % dims[1]),
+          static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1])) };
+        for (int a = 0; a < 3; ++a)
+        {
+          box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
+          box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
+        }
+      }
 
     for (int r = 0; r < rocks; ++r)
     {
-      if (!rockBuilt[static_cast<std::size_t>(r)])
-        continue;
+      if (!rockBuilt[static_cast<std::size_t>(r)] || range[static_cast<std::size_t>(r)][3] < 0)
+        continue; // not built, or not in this block
       std::vector<Term> terms = rockTerms[static_cast<std::size_t>(r)];
       for (std::size_t f = 0; f < faultCount; ++f)
         terms.push_back({ Term::Fault, static_cast<int>(f), ((m >> f) & 1) ? 1.0 : -1.0, 0.0 });
-      // The CSG field at the nodes.
-      std::vector<double> phi(count);
-      parallel(count,
+      // The CSG field on the nodes around the rock (two more on every side).
+      int rlo[3], rdims[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        rlo[a] = std::max(0, range[static_cast<std::size_t>(r)][static_cast<std::size_t>(a)] - 2);
+        const int rhi = std::min(dims[a] - 1, range[static_cast<std::size_t>(r)][static_cast<std::size_t>(a + 3)] + 2);
+        rdims[a] = rhi - rlo[a] + 1;
+      }
+      if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
+        continue;
+      GridGeometry near;
+      near.origin = sub.point(rlo[0], rlo[1], rlo[2]);
+      near.spacing = sub.spacing;
+      near.nx = rdims[0], near.ny = rdims[1], near.nz = rdims[2];
+      const std::size_t nearCount = near.size();
+      std::vector<double> phi(nearCount);
+      parallel(nearCount,
         [&](std::size_t b, std::size_t e)
         {
-          for (std::size_t p = b; p < e; ++p)
+          for (std::size_t q = b; q < e; ++q)
           {
+            const int i = rlo[0] + static_cast<int>(q % rdims[0]);
+            const int j = rlo[1] + static_cast<int>((q / rdims[0]) % rdims[1]);
+            const int k = rlo[2] + static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1]));
+            const std::size_t p = static_cast<std::size_t>(i) + dims[0] * (static_cast<std::size_t>(j) + dims[1] * static_cast<std::size_t>(k));
             const Point3 x = subPoint(p);
             double v = std::numeric_limits<double>::infinity();
             for (const Term& t : terms)
@@ -235,18 +325,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
                                                            : x(t.index);
               v = std::min(v, t.sign * (value - t.offset));
             }
-            phi[p] = v;
+            phi[q] = v;
           }
         });
-      if (*std::max_element(phi.begin(), phi.end()) < 0)
-        continue; // the rock is not in this block
-      const int layers = sub.nz - 1;
+      const int layers = near.nz - 1;
       std::vector<SlabSurface> slabs(static_cast<std::size_t>(layers));
       parallel(static_cast<std::size_t>(layers),
         [&](std::size_t b, std::size_t e)
         {
           for (std::size_t k = b; k < e; ++k)
-            slabs[k] = extractSlab(sub, phi.data(), 0.0, static_cast<int>(k), static_cast<int>(k) + 1);
+            slabs[k] = extractSlab(near, phi.data(), 0.0, static_cast<int>(k), static_cast<int>(k) + 1);
         });
       TriangleMesh piece = mergeSlabs(slabs);
       if (piece.triangles.empty())
@@ -454,6 +542,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
     }
   }
+  if (report)
+    *report = evaluated;
   std::vector<RockSolid> out;
   for (auto& s : solids)
     if (!s.mesh.triangles.empty())

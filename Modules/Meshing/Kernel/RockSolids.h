@@ -13,12 +13,18 @@
 //   the six box planes,
 // with every function evaluated as in that block, so each is smooth across
 // the faults. Marching tetrahedra extract its zero set: a closed, 2-manifold
-// surface (one per block and rock, all of a rock's pieces together). Where
-// two or more of the terms are near zero at a vertex (a layer meeting an
-// unconformity, a fault or the box), the vertex is projected onto their
-// intersection with the exact functions (Gauss-Newton, minimum-norm steps),
-// so CSG edges are sharp rather than rounded off by the sampling. Triangles
-// face outward.
+// surface (one per block and rock, all of a rock's pieces together).
+// Sharp CSG edges: every vertex takes the term that is smallest there (the
+// surface it lies on); an edge between vertices on different terms crosses
+// their crease (a layer meeting an unconformity, a fault or the box), so it
+// is split at the crease point (both terms zero, found with the exact
+// functions by Gauss-Newton) and its triangles are re-triangulated; split
+// points that would fold a triangle stay on their edges. So CSG edges are
+// sharp rather than rounded off by the sampling. Triangles face outward.
+//
+// Each function is sampled exactly only near its iso-values (the bases of
+// its rocks, the fault's zero) and interpolated elsewhere: the grid of a
+// geologic model is mostly far from any surface (NarrowBandSampling.h).
 #pragma once
 
 #include "GeologicModel.h"
@@ -40,7 +46,17 @@ struct RockSolid
 struct RockSolidsOptions
 {
   int nx = 100, ny = 100, nz = 36; // grid points across the model box
-  bool snap = true;                // project vertices onto CSG edges
+  bool snap = true;                // split triangles at CSG edges (sharp creases)
+  /// Functions are evaluated exactly every coarseStep nodes and near their
+  /// iso-values, interpolated elsewhere (NarrowBandSampling.h); 1: exactly
+  /// everywhere.
+  int coarseStep = 8;
+};
+
+struct RockSolidsReport
+{
+  std::size_t exact = 0;        // function evaluations
+  std::size_t interpolated = 0; // function values interpolated far from their surfaces
 };
 
 /// Runs body(begin, end) over [0, count), possibly in parallel.
@@ -51,7 +67,7 @@ void sequentialFor(std::size_t count, const std::function<void(std::size_t, std:
 /// everywhere may have none). Throws std::invalid_argument for a resolution
 /// below 2 along an axis, or a model of more than 64 faults.
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options,
-  const ParallelFor& parallel = sequentialFor);
+  const ParallelFor& parallel = sequentialFor, RockSolidsReport* report = nullptr);
 
 /// The volume enclosed by a closed, outward-oriented triangle mesh.
 double enclosedVolume(const TriangleMesh& mesh);

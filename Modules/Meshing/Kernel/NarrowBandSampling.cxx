@@ -1,0 +1,164 @@
+#include "NarrowBandSampling.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace geosketch
+{
+std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g,
+  const std::vector<double>& isoIn, const NarrowBandOptions& options, const ParallelFor& parallel,
+  NarrowBandStatistics* statistics)
+{
+  const int step = std::max(1, options.step);
+  const int n[3] = { g.nx, g.ny, g.nz };
+  // Coarse indices along each axis: 0, step, 2 step, ..., and the last node.
+  std::vector<int> coarse[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int i = 0; i < n[a] - 1; i += step)
+      coarse[a].push_back(i);
+    coarse[a].push_back(n[a] - 1);
+  }
+  const std::size_t cx = coarse[0].size(), cy = coarse[1].size(), cz = coarse[2].size();
+  std::vector<double> cv(cx * cy * cz), cg(cx * cy * cz);
+  parallel(cv.size(),
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t p = b; p < e; ++p)
+      {
+        const std::size_t i = p % cx, j = (p / cx) % cy, k = p / (cx * cy);
+        Eigen::Vector3d grad;
+        cv[p] = f(g.point(coarse[0][i], coarse[1][j], coarse[2][k]), grad);
+        cg[p] = grad.norm();
+      }
+    });
+  std::vector<double> iso = isoIn;
+  std::sort(iso.begin(), iso.end());
+  std::vector<double> out(g.size(), 0.0);
+  auto fine = [&](int i, int j, int k)
+  { return static_cast<std::size_t>(i) + g.nx * (static_cast<std::size_t>(j) + g.ny * static_cast<std::size_t>(k)); };
+  std::atomic<std::size_t> evaluations{ cv.size() }, exact{ 0 }, interpolated{ 0 };
+  const std::size_t cells = (cx - 1) * (cy - 1) * (cz - 1);
+  parallel(cells,
+    [&](std::size_t b, std::size_t e)
+    {
+      std::size_t myExact = 0, myInterpolated = 0, myOwnedExact = 0;
+      std::vector<double> local;
+      std::vector<char> state; // 0 unknown, 1 interpolated, 2 exact
+      for (std::size_t c = b; c < e; ++c)
+      {
+        const std::size_t ci = c % (cx - 1), cj = (c / (cx - 1)) % (cy - 1), ck = c / ((cx - 1) * (cy - 1));
+        const int i0 = coarse[0][ci], i1 = coarse[0][ci + 1], j0 = coarse[1][cj], j1 = coarse[1][cj + 1];
+        const int k0 = coarse[2][ck], k1 = coarse[2][ck + 1];
+        const int ni = i1 - i0 + 1, nj = j1 - j0 + 1, nk = k1 - k0 + 1;
+        local.assign(static_cast<std::size_t>(ni) * nj * nk, 0.0);
+        state.assign(local.size(), 0);
+        auto at = [&](int i, int j, int k)
+        { return static_cast<std::size_t>(i - i0) + ni * (static_cast<std::size_t>(j - j0) + nj * static_cast<std::size_t>(k - k0)); };
+        double grad = 0;
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const std::size_t p = (ci + (corner & 1)) + cx * ((cj + ((corner >> 1) & 1)) + cy * (ck + ((corner >> 2) & 1)));
+          const std::size_t q = at(corner & 1 ? i1 : i0, (corner >> 1) & 1 ? j1 : j0, (corner >> 2) & 1 ? k1 : k0);
+          local[q] = cv[p];
+          state[q] = 2;
+          grad = std::max(grad, cg[p]);
+        }
+        const double bound = options.safety * grad; // on |grad f| in the coarse cell
+        auto exactAt = [&](int i, int j, int k)
+        {
+          const std::size_t q = at(i, j, k);
+          if (state[q] != 2)
+          {
+            Eigen::Vector3d unused;
+            local[q] = f(g.point(i, j, k), unused);
+            state[q] = 2;
+            ++myExact;
+          }
+          return local[q];
+        };
+        // Refine the cell until each piece is either free of iso-values
+        // (interpolated) or a single voxel (its corners exact).
+        std::function<void(int, int, int, int, int, int)> refine = [&](int a0, int a1, int b0, int b1, int c0, int c1)
+        {
+          double v[8], lo = 1e300, hi = -1e300;
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            v[corner] = exactAt(corner & 1 ? a1 : a0, (corner >> 1) & 1 ? b1 : b0, (corner >> 2) & 1 ? c1 : c0);
+            lo = std::min(lo, v[corner]);
+            hi = std::max(hi, v[corner]);
+          }
+          const double halfDiagonal =
+            0.5 * Point3((a1 - a0) * g.spacing.x(), (b1 - b0) * g.spacing.y(), (c1 - c0) * g.spacing.z()).norm();
+          const double margin = bound * halfDiagonal;
+          const auto first = std::lower_bound(iso.begin(), iso.end(), lo - margin);
+          if (first == iso.end() || *first > hi + margin)
+          {
+            for (int k = c0; k <= c1; ++k)
+              for (int j = b0; j <= b1; ++j)
+                for (int i = a0; i <= a1; ++i)
+                {
+                  const std::size_t q = at(i, j, k);
+                  if (state[q] != 0)
+                    continue;
+                  const double u = a1 > a0 ? double(i - a0) / (a1 - a0) : 0.0;
+                  const double w = b1 > b0 ? double(j - b0) / (b1 - b0) : 0.0;
+                  const double t = c1 > c0 ? double(k - c0) / (c1 - c0) : 0.0;
+                  double value = 0;
+                  for (int corner = 0; corner < 8; ++corner)
+                    value += v[corner] * ((corner & 1) ? u : 1 - u) * (((corner >> 1) & 1) ? w : 1 - w) *
+                      (((corner >> 2) & 1) ? t : 1 - t);
+                  local[q] = value;
+                  state[q] = 1;
+                }
+            return;
+          }
+          if (a1 - a0 <= 1 && b1 - b0 <= 1 && c1 - c0 <= 1)
+            return; // a voxel: its corners are exact
+          const int am = a1 - a0 > 1 ? (a0 + a1) / 2 : a1, bm = b1 - b0 > 1 ? (b0 + b1) / 2 : b1;
+          const int cm = c1 - c0 > 1 ? (c0 + c1) / 2 : c1;
+          const int as[3] = { a0, am, a1 }, bs[3] = { b0, bm, b1 }, cs[3] = { c0, cm, c1 };
+          for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+              for (int z = 0; z < 2; ++z)
+              {
+                if (as[x] == as[x + 1] && x == 1)
+                  continue;
+                if (bs[y] == bs[y + 1] && y == 1)
+                  continue;
+                if (cs[z] == cs[z + 1] && z == 1)
+                  continue;
+                refine(as[x], as[x + 1] > as[x] ? as[x + 1] : as[x], bs[y], bs[y + 1] > bs[y] ? bs[y + 1] : bs[y], cs[z],
+                  cs[z + 1] > cs[z] ? cs[z + 1] : cs[z]);
+              }
+        };
+        refine(i0, i1, j0, j1, k0, k1);
+        // The cell's nodes, its upper faces only on the grid's side (shared
+        // faces belong to the next cell).
+        const int ie = ci + 2 == cx ? i1 : i1 - 1, je = cj + 2 == cy ? j1 : j1 - 1, ke = ck + 2 == cz ? k1 : k1 - 1;
+        for (int k = k0; k <= ke; ++k)
+          for (int j = j0; j <= je; ++j)
+            for (int i = i0; i <= ie; ++i)
+            {
+              const std::size_t q = at(i, j, k);
+              if (state[q] == 0) // a voxel edge's inner node cannot occur; evaluate to be safe
+                exactAt(i, j, k);
+              out[fine(i, j, k)] = local[q];
+              myInterpolated += state[q] == 1;
+              myOwnedExact += state[q] == 2;
+            }
+      }
+      evaluations += myExact;
+      exact += myOwnedExact;
+      interpolated += myInterpolated;
+    });
+  if (statistics)
+  {
+    statistics->evaluations = evaluations;
+    statistics->exact = exact;
+    statistics->interpolated = interpolated;
+  }
+  return out;
+}
+}

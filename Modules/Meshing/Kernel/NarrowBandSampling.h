@@ -1,0 +1,51 @@
+// A function sampled on a grid exactly only where it may cross one of its
+// iso-values, and interpolated elsewhere (the grid of a geologic model is
+// mostly far from any surface).
+//
+// The function is first evaluated (value and gradient) on a coarse grid,
+// every `step` nodes of the fine one. In a cell the value can differ from
+// the range [min, max] of its corner values by at most L * d, where d is
+// half the cell's diagonal and L bounds the gradient's length, taken as
+// `safety` times the largest gradient length at the corners of its coarse
+// cell. Where no iso-value lies in [min - L d, max + L d], the nodes of the
+// cell take the trilinear interpolation of its corners: they lie on the same
+// side of every iso-value as the exact values (under that bound on the
+// gradient), which is all that contouring and classification use. Other
+// cells are halved (their new corners evaluated exactly) and tested again,
+// down to single voxels, whose corners are exact: the exact evaluations
+// follow the surfaces in a band a few voxels wide. Tests check the sides
+// against exact sampling.
+#pragma once
+
+#include "MarchingTetrahedra.h"
+#include "RockSolids.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <vector>
+
+namespace geosketch
+{
+struct NarrowBandOptions
+{
+  int step = 8;        // coarse spacing in fine nodes (refined by halves)
+  double safety = 2.0; // gradient bound: safety * the largest at the corners
+};
+
+struct NarrowBandStatistics
+{
+  std::size_t evaluations = 0;  // calls of the function (nodes on shared faces may count twice)
+  std::size_t exact = 0;        // nodes with an exact value
+  std::size_t interpolated = 0; // nodes interpolated (exact + interpolated = all nodes)
+};
+
+/// `valueAndGradient(x, g)` returns f(x) and sets g = grad f(x).
+using ScalarFunction = std::function<double(const Point3&, Eigen::Vector3d&)>;
+
+/// f on every node of `grid` (x fastest). `isoValues` are the values whose
+/// sides matter.
+std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid,
+  const std::vector<double>& isoValues, const NarrowBandOptions& options, const ParallelFor& parallel,
+  NarrowBandStatistics* statistics = nullptr);
+}
