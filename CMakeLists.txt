@@ -48,7 +48,7 @@ add_subdirectory(Modules/IO/Kernel)
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral FiltersGeometry ImagingHybrid
-    InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType IOImage TestingRendering
+    InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation CommonTransforms IOImage TestingRendering
     WrappingPythonCore Python)
   find_package(CLI11 REQUIRED)
 
@@ -56,7 +56,7 @@ if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   vtk_module_find_modules(geosketch_module_files "${CMAKE_SOURCE_DIR}/Modules")
   vtk_module_scan(
     MODULE_FILES ${geosketch_module_files}
-    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::Meshing
+    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::Meshing GeoSketch::Rendering
     PROVIDES_MODULES geosketch_modules
     ENABLE_TESTS OFF)
   vtk_module_build(

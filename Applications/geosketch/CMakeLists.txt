@@ -8,7 +8,10 @@ add_executable(geosketch
   MapModel.cxx
   Progress.cxx
   QueryCommand.cxx
+  RenderCommand.cxx
   main.cxx)
 target_link_libraries(geosketch PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::Meshing VTK::CommonCore VTK::CommonExecutionModel VTK::IOXML CLI11::CLI11)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::Meshing GeoSketch::Rendering VTK::CommonCore VTK::CommonExecutionModel VTK::IOXML VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType CLI11::CLI11)
+vtk_module_autoinit(TARGETS geosketch MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOXML)
 install(TARGETS geosketch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -31,4 +31,5 @@ void addInterpretCommand(CLI::App& app, std::function<int()>& run);
 void addQueryCommand(CLI::App& app, std::function<int()>& run);
 void addImportCommand(CLI::App& app, std::function<int()>& run);
 void addBuildCommand(CLI::App& app, std::function<int()>& run);
+void addRenderCommand(CLI::App& app, std::function<int()>& run);
 }

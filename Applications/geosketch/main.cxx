@@ -16,6 +16,7 @@ int main(int argc, char** argv)
   addInterpretCommand(app, run);
   addQueryCommand(app, run);
   addBuildCommand(app, run);
+  addRenderCommand(app, run);
   addImportCommand(app, run);
   try
   {

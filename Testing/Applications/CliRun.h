@@ -27,11 +27,12 @@ struct Outcome
   std::string out, err;
 };
 
-/// Runs `geosketch ARGUMENTS` through the shell (so "< file" works).
-inline Outcome run(const std::string& arguments)
+/// Runs `geosketch ARGUMENTS` through the shell (so "< file" works),
+/// after `prefix` (e.g. "env -u DISPLAY ").
+inline Outcome run(const std::string& arguments, const std::string& prefix = "")
 {
   const std::string errFile = tempPath("stderr.txt");
-  const std::string command = std::string(GEOSKETCH_EXECUTABLE) + " " + arguments + " 2>" + errFile;
+  const std::string command = prefix + std::string(GEOSKETCH_EXECUTABLE) + " " + arguments + " 2>" + errFile;
   Outcome r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe)

@@ -11,3 +11,4 @@ from .GeoSketchCore import *  # noqa: F401,F403
 from .GeoSketchInterpretation import *  # noqa: F401,F403
 from .GeoSketchImplicit import *  # noqa: F401,F403
 from .GeoSketchMeshing import *  # noqa: F401,F403
+from .GeoSketchRendering import *  # noqa: F401,F403

@@ -1,0 +1,168 @@
+// `geosketch render MAP.json|MODEL.vtm --png OUT.png [--size WxH]
+// [--view iso|top|north|south|east|west] [--zscale S] [--resolution NXxNYxNZ]`
+// (cli.md): the block model as a picture, written to a temporary name and
+// renamed. (--exploded and --cut are not implemented yet.)
+#include "CommandLine.h"
+#include "MapModel.h"
+#include "Progress.h"
+
+#include "DocumentError.h"
+
+#include "vtkGeologicBlockScene.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSeriesCSG.h"
+#include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLMultiBlockDataReader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <regex>
+#include <unistd.h>
+
+namespace geosketch::cli
+{
+namespace
+{
+std::array<int, 2> parseSize(const std::string& text)
+{
+  static const std::regex form("^([0-9]+)x([0-9]+)$");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw DocumentError("--size", "", "expected WxH (for example 1200x900), found \"" + text + "\"");
+  const long w = std::stol(m[1].str()), h = std::stol(m[2].str());
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw DocumentError("--size", "", "width and height must lie in [16, 8192], found \"" + text + "\"");
+  return { static_cast<int>(w), static_cast<int>(h) };
+}
+
+std::array<int, 3> parseGrid(const std::string& text)
+{
+  static const std::regex form("^([0-9]+)x([0-9]+)x([0-9]+)$");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw DocumentError("--resolution", "", "expected NXxNYxNZ (for example 100x100x36), found \"" + text + "\"");
+  std::array<int, 3> r{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const long v = std::stol(m[static_cast<std::size_t>(a + 1)].str());
+    if (v < 2 || v > 2000)
+      throw DocumentError("--resolution", "", "each of NX, NY and NZ must lie in [2, 2000]");
+    r[static_cast<std::size_t>(a)] = static_cast<int>(v);
+  }
+  return r;
+}
+
+bool endsWith(const std::string& s, const std::string& tail)
+{
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+}
+
+void addRenderCommand(CLI::App& app, std::function<int()>& run)
+{
+  struct Options
+  {
+    std::string input, png, size = "1200x900", view = "iso", resolution = "100x100x36";
+    double zscale = 1.0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("render",
+    "Render the block model of a map (or of a MODEL.vtm written by build) to a PNG picture, in rock "
+    "colours with a legend in age order. Needs an X display (run under xvfb-run without one).");
+  cmd->add_option("INPUT", o->input, "MAP.json or MODEL.vtm")->required();
+  cmd->add_option("--png", o->png, "the picture to write")->required();
+  cmd->add_option("--size", o->size, "WxH in pixels (default 1200x900)");
+  cmd->add_option("--view", o->view, "iso, top, north, south, east or west (default iso)")
+    ->check(CLI::IsMember({ "iso", "top", "north", "south", "east", "west" }));
+  cmd->add_option("--zscale", o->zscale, "vertical exaggeration (default 1)")->check(CLI::Range(0.01, 100.0));
+  cmd->add_option("--resolution", o->resolution, "grid points across the model box for a map (default 100x100x36)");
+  cmd->callback(
+    [o, &run]()
+    {
+      run = [o]()
+      {
+        if (!endsWith(o->png, ".png"))
+          throw DocumentError(o->png, "", "the picture must end in .png");
+        const std::array<int, 2> size = parseSize(o->size);
+        const std::array<int, 3> grid = parseGrid(o->resolution);
+        const char* display = std::getenv("DISPLAY");
+        if (!display || !*display)
+        {
+          std::cerr << "error: render needs an X display (DISPLAY is not set); run it under xvfb-run\n";
+          return NothingBuilt;
+        }
+        vtkSmartPointer<vtkMultiBlockDataSet> solids;
+        std::string colors;
+        if (endsWith(o->input, ".vtm"))
+        {
+          if (!std::filesystem::exists(o->input))
+            throw DocumentError(o->input, "", "cannot be opened");
+          vtkNew<vtkXMLMultiBlockDataReader> reader;
+          reader->SetFileName(o->input.c_str());
+          reader->Update();
+          solids = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+          if (!solids || solids->GetNumberOfBlocks() == 0)
+            throw DocumentError(o->input, "", "is not a multiblock of rock solids");
+        }
+        else
+        {
+          MapModel m = loadMapModel(o->input);
+          if (!m.anythingBuilt())
+          {
+            std::cerr << "error: " << o->input << ": no series of the map could be modelled\n";
+            return NothingBuilt;
+          }
+          std::vector<int> ids;
+          for (const auto& s : m.interpretation.series)
+            ids.push_back(s.id);
+          vtkNew<vtkSeriesCSG> csg;
+          csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
+          csg->SetResolution(grid[0], grid[1], grid[2]);
+          csg->Update();
+          if (*csg->GetLastError())
+            throw std::runtime_error(csg->GetLastError());
+          solids = csg->GetOutput();
+          colors = o->input;
+        }
+        vtkNew<vtkGeologicBlockScene> scene;
+        scene->SetSolids(solids);
+        if (!colors.empty())
+          scene->SetColorsFromMap(colors.c_str());
+        scene->SetZScale(o->zscale);
+        const std::vector<std::string> views = { "iso", "top", "north", "south", "east", "west" };
+        scene->SetView(static_cast<int>(std::find(views.begin(), views.end(), o->view) - views.begin()));
+        vtkNew<vtkRenderer> renderer;
+        scene->Populate(renderer);
+        vtkNew<vtkRenderWindow> window;
+        window->SetOffScreenRendering(1);
+        window->AddRenderer(renderer);
+        window->SetSize(size[0], size[1]);
+        window->Render();
+        vtkNew<vtkWindowToImageFilter> grab;
+        grab->SetInput(window);
+        grab->ReadFrontBufferOff();
+        vtkNew<vtkPNGWriter> writer;
+        const std::string temporary = o->png + ".tmp-" + std::to_string(getpid()) + ".png";
+        writer->SetFileName(temporary.c_str());
+        writer->SetInputConnection(grab->GetOutputPort());
+        writer->Write();
+        if (writer->GetErrorCode() != 0)
+        {
+          std::remove(temporary.c_str());
+          throw std::runtime_error(o->png + ": cannot be written");
+        }
+        std::filesystem::rename(temporary, o->png);
+        return Done;
+      };
+    });
+}
+}

@@ -1,0 +1,187 @@
+#include "vtkGeologicBlockScene.h"
+
+#include "MapDocumentIO.h"
+#include "RockColors.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkActor2D.h"
+#include "vtkCellArray.h"
+#include "vtkCoordinate.h"
+#include "vtkPolyDataMapper2D.h"
+#include "vtkProperty2D.h"
+#include "vtkTextActor.h"
+#include "vtkLight.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkTextProperty.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <cmath>
+#include <map>
+
+vtkStandardNewMacro(vtkGeologicBlockScene);
+
+vtkGeologicBlockScene::vtkGeologicBlockScene() = default;
+vtkGeologicBlockScene::~vtkGeologicBlockScene() = default;
+
+void vtkGeologicBlockScene::SetSolids(vtkMultiBlockDataSet* solids)
+{
+  this->Solids = solids;
+  this->Modified();
+}
+
+void vtkGeologicBlockScene::Populate(vtkRenderer* renderer)
+{
+  if (!renderer || !this->Solids)
+  {
+    vtkErrorMacro(<< "no renderer or no solids");
+    return;
+  }
+  geosketch::MapDocument doc;
+  if (!this->ColorsFromMap.empty())
+  {
+    try
+    {
+      doc = geosketch::readMapDocument(this->ColorsFromMap);
+    }
+    catch (const std::exception& e)
+    {
+      vtkWarningMacro(<< "legend colours not read: " << e.what());
+    }
+  }
+  renderer->SetBackground(1, 1, 1);
+  struct Entry
+  {
+    std::string name;
+    int series;
+    geosketch::Rgb color;
+  };
+  std::vector<Entry> entries;
+  double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+  vtkNew<vtkTransform> scale;
+  scale->Scale(1, 1, this->ZScale);
+  for (unsigned int b = 0; b < this->Solids->GetNumberOfBlocks(); ++b)
+  {
+    auto* surface = vtkPolyData::SafeDownCast(this->Solids->GetBlock(b));
+    if (!surface || surface->GetNumberOfCells() == 0)
+      continue;
+    const char* name = this->Solids->HasMetaData(b) ? this->Solids->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+    Entry e;
+    e.name = name ? name : "rock " + std::to_string(b);
+    vtkDataArray* series = surface->GetCellData()->GetArray("series");
+    e.series = series ? static_cast<int>(series->GetTuple1(0)) : 0;
+    e.color = geosketch::rockColor(doc, e.name, static_cast<int>(b));
+    entries.push_back(e);
+    vtkNew<vtkTransformPolyDataFilter> transform;
+    transform->SetInputData(surface);
+    transform->SetTransform(scale);
+    transform->Update();
+    double bb[6];
+    transform->GetOutput()->GetBounds(bb);
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = std::min(bounds[2 * a], bb[2 * a]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], bb[2 * a + 1]);
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(transform->GetOutputPort());
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(e.color[0], e.color[1], e.color[2]);
+    actor->GetProperty()->SetAmbient(0.25);
+    actor->GetProperty()->SetDiffuse(0.8);
+    // Neighbouring rocks share their contact: each shows only its outside.
+    actor->GetProperty()->BackfaceCullingOn();
+    renderer->AddActor(actor);
+  }
+  if (entries.empty())
+    return;
+
+  if (this->Legend)
+  {
+    // Youngest at the top: the blocks come series by series, oldest first;
+    // younger series later. A colour swatch and the name in dark text.
+    std::vector<Entry> order(entries.rbegin(), entries.rend());
+    std::stable_sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) { return a.series > b.series; });
+    const double x0 = 0.80, top = 0.95, step = 0.045, size = 0.03;
+    int previousSeries = order.front().series;
+    double y = top;
+    for (const auto& e : order)
+    {
+      if (e.series != previousSeries)
+      {
+        y -= 0.5 * step; // a gap between series
+        previousSeries = e.series;
+      }
+      vtkNew<vtkPoints> corners;
+      corners->InsertNextPoint(x0, y - size, 0);
+      corners->InsertNextPoint(x0 + size * 0.8, y - size, 0);
+      corners->InsertNextPoint(x0 + size * 0.8, y, 0);
+      corners->InsertNextPoint(x0, y, 0);
+      vtkNew<vtkCellArray> square;
+      const vtkIdType ids[4] = { 0, 1, 2, 3 };
+      square->InsertNextCell(4, ids);
+      vtkNew<vtkPolyData> swatch;
+      swatch->SetPoints(corners);
+      swatch->SetPolys(square);
+      vtkNew<vtkCoordinate> normalized;
+      normalized->SetCoordinateSystemToNormalizedViewport();
+      vtkNew<vtkPolyDataMapper2D> mapper;
+      mapper->SetInputData(swatch);
+      mapper->SetTransformCoordinate(normalized);
+      vtkNew<vtkActor2D> box;
+      box->SetMapper(mapper);
+      box->GetProperty()->SetColor(e.color[0], e.color[1], e.color[2]);
+      renderer->AddViewProp(box);
+      vtkNew<vtkTextActor> text;
+      text->SetInput(e.name.c_str());
+      text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+      text->GetPositionCoordinate()->SetValue(x0 + size, y - size);
+      text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+      text->GetTextProperty()->SetFontSize(14);
+      renderer->AddViewProp(text);
+      y -= step;
+    }
+  }
+
+  // The camera.
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
+  double direction[3] = { -1.0, -1.4, 1.1 }; // iso: from the south-west, above
+  double up[3] = { 0, 0, 1 };
+  switch (this->View)
+  {
+    case Top: direction[0] = 0, direction[1] = 0, direction[2] = 1, up[0] = 0, up[1] = 1, up[2] = 0; break;
+    case North: direction[0] = 0, direction[1] = 1, direction[2] = 0; break;
+    case South: direction[0] = 0, direction[1] = -1, direction[2] = 0; break;
+    case East: direction[0] = 1, direction[1] = 0, direction[2] = 0; break;
+    case West: direction[0] = -1, direction[1] = 0, direction[2] = 0; break;
+    default: break;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + direction[0], centre[1] + direction[1], centre[2] + direction[2]);
+  camera->SetViewUp(up);
+  renderer->ResetCamera(bounds);
+  camera->Zoom(this->Legend ? 1.0 : 1.2);
+  renderer->ResetCameraClippingRange();
+}
+
+void vtkGeologicBlockScene::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ColorsFromMap: " << this->ColorsFromMap << "\n";
+  os << indent << "ZScale: " << this->ZScale << "\n";
+  os << indent << "View: " << this->View << "\n";
+  os << indent << "Legend: " << (this->Legend ? "On" : "Off") << "\n";
+}

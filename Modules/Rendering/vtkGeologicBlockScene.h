@@ -1,0 +1,85 @@
+/**
+ * @class   vtkGeologicBlockScene
+ * @brief   the block model of a map: rock solids in rock colours, a legend
+ *
+ * Fills a vtkRenderer with the rock solids of a vtkMultiBlockDataSet as
+ * vtkSeriesCSG makes them (one closed vtkPolyData per rock, blocks named by
+ * rock, cell data `series`): one actor per rock in its colour, a legend with
+ * the rock names in age order (youngest at the top) grouped by series, and a
+ * camera for the chosen view. Colours come from a map document's legend
+ * (SetColorsFromMap), or from a fixed palette. ZScale exaggerates z.
+ */
+#ifndef vtkGeologicBlockScene_h
+#define vtkGeologicBlockScene_h
+
+#include "GeoSketchRenderingModule.h" // For export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For members
+
+#include <string> // For std::string
+
+class vtkMultiBlockDataSet;
+class vtkRenderer;
+
+class GEOSKETCHRENDERING_EXPORT vtkGeologicBlockScene : public vtkObject
+{
+public:
+  static vtkGeologicBlockScene* New();
+  vtkTypeMacro(vtkGeologicBlockScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum View
+  {
+    Iso = 0,
+    Top,
+    North,
+    South,
+    East,
+    West
+  };
+
+  /** The rock solids (one block per rock, in age order within each series). */
+  void SetSolids(vtkMultiBlockDataSet* solids);
+
+  /** Rock colours from this map document's legend (others: the palette). */
+  vtkSetStdStringFromCharMacro(ColorsFromMap);
+  vtkGetCharFromStdStringMacro(ColorsFromMap);
+
+  ///@{
+  /** Vertical exaggeration (default 1). */
+  vtkSetMacro(ZScale, double);
+  vtkGetMacro(ZScale, double);
+  ///@}
+
+  ///@{
+  /** The view (default Iso: from the south-west, above). */
+  vtkSetClampMacro(View, int, Iso, West);
+  vtkGetMacro(View, int);
+  ///@}
+
+  ///@{
+  /** Show the legend (default on). */
+  vtkSetMacro(Legend, bool);
+  vtkGetMacro(Legend, bool);
+  vtkBooleanMacro(Legend, bool);
+  ///@}
+
+  /** Adds the actors and the legend to `renderer` and sets its camera. */
+  void Populate(vtkRenderer* renderer);
+
+protected:
+  vtkGeologicBlockScene();
+  ~vtkGeologicBlockScene() override;
+
+  vtkSmartPointer<vtkMultiBlockDataSet> Solids;
+  std::string ColorsFromMap;
+  double ZScale = 1.0;
+  int View = Iso;
+  bool Legend = true;
+
+private:
+  vtkGeologicBlockScene(const vtkGeologicBlockScene&) = delete;
+  void operator=(const vtkGeologicBlockScene&) = delete;
+};
+
+#endif
