@@ -1,13 +1,14 @@
 // `geosketch render MAP.json|MODEL.vtm --png OUT.png [--size WxH]
-// [--view iso|top|north|south|east|west] [--zscale S] [--resolution NXxNYxNZ]`
-// (cli.md): the block model as a picture, written to a temporary name and
-// renamed. (--exploded and --cut are not implemented yet.)
+// [--view iso|top|north|south|east|west] [--exploded GAP] [--zscale S]
+// [--resolution NXxNYxNZ]` (cli.md): the block model as a picture, written to
+// a temporary name and renamed. (--cut is not implemented yet.)
 #include "CommandLine.h"
 #include "MapModel.h"
 #include "Progress.h"
 
 #include "DocumentError.h"
 
+#include "vtkExplodeRocks.h"
 #include "vtkGeologicBlockScene.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -73,6 +74,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
   {
     std::string input, png, size = "1200x900", view = "iso", resolution = "100x100x36";
     double zscale = 1.0;
+    double exploded = 0.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("render",
@@ -84,6 +86,8 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
   cmd->add_option("--view", o->view, "iso, top, north, south, east or west (default iso)")
     ->check(CLI::IsMember({ "iso", "top", "north", "south", "east", "west" }));
   cmd->add_option("--zscale", o->zscale, "vertical exaggeration (default 1)")->check(CLI::Range(0.01, 100.0));
+  cmd->add_option("--exploded", o->exploded, "pull the rocks apart in age order by GAP map units (default 0)")
+    ->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--resolution", o->resolution, "grid points across the model box for a map (default 100x100x36)");
   cmd->callback(
     [o, &run]()
@@ -134,10 +138,20 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
           colors = o->input;
         }
         vtkNew<vtkGeologicBlockScene> scene;
+        if (o->exploded > 0)
+        {
+          vtkNew<vtkExplodeRocks> explode;
+          explode->SetInputData(solids);
+          explode->SetGap(o->exploded);
+          explode->SetZScale(o->zscale);
+          explode->Update();
+          solids = explode->GetOutput();
+        }
+        else
+          scene->SetZScale(o->zscale);
         scene->SetSolids(solids);
         if (!colors.empty())
           scene->SetColorsFromMap(colors.c_str());
-        scene->SetZScale(o->zscale);
         const std::vector<std::string> views = { "iso", "top", "north", "south", "east", "west" };
         scene->SetView(static_cast<int>(std::find(views.begin(), views.end(), o->view) - views.begin()));
         vtkNew<vtkRenderer> renderer;

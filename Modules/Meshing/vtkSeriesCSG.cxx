@@ -76,6 +76,16 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     const auto solids = geosketch::rockSolids(model, options, parallel);
     this->UpdateProgress(0.9);
 
+    // Every rock's place in the age order of the whole model (oldest 0):
+    // series by age, each oldest rock first.
+    std::vector<int> ageRank(model.rockNames().size(), 0);
+    {
+      int next = 0;
+      for (int s : model.seriesByAge())
+        for (int r = 0; r < static_cast<int>(model.rockNames().size()); ++r)
+          if (model.seriesOfRock(r) == s)
+            ageRank[static_cast<std::size_t>(r)] = next++;
+    }
     output->SetNumberOfBlocks(static_cast<unsigned int>(solids.size()));
     for (std::size_t b = 0; b < solids.size(); ++b)
     {
@@ -115,6 +125,10 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
       volume->SetName("Volume");
       volume->InsertNextValue(solid.volume);
       surface->GetFieldData()->AddArray(volume);
+      vtkNew<vtkIntArray> rank;
+      rank->SetName("AgeRank");
+      rank->InsertNextValue(ageRank[static_cast<std::size_t>(solid.rock)]);
+      surface->GetFieldData()->AddArray(rank);
       output->SetBlock(static_cast<unsigned int>(b), surface);
       output->GetMetaData(static_cast<unsigned int>(b))->Set(vtkCompositeDataSet::NAME(), name.c_str());
     }

@@ -11,7 +11,8 @@
  * model's rock order (series by series, oldest first), each block named by
  * its rock (vtkCompositeDataSet::NAME()) and carrying cell data `rock` (the
  * name, vtkStringArray) and `series` (the series id of the interpret report),
- * and field data `Volume` (the volume the surface encloses). Resolution is
+ * and field data `Volume` (the volume the surface encloses) and `AgeRank`
+ * (the rock's place in the age order of the whole model, oldest 0). Resolution is
  * the number of grid points across the model box (default 100 x 100 x 36).
  * The sampling and extraction run in parallel (vtkSMPTools); progress is
  * reported through UpdateProgress. A document that cannot be read, or a map

@@ -1,4 +1,5 @@
 set(classes
+  vtkExplodeRocks
   vtkGeologicBlockScene)
 vtk_module_add_module(GeoSketch::Rendering
   CLASSES ${classes})

@@ -9,6 +9,7 @@ set(geosketch_cxx_tests
 # Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).
 set(geosketch_image_tests
   TestBlockRender.cxx
+  TestExplodedRender.cxx
   TestContactGraphRender.cxx)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
   ${geosketch_cxx_tests} ${geosketch_image_tests})
