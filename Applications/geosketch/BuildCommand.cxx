@@ -3,21 +3,18 @@
 // temporary name and renamed.
 #include "CommandLine.h"
 #include "MapModel.h"
-#include "Progress.h"
 
 #include "DocumentError.h"
 #include "RockColors.h"
 #include "SurfaceFiles.h"
 #include "TextFile.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkSeriesCSG.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 
 #include <CLI/CLI.hpp>
@@ -25,30 +22,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <regex>
 #include <unistd.h>
 
 namespace geosketch::cli
 {
 namespace
 {
-std::array<int, 3> parseResolution(const std::string& text)
-{
-  static const std::regex form("^([0-9]+)x([0-9]+)x([0-9]+)$");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
-    throw DocumentError("--resolution", "", "expected NXxNYxNZ (for example 100x100x36), found \"" + text + "\"");
-  std::array<int, 3> r{};
-  for (int a = 0; a < 3; ++a)
-  {
-    const long v = std::stol(m[static_cast<std::size_t>(a + 1)].str());
-    if (v < 2 || v > 2000)
-      throw DocumentError("--resolution", "", "each of NX, NY and NZ must lie in [2, 2000], found \"" + text + "\"");
-    r[static_cast<std::size_t>(a)] = static_cast<int>(v);
-  }
-  return r;
-}
-
 std::string extensionOf(const std::string& path)
 {
   const auto dot = path.find_last_of('.');
@@ -147,23 +126,8 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
           std::cerr << "error: " << o->map << ": no series of the map could be modelled\n";
           return NothingBuilt;
         }
-        std::vector<int> ids;
-        for (const auto& s : m.interpretation.series)
-          ids.push_back(s.id);
-        vtkNew<vtkSeriesCSG> csg;
-        csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
-        csg->SetResolution(resolution[0], resolution[1], resolution[2]);
-        Progress progress("meshing " + o->map);
-        vtkNew<vtkCallbackCommand> onProgress;
-        onProgress->SetClientData(&progress);
-        onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
-          { static_cast<Progress*>(client)->update(static_cast<vtkAlgorithm*>(caller)->GetProgress()); });
-        csg->AddObserver(vtkCommand::ProgressEvent, onProgress);
-        csg->Update();
-        progress.finish();
-        if (*csg->GetLastError())
-          throw std::runtime_error(csg->GetLastError());
-        vtkMultiBlockDataSet* blocks = csg->GetOutput();
+        const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map);
+        vtkMultiBlockDataSet* blocks = solids;
         if (ext == ".vtm")
           writeMultiBlock(blocks, o->output);
         else

@@ -4,7 +4,16 @@
 #include "MapDocumentIO.h"
 #include "Progress.h"
 
+#include "DocumentError.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkSeriesCSG.h"
+
 #include <vtkSMPTools.h>
+
+#include <regex>
 
 namespace geosketch::cli
 {
@@ -51,5 +60,44 @@ void classifyPoints(const GeologicModel& model, const std::vector<Point3>& point
       });
     progress.update(double(k + 1) / pieces);
   }
+}
+
+std::array<int, 3> parseResolution(const std::string& text)
+{
+  static const std::regex form("^([0-9]+)x([0-9]+)x([0-9]+)$");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw DocumentError("--resolution", "", "expected NXxNYxNZ (for example 100x100x36), found \"" + text + "\"");
+  std::array<int, 3> r{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const long v = std::stol(m[static_cast<std::size_t>(a + 1)].str());
+    if (v < 2 || v > 2000)
+      throw DocumentError("--resolution", "", "each of NX, NY and NZ must lie in [2, 2000], found \"" + text + "\"");
+    r[static_cast<std::size_t>(a)] = static_cast<int>(v);
+  }
+  return r;
+}
+
+vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const std::array<int, 3>& resolution,
+  const std::string& label)
+{
+  std::vector<int> ids;
+  for (const auto& s : m.interpretation.series)
+    ids.push_back(s.id);
+  vtkNew<vtkSeriesCSG> csg;
+  csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
+  csg->SetResolution(resolution[0], resolution[1], resolution[2]);
+  Progress progress("meshing " + label);
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&progress);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
+    { static_cast<Progress*>(client)->update(static_cast<vtkAlgorithm*>(caller)->GetProgress()); });
+  csg->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  csg->Update();
+  progress.finish();
+  if (*csg->GetLastError())
+    throw std::runtime_error(csg->GetLastError());
+  return csg->GetOutput();
 }
 }

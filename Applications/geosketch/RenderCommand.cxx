@@ -4,7 +4,6 @@
 // a temporary name and renamed. (--cut is not implemented yet.)
 #include "CommandLine.h"
 #include "MapModel.h"
-#include "Progress.h"
 
 #include "DocumentError.h"
 
@@ -15,7 +14,6 @@
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSeriesCSG.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLMultiBlockDataReader.h"
@@ -43,23 +41,6 @@ std::array<int, 2> parseSize(const std::string& text)
   if (w < 16 || h < 16 || w > 8192 || h > 8192)
     throw DocumentError("--size", "", "width and height must lie in [16, 8192], found \"" + text + "\"");
   return { static_cast<int>(w), static_cast<int>(h) };
-}
-
-std::array<int, 3> parseGrid(const std::string& text)
-{
-  static const std::regex form("^([0-9]+)x([0-9]+)x([0-9]+)$");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
-    throw DocumentError("--resolution", "", "expected NXxNYxNZ (for example 100x100x36), found \"" + text + "\"");
-  std::array<int, 3> r{};
-  for (int a = 0; a < 3; ++a)
-  {
-    const long v = std::stol(m[static_cast<std::size_t>(a + 1)].str());
-    if (v < 2 || v > 2000)
-      throw DocumentError("--resolution", "", "each of NX, NY and NZ must lie in [2, 2000]");
-    r[static_cast<std::size_t>(a)] = static_cast<int>(v);
-  }
-  return r;
 }
 
 bool endsWith(const std::string& s, const std::string& tail)
@@ -97,7 +78,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
         if (!endsWith(o->png, ".png"))
           throw DocumentError(o->png, "", "the picture must end in .png");
         const std::array<int, 2> size = parseSize(o->size);
-        const std::array<int, 3> grid = parseGrid(o->resolution);
+        const std::array<int, 3> grid = parseResolution(o->resolution);
         const char* display = std::getenv("DISPLAY");
         if (!display || !*display)
         {
@@ -125,16 +106,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
             std::cerr << "error: " << o->input << ": no series of the map could be modelled\n";
             return NothingBuilt;
           }
-          std::vector<int> ids;
-          for (const auto& s : m.interpretation.series)
-            ids.push_back(s.id);
-          vtkNew<vtkSeriesCSG> csg;
-          csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
-          csg->SetResolution(grid[0], grid[1], grid[2]);
-          csg->Update();
-          if (*csg->GetLastError())
-            throw std::runtime_error(csg->GetLastError());
-          solids = csg->GetOutput();
+          solids = meshRockSolids(m, grid, o->input);
           colors = o->input;
         }
         vtkNew<vtkGeologicBlockScene> scene;
