@@ -165,8 +165,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   const double hmin = grid.spacing.minCoeff();
   const std::size_t faultCount = model.faults().size();
 
-  for (auto& [m, block] : blocks)
+  for (auto& entry : blocks)
   {
+    // (Named variables, not a structured binding: lambdas below capture them.)
+    const std::uint64_t m = entry.first;
+    BlockSamples& block = entry.second;
     // The block's sub-grid, two nodes wider than the nodes that lie in it.
     int lo[3], hi[3], dims[3];
     for (int a = 0; a < 3; ++a)
