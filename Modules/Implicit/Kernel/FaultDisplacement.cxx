@@ -76,12 +76,20 @@ double FaultDisplacement::taper(const Point3& x) const
 
 Eigen::Vector3d FaultDisplacement::unitRestoration(const Point3& x) const
 {
-  return Surface.value(x) > 0.0 ? hangingWallRestoration(x) : Eigen::Vector3d::Zero();
+  // One pass over the centres for the side and the direction together.
+  Eigen::Vector3d g;
+  if (!(Surface.valueAndGradient(x, g) > 0.0))
+    return Eigen::Vector3d::Zero();
+  return restorationAlong(x, g);
 }
 
 Eigen::Vector3d FaultDisplacement::hangingWallRestoration(const Point3& x) const
 {
-  const Eigen::Vector3d g = Surface.gradient(x);
+  return restorationAlong(x, Surface.gradient(x));
+}
+
+Eigen::Vector3d FaultDisplacement::restorationAlong(const Point3& x, const Eigen::Vector3d& g) const
+{
   const double norm = g.norm();
   if (!(norm > 0))
     return Eigen::Vector3d::Zero();

@@ -48,6 +48,9 @@ public:
   Point3 restoreAs(const Point3& x, bool hangingWall) const;
 
 private:
+  /// The restoration per unit throw at x, for the fault's gradient g there.
+  Eigen::Vector3d restorationAlong(const Point3& x, const Eigen::Vector3d& g) const;
+
   Hbrbf Surface;
   Polyline2 Trace;
   std::vector<double> Arc; // arc length at each trace vertex

@@ -552,7 +552,6 @@ std::vector<ThrowEstimate> inferFaultThrows(
   const Box3 box = modelBox(doc.map);
   std::vector<ThrowEstimate> out;
   std::vector<double> weighted(faults.faults.size(), 0.0);
-  std::vector<std::size_t> weights(faults.faults.size(), 0);
   std::vector<std::size_t> hanging(faults.faults.size(), 0), foot(faults.faults.size(), 0);
   for (std::size_t s = 0; s < in.series.size(); ++s)
   {
@@ -604,7 +603,6 @@ std::vector<ThrowEstimate> inferFaultThrows(
         continue;
       rate /= double(count);
       weighted[f] += double(count) * solution.drift[d] / rate;
-      weights[f] += count;
       hanging[f] += count;
       foot[f] += fw;
     }
@@ -616,10 +614,10 @@ std::vector<ThrowEstimate> inferFaultThrows(
     ThrowEstimate e;
     e.structure = k;
     for (std::size_t f = 0; f < faults.faults.size(); ++f)
-      if (faults.structureOf[f] == k && weights[f] > 0)
+      if (faults.structureOf[f] == k && hanging[f] > 0)
       {
         e.estimated = true;
-        e.signedThrow = weighted[f] / double(weights[f]);
+        e.signedThrow = weighted[f] / double(hanging[f]);
         e.hangingWallPoints = hanging[f];
         e.footwallPoints = foot[f];
       }

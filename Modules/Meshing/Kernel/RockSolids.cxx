@@ -467,7 +467,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         {
           const Eigen::Vector3d normal = (piece.points[static_cast<std::size_t>(t[1])] - piece.points[static_cast<std::size_t>(t[0])])
                                            .cross(piece.points[static_cast<std::size_t>(t[2])] - piece.points[static_cast<std::size_t>(t[0])]);
-          const std::size_t before = triangles.size();
           const std::int64_t m01 = splitVertex(t[0], t[1]), m12 = splitVertex(t[1], t[2]), m20 = splitVertex(t[2], t[0]);
           const int splits = (m01 >= 0) + (m12 >= 0) + (m20 >= 0);
           if (splits == 0)
@@ -501,7 +500,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
               polygon[static_cast<std::size_t>((first + k) % n)], polygon[static_cast<std::size_t>((first + k + 1) % n)] });
           }
           parentNormal.resize(triangles.size(), normal);
-          (void)before;
         }
         // A projected split point may land on another one or fold a
         // triangle where a crease passes near a vertex: put the split points
