@@ -96,24 +96,31 @@ bool vtkGeologicFieldImplicit::Update()
     vtkErrorMacro(<< this->LastError);
     state->SeriesIndex = -1;
     state->FaultStructure = -1;
-    this->Current = state;
+    std::atomic_store(&this->Current, std::shared_ptr<const State>(state));
     this->BuildTime = this->GetMTime();
     return false;
   }
-  this->Current = state;
+  std::atomic_store(&this->Current, std::shared_ptr<const State>(state));
   this->BuildTime = this->GetMTime();
   return true;
 }
 
-const vtkGeologicFieldImplicit::State& vtkGeologicFieldImplicit::Built()
+std::shared_ptr<const vtkGeologicFieldImplicit::State> vtkGeologicFieldImplicit::Built()
 {
-  if (!this->Current || this->BuildTime < this->GetMTime())
+  // Evaluations may come from several threads: the state is read and
+  // replaced atomically, and built once under the lock.
+  std::shared_ptr<const State> current = std::atomic_load(&this->Current);
+  if (!current || this->BuildTime < this->GetMTime())
   {
     const std::lock_guard<std::mutex> lock(this->BuildMutex);
-    if (!this->Current || this->BuildTime < this->GetMTime())
+    current = std::atomic_load(&this->Current);
+    if (!current || this->BuildTime < this->GetMTime())
+    {
       this->Update();
+      current = std::atomic_load(&this->Current);
+    }
   }
-  return *this->Current;
+  return current;
 }
 
 namespace
@@ -130,19 +137,19 @@ double evaluate(const geosketch::GeologicModel& model, int series, int fault, co
 
 double vtkGeologicFieldImplicit::EvaluateFunction(double x[3])
 {
-  const State& s = this->Built();
-  return evaluate(s.Model, s.SeriesIndex, s.FaultStructure, geosketch::Point3(x[0], x[1], x[2]));
+  const auto s = this->Built();
+  return evaluate(s->Model, s->SeriesIndex, s->FaultStructure, geosketch::Point3(x[0], x[1], x[2]));
 }
 
 void vtkGeologicFieldImplicit::EvaluateGradient(double x[3], double g[3])
 {
-  const State& s = this->Built();
+  const auto s = this->Built();
   const geosketch::Point3 p(x[0], x[1], x[2]);
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
-  if (s.FaultStructure >= 0)
-    gradient = s.Model.faultGradient(s.FaultStructure, p);
-  else if (s.SeriesIndex >= 0)
-    gradient = s.Model.seriesGradient(s.SeriesIndex, p);
+  if (s->FaultStructure >= 0)
+    gradient = s->Model.faultGradient(s->FaultStructure, p);
+  else if (s->SeriesIndex >= 0)
+    gradient = s->Model.seriesGradient(s->SeriesIndex, p);
   g[0] = gradient.x();
   g[1] = gradient.y();
   g[2] = gradient.z();
@@ -155,7 +162,7 @@ void vtkGeologicFieldImplicit::FunctionValue(vtkDataArray* input, vtkDataArray* 
     this->Superclass::FunctionValue(input, output);
     return;
   }
-  const State& s = this->Built();
+  const auto s = this->Built();
   const vtkIdType n = input->GetNumberOfTuples();
   output->SetNumberOfComponents(1);
   output->SetNumberOfTuples(n);
@@ -166,35 +173,35 @@ void vtkGeologicFieldImplicit::FunctionValue(vtkDataArray* input, vtkDataArray* 
       auto out = vtk::DataArrayValueRange<1>(output, begin, end);
       auto o = out.begin();
       for (const auto tuple : in)
-        *o++ = evaluate(s.Model, s.SeriesIndex, s.FaultStructure, geosketch::Point3(tuple[0], tuple[1], tuple[2]));
+        *o++ = evaluate(s->Model, s->SeriesIndex, s->FaultStructure, geosketch::Point3(tuple[0], tuple[1], tuple[2]));
     });
 }
 
 int vtkGeologicFieldImplicit::GetNumberOfRocks()
 {
-  return static_cast<int>(this->Built().Rocks.size());
+  return static_cast<int>(this->Built()->Rocks.size());
 }
 
 const char* vtkGeologicFieldImplicit::GetRockName(int age)
 {
-  const State& s = this->Built();
-  if (age < 0 || age >= static_cast<int>(s.Rocks.size()))
+  const auto s = this->Built(); // the names live as long as the state this object holds
+  if (age < 0 || age >= static_cast<int>(s->Rocks.size()))
     return nullptr;
-  return s.Rocks[static_cast<std::size_t>(age)].c_str();
+  return s->Rocks[static_cast<std::size_t>(age)].c_str();
 }
 
 double vtkGeologicFieldImplicit::GetSurfaceValue(int age)
 {
-  const State& s = this->Built();
-  if (age < 0 || age >= static_cast<int>(s.Surfaces.size()))
+  const auto s = this->Built();
+  if (age < 0 || age >= static_cast<int>(s->Surfaces.size()))
     return std::numeric_limits<double>::quiet_NaN();
-  return s.Surfaces[static_cast<std::size_t>(age)];
+  return s->Surfaces[static_cast<std::size_t>(age)];
 }
 
 void vtkGeologicFieldImplicit::GetModelBounds(double bounds[6])
 {
-  const State& s = this->Built();
-  std::copy(s.Bounds, s.Bounds + 6, bounds);
+  const auto s = this->Built();
+  std::copy(s->Bounds, s->Bounds + 6, bounds);
 }
 
 void vtkGeologicFieldImplicit::PrintSelf(ostream& os, vtkIndent indent)

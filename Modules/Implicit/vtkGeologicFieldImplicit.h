@@ -24,6 +24,7 @@
 #include "GeoSketchImplicitModule.h" // For export macro
 #include "vtkImplicitFunction.h"
 
+#include <atomic> // For std::atomic
 #include <memory> // For std::shared_ptr
 #include <mutex>  // For std::mutex
 #include <string> // For std::string
@@ -82,14 +83,14 @@ protected:
   ~vtkGeologicFieldImplicit() override;
 
   struct State;
-  const State& Built();
+  std::shared_ptr<const State> Built();
 
   std::string FileName;
   int Series = 0;
   int Fault = -1;
   std::string LastError;
   std::shared_ptr<const State> Current;
-  vtkMTimeType BuildTime = 0;
+  std::atomic<vtkMTimeType> BuildTime{ 0 };
   std::mutex BuildMutex;
 
 private:

@@ -43,7 +43,7 @@ void vtkHBRBFImplicit::SetGradients(vtkDataArray* gradients)
 
 void vtkHBRBFImplicit::SetInterpolant(std::shared_ptr<const geosketch::Hbrbf> interpolant)
 {
-  this->Solved = std::move(interpolant);
+  std::atomic_store(&this->Solved, std::move(interpolant));
   this->LastError.clear();
   this->Modified();
   this->SolveTime = this->GetMTime();
@@ -95,8 +95,8 @@ bool vtkHBRBFImplicit::Solve()
     if (b[0] < b[1] && b[2] < b[3] && b[4] < b[5])
       box = { geosketch::Point3(b[0], b[2], b[4]), geosketch::Point3(b[1], b[3], b[5]) };
     geosketch::HbrbfReport report;
-    this->Solved = std::make_shared<geosketch::Hbrbf>(
-      geosketch::Hbrbf::solve(values, gradients, box, 1e-9, &report));
+    std::atomic_store(&this->Solved, std::shared_ptr<const geosketch::Hbrbf>(std::make_shared<geosketch::Hbrbf>(
+      geosketch::Hbrbf::solve(values, gradients, box, 1e-9, &report))));
     this->MaxValueResidual = report.maxValueResidual;
     this->MaxGradientResidual = report.maxGradientResidual;
     this->ReciprocalCondition = report.reciprocalCondition;
@@ -104,7 +104,7 @@ bool vtkHBRBFImplicit::Solve()
   catch (const std::exception& e)
   {
     this->LastError = e.what();
-    this->Solved = std::make_shared<geosketch::Hbrbf>();
+    std::atomic_store(&this->Solved, std::shared_ptr<const geosketch::Hbrbf>(std::make_shared<geosketch::Hbrbf>()));
     vtkErrorMacro(<< "cannot solve the HBRBF system: " << this->LastError);
     this->SolveTime = this->GetMTime();
     return false;
@@ -113,25 +113,32 @@ bool vtkHBRBFImplicit::Solve()
   return true;
 }
 
-const geosketch::Hbrbf& vtkHBRBFImplicit::Interpolant()
+std::shared_ptr<const geosketch::Hbrbf> vtkHBRBFImplicit::Interpolant()
 {
-  if (!this->Solved || this->SolveTime < this->GetMTime())
+  // Evaluations may come from several threads: the interpolant is read and
+  // replaced atomically, and solved once under the lock.
+  std::shared_ptr<const geosketch::Hbrbf> current = std::atomic_load(&this->Solved);
+  if (!current || this->SolveTime < this->GetMTime())
   {
     const std::lock_guard<std::mutex> lock(this->SolveMutex);
-    if (!this->Solved || this->SolveTime < this->GetMTime())
+    current = std::atomic_load(&this->Solved);
+    if (!current || this->SolveTime < this->GetMTime())
+    {
       this->Solve();
+      current = std::atomic_load(&this->Solved);
+    }
   }
-  return *this->Solved;
+  return current;
 }
 
 double vtkHBRBFImplicit::EvaluateFunction(double x[3])
 {
-  return this->Interpolant().value(geosketch::Point3(x[0], x[1], x[2]));
+  return this->Interpolant()->value(geosketch::Point3(x[0], x[1], x[2]));
 }
 
 void vtkHBRBFImplicit::EvaluateGradient(double x[3], double g[3])
 {
-  const Eigen::Vector3d gradient = this->Interpolant().gradient(geosketch::Point3(x[0], x[1], x[2]));
+  const Eigen::Vector3d gradient = this->Interpolant()->gradient(geosketch::Point3(x[0], x[1], x[2]));
   g[0] = gradient.x();
   g[1] = gradient.y();
   g[2] = gradient.z();
@@ -145,7 +152,8 @@ void vtkHBRBFImplicit::FunctionValue(vtkDataArray* input, vtkDataArray* output)
     this->Superclass::FunctionValue(input, output);
     return;
   }
-  const geosketch::Hbrbf& f = this->Interpolant();
+  const auto interpolant = this->Interpolant();
+  const geosketch::Hbrbf& f = *interpolant;
   const vtkIdType n = input->GetNumberOfTuples();
   output->SetNumberOfComponents(1);
   output->SetNumberOfTuples(n);

@@ -23,6 +23,7 @@
 #include "vtkImplicitFunction.h"
 #include "vtkSmartPointer.h" // For members
 
+#include <atomic> // For std::atomic
 #include <memory> // For std::shared_ptr
 #include <mutex>  // For std::mutex
 #include <string> // For std::string
@@ -98,7 +99,7 @@ protected:
   vtkHBRBFImplicit();
   ~vtkHBRBFImplicit() override;
 
-  const geosketch::Hbrbf& Interpolant();
+  std::shared_ptr<const geosketch::Hbrbf> Interpolant();
 
   vtkSmartPointer<vtkPoints> ValuePoints;
   vtkSmartPointer<vtkDataArray> Values;
@@ -110,7 +111,7 @@ protected:
   double ReciprocalCondition = 0.0;
   std::string LastError;
   std::shared_ptr<const geosketch::Hbrbf> Solved;
-  vtkMTimeType SolveTime = 0;
+  std::atomic<vtkMTimeType> SolveTime{ 0 };
   std::mutex SolveMutex; // first evaluations may come from several threads
 
 private:
