@@ -18,7 +18,7 @@
 #pragma once
 
 #include "MarchingTetrahedra.h"
-#include "RockSolids.h"
+#include "ParallelFor.h"
 
 #include <Eigen/Core>
 

@@ -13,11 +13,6 @@
 
 namespace geosketch
 {
-void sequentialFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-{
-  body(0, count);
-}
-
 double enclosedVolume(const TriangleMesh& m)
 {
   double v = 0;

@@ -29,6 +29,7 @@
 
 #include "GeologicModel.h"
 #include "MarchingTetrahedra.h"
+#include "ParallelFor.h"
 
 #include <functional>
 #include <vector>
@@ -58,10 +59,6 @@ struct RockSolidsReport
   std::size_t exact = 0;        // function evaluations
   std::size_t interpolated = 0; // function values interpolated far from their surfaces
 };
-
-/// Runs body(begin, end) over [0, count), possibly in parallel.
-using ParallelFor = std::function<void(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)>;
-void sequentialFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body);
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling
 /// everywhere may have none). Throws std::invalid_argument for a resolution
