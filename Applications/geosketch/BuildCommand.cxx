@@ -79,6 +79,9 @@ void writeMultiBlock(vtkMultiBlockDataSet* blocks, const std::string& path)
   writer->SetFileName((temporary / target.filename()).string().c_str());
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
+  // LZ4: several times faster than zlib for files a third larger; VTK and
+  // ParaView (5.5 and later) read it.
+  writer->SetCompressorTypeToLZ4();
   const int ok = writer->Write();
   if (!ok || writer->GetErrorCode() != 0)
   {

@@ -8,3 +8,6 @@ target_link_libraries(BenchModel PRIVATE GeoSketch::ImplicitKernel GeoSketch::IO
 target_compile_definitions(BenchModel PRIVATE GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}")
 add_executable(BenchMeshing BenchMeshing.cxx)
 target_link_libraries(BenchMeshing PRIVATE GeoSketch::Meshing VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore benchmark::benchmark)
+add_executable(BenchSolids BenchSolids.cxx)
+target_link_libraries(BenchSolids PRIVATE GeoSketch::MeshingKernel GeoSketch::InterpretationKernel VTK::CommonCore benchmark::benchmark)
+target_compile_definitions(BenchSolids PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")

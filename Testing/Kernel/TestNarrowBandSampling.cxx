@@ -23,9 +23,10 @@ TEST(NarrowBandSampling, SameSidesAsExactSampling)
     std::vector<double> iso;
     for (int a = 1; a < 4; ++a)
       iso.push_back(m.model.surfaceValue(0, a));
-    const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d& g)
+    const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g)
     {
-      g = m.model.seriesGradient(0, x);
+      if (g)
+        *g = m.model.seriesGradient(0, x);
       return m.model.seriesValue(0, x);
     };
     NarrowBandStatistics stats;

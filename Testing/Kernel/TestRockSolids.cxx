@@ -72,21 +72,37 @@ TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
 
 TEST(RockSolids, NarrowBandSamplingChangesNothing)
 {
+  // Without crease splitting the surfaces are exactly those of exact
+  // sampling: same sides everywhere, exact values at both ends of every
+  // crossed edge. Crease splitting may then decide differently whether a
+  // handful of split points near a corner of the box project onto their
+  // crease or stay on their edge (where the vertex takes its term from
+  // interpolated samples): the volumes agree to 1e-4.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
-  RockSolidsOptions options;
-  options.nx = 50, options.ny = 50, options.nz = 18;
-  RockSolidsReport band, all;
-  const auto a = rockSolids(m.model, options, sequentialFor, &band);
-  options.coarseStep = 1;
-  const auto b = rockSolids(m.model, options, sequentialFor, &all);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k)
+  for (const bool snap : { false, true })
   {
-    EXPECT_EQ(a[k].mesh.triangles.size(), b[k].mesh.triangles.size());
-    EXPECT_NEAR(a[k].volume, b[k].volume, 1e-6 * a[k].volume);
+    RockSolidsOptions options;
+    options.nx = 50, options.ny = 50, options.nz = 18;
+    options.snap = snap;
+    RockSolidsReport band, all;
+    const auto a = rockSolids(m.model, options, sequentialFor, &band);
+    options.coarseStep = 1;
+    const auto b = rockSolids(m.model, options, sequentialFor, &all);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+      ASSERT_EQ(a[k].mesh.points.size(), b[k].mesh.points.size());
+      EXPECT_EQ(a[k].mesh.triangles, b[k].mesh.triangles);
+      if (!snap)
+      {
+        for (std::size_t p = 0; p < a[k].mesh.points.size(); ++p)
+          ASSERT_LE((a[k].mesh.points[p] - b[k].mesh.points[p]).norm(), 1e-9 * a[k].volume) << p;
+      }
+      EXPECT_NEAR(a[k].volume, b[k].volume, (snap ? 1e-4 : 1e-12) * a[k].volume);
+    }
+    EXPECT_EQ(all.interpolated, 0u);
+    EXPECT_LT(band.exact, all.exact);
   }
-  EXPECT_EQ(all.interpolated, 0u);
-  EXPECT_LT(band.exact, all.exact);
 }
 
 TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)

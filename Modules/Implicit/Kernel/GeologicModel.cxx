@@ -478,6 +478,24 @@ Eigen::Vector3d GeologicModel::faultGradientInBlock(int f, const Point3& x, std:
   return Faults.at(static_cast<std::size_t>(f)).surface().gradient(p);
 }
 
+double GeologicModel::seriesInBlock(int s, const Point3& x, std::uint64_t mask, Eigen::Vector3d* gradient) const
+{
+  const SeriesField& series = Series.at(static_cast<std::size_t>(s));
+  Point3 p = x;
+  for (int f : series.faults)
+    p = Faults[static_cast<std::size_t>(f)].restoreAs(p, inBlock(mask, static_cast<std::size_t>(f)));
+  return gradient ? series.field.valueAndGradient(p, *gradient) : series.field.value(p);
+}
+
+double GeologicModel::faultInBlock(int f, const Point3& x, std::uint64_t mask, Eigen::Vector3d* gradient) const
+{
+  Point3 p = x;
+  for (int g = 0; g < f; ++g)
+    p = Faults[static_cast<std::size_t>(g)].restoreAs(p, inBlock(mask, static_cast<std::size_t>(g)));
+  const Hbrbf& surface = Faults.at(static_cast<std::size_t>(f)).surface();
+  return gradient ? surface.valueAndGradient(p, *gradient) : surface.value(p);
+}
+
 bool GeologicModel::seriesBuilt(int s) const
 {
   return Series.at(static_cast<std::size_t>(s)).built;

@@ -135,6 +135,10 @@ public:
   /// younger faults as block `mask` says.
   double faultValueInBlock(int f, const Point3& x, std::uint64_t mask) const;
   Eigen::Vector3d faultGradientInBlock(int f, const Point3& x, std::uint64_t mask) const;
+  /// The value, and the gradient when `gradient` is not null, in one pass
+  /// (what meshing samples).
+  double seriesInBlock(int s, const Point3& x, std::uint64_t mask, Eigen::Vector3d* gradient) const;
+  double faultInBlock(int f, const Point3& x, std::uint64_t mask, Eigen::Vector3d* gradient) const;
   ///@}
   /// Whether series s has no parent (its oldest rock has no base).
   bool seriesIsOldest(int s) const { return Series.at(static_cast<std::size_t>(s)).root; }

@@ -3,12 +3,30 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace geosketch
 {
 std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g,
-  const std::vector<double>& isoIn, const NarrowBandOptions& options, const ParallelFor& parallel,
-  NarrowBandStatistics* statistics)
+  const std::vector<double>& isoValues, const NarrowBandOptions& options, const ParallelFor& parallel,
+  NarrowBandStatistics* statistics, const std::vector<char>* needed, std::vector<char>* exactOut)
+{
+  std::vector<double> out(g.size(), std::numeric_limits<double>::quiet_NaN());
+  if (exactOut)
+    exactOut->assign(g.size(), 0);
+  sampleNarrowBand(f, g, isoValues, options, parallel, statistics, needed,
+    [&](std::size_t p, double v, bool isExact)
+    {
+      out[p] = v;
+      if (exactOut)
+        (*exactOut)[p] = isExact;
+    });
+  return out;
+}
+
+void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std::vector<double>& isoIn,
+  const NarrowBandOptions& options, const ParallelFor& parallel, NarrowBandStatistics* statistics,
+  const std::vector<char>* needed, const SampleSink& sink)
 {
   const int step = std::max(1, options.step);
   const int n[3] = { g.nx, g.ny, g.nz };
@@ -21,25 +39,57 @@ std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry
     coarse[a].push_back(n[a] - 1);
   }
   const std::size_t cx = coarse[0].size(), cy = coarse[1].size(), cz = coarse[2].size();
-  std::vector<double> cv(cx * cy * cz), cg(cx * cy * cz);
+  const std::size_t cells = (cx - 1) * (cy - 1) * (cz - 1);
+  auto fine = [&](int i, int j, int k)
+  { return static_cast<std::size_t>(i) + g.nx * (static_cast<std::size_t>(j) + g.ny * static_cast<std::size_t>(k)); };
+  // The coarse cells that hold a needed node, and their corners.
+  std::vector<char> active(cells, 1), corner(cx * cy * cz, needed ? 0 : 1);
+  if (needed)
+  {
+    parallel(cells,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t c = b; c < e; ++c)
+        {
+          const std::size_t ci = c % (cx - 1), cj = (c / (cx - 1)) % (cy - 1), ck = c / ((cx - 1) * (cy - 1));
+          char any = 0;
+          for (int k = coarse[2][ck]; k <= coarse[2][ck + 1] && !any; ++k)
+            for (int j = coarse[1][cj]; j <= coarse[1][cj + 1] && !any; ++j)
+            {
+              const char* row = needed->data() + fine(0, j, k);
+              for (int i = coarse[0][ci]; i <= coarse[0][ci + 1]; ++i)
+                any |= row[i];
+            }
+          active[c] = any;
+        }
+      });
+    for (std::size_t c = 0; c < cells; ++c)
+      if (active[c])
+      {
+        const std::size_t ci = c % (cx - 1), cj = (c / (cx - 1)) % (cy - 1), ck = c / ((cx - 1) * (cy - 1));
+        for (int k = 0; k < 8; ++k)
+          corner[(ci + (k & 1)) + cx * ((cj + ((k >> 1) & 1)) + cy * (ck + ((k >> 2) & 1)))] = 1;
+      }
+  }
+  std::vector<double> cv(cx * cy * cz, std::numeric_limits<double>::quiet_NaN()), cg(cx * cy * cz, 0.0);
+  std::atomic<std::size_t> evaluations{ 0 }, exact{ 0 }, interpolated{ 0 };
   parallel(cv.size(),
     [&](std::size_t b, std::size_t e)
     {
+      std::size_t mine = 0;
       for (std::size_t p = b; p < e; ++p)
-      {
-        const std::size_t i = p % cx, j = (p / cx) % cy, k = p / (cx * cy);
-        Eigen::Vector3d grad;
-        cv[p] = f(g.point(coarse[0][i], coarse[1][j], coarse[2][k]), grad);
-        cg[p] = grad.norm();
-      }
+        if (corner[p])
+        {
+          const std::size_t i = p % cx, j = (p / cx) % cy, k = p / (cx * cy);
+          Eigen::Vector3d grad;
+          cv[p] = f(g.point(coarse[0][i], coarse[1][j], coarse[2][k]), &grad);
+          cg[p] = grad.norm();
+          ++mine;
+        }
+      evaluations += mine;
     });
   std::vector<double> iso = isoIn;
   std::sort(iso.begin(), iso.end());
-  std::vector<double> out(g.size(), 0.0);
-  auto fine = [&](int i, int j, int k)
-  { return static_cast<std::size_t>(i) + g.nx * (static_cast<std::size_t>(j) + g.ny * static_cast<std::size_t>(k)); };
-  std::atomic<std::size_t> evaluations{ cv.size() }, exact{ 0 }, interpolated{ 0 };
-  const std::size_t cells = (cx - 1) * (cy - 1) * (cz - 1);
   parallel(cells,
     [&](std::size_t b, std::size_t e)
     {
@@ -48,6 +98,8 @@ std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry
       std::vector<char> state; // 0 unknown, 1 interpolated, 2 exact
       for (std::size_t c = b; c < e; ++c)
       {
+        if (!active[c])
+          continue;
         const std::size_t ci = c % (cx - 1), cj = (c / (cx - 1)) % (cy - 1), ck = c / ((cx - 1) * (cy - 1));
         const int i0 = coarse[0][ci], i1 = coarse[0][ci + 1], j0 = coarse[1][cj], j1 = coarse[1][cj + 1];
         const int k0 = coarse[2][ck], k1 = coarse[2][ck + 1];
@@ -71,8 +123,7 @@ std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry
           const std::size_t q = at(i, j, k);
           if (state[q] != 2)
           {
-            Eigen::Vector3d unused;
-            local[q] = f(g.point(i, j, k), unused);
+            local[q] = f(g.point(i, j, k), nullptr);
             state[q] = 2;
             ++myExact;
           }
@@ -144,7 +195,7 @@ std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry
               const std::size_t q = at(i, j, k);
               if (state[q] == 0) // a voxel edge's inner node cannot occur; evaluate to be safe
                 exactAt(i, j, k);
-              out[fine(i, j, k)] = local[q];
+              sink(fine(i, j, k), local[q], state[q] == 2);
               myInterpolated += state[q] == 1;
               myOwnedExact += state[q] == 2;
             }
@@ -159,6 +210,5 @@ std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry
     statistics->exact = exact;
     statistics->interpolated = interpolated;
   }
-  return out;
 }
 }

@@ -15,6 +15,10 @@
 // down to single voxels, whose corners are exact: the exact evaluations
 // follow the surfaces in a band a few voxels wide. Tests check the sides
 // against exact sampling.
+//
+// A caller that needs only some nodes (one fault block of a model and the
+// nodes next to it) passes them as `needed`: coarse cells without a needed
+// node are skipped, and the nodes that only they hold are NaN.
 #pragma once
 
 #include "MarchingTetrahedra.h"
@@ -40,12 +44,27 @@ struct NarrowBandStatistics
   std::size_t interpolated = 0; // nodes interpolated (exact + interpolated = all nodes)
 };
 
-/// `valueAndGradient(x, g)` returns f(x) and sets g = grad f(x).
-using ScalarFunction = std::function<double(const Point3&, Eigen::Vector3d&)>;
+/// `f(x, g)` returns f(x) and, when g is not null, sets *g = grad f(x)
+/// (asked for on the coarse grid only).
+using ScalarFunction = std::function<double(const Point3&, Eigen::Vector3d*)>;
+
+/// Receives the value of a node: its index (x fastest), the value and
+/// whether it is exact. Called once per node, from several threads at once
+/// for different nodes.
+using SampleSink = std::function<void(std::size_t node, double value, bool exact)>;
+
+/// f on the nodes of `grid`, handed to `sink`: every node when `needed` is
+/// null, else at least every node flagged non-zero in `needed`.
+void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid, const std::vector<double>& isoValues,
+  const NarrowBandOptions& options, const ParallelFor& parallel, NarrowBandStatistics* statistics,
+  const std::vector<char>* needed, const SampleSink& sink);
 
 /// f on every node of `grid` (x fastest). `isoValues` are the values whose
-/// sides matter.
+/// sides matter. `needed` (null: all) flags the nodes wanted, one char per
+/// node; others may be NaN. `exact` (when not null) receives 1 for every
+/// node whose value is exact, 0 for the interpolated ones.
 std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid,
   const std::vector<double>& isoValues, const NarrowBandOptions& options, const ParallelFor& parallel,
-  NarrowBandStatistics* statistics = nullptr);
+  NarrowBandStatistics* statistics = nullptr, const std::vector<char>* needed = nullptr,
+  std::vector<char>* exact = nullptr);
 }

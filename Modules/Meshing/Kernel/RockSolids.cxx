@@ -6,9 +6,11 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 
 namespace geosketch
@@ -33,20 +35,19 @@ struct Term
   {
     Series,
     Fault,
-    Coordinate
+    Coordinate,
+    Cut
   } kind;
   int index;  // series, fault (into faults()) or axis
   double sign;
   double offset;
 };
 
-/// The functions of one block sampled on a sub-grid.
-struct BlockSamples
+/// A fault block: its mask and its range of nodes.
+struct Block
 {
   std::uint64_t mask = 0;
   int lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 }; // node range [lo, hi] of the full grid
-  std::vector<std::vector<double>> series;        // per series (empty when not built)
-  std::vector<std::vector<double>> faults;        // per fault
 };
 
 struct FullGrid
@@ -64,12 +65,178 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 {
   return p.cwiseMax(box.min).cwiseMin(box.max);
 }
+
+/// Splits the edges of `piece` that cross a crease between CSG terms (see
+/// RockSolids.h). `sampled(q, x)` is term q at x from the grid samples,
+/// `exact(q, x, g)` the exact value with its gradient.
+void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
+  const std::function<double(std::size_t, const Point3&)>& sampled,
+  const std::function<double(std::size_t, const Point3&, Eigen::Vector3d&)>& exact, double hmin,
+  const ParallelFor& parallel)
+{
+  // Every vertex takes the term that is smallest there (the surface it lies on).
+  const std::size_t original = piece.points.size();
+  std::vector<int> on(original, 0);
+  parallel(original,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t q = 0; q < termCount; ++q)
+        {
+          const double d = sampled(q, piece.points[v]);
+          if (d < best)
+            best = d, on[v] = static_cast<int>(q);
+        }
+      }
+    });
+  // The edges between vertices on different terms, once each.
+  using Edge = std::pair<std::int64_t, std::int64_t>;
+  std::vector<Edge> edges;
+  for (const auto& t : piece.triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      if (on[static_cast<std::size_t>(a)] != on[static_cast<std::size_t>(b)])
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // Each split point: where the two terms are equal along the edge (from
+  // the samples), then onto the crease (both zero, exactly) by minimum-norm
+  // Gauss-Newton steps.
+  std::vector<Point3> fallback(edges.size()), projected(edges.size());
+  parallel(edges.size(),
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t k = b; k < e; ++k)
+      {
+        const std::size_t A = static_cast<std::size_t>(on[static_cast<std::size_t>(edges[k].first)]);
+        const std::size_t B = static_cast<std::size_t>(on[static_cast<std::size_t>(edges[k].second)]);
+        const Point3 pa = piece.points[static_cast<std::size_t>(edges[k].first)];
+        const Point3 pb = piece.points[static_cast<std::size_t>(edges[k].second)];
+        const double da = sampled(A, pa) - sampled(B, pa), db = sampled(A, pb) - sampled(B, pb);
+        const double s = std::clamp(da != db ? da / (da - db) : 0.5, 0.05, 0.95);
+        const Point3 q = pa + s * (pb - pa);
+        fallback[k] = q;
+        projected[k] = q;
+        Point3 y = q;
+        bool crease = true;
+        for (int iteration = 0; iteration < 4; ++iteration)
+        {
+          Eigen::Matrix<double, 2, 3> J;
+          Eigen::Vector2d r;
+          Eigen::Vector3d g;
+          r(0) = exact(A, y, g);
+          J.row(0) = g.transpose();
+          r(1) = exact(B, y, g);
+          J.row(1) = g.transpose();
+          const Eigen::Matrix2d JJ = J * J.transpose();
+          if (!(std::abs(JJ.determinant()) > 1e-12 * JJ.squaredNorm()))
+          {
+            crease = false; // parallel surfaces: no crease to find
+            break;
+          }
+          const Eigen::Vector3d step = J.transpose() * JJ.inverse() * r;
+          y -= step;
+          if (step.norm() < 1e-9 * hmin)
+            break; // converged (at once for planes: the box, planar faults)
+        }
+        if (crease && y.allFinite() && (y - q).norm() <= 0.5 * (pb - pa).norm())
+          projected[k] = y;
+      }
+    });
+  piece.points.insert(piece.points.end(), projected.begin(), projected.end());
+  auto splitVertex = [&](std::int64_t a, std::int64_t b) -> std::int64_t
+  {
+    if (on[static_cast<std::size_t>(a)] == on[static_cast<std::size_t>(b)])
+      return -1;
+    const Edge key(std::min(a, b), std::max(a, b));
+    const auto it = std::lower_bound(edges.begin(), edges.end(), key);
+    return static_cast<std::int64_t>(original + static_cast<std::size_t>(it - edges.begin()));
+  };
+  // Triangles re-triangulated around their split edges. Split edges are
+  // shared by both their triangles, so the surface stays closed.
+  std::vector<std::array<std::int64_t, 3>> triangles;
+  std::vector<Eigen::Vector3d> parentNormal; // of the triangle each one comes from
+  triangles.reserve(piece.triangles.size() + 2 * edges.size());
+  parentNormal.reserve(triangles.capacity());
+  for (const auto& t : piece.triangles)
+  {
+    const Eigen::Vector3d normal = (piece.points[static_cast<std::size_t>(t[1])] - piece.points[static_cast<std::size_t>(t[0])])
+                                     .cross(piece.points[static_cast<std::size_t>(t[2])] - piece.points[static_cast<std::size_t>(t[0])]);
+    const std::int64_t m01 = splitVertex(t[0], t[1]), m12 = splitVertex(t[1], t[2]), m20 = splitVertex(t[2], t[0]);
+    const int splits = (m01 >= 0) + (m12 >= 0) + (m20 >= 0);
+    if (splits == 0)
+      triangles.push_back(t);
+    else if (splits == 3)
+    {
+      triangles.push_back({ t[0], m01, m20 });
+      triangles.push_back({ m01, t[1], m12 });
+      triangles.push_back({ m20, m12, t[2] });
+      triangles.push_back({ m01, m12, m20 });
+    }
+    else
+    {
+      // The polygon with its split points, fanned from the first split point.
+      std::int64_t polygon[5];
+      int n = 0, first = -1;
+      const std::int64_t mids[3] = { m01, m12, m20 };
+      for (int k = 0; k < 3; ++k)
+      {
+        polygon[n++] = t[static_cast<std::size_t>(k)];
+        if (mids[k] >= 0)
+        {
+          if (first < 0)
+            first = n;
+          polygon[n++] = mids[k];
+        }
+      }
+      for (int k = 1; k + 1 < n; ++k)
+        triangles.push_back({ polygon[first], polygon[(first + k) % n], polygon[(first + k + 1) % n] });
+    }
+    parentNormal.resize(triangles.size(), normal);
+  }
+  // A projected split point may land on another one or fold a triangle
+  // where a crease passes near a vertex: put the split points of such
+  // triangles back on their edges (where nothing degenerates).
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    bool changed = false;
+    for (std::size_t k = 0; k < triangles.size(); ++k)
+    {
+      const auto& t = triangles[k];
+      const Point3 &a = piece.points[static_cast<std::size_t>(t[0])], &b = piece.points[static_cast<std::size_t>(t[1])],
+                   &c = piece.points[static_cast<std::size_t>(t[2])];
+      const Eigen::Vector3d n = (b - a).cross(c - a);
+      if (0.5 * n.norm() >= 1e-6 * hmin * hmin && n.dot(parentNormal[k]) > 0)
+        continue;
+      for (auto v : t)
+        if (static_cast<std::size_t>(v) >= original)
+        {
+          const Point3& back = fallback[static_cast<std::size_t>(v) - original];
+          if (piece.points[static_cast<std::size_t>(v)] != back)
+          {
+            piece.points[static_cast<std::size_t>(v)] = back;
+            changed = true;
+          }
+        }
+    }
+    if (!changed)
+      break;
+  }
+  piece.triangles = std::move(triangles);
+}
 }
 
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
   RockSolidsReport* report)
 {
   RockSolidsReport evaluated;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  auto phase = Clock::now();
   if (options.nx < 2 || options.ny < 2 || options.nz < 2)
     throw std::invalid_argument("rock solids: the resolution needs at least 2 points along each axis");
   if (model.faults().size() > 64)
@@ -84,43 +251,252 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   }
   grid.origin = box.min - grid.spacing;
   const std::size_t nodes = static_cast<std::size_t>(grid.n[0]) * grid.n[1] * grid.n[2];
+  const std::size_t sx = 1, sy = static_cast<std::size_t>(grid.n[0]), sz = sy * static_cast<std::size_t>(grid.n[1]);
   auto nodeIndex = [&](int i, int j, int k)
-  { return static_cast<std::size_t>(i) + grid.n[0] * (static_cast<std::size_t>(j) + grid.n[1] * static_cast<std::size_t>(k)); };
+  { return static_cast<std::size_t>(i) * sx + static_cast<std::size_t>(j) * sy + static_cast<std::size_t>(k) * sz; };
+  auto nodeCoordinates = [&](std::size_t p, int c[3])
+  {
+    c[0] = static_cast<int>(p % sy);
+    c[1] = static_cast<int>((p / sy) % static_cast<std::size_t>(grid.n[1]));
+    c[2] = static_cast<int>(p / sz);
+  };
+  auto nodePoint = [&](std::size_t p)
+  {
+    int c[3];
+    nodeCoordinates(p, c);
+    return grid.node(c[0], c[1], c[2]);
+  };
+  GridGeometry full;
+  full.origin = grid.origin;
+  full.spacing = grid.spacing;
+  full.nx = grid.n[0], full.ny = grid.n[1], full.nz = grid.n[2];
+  const double hmin = grid.spacing.minCoeff();
+  const std::size_t faultCount = model.faults().size(), seriesCount = model.numberOfSeries();
+  NarrowBandOptions band;
+  band.step = options.coarseStep;
+  NarrowBandStatistics statistics;
+  auto count = [&]()
+  {
+    evaluated.exact += statistics.evaluations;
+    evaluated.interpolated += statistics.interpolated;
+  };
+  // Nodes outside the box take the functions at the nearest point of the
+  // box: the box planes decide there, and the block is that of the box.
+  auto inBox = [&](const Point3& x) { return clampToBox(x, box); };
 
-  // The block of every node (of the nearest point of the box).
+  // The functions at every node as in the node's own block: fault f's
+  // (which with the younger faults' sides gives the block) and every series'.
   std::vector<std::uint64_t> mask(nodes, 0);
-  if (!model.faults().empty())
+  std::vector<std::vector<double>> faultValue(faultCount, std::vector<double>(nodes)), seriesValue(seriesCount);
+  std::vector<std::vector<char>> faultExact(faultCount, std::vector<char>(nodes)), seriesExact(seriesCount);
+  std::vector<char> needed(nodes, 0);
+  std::vector<std::uint64_t> present{ 0 }; // the blocks of the younger faults found so far
+  for (std::size_t f = 0; f < faultCount; ++f)
+  {
+    // Fault f is smooth within each block of the younger faults: sampled
+    // once per such block, in a narrow band around its zero.
+    const std::uint64_t bit = std::uint64_t(1) << f;
+    std::vector<std::uint64_t> next;
+    for (const std::uint64_t partial : present)
+    {
+      parallel(nodes,
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t p = b; p < e; ++p)
+            needed[p] = mask[p] == partial;
+        });
+      const int fault = static_cast<int>(f);
+      auto& values = faultValue[f];
+      auto& exact = faultExact[f];
+      sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.faultInBlock(fault, inBox(x), partial, g); },
+        full, { 0.0 }, band, parallel, &statistics, &needed,
+        [&](std::size_t p, double v, bool isExact)
+        {
+          if (needed[p])
+            values[p] = v, exact[p] = isExact;
+        });
+      count();
+      bool hanging = false, foot = false;
+      for (std::size_t p = 0; p < nodes; ++p)
+        if (needed[p])
+        {
+          if (faultValue[f][p] > 0)
+          {
+            mask[p] |= bit;
+            hanging = true;
+          }
+          else
+            foot = true;
+        }
+      if (foot)
+        next.push_back(partial);
+      if (hanging)
+        next.push_back(partial | bit);
+    }
+    present = std::move(next);
+  }
+  std::sort(present.begin(), present.end());
+  // Each block's range of nodes.
+  std::vector<Block> blocks(present.size());
+  auto blockIndex = [&](std::uint64_t m)
+  { return static_cast<std::size_t>(std::lower_bound(present.begin(), present.end(), m) - present.begin()); };
+  {
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      blocks[b].mask = present[b];
+      for (int a = 0; a < 3; ++a)
+        blocks[b].lo[a] = grid.n[a], blocks[b].hi[a] = -1;
+    }
+    std::size_t last = 0;
+    for (std::size_t p = 0; p < nodes; ++p)
+    {
+      if (blocks[last].mask != mask[p])
+        last = blockIndex(mask[p]);
+      int c[3];
+      nodeCoordinates(p, c);
+      for (int a = 0; a < 3; ++a)
+      {
+        blocks[last].lo[a] = std::min(blocks[last].lo[a], c[a]);
+        blocks[last].hi[a] = std::max(blocks[last].hi[a], c[a]);
+      }
+    }
+  }
+  // The nodes next to another block (26-neighbourhood).
+  std::vector<char> edgeOfBlock(nodes, 0);
+  if (blocks.size() > 1)
     parallel(nodes,
       [&](std::size_t b, std::size_t e)
       {
         for (std::size_t p = b; p < e; ++p)
         {
-          const int i = static_cast<int>(p % grid.n[0]);
-          const int j = static_cast<int>((p / grid.n[0]) % grid.n[1]);
-          const int k = static_cast<int>(p / (static_cast<std::size_t>(grid.n[0]) * grid.n[1]));
-          mask[p] = model.blockOf(clampToBox(grid.node(i, j, k), box));
+          int c[3];
+          nodeCoordinates(p, c);
+          char any = 0;
+          for (int k = std::max(0, c[2] - 1); k <= std::min(grid.n[2] - 1, c[2] + 1) && !any; ++k)
+            for (int j = std::max(0, c[1] - 1); j <= std::min(grid.n[1] - 1, c[1] + 1) && !any; ++j)
+              for (int i = std::max(0, c[0] - 1); i <= std::min(grid.n[0] - 1, c[0] + 1); ++i)
+                any |= mask[nodeIndex(i, j, k)] != mask[p];
+          edgeOfBlock[p] = any;
         }
       });
-  std::map<std::uint64_t, BlockSamples> blocks;
-  for (int k = 0; k < grid.n[2]; ++k)
-    for (int j = 0; j < grid.n[1]; ++j)
-      for (int i = 0; i < grid.n[0]; ++i)
+  // Per block, the nodes of other blocks next to it (the far ends of the
+  // grid edges its surfaces may cross), where its functions continued
+  // across its faults are needed too.
+  std::vector<std::vector<std::size_t>> ghosts(blocks.size());
+  for (std::size_t p = 0; p < nodes; ++p)
+    if (edgeOfBlock[p])
+    {
+      int c[3];
+      nodeCoordinates(p, c);
+      std::uint64_t seen[27];
+      int distinct = 0;
+      for (int k = std::max(0, c[2] - 1); k <= std::min(grid.n[2] - 1, c[2] + 1); ++k)
+        for (int j = std::max(0, c[1] - 1); j <= std::min(grid.n[1] - 1, c[1] + 1); ++j)
+          for (int i = std::max(0, c[0] - 1); i <= std::min(grid.n[0] - 1, c[0] + 1); ++i)
+          {
+            const std::uint64_t other = mask[nodeIndex(i, j, k)];
+            if (other != mask[p] && std::find(seen, seen + distinct, other) == seen + distinct)
+            {
+              seen[distinct++] = other;
+              ghosts[blockIndex(other)].push_back(p);
+            }
+          }
+    }
+  // Ghost values: per block, per function (faults first, then series).
+  std::vector<std::vector<std::vector<double>>> ghostValue(blocks.size());
+  std::vector<std::vector<std::vector<char>>> ghostExact(blocks.size());
+  std::vector<std::int32_t> ghostSlot(nodes, -1);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    ghostValue[b].assign(faultCount + seriesCount, std::vector<double>(ghosts[b].size()));
+    ghostExact[b].assign(faultCount + seriesCount, std::vector<char>(ghosts[b].size()));
+  }
+  // Series (and, off their own block, faults) sampled per block on its
+  // nodes and its ghosts: each function is smooth within one block.
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    const std::uint64_t m = blocks[b].mask;
+    parallel(nodes,
+      [&](std::size_t from, std::size_t to)
       {
-        const std::uint64_t m = mask[nodeIndex(i, j, k)];
-        auto [it, fresh] = blocks.try_emplace(m);
-        BlockSamples& b = it->second;
-        const int c[3] = { i, j, k };
-        for (int a = 0; a < 3; ++a)
+        for (std::size_t p = from; p < to; ++p)
+          needed[p] = mask[p] == m;
+      });
+    for (std::size_t g = 0; g < ghosts[b].size(); ++g)
+    {
+      needed[ghosts[b][g]] = 2;
+      ghostSlot[ghosts[b][g]] = static_cast<std::int32_t>(g);
+    }
+    for (std::size_t s = 0; s < seriesCount; ++s)
+    {
+      if (!model.seriesBuilt(static_cast<int>(s)))
+        continue;
+      std::vector<double> isoValues;
+      for (int a = 0; a < static_cast<int>(model.rockNames().size()); ++a)
+        if (a < static_cast<int>(model.rockNames().size()) && model.seriesOfRock(a) == static_cast<int>(s) &&
+          std::isfinite(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a))))
+          isoValues.push_back(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a)));
+      seriesValue[s].resize(nodes);
+      seriesExact[s].resize(nodes);
+      const int series = static_cast<int>(s);
+      auto& own = seriesValue[s];
+      auto& ownExact = seriesExact[s];
+      auto& ghost = ghostValue[b][faultCount + s];
+      auto& ghostIsExact = ghostExact[b][faultCount + s];
+      sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.seriesInBlock(series, inBox(x), m, g); },
+        full, isoValues, band, parallel, &statistics, &needed,
+        [&](std::size_t p, double v, bool isExact)
         {
-          b.lo[a] = fresh ? c[a] : std::min(b.lo[a], c[a]);
-          b.hi[a] = fresh ? c[a] : std::max(b.hi[a], c[a]);
-        }
-        b.mask = m;
-      }
+          if (needed[p] == 1)
+            own[p] = v, ownExact[p] = isExact;
+          else if (needed[p] == 2)
+          {
+            const auto slot = static_cast<std::size_t>(ghostSlot[p]);
+            ghost[slot] = v, ghostIsExact[slot] = isExact;
+          }
+        });
+      count();
+    }
+    // The faults at the ghosts, as in this block (few nodes: exactly).
+    parallel(ghosts[b].size(),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t g = from; g < to; ++g)
+          for (std::size_t f = 0; f < faultCount; ++f)
+          {
+            ghostValue[b][f][g] = model.faultInBlock(static_cast<int>(f), inBox(nodePoint(ghosts[b][g])), m, nullptr);
+            ghostExact[b][f][g] = 1;
+          }
+      });
+    evaluated.exact += ghosts[b].size() * faultCount;
+    for (std::size_t g : ghosts[b])
+    {
+      needed[g] = 0;
+      ghostSlot[g] = -1;
+    }
+  }
+  // The cut, exactly near its zero.
+  std::vector<double> cutValue;
+  std::vector<char> cutExact;
+  if (options.cut)
+  {
+    cutValue.resize(nodes);
+    cutExact.resize(nodes);
+    sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return options.cut(x, g); }, full, { 0.0 }, band, parallel,
+      &statistics, nullptr,
+      [&](std::size_t p, double v, bool isExact)
+      {
+        cutValue[p] = v;
+        cutExact[p] = isExact;
+      });
+    count();
+  }
+  evaluated.sampling += since(phase);
+  phase = Clock::now();
 
   // The rocks and their terms (the block's fault sides are added per block).
   const auto& order = model.seriesByAge();
-  std::vector<int> rank(model.numberOfSeries(), 0);
+  std::vector<int> rank(seriesCount, 0);
   for (std::size_t r = 0; r < order.size(); ++r)
     rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
   const int rocks = static_cast<int>(model.rockNames().size());
@@ -133,14 +509,14 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       continue;
     rockBuilt[static_cast<std::size_t>(r)] = 1;
     auto& terms = rockTerms[static_cast<std::size_t>(r)];
-    int count = 0;
+    int inSeries = 0;
     for (int q = 0; q < rocks; ++q)
-      count += model.seriesOfRock(q) == s;
+      inSeries += model.seriesOfRock(q) == s;
     if (a > 0 || !model.seriesIsOldest(s))
       terms.push_back({ Term::Series, s, 1.0, model.surfaceValue(s, a) });
-    if (a + 1 < count)
+    if (a + 1 < inSeries)
       terms.push_back({ Term::Series, s, -1.0, model.surfaceValue(s, a + 1) });
-    for (std::size_t t = 0; t < model.numberOfSeries(); ++t)
+    for (std::size_t t = 0; t < seriesCount; ++t)
       if (rank[t] > rank[static_cast<std::size_t>(s)] && model.seriesBuilt(static_cast<int>(t)) &&
         !model.seriesIsOldest(static_cast<int>(t)))
         terms.push_back({ Term::Series, static_cast<int>(t), -1.0, model.surfaceValue(static_cast<int>(t), 0) });
@@ -149,6 +525,60 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       terms.push_back({ Term::Coordinate, axis, 1.0, box.min(axis) });
       terms.push_back({ Term::Coordinate, axis, -1.0, box.max(axis) });
     }
+    if (options.cut)
+      terms.push_back({ Term::Cut, 0, -1.0, 0.0 });
+  }
+
+  // The rock at every node (as rockAt decides, from its own block's
+  // series), and so the range of nodes each rock occupies in each block.
+  std::vector<std::int16_t> label(nodes, -1);
+  parallel(nodes,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t p = b; p < e; ++p)
+        for (auto it = order.rbegin(); it != order.rend(); ++it)
+        {
+          const int s = *it;
+          if (!model.seriesBuilt(s))
+          {
+            if (model.seriesIsOldest(s))
+              break;
+            continue;
+          }
+          const double f = seriesValue[static_cast<std::size_t>(s)][p];
+          if (!model.seriesIsOldest(s) && f < model.surfaceValue(s, 0))
+            continue;
+          // The series' rock whose base is the highest at or below f.
+          int chosen = -1;
+          for (int q = 0, a = 0; q < rocks; ++q)
+            if (model.seriesOfRock(q) == s)
+            {
+              if (a == 0 || f >= model.surfaceValue(s, a))
+                chosen = q;
+              ++a;
+            }
+          label[p] = static_cast<std::int16_t>(chosen);
+          break;
+        }
+    });
+  std::vector<std::array<int, 6>> range(blocks.size() * static_cast<std::size_t>(rocks),
+    { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
+  {
+    std::size_t last = 0;
+    for (std::size_t p = 0; p < nodes; ++p)
+      if (label[p] >= 0)
+      {
+        if (blocks[last].mask != mask[p])
+          last = blockIndex(mask[p]);
+        auto& box6 = range[last * static_cast<std::size_t>(rocks) + static_cast<std::size_t>(label[p])];
+        int c[3];
+        nodeCoordinates(p, c);
+        for (int a = 0; a < 3; ++a)
+        {
+          box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
+          box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
+        }
+      }
   }
 
   std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
@@ -157,134 +587,83 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     solids[static_cast<std::size_t>(r)].rock = r;
     solids[static_cast<std::size_t>(r)].series = model.seriesOfRock(r);
   }
-  const double hmin = grid.spacing.minCoeff();
-  const std::size_t faultCount = model.faults().size();
-
-  for (auto& entry : blocks)
+  for (std::size_t b = 0; b < blocks.size(); ++b)
   {
-    // (Named variables, not a structured binding: lambdas below capture them.)
-    const std::uint64_t m = entry.first;
-    BlockSamples& block = entry.second;
-    // The block's sub-grid, two nodes wider than the nodes that lie in it.
-    int lo[3], hi[3], dims[3];
-    for (int a = 0; a < 3; ++a)
+    const std::uint64_t m = blocks[b].mask;
+    for (std::size_t g = 0; g < ghosts[b].size(); ++g)
+      ghostSlot[ghosts[b][g]] = static_cast<std::int32_t>(g);
+    // Function `fn` (faults first, then series) as in block m at node p:
+    // its own value in the block, the continued one at a ghost, NaN elsewhere.
+    auto valueAt = [&](std::size_t fn, std::size_t p, bool* isExact) -> double
     {
-      lo[a] = std::max(0, block.lo[a] - 2);
-      hi[a] = std::min(grid.n[a] - 1, block.hi[a] + 2);
-      dims[a] = hi[a] - lo[a] + 1;
-    }
-    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-      continue;
-    const std::size_t count = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-    auto subPoint = [&](std::size_t p)
-    {
-      const int i = static_cast<int>(p % dims[0]);
-      const int j = static_cast<int>((p / dims[0]) % dims[1]);
-      const int k = static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1]));
-      return grid.node(lo[0] + i, lo[1] + j, lo[2] + k);
-    };
-    GridGeometry sub;
-    sub.origin = grid.node(lo[0], lo[1], lo[2]);
-    sub.spacing = grid.spacing;
-    sub.nx = dims[0], sub.ny = dims[1], sub.nz = dims[2];
-    // Exact near the surfaces, interpolated far from them.
-    NarrowBandOptions band;
-    band.step = options.coarseStep;
-    NarrowBandStatistics statistics;
-    block.series.assign(model.numberOfSeries(), {});
-    for (std::size_t s = 0; s < model.numberOfSeries(); ++s)
-    {
-      if (!model.seriesBuilt(static_cast<int>(s)))
-        continue;
-      std::vector<double> isoValues;
-      int count = 0;
-      for (int q = 0; q < rocks; ++q)
-        count += model.seriesOfRock(q) == static_cast<int>(s);
-      for (int a = 0; a < count; ++a)
-        if (std::isfinite(model.surfaceValue(static_cast<int>(s), a)))
-          isoValues.push_back(model.surfaceValue(static_cast<int>(s), a));
-      const int series = static_cast<int>(s);
-      block.series[s] = sampleNarrowBand(
-        [&](const Point3& x, Eigen::Vector3d& g)
-        {
-          g = model.seriesGradientInBlock(series, x, m);
-          return model.seriesValueInBlock(series, x, m);
-        },
-        sub, isoValues, band, parallel, &statistics);
-      evaluated.exact += statistics.evaluations;
-      evaluated.interpolated += statistics.interpolated;
-    }
-    block.faults.assign(faultCount, {});
-    for (std::size_t f = 0; f < faultCount; ++f)
-    {
-      const int fault = static_cast<int>(f);
-      block.faults[f] = sampleNarrowBand(
-        [&](const Point3& x, Eigen::Vector3d& g)
-        {
-          g = model.faultGradientInBlock(fault, x, m);
-          return model.faultValueInBlock(fault, x, m);
-        },
-        sub, { 0.0 }, band, parallel, &statistics);
-      evaluated.exact += statistics.evaluations;
-      evaluated.interpolated += statistics.interpolated;
-    }
-
-    // The rock at every node of the block (from the samples, as rockAt
-    // decides), and so the range of nodes each rock occupies here.
-    std::vector<int> label(count, -1);
-    parallel(count,
-      [&](std::size_t b, std::size_t e)
+      if (mask[p] == m)
       {
-        for (std::size_t p = b; p < e; ++p)
+        if (fn < faultCount)
         {
-          const int i = static_cast<int>(p % dims[0]);
-          const int j = static_cast<int>((p / dims[0]) % dims[1]);
-          const int k = static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1]));
-          if (mask[nodeIndex(lo[0] + i, lo[1] + j, lo[2] + k)] != m)
-            continue;
-          for (auto it = order.rbegin(); it != order.rend(); ++it)
-          {
-            const int s = *it;
-            if (!model.seriesBuilt(s))
-            {
-              if (model.seriesIsOldest(s))
-                break;
-              continue;
-            }
-            const double f = block.series[static_cast<std::size_t>(s)][p];
-            if (!model.seriesIsOldest(s) && f < model.surfaceValue(s, 0))
-              continue;
-            // The series' rock whose base is the highest at or below f.
-            int chosen = -1;
-            for (int q = 0, a = 0; q < rocks; ++q)
-              if (model.seriesOfRock(q) == s)
-              {
-                if (a == 0 || f >= model.surfaceValue(s, a))
-                  chosen = q;
-                ++a;
-              }
-            label[p] = chosen;
-            break;
-          }
+          *isExact = faultExact[fn][p];
+          return faultValue[fn][p];
         }
-      });
-    std::vector<std::array<int, 6>> range(static_cast<std::size_t>(rocks), { dims[0], dims[1], dims[2], -1, -1, -1 });
-    for (std::size_t p = 0; p < count; ++p)
-      if (label[p] >= 0)
-      {
-        auto& box6 = range[static_cast<std::size_t>(label[p])];
-        const int c[3] = { static_cast<int>(p % dims[0]), static_cast<int>((p / dims[0]) % dims[1]),
-          static_cast<int>(p / (static_cast<std::size_t>(dims[0]) * dims[1])) };
-        for (int a = 0; a < 3; ++a)
-        {
-          box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
-          box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
-        }
+        *isExact = seriesExact[fn - faultCount][p];
+        return seriesValue[fn - faultCount][p];
       }
+      const std::int32_t slot = ghostSlot[p];
+      if (slot < 0)
+      {
+        *isExact = false;
+        return std::numeric_limits<double>::quiet_NaN();
+      }
+      *isExact = ghostExact[b][fn][static_cast<std::size_t>(slot)];
+      return ghostValue[b][fn][static_cast<std::size_t>(slot)];
+    };
+    auto termAt = [&](const Term& t, std::size_t p, const Point3& x, bool* isExact) -> double
+    {
+      *isExact = true;
+      double value;
+      switch (t.kind)
+      {
+        case Term::Series:
+          value = valueAt(faultCount + static_cast<std::size_t>(t.index), p, isExact);
+          break;
+        case Term::Fault:
+          value = valueAt(static_cast<std::size_t>(t.index), p, isExact);
+          break;
+        case Term::Cut:
+          value = cutValue[p];
+          *isExact = cutExact[p];
+          break;
+        default:
+          value = x(t.index);
+      }
+      return t.sign * (value - t.offset);
+    };
+    auto exactTerm = [&](const Term& t, const Point3& x, Eigen::Vector3d* g) -> double
+    {
+      double value;
+      switch (t.kind)
+      {
+        case Term::Series:
+          value = model.seriesInBlock(t.index, x, m, g);
+          break;
+        case Term::Fault:
+          value = model.faultInBlock(t.index, x, m, g);
+          break;
+        case Term::Cut:
+          value = options.cut(x, g);
+          break;
+        default:
+          value = x(t.index);
+          if (g)
+            *g = Eigen::Vector3d::Unit(t.index);
+      }
+      if (g)
+        *g *= t.sign;
+      return t.sign * (value - t.offset);
+    };
 
     for (int r = 0; r < rocks; ++r)
     {
-      if (!rockBuilt[static_cast<std::size_t>(r)] || range[static_cast<std::size_t>(r)][3] < 0)
+      const auto& rockRange = range[b * static_cast<std::size_t>(rocks) + static_cast<std::size_t>(r)];
+      if (!rockBuilt[static_cast<std::size_t>(r)] || rockRange[3] < 0)
         continue; // not built, or not in this block
       std::vector<Term> terms = rockTerms[static_cast<std::size_t>(r)];
       for (std::size_t f = 0; f < faultCount; ++f)
@@ -293,68 +672,164 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       int rlo[3], rdims[3];
       for (int a = 0; a < 3; ++a)
       {
-        rlo[a] = std::max(0, range[static_cast<std::size_t>(r)][static_cast<std::size_t>(a)] - 2);
-        const int rhi = std::min(dims[a] - 1, range[static_cast<std::size_t>(r)][static_cast<std::size_t>(a + 3)] + 2);
-        rdims[a] = rhi - rlo[a] + 1;
+        rlo[a] = std::max(0, rockRange[static_cast<std::size_t>(a)] - 2);
+        rdims[a] = std::min(grid.n[a] - 1, rockRange[static_cast<std::size_t>(a + 3)] + 2) - rlo[a] + 1;
       }
       if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
         continue;
       GridGeometry near;
-      near.origin = sub.point(rlo[0], rlo[1], rlo[2]);
-      near.spacing = sub.spacing;
+      near.origin = grid.node(rlo[0], rlo[1], rlo[2]);
+      near.spacing = grid.spacing;
       near.nx = rdims[0], near.ny = rdims[1], near.nz = rdims[2];
       const std::size_t nearCount = near.size();
-      std::vector<double> phi(nearCount);
+      auto fullIndex = [&](std::size_t q)
+      {
+        return nodeIndex(rlo[0] + static_cast<int>(q % rdims[0]), rlo[1] + static_cast<int>((q / rdims[0]) % rdims[1]),
+          rlo[2] + static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])));
+      };
+      // Where the field is needed: the CSG field is positive exactly on the
+      // nodes labelled with the rock in this block, so it is computed only
+      // within one node of them, and nodes whose whole neighbourhood is the
+      // rock (inside the box, on the kept side of a cut) are inside.
+      std::vector<char> near1(nearCount), inside(nearCount);
       parallel(nearCount,
-        [&](std::size_t b, std::size_t e)
+        [&](std::size_t from, std::size_t to)
         {
-          for (std::size_t q = b; q < e; ++q)
+          for (std::size_t q = from; q < to; ++q)
           {
-            const int i = rlo[0] + static_cast<int>(q % rdims[0]);
-            const int j = rlo[1] + static_cast<int>((q / rdims[0]) % rdims[1]);
-            const int k = rlo[2] + static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1]));
-            const std::size_t p = static_cast<std::size_t>(i) + dims[0] * (static_cast<std::size_t>(j) + dims[1] * static_cast<std::size_t>(k));
-            const Point3 x = subPoint(p);
+            const std::size_t p = fullIndex(q);
+            const bool rock = label[p] == r && mask[p] == m;
+            int c[3];
+            nodeCoordinates(p, c);
+            near1[q] = rock;
+            inside[q] = rock && c[0] >= 1 && c[1] >= 1 && c[2] >= 1 && c[0] <= grid.n[0] - 2 && c[1] <= grid.n[1] - 2 &&
+              c[2] <= grid.n[2] - 2 && (!options.cut || cutValue[p] < 0);
+          }
+        });
+      // Dilate near1 and erode inside by one node along each axis in turn
+      // (together: the 26-neighbourhood).
+      {
+        std::vector<char> grown(nearCount), shrunk(nearCount);
+        const std::size_t stride[3] = { 1, static_cast<std::size_t>(rdims[0]),
+          static_cast<std::size_t>(rdims[0]) * static_cast<std::size_t>(rdims[1]) };
+        for (int a = 0; a < 3; ++a)
+        {
+          parallel(nearCount,
+            [&](std::size_t from, std::size_t to)
+            {
+              for (std::size_t q = from; q < to; ++q)
+              {
+                const int c = static_cast<int>((q / stride[a]) % static_cast<std::size_t>(rdims[a]));
+                char any = near1[q], all = inside[q];
+                if (c > 0)
+                  any |= near1[q - stride[a]], all &= inside[q - stride[a]];
+                else
+                  all = 0;
+                if (c + 1 < rdims[a])
+                  any |= near1[q + stride[a]], all &= inside[q + stride[a]];
+                else
+                  all = 0;
+                grown[q] = any;
+                shrunk[q] = all;
+              }
+            });
+          near1.swap(grown);
+          inside.swap(shrunk);
+        }
+      }
+      std::vector<double> phi(nearCount);
+      std::vector<char> inexact(nearCount, 0); // the smallest term was interpolated
+      parallel(nearCount,
+        [&](std::size_t from, std::size_t to)
+        {
+          for (std::size_t q = from; q < to; ++q)
+          {
+            const std::size_t p = fullIndex(q);
+            if (!near1[q] || (mask[p] != m && ghostSlot[p] < 0))
+            {
+              phi[q] = -hmin; // away from the rock: outside
+              continue;
+            }
+            if (inside[q])
+            {
+              phi[q] = hmin; // deep in the rock
+              continue;
+            }
+            const Point3 x = nodePoint(p);
             double v = std::numeric_limits<double>::infinity();
+            bool interpolatedMinimum = false;
             for (const Term& t : terms)
             {
-              const double value = t.kind == Term::Series ? block.series[static_cast<std::size_t>(t.index)][p]
-                : t.kind == Term::Fault                    ? block.faults[static_cast<std::size_t>(t.index)][p]
-                                                           : x(t.index);
-              v = std::min(v, t.sign * (value - t.offset));
+              bool isExact;
+              const double term = termAt(t, p, x, &isExact);
+              if (term < v)
+                v = term, interpolatedMinimum = !isExact;
             }
+            phi[q] = v;
+            inexact[q] = interpolatedMinimum;
+          }
+        });
+      // Interpolated values have the right sides but not the exact size:
+      // where one is the smallest term at an inside node next to an outside
+      // one, a crossing would be placed with it, so such nodes take exact
+      // values.
+      parallel(nearCount,
+        [&](std::size_t from, std::size_t to)
+        {
+          for (std::size_t q = from; q < to; ++q)
+          {
+            if (!inexact[q] || !(phi[q] >= 0))
+              continue;
+            const int c[3] = { static_cast<int>(q % rdims[0]), static_cast<int>((q / rdims[0]) % rdims[1]),
+              static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])) };
+            bool boundary = false;
+            for (int dk = -1; dk <= 1 && !boundary; ++dk)
+              for (int dj = -1; dj <= 1 && !boundary; ++dj)
+                for (int di = -1; di <= 1 && !boundary; ++di)
+                {
+                  const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+                  if (i < 0 || j < 0 || k < 0 || i >= rdims[0] || j >= rdims[1] || k >= rdims[2])
+                    continue;
+                  boundary = phi[static_cast<std::size_t>(i) + rdims[0] * (static_cast<std::size_t>(j) + rdims[1] * static_cast<std::size_t>(k))] < 0;
+                }
+            if (!boundary)
+              continue;
+            const Point3 x = inBox(nodePoint(fullIndex(q)));
+            double v = std::numeric_limits<double>::infinity();
+            for (const Term& t : terms)
+              v = std::min(v, t.kind == Term::Coordinate ? t.sign * (nodePoint(fullIndex(q))(t.index) - t.offset)
+                                                         : exactTerm(t, x, nullptr));
             phi[q] = v;
           }
         });
       const int layers = near.nz - 1;
       std::vector<SlabSurface> slabs(static_cast<std::size_t>(layers));
       parallel(static_cast<std::size_t>(layers),
-        [&](std::size_t b, std::size_t e)
+        [&](std::size_t from, std::size_t to)
         {
-          for (std::size_t k = b; k < e; ++k)
+          for (std::size_t k = from; k < to; ++k)
             slabs[k] = extractSlab(near, phi.data(), 0.0, static_cast<int>(k), static_cast<int>(k) + 1);
         });
       TriangleMesh piece = mergeSlabs(slabs);
+      evaluated.extraction += since(phase);
+      phase = Clock::now();
       if (piece.triangles.empty())
         continue;
 
       if (options.snap)
       {
-        // Sharp CSG edges by splitting at creases: every vertex takes the
-        // term that is smallest there (the surface it lies on); an edge
-        // between vertices on different terms crosses their crease, so it
-        // is split at the point where the two terms are equal, projected
-        // onto the crease (both zero) with the exact functions; triangles
-        // are re-triangulated around their split edges. Split edges are
-        // shared by both their triangles, so the surface stays closed.
-        auto interpolate = [&](const std::vector<double>& v, const Point3& x)
+        // Term q at x from the samples: trilinear in the voxel holding x.
+        auto sampled = [&](std::size_t q, const Point3& x)
         {
+          const Term& t = terms[q];
+          if (t.kind == Term::Coordinate)
+            return t.sign * (x(t.index) - t.offset);
           int c[3];
           double w[3];
           for (int a = 0; a < 3; ++a)
           {
-            const double u = (x(a) - sub.origin(a)) / sub.spacing(a);
-            c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, dims[a] - 2);
+            const double u = (x(a) - grid.origin(a)) / grid.spacing(a);
+            c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.n[a] - 2);
             w[a] = std::clamp(u - c[a], 0.0, 1.0);
           }
           double out = 0;
@@ -362,171 +837,18 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           {
             const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
             const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
-            out += weight *
-              v[static_cast<std::size_t>(c[0] + d[0]) +
-                dims[0] * (static_cast<std::size_t>(c[1] + d[1]) + dims[1] * static_cast<std::size_t>(c[2] + d[2]))];
+            const std::size_t p = nodeIndex(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+            bool isExact;
+            out += weight * termAt(t, p, Point3::Zero(), &isExact);
           }
-          return out;
+          return std::isnan(out) ? std::numeric_limits<double>::infinity() : out;
         };
-        auto sampled = [&](const Term& t, const Point3& x)
-        {
-          const double value = t.kind == Term::Series ? interpolate(block.series[static_cast<std::size_t>(t.index)], x)
-            : t.kind == Term::Fault                    ? interpolate(block.faults[static_cast<std::size_t>(t.index)], x)
-                                                       : x(t.index);
-          return t.sign * (value - t.offset);
-        };
-        auto exact = [&](const Term& t, const Point3& x, Eigen::Vector3d& g)
-        {
-          double value;
-          if (t.kind == Term::Series)
-          {
-            value = model.seriesValueInBlock(t.index, x, m);
-            g = model.seriesGradientInBlock(t.index, x, m);
-          }
-          else if (t.kind == Term::Fault)
-          {
-            value = model.faultValueInBlock(t.index, x, m);
-            g = model.faultGradientInBlock(t.index, x, m);
-          }
-          else
-          {
-            value = x(t.index);
-            g = Eigen::Vector3d::Unit(t.index);
-          }
-          g *= t.sign;
-          return t.sign * (value - t.offset);
-        };
-        const std::size_t original = piece.points.size();
-        std::vector<int> on(original, 0);
-        parallel(original,
-          [&](std::size_t b, std::size_t e)
-          {
-            for (std::size_t v = b; v < e; ++v)
-            {
-              double best = std::numeric_limits<double>::infinity();
-              for (std::size_t q = 0; q < terms.size(); ++q)
-              {
-                const double d = sampled(terms[q], piece.points[v]);
-                if (d < best)
-                  best = d, on[v] = static_cast<int>(q);
-              }
-            }
-          });
-        std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> split;
-        std::vector<Point3> fallback; // each split point on its edge, unprojected
-        auto crossingPoint = [&](std::int64_t a, std::int64_t b)
-        {
-          const Term& A = terms[static_cast<std::size_t>(on[static_cast<std::size_t>(a)])];
-          const Term& B = terms[static_cast<std::size_t>(on[static_cast<std::size_t>(b)])];
-          const Point3 pa = piece.points[static_cast<std::size_t>(a)], pb = piece.points[static_cast<std::size_t>(b)];
-          const double da = sampled(A, pa) - sampled(B, pa), db = sampled(A, pb) - sampled(B, pb);
-          double s = da != db ? da / (da - db) : 0.5;
-          s = std::clamp(s, 0.05, 0.95);
-          const Point3 q = pa + s * (pb - pa);
-          fallback.push_back(q);
-          // Onto the crease: both terms zero (minimum-norm Gauss-Newton steps).
-          Point3 y = q;
-          for (int iteration = 0; iteration < 4; ++iteration)
-          {
-            Eigen::Matrix<double, 2, 3> J;
-            Eigen::Vector2d r;
-            Eigen::Vector3d g;
-            r(0) = exact(A, y, g);
-            J.row(0) = g.transpose();
-            r(1) = exact(B, y, g);
-            J.row(1) = g.transpose();
-            const Eigen::Matrix2d JJ = J * J.transpose();
-            if (!(std::abs(JJ.determinant()) > 1e-12 * JJ.squaredNorm()))
-              return q; // parallel surfaces: no crease to find
-            y -= J.transpose() * JJ.inverse() * r;
-          }
-          return y.allFinite() && (y - q).norm() <= 0.5 * (pb - pa).norm() ? y : q;
-        };
-        auto splitVertex = [&](std::int64_t a, std::int64_t b) -> std::int64_t
-        {
-          if (on[static_cast<std::size_t>(a)] == on[static_cast<std::size_t>(b)])
-            return -1;
-          const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-          auto it = split.find(key);
-          if (it != split.end())
-            return it->second;
-          const std::int64_t id = static_cast<std::int64_t>(piece.points.size());
-          piece.points.push_back(crossingPoint(key.first, key.second));
-          split.emplace(key, id);
-          return id;
-        };
-        std::vector<std::array<std::int64_t, 3>> triangles;
-        std::vector<Eigen::Vector3d> parentNormal; // of the triangle each one comes from
-        triangles.reserve(piece.triangles.size() * 2);
-        for (const auto& t : piece.triangles)
-        {
-          const Eigen::Vector3d normal = (piece.points[static_cast<std::size_t>(t[1])] - piece.points[static_cast<std::size_t>(t[0])])
-                                           .cross(piece.points[static_cast<std::size_t>(t[2])] - piece.points[static_cast<std::size_t>(t[0])]);
-          const std::int64_t m01 = splitVertex(t[0], t[1]), m12 = splitVertex(t[1], t[2]), m20 = splitVertex(t[2], t[0]);
-          const int splits = (m01 >= 0) + (m12 >= 0) + (m20 >= 0);
-          if (splits == 0)
-            triangles.push_back(t);
-          else if (splits == 3)
-          {
-            triangles.push_back({ t[0], m01, m20 });
-            triangles.push_back({ m01, t[1], m12 });
-            triangles.push_back({ m20, m12, t[2] });
-            triangles.push_back({ m01, m12, m20 });
-          }
-          else
-          {
-          // The polygon with its split points, fanned from the first split point.
-          std::vector<std::int64_t> polygon;
-          int first = -1;
-          const std::int64_t mids[3] = { m01, m12, m20 };
-          for (int k = 0; k < 3; ++k)
-          {
-            polygon.push_back(t[static_cast<std::size_t>(k)]);
-            if (mids[k] >= 0)
-            {
-              if (first < 0)
-                first = static_cast<int>(polygon.size());
-              polygon.push_back(mids[k]);
-            }
-          }
-          const int n = static_cast<int>(polygon.size());
-          for (int k = 1; k + 1 < n; ++k)
-            triangles.push_back({ polygon[static_cast<std::size_t>(first)],
-              polygon[static_cast<std::size_t>((first + k) % n)], polygon[static_cast<std::size_t>((first + k + 1) % n)] });
-          }
-          parentNormal.resize(triangles.size(), normal);
-        }
-        // A projected split point may land on another one or fold a
-        // triangle where a crease passes near a vertex: put the split points
-        // of such triangles back on their edges (where nothing degenerates).
-        for (int pass = 0; pass < 4; ++pass)
-        {
-          bool changed = false;
-          for (std::size_t k = 0; k < triangles.size(); ++k)
-          {
-            const auto& t = triangles[k];
-            const Point3 &a = piece.points[static_cast<std::size_t>(t[0])], &b = piece.points[static_cast<std::size_t>(t[1])],
-                         &c = piece.points[static_cast<std::size_t>(t[2])];
-            const Eigen::Vector3d n = (b - a).cross(c - a);
-            const Eigen::Vector3d reference = parentNormal[k];
-            if (0.5 * n.norm() >= 1e-6 * hmin * hmin && n.dot(reference) > 0)
-              continue;
-            for (auto v : t)
-              if (static_cast<std::size_t>(v) >= original)
-              {
-                const Point3& back = fallback[static_cast<std::size_t>(v) - original];
-                if (piece.points[static_cast<std::size_t>(v)] != back)
-                {
-                  piece.points[static_cast<std::size_t>(v)] = back;
-                  changed = true;
-                }
-              }
-          }
-          if (!changed)
-            break;
-        }
-        piece.triangles = std::move(triangles);
+        auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
+        { return exactTerm(terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
+        splitAtCreases(piece, terms.size(), sampled, exact, hmin, parallel);
       }
+      evaluated.creases += since(phase);
+      phase = Clock::now();
       // Marching tetrahedra orient toward higher values, into the rock: turn
       // the triangles outward.
       for (auto& t : piece.triangles)
@@ -537,6 +859,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       for (const auto& t : piece.triangles)
         mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
     }
+    for (std::size_t g : ghosts[b])
+      ghostSlot[g] = -1;
   }
   if (report)
     *report = evaluated;

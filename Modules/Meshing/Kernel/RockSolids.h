@@ -11,6 +11,7 @@
 //   v_0(t) - f_t         (outside every younger series t),
 //   +-g_f                (on the block's side of every fault),
 //   the six box planes,
+//   -c                   (the kept side of a cut c, when one is given),
 // with every function evaluated as in that block, so each is smooth across
 // the faults. Marching tetrahedra extract its zero set: a closed, 2-manifold
 // surface (one per block and rock, all of a rock's pieces together).
@@ -52,12 +53,22 @@ struct RockSolidsOptions
   /// iso-values, interpolated elsewhere (NarrowBandSampling.h); 1: exactly
   /// everywhere.
   int coarseStep = 8;
+  /// A cut (none when empty): the solids keep only where cut(x) <= 0, the
+  /// part where it is positive removed, with a sharp face on cut(x) = 0 in
+  /// each rock (a capped section). `cut(x, g)` returns the value and, when g
+  /// is not null, sets *g to the gradient. It must be continuous with a
+  /// bounded gradient (a signed distance, a plane).
+  std::function<double(const Point3&, Eigen::Vector3d*)> cut;
 };
 
 struct RockSolidsReport
 {
   std::size_t exact = 0;        // function evaluations
   std::size_t interpolated = 0; // function values interpolated far from their surfaces
+  // Wall-clock seconds of the phases.
+  double sampling = 0.0;   // the functions on the grid (blocks, series, faults)
+  double extraction = 0.0; // labels, CSG fields and marching tetrahedra
+  double creases = 0.0;    // splitting at CSG edges
 };
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling

@@ -1,0 +1,76 @@
+// `build` end to end on the bundled Fig. 14-like map (two series, eight
+// rocks, six dip-strikes, two faults): the document read, interpreted and
+// modelled (solve), then the rock solids meshed, at the resolutions the
+// issue names (50x50x18 to follow the pen, 200x200x72) and the default. The
+// counters split the time: solve, sampling the functions on the grid,
+// extraction (labels, CSG fields, marching tetrahedra) and crease splitting,
+// in seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
+// last argument (0: vtkSMPTools' default).
+#include "GeologicModel.h"
+#include "MapDocumentIO.h"
+#include "MapInterpretation.h"
+#include "RockSolids.h"
+
+#include <vtkSMPTools.h>
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+using namespace geosketch;
+
+namespace
+{
+const ParallelFor smpFor = [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType b, vtkIdType e)
+    { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
+};
+
+void BM_BuildFig14(benchmark::State& state)
+{
+  if (state.range(3) > 0)
+    vtkSMPTools::Initialize(static_cast<int>(state.range(3)));
+  RockSolidsOptions options;
+  options.nx = static_cast<int>(state.range(0));
+  options.ny = static_cast<int>(state.range(1));
+  options.nz = static_cast<int>(state.range(2));
+  double solve = 0, sampling = 0, extraction = 0, creases = 0;
+  std::size_t triangles = 0, exact = 0;
+  for (auto _ : state)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
+    const MapInterpretation interpretation = interpretMap(document);
+    const GeologicModel model = GeologicModel::build(document, interpretation);
+    solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    RockSolidsReport report;
+    const auto solids = rockSolids(model, options, smpFor, &report);
+    sampling += report.sampling;
+    extraction += report.extraction;
+    creases += report.creases;
+    exact = report.exact;
+    triangles = 0;
+    for (const auto& s : solids)
+      triangles += s.mesh.triangles.size();
+    benchmark::DoNotOptimize(solids.data());
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["solve_s"] = solve / n;
+  state.counters["sampling_s"] = sampling / n;
+  state.counters["extraction_s"] = extraction / n;
+  state.counters["creases_s"] = creases / n;
+  state.counters["exact_evaluations"] = static_cast<double>(exact);
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
+}
+}
+
+BENCHMARK(BM_BuildFig14)
+  ->Args({ 50, 50, 18, 0 })
+  ->Args({ 100, 100, 36, 0 })
+  ->Args({ 200, 200, 72, 0 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK_MAIN();
