@@ -11,7 +11,10 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include <algorithm>
 #include "vtkInformationVector.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImplicitFunction.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
@@ -27,7 +30,20 @@ vtkSeriesCSG::vtkSeriesCSG()
   this->SetNumberOfInputPorts(0);
 }
 
-vtkSeriesCSG::~vtkSeriesCSG() = default;
+vtkSeriesCSG::~vtkSeriesCSG()
+{
+  this->SetCutFunction(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkSeriesCSG, CutFunction, vtkImplicitFunction);
+
+vtkMTimeType vtkSeriesCSG::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->CutFunction)
+    t = std::max(t, this->CutFunction->GetMTime());
+  return t;
+}
 
 void vtkSeriesCSG::SetModel(std::shared_ptr<const geosketch::GeologicModel> model, std::vector<int> seriesIds)
 {
@@ -67,6 +83,14 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     options.ny = this->Resolution[1];
     options.nz = this->Resolution[2];
     options.snap = this->Snap;
+    if (vtkImplicitFunction* cut = this->CutFunction)
+      options.cut = [cut](const geosketch::Point3& x, Eigen::Vector3d* g)
+      {
+        double p[3] = { x.x(), x.y(), x.z() };
+        if (g)
+          cut->FunctionGradient(p, g->data());
+        return cut->FunctionValue(p);
+      };
     const geosketch::ParallelFor parallel =
       [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
     {
@@ -92,19 +116,34 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
       const auto& solid = solids[b];
       const std::string& name = model.rockNames()[static_cast<std::size_t>(solid.rock)];
       vtkNew<vtkPolyData> surface;
+      // Straight copies into VTK's arrays (points are 3 doubles, triangles
+      // 3 int64 ids, both contiguous).
+      vtkNew<vtkDoubleArray> coordinates;
+      coordinates->SetNumberOfComponents(3);
+      coordinates->SetNumberOfTuples(static_cast<vtkIdType>(solid.mesh.points.size()));
+      static_assert(sizeof(geosketch::Point3) == 3 * sizeof(double), "Point3 is three packed doubles");
+      std::copy_n(solid.mesh.points.front().data(), 3 * solid.mesh.points.size(), coordinates->GetPointer(0));
       vtkNew<vtkPoints> points;
-      points->SetDataTypeToDouble();
-      points->SetNumberOfPoints(static_cast<vtkIdType>(solid.mesh.points.size()));
-      for (std::size_t p = 0; p < solid.mesh.points.size(); ++p)
-        points->SetPoint(static_cast<vtkIdType>(p), solid.mesh.points[p].data());
-      vtkNew<vtkCellArray> triangles;
+      points->SetData(coordinates);
       const vtkIdType n = static_cast<vtkIdType>(solid.mesh.triangles.size());
-      triangles->AllocateExact(n, 3 * n);
-      for (const auto& t : solid.mesh.triangles)
-      {
-        const vtkIdType ids[3] = { t[0], t[1], t[2] };
-        triangles->InsertNextCell(3, ids);
-      }
+      vtkNew<vtkIdTypeArray> offsets, connectivity;
+      offsets->SetNumberOfValues(n + 1);
+      connectivity->SetNumberOfValues(3 * n);
+      vtkIdType* offset = offsets->GetPointer(0);
+      vtkIdType* connection = connectivity->GetPointer(0);
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType c = begin; c < end; ++c)
+          {
+            const auto& t = solid.mesh.triangles[static_cast<std::size_t>(c)];
+            offset[c] = 3 * c;
+            connection[3 * c] = t[0], connection[3 * c + 1] = t[1], connection[3 * c + 2] = t[2];
+          }
+        });
+      offset[n] = 3 * n;
+      vtkNew<vtkCellArray> triangles;
+      triangles->SetData(offsets, connectivity);
       surface->SetPoints(points);
       surface->SetPolys(triangles);
       vtkNew<vtkStringArray> rock;
@@ -150,4 +189,5 @@ void vtkSeriesCSG::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Resolution: " << this->Resolution[0] << " " << this->Resolution[1] << " " << this->Resolution[2]
      << "\n";
   os << indent << "Snap: " << (this->Snap ? "On" : "Off") << "\n";
+  os << indent << "CutFunction: " << this->CutFunction << "\n";
 }

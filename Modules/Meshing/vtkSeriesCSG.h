@@ -17,6 +17,15 @@
  * The sampling and extraction run in parallel (vtkSMPTools); progress is
  * reported through UpdateProgress. A document that cannot be read, or a map
  * of which no series can be modelled, is an error (GetLastError()).
+ *
+ * A cut (SetCutFunction: any vtkImplicitFunction, such as
+ * vtkPolylineCutFunction for the vertical cut along a sketched line, or a
+ * vtkPlane) removes the part of the model where the function is positive.
+ * It is one more term of every rock's CSG field, so each rock keeps a sharp,
+ * flat face on the cut surface in its own cells: the section is capped and
+ * coloured by rock with no separate capping step. The function is evaluated
+ * from several threads at once (as vtkSampleFunction does) and should have a
+ * bounded gradient (a distance or a plane).
  */
 #ifndef vtkSeriesCSG_h
 #define vtkSeriesCSG_h
@@ -32,6 +41,7 @@ namespace geosketch
 {
 class GeologicModel;
 }
+class vtkImplicitFunction;
 
 class GEOSKETCHMESHING_EXPORT vtkSeriesCSG : public vtkMultiBlockDataSetAlgorithm
 {
@@ -59,6 +69,15 @@ public:
   vtkBooleanMacro(Snap, bool);
   ///@}
 
+  ///@{
+  /** The cut (none by default): the part where it is positive is removed. */
+  void SetCutFunction(vtkImplicitFunction* cut);
+  vtkGetObjectMacro(CutFunction, vtkImplicitFunction);
+  ///@}
+
+  /** Includes the cut function's modification time. */
+  vtkMTimeType GetMTime() override;
+
 #ifndef __VTK_WRAP__
   /**
    * Meshes a model built elsewhere instead of reading FileName (C++ only);
@@ -80,6 +99,7 @@ protected:
   std::string FileName;
   int Resolution[3] = { 100, 100, 36 };
   bool Snap = true;
+  vtkImplicitFunction* CutFunction = nullptr;
   std::string LastError;
   std::shared_ptr<const geosketch::GeologicModel> Model;
   std::vector<int> SeriesIds;
