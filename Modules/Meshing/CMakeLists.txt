@@ -1,5 +1,6 @@
 set(classes
   vtkMarchingTetrahedra
+  vtkPolylineCutFunction
   vtkSeriesCSG)
 vtk_module_add_module(GeoSketch::Meshing
   CLASSES ${classes})

@@ -4,6 +4,7 @@ set(geosketch_cxx_tests
   TestGeologicFieldImplicit.cxx
   TestHBRBFImplicit.cxx
   TestMarchingTetrahedra.cxx
+  TestPolylineCutFunction.cxx
   TestSeriesCSG.cxx
   TestStrokeSource.cxx)
 # Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).

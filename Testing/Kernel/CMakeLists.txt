@@ -18,6 +18,7 @@ add_executable(GeoSketchKernelTests
   TestMarchingTetrahedra.cxx
   TestNarrowBandSampling.cxx
   TestPeerModels.cxx
+  TestPolylineCut.cxx
   TestPolylineFilters.cxx
   TestRockSolids.cxx
   TestSegmentPredicates.cxx

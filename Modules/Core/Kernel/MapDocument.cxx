@@ -53,4 +53,12 @@ const RockLegend* MapDocument::findRock(const std::string& name) const
       return &rock;
   return nullptr;
 }
+
+std::optional<CutLine> MapDocument::cutLine() const
+{
+  for (std::size_t i = strokes.size(); i-- > 0;)
+    if (strokes[i].pen == Pen::Cut)
+      return CutLine{ i, strokes[i].points };
+  return std::nullopt;
+}
 }

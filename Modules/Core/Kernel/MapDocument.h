@@ -104,6 +104,14 @@ struct OrientationObservation
   std::string rock;
 };
 
+/// A `cut` stroke of a document: its index in `MapDocument::strokes` (for
+/// messages: JSON pointer `/strokes/<stroke>/points`) and its points.
+struct CutLine
+{
+  std::size_t stroke = 0;
+  Polyline2 points;
+};
+
 struct MapDocument
 {
   MapFrame map;
@@ -117,5 +125,11 @@ struct MapDocument
   /// The default throw of a fault: 10% of the model's height.
   double defaultThrow() const { return 0.1 * (map.top - map.bottom); }
   const RockLegend* findRock(const std::string& name) const;
+  /// The cutting line the document asks for: its last `cut` stroke (a later
+  /// cut replaces an earlier one, as drawing a new cutting line does), or
+  /// nothing when it has no `cut` stroke. The points are as stored; the
+  /// reader has checked that they hold two distinct points, a document built
+  /// in code may not have (PolylineCut checks, documentCut names the stroke).
+  std::optional<CutLine> cutLine() const;
 };
 }
