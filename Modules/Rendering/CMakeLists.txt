@@ -1,4 +1,6 @@
 set(classes
+  vtkClipRocksWithPlane
+  vtkCutBlockScene
   vtkExplodeRocks
   vtkGeologicBlockScene)
 vtk_module_add_module(GeoSketch::Rendering

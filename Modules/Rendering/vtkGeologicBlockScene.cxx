@@ -26,6 +26,7 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -40,13 +41,11 @@ void vtkGeologicBlockScene::SetSolids(vtkMultiBlockDataSet* solids)
   this->Modified();
 }
 
-void vtkGeologicBlockScene::Populate(vtkRenderer* renderer)
+std::vector<vtkGeologicBlockScene::Rock> vtkGeologicBlockScene::Rocks()
 {
-  if (!renderer || !this->Solids)
-  {
-    vtkErrorMacro(<< "no renderer or no solids");
-    return;
-  }
+  std::vector<Rock> rocks;
+  if (!this->Solids)
+    return rocks;
   geosketch::MapDocument doc;
   if (!this->ColorsFromMap.empty())
   {
@@ -59,31 +58,52 @@ void vtkGeologicBlockScene::Populate(vtkRenderer* renderer)
       vtkWarningMacro(<< "legend colours not read: " << e.what());
     }
   }
-  renderer->SetBackground(1, 1, 1);
-  struct Entry
-  {
-    std::string name;
-    int series;
-    geosketch::Rgb color;
-  };
-  std::vector<Entry> entries;
-  double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
-  vtkNew<vtkTransform> scale;
-  scale->Scale(1, 1, this->ZScale);
   for (unsigned int b = 0; b < this->Solids->GetNumberOfBlocks(); ++b)
   {
     auto* surface = vtkPolyData::SafeDownCast(this->Solids->GetBlock(b));
     if (!surface || surface->GetNumberOfCells() == 0)
       continue;
     const char* name = this->Solids->HasMetaData(b) ? this->Solids->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()) : nullptr;
-    Entry e;
-    e.name = name ? name : "rock " + std::to_string(b);
+    Rock r;
+    r.block = b;
+    r.name = name ? name : "rock " + std::to_string(b);
     vtkDataArray* series = surface->GetCellData()->GetArray("series");
-    e.series = series ? static_cast<int>(series->GetTuple1(0)) : 0;
-    e.color = geosketch::rockColor(doc, e.name, static_cast<int>(b));
-    entries.push_back(e);
+    r.series = series ? static_cast<int>(series->GetTuple1(0)) : 0;
+    const geosketch::Rgb color = geosketch::rockColor(doc, r.name, static_cast<int>(b));
+    for (int c = 0; c < 3; ++c)
+      r.color[c] = color[c];
+    rocks.push_back(r);
+  }
+  return rocks;
+}
+
+void vtkGeologicBlockScene::GetRockColor(unsigned int block, double rgb[3])
+{
+  for (const Rock& r : this->Rocks())
+    if (r.block == block)
+    {
+      std::copy(r.color, r.color + 3, rgb);
+      return;
+    }
+  rgb[0] = rgb[1] = rgb[2] = 0.5;
+}
+
+void vtkGeologicBlockScene::Populate(vtkRenderer* renderer)
+{
+  if (!renderer || !this->Solids)
+  {
+    vtkErrorMacro(<< "no renderer or no solids");
+    return;
+  }
+  renderer->SetBackground(1, 1, 1);
+  const std::vector<Rock> rocks = this->Rocks();
+  double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+  vtkNew<vtkTransform> scale;
+  scale->Scale(1, 1, this->ZScale);
+  for (const Rock& r : rocks)
+  {
     vtkNew<vtkTransformPolyDataFilter> transform;
-    transform->SetInputData(surface);
+    transform->SetInputData(vtkPolyData::SafeDownCast(this->Solids->GetBlock(r.block)));
     transform->SetTransform(scale);
     transform->Update();
     double bb[6];
@@ -98,64 +118,73 @@ void vtkGeologicBlockScene::Populate(vtkRenderer* renderer)
     mapper->ScalarVisibilityOff();
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(e.color[0], e.color[1], e.color[2]);
+    actor->GetProperty()->SetColor(r.color[0], r.color[1], r.color[2]);
     actor->GetProperty()->SetAmbient(0.25);
     actor->GetProperty()->SetDiffuse(0.8);
     // Neighbouring rocks share their contact: each shows only its outside.
     actor->GetProperty()->BackfaceCullingOn();
     renderer->AddActor(actor);
   }
-  if (entries.empty())
+  if (rocks.empty())
     return;
-
   if (this->Legend)
-  {
-    // Youngest at the top: the blocks come series by series, oldest first;
-    // younger series later. A colour swatch and the name in dark text.
-    std::vector<Entry> order(entries.rbegin(), entries.rend());
-    std::stable_sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) { return a.series > b.series; });
-    const double x0 = 0.80, top = 0.95, step = 0.045, size = 0.03;
-    int previousSeries = order.front().series;
-    double y = top;
-    for (const auto& e : order)
-    {
-      if (e.series != previousSeries)
-      {
-        y -= 0.5 * step; // a gap between series
-        previousSeries = e.series;
-      }
-      vtkNew<vtkPoints> corners;
-      corners->InsertNextPoint(x0, y - size, 0);
-      corners->InsertNextPoint(x0 + size * 0.8, y - size, 0);
-      corners->InsertNextPoint(x0 + size * 0.8, y, 0);
-      corners->InsertNextPoint(x0, y, 0);
-      vtkNew<vtkCellArray> square;
-      const vtkIdType ids[4] = { 0, 1, 2, 3 };
-      square->InsertNextCell(4, ids);
-      vtkNew<vtkPolyData> swatch;
-      swatch->SetPoints(corners);
-      swatch->SetPolys(square);
-      vtkNew<vtkCoordinate> normalized;
-      normalized->SetCoordinateSystemToNormalizedViewport();
-      vtkNew<vtkPolyDataMapper2D> mapper;
-      mapper->SetInputData(swatch);
-      mapper->SetTransformCoordinate(normalized);
-      vtkNew<vtkActor2D> box;
-      box->SetMapper(mapper);
-      box->GetProperty()->SetColor(e.color[0], e.color[1], e.color[2]);
-      renderer->AddViewProp(box);
-      vtkNew<vtkTextActor> text;
-      text->SetInput(e.name.c_str());
-      text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-      text->GetPositionCoordinate()->SetValue(x0 + size, y - size);
-      text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
-      text->GetTextProperty()->SetFontSize(14);
-      renderer->AddViewProp(text);
-      y -= step;
-    }
-  }
+    this->AddLegend(renderer);
+  this->PlaceCamera(renderer, bounds);
+}
 
-  // The camera.
+void vtkGeologicBlockScene::AddLegend(vtkRenderer* renderer)
+{
+  const std::vector<Rock> rocks = this->Rocks();
+  if (!renderer || rocks.empty())
+    return;
+  // Youngest at the top: the blocks come series by series, oldest first;
+  // younger series later. A colour swatch and the name in dark text.
+  std::vector<Rock> order(rocks.rbegin(), rocks.rend());
+  std::stable_sort(order.begin(), order.end(), [](const Rock& a, const Rock& b) { return a.series > b.series; });
+  const double x0 = 0.80, top = 0.95, step = 0.045, size = 0.03;
+  int previousSeries = order.front().series;
+  double y = top;
+  for (const auto& e : order)
+  {
+    if (e.series != previousSeries)
+    {
+      y -= 0.5 * step; // a gap between series
+      previousSeries = e.series;
+    }
+    vtkNew<vtkPoints> corners;
+    corners->InsertNextPoint(x0, y - size, 0);
+    corners->InsertNextPoint(x0 + size * 0.8, y - size, 0);
+    corners->InsertNextPoint(x0 + size * 0.8, y, 0);
+    corners->InsertNextPoint(x0, y, 0);
+    vtkNew<vtkCellArray> square;
+    const vtkIdType ids[4] = { 0, 1, 2, 3 };
+    square->InsertNextCell(4, ids);
+    vtkNew<vtkPolyData> swatch;
+    swatch->SetPoints(corners);
+    swatch->SetPolys(square);
+    vtkNew<vtkCoordinate> normalized;
+    normalized->SetCoordinateSystemToNormalizedViewport();
+    vtkNew<vtkPolyDataMapper2D> mapper;
+    mapper->SetInputData(swatch);
+    mapper->SetTransformCoordinate(normalized);
+    vtkNew<vtkActor2D> box;
+    box->SetMapper(mapper);
+    box->GetProperty()->SetColor(e.color[0], e.color[1], e.color[2]);
+    renderer->AddViewProp(box);
+    vtkNew<vtkTextActor> text;
+    text->SetInput(e.name.c_str());
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    text->GetPositionCoordinate()->SetValue(x0 + size, y - size);
+    text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+    text->GetTextProperty()->SetFontSize(14);
+    renderer->AddViewProp(text);
+    y -= step;
+  }
+}
+
+void vtkGeologicBlockScene::PlaceCamera(vtkRenderer* renderer, const double bounds[6])
+{
+  renderer->SetBackground(1, 1, 1);
   const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
   double direction[3] = { -1.0, -1.4, 1.1 }; // iso: from the south-west, above
   double up[3] = { 0, 0, 1 };
@@ -172,7 +201,9 @@ void vtkGeologicBlockScene::Populate(vtkRenderer* renderer)
   camera->SetFocalPoint(centre);
   camera->SetPosition(centre[0] + direction[0], centre[1] + direction[1], centre[2] + direction[2]);
   camera->SetViewUp(up);
-  renderer->ResetCamera(bounds);
+  double box[6];
+  std::copy(bounds, bounds + 6, box);
+  renderer->ResetCamera(box);
   camera->Zoom(this->Legend ? 1.0 : 1.2);
   renderer->ResetCameraClippingRange();
 }

@@ -17,6 +17,7 @@
 #include "vtkSmartPointer.h" // For members
 
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 class vtkMultiBlockDataSet;
 class vtkRenderer;
@@ -67,9 +68,31 @@ public:
   /** Adds the actors and the legend to `renderer` and sets its camera. */
   void Populate(vtkRenderer* renderer);
 
+  /**
+   * The parts of Populate for scenes that draw the rocks themselves
+   * (vtkCutBlockScene): the colour of block `block` of the solids (legend,
+   * else palette), the legend alone, and the camera of View aimed at
+   * `bounds` (xmin, xmax, ymin, ymax, zmin, zmax) with the renderer's
+   * background.
+   */
+  void GetRockColor(unsigned int block, double rgb[3]);
+  void AddLegend(vtkRenderer* renderer);
+  void PlaceCamera(vtkRenderer* renderer, const double bounds[6]);
+
 protected:
   vtkGeologicBlockScene();
   ~vtkGeologicBlockScene() override;
+
+  /** A rock of the legend: block, name, series, colour. */
+  struct Rock
+  {
+    unsigned int block;
+    std::string name;
+    int series;
+    double color[3];
+  };
+  /** The non-empty blocks of the solids as legend entries, in block order. */
+  std::vector<Rock> Rocks();
 
   vtkSmartPointer<vtkMultiBlockDataSet> Solids;
   std::string ColorsFromMap;

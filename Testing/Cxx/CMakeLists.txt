@@ -10,6 +10,7 @@ set(geosketch_cxx_tests
 # Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).
 set(geosketch_image_tests
   TestBlockRender.cxx
+  TestCutRender.cxx
   TestExplodedRender.cxx
   TestContactGraphRender.cxx)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx

@@ -1,0 +1,67 @@
+/**
+ * @class   vtkClipRocksWithPlane
+ * @brief   rock solids cut by a plane, each closed again by its section
+ *
+ * Input: rock solids as vtkSeriesCSG (or vtkExplodeRocks) makes them, a
+ * vtkMultiBlockDataSet of one closed vtkPolyData per rock. Output: the same
+ * blocks (names and field data kept), each clipped by the plane with
+ * vtkClipClosedSurface and GenerateFaces, so every rock stays a closed
+ * surface: the part of its boundary on the kept side plus a flat cap where
+ * the plane crosses it (the rock's section). The part on the side the
+ * normal points to is removed; the cap faces the normal. Cell data
+ * `section` (unsigned char) is 1 on cap cells and 0 on the rock's own
+ * surface, so a mapper can tell them apart; each block carries one rock, so
+ * a cap shows in its rock's colour. The rock's cell data (`rock`, `series`:
+ * one value per rock) is carried to every cell, caps included; point data
+ * is not passed (interpolated surface normals would shade the flat caps). A
+ * rock entirely on the removed side becomes an empty block. With Clipping off
+ * the blocks pass unchanged (with `section` 0).
+ */
+#ifndef vtkClipRocksWithPlane_h
+#define vtkClipRocksWithPlane_h
+
+#include "GeoSketchRenderingModule.h" // For export macro
+#include "vtkMultiBlockDataSetAlgorithm.h"
+
+class GEOSKETCHRENDERING_EXPORT vtkClipRocksWithPlane : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkClipRocksWithPlane* New();
+  vtkTypeMacro(vtkClipRocksWithPlane, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** A point of the plane (default 0, 0, 0). */
+  vtkSetVector3Macro(Origin, double);
+  vtkGetVector3Macro(Origin, double);
+  ///@}
+
+  ///@{
+  /** The plane's normal, toward the removed part (default 0, 1, 0: the north is
+   * removed). */
+  vtkSetVector3Macro(Normal, double);
+  vtkGetVector3Macro(Normal, double);
+  ///@}
+
+  ///@{
+  /** Cut at all (default on). */
+  vtkSetMacro(Clipping, bool);
+  vtkGetMacro(Clipping, bool);
+  vtkBooleanMacro(Clipping, bool);
+  ///@}
+
+protected:
+  vtkClipRocksWithPlane();
+  ~vtkClipRocksWithPlane() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Origin[3] = { 0, 0, 0 };
+  double Normal[3] = { 0, 1, 0 };
+  bool Clipping = true;
+
+private:
+  vtkClipRocksWithPlane(const vtkClipRocksWithPlane&) = delete;
+  void operator=(const vtkClipRocksWithPlane&) = delete;
+};
+
+#endif
