@@ -48,7 +48,7 @@ add_subdirectory(Modules/IO/Kernel)
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral FiltersGeometry ImagingHybrid
-    InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation CommonTransforms IOImage TestingRendering
+    InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation CommonTransforms IOImage TestingRendering
     WrappingPythonCore Python)
   find_package(CLI11 REQUIRED)
 

@@ -9,9 +9,12 @@ add_executable(geosketch
   Progress.cxx
   QueryCommand.cxx
   RenderCommand.cxx
+  ViewCommand.cxx
   main.cxx)
 target_link_libraries(geosketch PRIVATE
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::Meshing GeoSketch::Rendering VTK::CommonCore VTK::CommonExecutionModel VTK::IOXML VTK::IOImage
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType CLI11::CLI11)
-vtk_module_autoinit(TARGETS geosketch MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOXML)
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType CLI11::CLI11
+  VTK::InteractionStyle VTK::InteractionWidgets)
+vtk_module_autoinit(TARGETS geosketch MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOXML
+  VTK::InteractionStyle)
 install(TARGETS geosketch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

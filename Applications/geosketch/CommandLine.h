@@ -32,4 +32,5 @@ void addQueryCommand(CLI::App& app, std::function<int()>& run);
 void addImportCommand(CLI::App& app, std::function<int()>& run);
 void addBuildCommand(CLI::App& app, std::function<int()>& run);
 void addRenderCommand(CLI::App& app, std::function<int()>& run);
+void addViewCommand(CLI::App& app, std::function<int()>& run);
 }

@@ -10,9 +10,12 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkSeriesCSG.h"
+#include "vtkXMLMultiBlockDataReader.h"
 
 #include <vtkSMPTools.h>
 
+#include <filesystem>
+#include <iostream>
 #include <regex>
 
 namespace geosketch::cli
@@ -99,5 +102,32 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const st
   if (*csg->GetLastError())
     throw std::runtime_error(csg->GetLastError());
   return csg->GetOutput();
+}
+
+vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
+  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap)
+{
+  const bool vtm = input.size() >= 4 && input.compare(input.size() - 4, 4, ".vtm") == 0;
+  if (vtm)
+  {
+    if (!std::filesystem::is_regular_file(input))
+      throw DocumentError(input, "", "cannot be opened");
+    vtkNew<vtkXMLMultiBlockDataReader> reader;
+    reader->SetFileName(input.c_str());
+    reader->Update();
+    vtkSmartPointer<vtkMultiBlockDataSet> solids = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+    if (!solids || solids->GetNumberOfBlocks() == 0)
+      throw DocumentError(input, "", "is not a multiblock of rock solids");
+    return solids;
+  }
+  MapModel m = loadMapModel(input);
+  if (!m.anythingBuilt())
+  {
+    std::cerr << "error: " << input << ": no series of the map could be modelled\n";
+    return nullptr;
+  }
+  if (colorsFromMap)
+    *colorsFromMap = input;
+  return meshRockSolids(m, resolution, input);
 }
 }

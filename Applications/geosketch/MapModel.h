@@ -37,6 +37,14 @@ std::array<int, 3> parseResolution(const std::string& text);
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& model, const std::array<int, 3>& resolution,
   const std::string& label);
 
+/// The rock solids of MAP.json (modelled and meshed at `resolution`) or of a
+/// MODEL.vtm written by build: what `view` shows. For a map, `colorsFromMap`
+/// receives its path (its legend colours the rocks). Throws DocumentError for
+/// an input that cannot be used; returns null (after saying so on stderr)
+/// when no series of the map can be modelled.
+vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
+  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap);
+
 /// rockAt for many points, in parallel (vtkSMPTools).
 void classifyPoints(const GeologicModel& model, const std::vector<Point3>& points, std::vector<int>& rocks);
 }

@@ -17,6 +17,7 @@ int main(int argc, char** argv)
   addQueryCommand(app, run);
   addBuildCommand(app, run);
   addRenderCommand(app, run);
+  addViewCommand(app, run);
   addImportCommand(app, run);
   try
   {
