@@ -11,6 +11,7 @@
 #include <array>
 #include <string>
 
+class vtkImplicitFunction;
 class vtkMultiBlockDataSet;
 
 namespace geosketch::cli
@@ -32,10 +33,11 @@ MapModel loadMapModel(const std::string& path);
 /// "NXxNYxNZ" (each in [2, 2000]) from --resolution; DocumentError otherwise.
 std::array<int, 3> parseResolution(const std::string& text);
 
-/// The rock solids of a model (vtkSeriesCSG), with a progress bar on a
-/// terminal. Throws std::runtime_error when meshing fails.
+/// The rock solids of a model (vtkSeriesCSG), cut when `cut` is not null,
+/// with a progress bar on a terminal. Throws std::runtime_error when
+/// meshing fails.
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& model, const std::array<int, 3>& resolution,
-  const std::string& label);
+  const std::string& label, vtkImplicitFunction* cut = nullptr);
 
 /// The rock solids of MAP.json (modelled and meshed at `resolution`) or of a
 /// MODEL.vtm written by build: what `view` shows. For a map, `colorsFromMap`

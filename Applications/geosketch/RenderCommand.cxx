@@ -1,17 +1,23 @@
 // `geosketch render MAP.json|MODEL.vtm --png OUT.png [--size WxH]
 // [--view iso|top|north|south|east|west] [--exploded GAP] [--zscale S]
-// [--resolution NXxNYxNZ]` (cli.md): the block model as a picture, written to
-// a temporary name and renamed. (--cut is not implemented yet.)
+// [--cut x0,y0,x1,y1[,x2,y2...]] [--resolution NXxNYxNZ]` (cli.md): the block
+// model as a picture, written to a temporary name and renamed. A cut (from
+// --cut, else the document's last `cut` stroke) removes the part on the right
+// of the line's drawing direction; each rock shows its section in its colour.
 #include "CommandLine.h"
 #include "MapModel.h"
 
 #include "DocumentError.h"
+
+#include "PolylineCut.h"
 
 #include "vtkExplodeRocks.h"
 #include "vtkGeologicBlockScene.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPoints.h"
+#include "vtkPolylineCutFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -20,10 +26,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <unistd.h>
 
@@ -43,6 +51,38 @@ std::array<int, 2> parseSize(const std::string& text)
   return { static_cast<int>(w), static_cast<int>(h) };
 }
 
+/// "x0,y0,x1,y1[,...]": at least two distinct points.
+Polyline2 parseCutLine(const std::string& text)
+{
+  std::vector<double> numbers;
+  std::size_t start = 0;
+  while (start <= text.size())
+  {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
+      throw DocumentError("--cut", "", "expected x0,y0,x1,y1[,x2,y2...] (numbers), found \"" + text + "\"");
+    numbers.push_back(v);
+    start = comma + 1;
+  }
+  if (numbers.size() < 4 || numbers.size() % 2 != 0)
+    throw DocumentError("--cut", "", "expected pairs of coordinates x0,y0,x1,y1[,...] (at least two points), found \"" + text + "\"");
+  Polyline2 line;
+  for (std::size_t k = 0; k < numbers.size(); k += 2)
+    line.emplace_back(numbers[k], numbers[k + 1]);
+  try
+  {
+    PolylineCut check(line);
+  }
+  catch (const std::invalid_argument&)
+  {
+    throw DocumentError("--cut", "", "the cutting line needs at least two distinct points, found \"" + text + "\"");
+  }
+  return line;
+}
+
 bool endsWith(const std::string& s, const std::string& tail)
 {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -53,7 +93,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
 {
   struct Options
   {
-    std::string input, png, size = "1200x900", view = "iso", resolution = "100x100x36";
+    std::string input, png, size = "1200x900", view = "iso", resolution = "100x100x36", cut;
     double zscale = 1.0;
     double exploded = 0.0;
   };
@@ -69,6 +109,9 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
   cmd->add_option("--zscale", o->zscale, "vertical exaggeration (default 1)")->check(CLI::Range(0.01, 100.0));
   cmd->add_option("--exploded", o->exploded, "pull the rocks apart in age order by GAP map units (default 0)")
     ->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--cut", o->cut,
+    "cut the model along the vertical surface through the polyline x0,y0,x1,y1[,...] (map coordinates) and "
+    "remove the part on its right (of the drawing direction); without it, the map's last cut stroke cuts");
   cmd->add_option("--resolution", o->resolution, "grid points across the model box for a map (default 100x100x36)");
   cmd->callback(
     [o, &run]()
@@ -79,6 +122,9 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
           throw DocumentError(o->png, "", "the picture must end in .png");
         const std::array<int, 2> size = parseSize(o->size);
         const std::array<int, 3> grid = parseResolution(o->resolution);
+        std::optional<Polyline2> cutLine;
+        if (!o->cut.empty())
+          cutLine = parseCutLine(o->cut);
         const char* display = std::getenv("DISPLAY");
         if (!display || !*display)
         {
@@ -89,6 +135,8 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
         std::string colors;
         if (endsWith(o->input, ".vtm"))
         {
+          if (cutLine)
+            throw DocumentError("--cut", "", "cutting needs the map (MAP.json): a MODEL.vtm holds only the surfaces");
           if (!std::filesystem::exists(o->input))
             throw DocumentError(o->input, "", "cannot be opened");
           vtkNew<vtkXMLMultiBlockDataReader> reader;
@@ -106,7 +154,18 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
             std::cerr << "error: " << o->input << ": no series of the map could be modelled\n";
             return NothingBuilt;
           }
-          solids = meshRockSolids(m, grid, o->input);
+          if (!cutLine)
+            if (const auto fromDocument = documentCut(m.document, o->input))
+              cutLine = fromDocument->points();
+          vtkNew<vtkPolylineCutFunction> cut;
+          if (cutLine)
+          {
+            vtkNew<vtkPoints> points;
+            for (const auto& p : *cutLine)
+              points->InsertNextPoint(p.x(), p.y(), 0.0);
+            cut->SetPoints(points);
+          }
+          solids = meshRockSolids(m, grid, o->input, cutLine ? cut.Get() : nullptr);
           colors = o->input;
         }
         vtkNew<vtkGeologicBlockScene> scene;

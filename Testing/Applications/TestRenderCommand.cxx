@@ -39,6 +39,12 @@ TEST(RenderCommand, PicturesOfAMapAndOfABuiltModel)
   const Outcome v = run("render " + vtm + " --png " + fromVtm + " --size 200x150");
   ASSERT_EQ(v.code, 0) << v.err;
   EXPECT_EQ(pngSize(fromVtm), std::make_pair(200, 150));
+  // Cut along a line: from a map, yes; from a .vtm (surfaces only), an input error.
+  const std::string cut = tempPath("fig10-cut.png");
+  const Outcome c = run("render " + Fig10 + " --png " + cut + " --size 200x150 --resolution 30x30x12 --cut 0,300,1000,700");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_EQ(pngSize(cut), std::make_pair(200, 150));
+  EXPECT_EQ(run("render " + vtm + " --png " + cut + " --cut 0,300,1000,700").code, 2);
 }
 
 TEST(RenderCommand, BadOptionsAndNoDisplay)
@@ -46,9 +52,14 @@ TEST(RenderCommand, BadOptionsAndNoDisplay)
   const std::string png = tempPath("never.png");
   std::remove(png.c_str());
   for (const std::string& args : { " --png " + png + " --size 10", " --png " + png + " --view up",
-         " --png " + tempPath("x.jpg"), " --png " + png + " --zscale 0" })
+         " --png " + tempPath("x.jpg"), " --png " + png + " --zscale 0",
+         // A cut line with fewer than two distinct points, or not numbers.
+         " --png " + png + " --cut 100,100", " --png " + png + " --cut 100,100,100,100",
+         " --png " + png + " --cut 1,2,3", " --png " + png + " --cut a,b,c,d" })
     EXPECT_EQ(run("render " + Fig10 + args).code, 2) << args;
   EXPECT_EQ(run("render /nonexistent/model.vtm --png " + png).code, 2);
+  EXPECT_NE(run("render " + Fig10 + " --png " + png + " --cut 100,100,100,100").err.find("--cut"), std::string::npos);
+  EXPECT_FALSE(exists(png));
   // Without a display: exit 1 and a message, no picture.
   const Outcome headless = run("render " + Fig10 + " --png " + png + " --resolution 20x20x8", "env -u DISPLAY ");
   EXPECT_EQ(headless.code, 1);

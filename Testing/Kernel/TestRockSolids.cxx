@@ -4,6 +4,7 @@
 // give closed blocks.
 #include "MapDocumentIO.h"
 #include "ModelProbes.h"
+#include "PolylineCut.h"
 #include "RockSolids.h"
 
 #include <Eigen/Geometry>
@@ -68,6 +69,45 @@ TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
   for (const auto& p : B.mesh.points)
     onCrease += std::abs(p.z()) < 1e-6 && std::abs(p.x() - 500) < 1e-3;
   EXPECT_GE(onCrease, 5);
+}
+
+TEST(RockSolids, AVerticalCutKeepsTheLeftWithAFlatSection)
+{
+  // The planar dip cut along x = 710, drawn northward: the east (its right)
+  // is removed; both rocks stay closed with a face on x = 710 and keep their
+  // analytic volumes (within 0.2% of the box, as uncut: the thin wedge where
+  // the contact meets the map surface is what the sampling loses). (Not on a
+  // grid plane: a node exactly on the cut gives its CSG field 0 there, and
+  // the section then stops at that node layer; see solids.md.)
+  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
+    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
+    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  const PolylineCut cut({ Point2(710, 0), Point2(710, 1000) });
+  RockSolidsOptions options;
+  options.nx = 41, options.ny = 11, options.nz = 17;
+  options.cut = [&](const Point3& x, Eigen::Vector3d* g) { return cut.value(x, g); };
+  const auto solids = rockSolids(m.model, options);
+  ASSERT_EQ(solids.size(), 2u);
+  const double kept = 710.0 * 1000 * 400;
+  const double b = std::tan(M_PI / 6) * 210 * 210 / 2 * 1000;
+  double total = 0;
+  for (const auto& s : solids)
+  {
+    expectClosedAndOriented(s.mesh, m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
+    // (Within the marching-tetrahedra snap of an edge: 1e-3 of the 25 m spacing.)
+    for (const auto& p : s.mesh.points)
+      ASSERT_LE(p.x(), 710 + 25 * MarchingTetrahedraSnap + 1e-9);
+    total += s.volume;
+  }
+  EXPECT_NEAR(total, kept, 0.002 * boxVolume(m.model));
+  const auto& B = solids[1].rock == m.model.rockIndex("B") ? solids[1] : solids[0];
+  EXPECT_NEAR(B.volume, b, 0.002 * boxVolume(m.model));
+  // The section is flat: every vertex within the snap of x = 710 or away from it.
+  int onSection = 0;
+  for (const auto& p : B.mesh.points)
+    onSection += std::abs(p.x() - 710) < 25 * MarchingTetrahedraSnap + 1e-9;
+  EXPECT_GT(onSection, 20);
 }
 
 TEST(RockSolids, NarrowBandSamplingChangesNothing)

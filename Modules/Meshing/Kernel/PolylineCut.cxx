@@ -1,5 +1,7 @@
 #include "PolylineCut.h"
 
+#include "PolylineFilters.h"
+
 #include "DocumentError.h"
 #include "SegmentPredicates.h"
 
@@ -276,7 +278,13 @@ std::optional<PolylineCut> documentCut(const MapDocument& document, const std::s
     return std::nullopt;
   try
   {
-    return PolylineCut(line->points);
+    PolylineCut raw(line->points); // at least two distinct points
+    // De-noised as a contact stroke is (super-sampled at one pixel, reverse
+    // Chaikin four times): a hand-drawn cut is as shaky as a contact.
+    const Stroke& stroke = document.strokes[line->stroke];
+    const double spacing = strokeSpacing(document.map.bounds, stroke.zoom ? &*stroke.zoom : nullptr);
+    const Polyline2 smooth = processStroke(raw.points(), spacing, 4);
+    return smooth.size() >= 2 ? PolylineCut(smooth) : raw;
   }
   catch (const std::invalid_argument& e)
   {

@@ -77,7 +77,8 @@ private:
 
 /// The document's cut line: its last `cut` stroke (a later cut replaces an
 /// earlier one, as drawing a new cutting line does in the sketching tool),
-/// or nothing when it has none. `file` names the document in errors: a cut
+/// de-noised as contact strokes are (processStroke: super-sampled at one
+/// pixel of its zoom, reverse Chaikin four times), or nothing when it has none. `file` names the document in errors: a cut
 /// stroke with fewer than two distinct points is a DocumentError at
 /// `/strokes/N/points`.
 std::optional<PolylineCut> documentCut(const MapDocument& document, const std::string& file);
