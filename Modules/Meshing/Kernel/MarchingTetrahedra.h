@@ -20,12 +20,27 @@
 // - Triangles are oriented so that their normals (right-hand rule) point to
 //   the high side (the direction the field grows).
 //
-// The work is split into slabs of z-layers that can run in parallel
-// (extractSlab), then merged (mergeSlabs); marchingTetrahedra does both in
-// sequence.
+// Two ways to run it, giving the same surface (the same points, in another
+// order, and the same triangles):
+// - slabs of z-layers that can run in parallel (extractSlab), then merged by
+//   sorting their edge ids (mergeSlabs);
+// - the fast path (marchingTetrahedra with a ParallelFor, or
+//   MarchingTetrahedraExtraction for callers that own the output arrays),
+//   after vtkFlyingEdges3D: one pass classifies the nodes (one byte each) and
+//   finds per x-row the first and last crossed x-edge; one pass over the rows
+//   of voxels trims each to the range [begin, end) that can hold crossed
+//   voxels and counts its triangles and the crossed edges of the node rows it
+//   owns; prefix sums give every row its first point and triangle; then the
+//   points and the triangles are written straight into the final arrays, the
+//   point of a crossed edge numbered from its row's count (no sort, no map).
+//   The quadrilateral of a tetrahedron with two corners on each side is split
+//   along its shorter diagonal, as in extractSlab, and the orientation of
+//   every triangle comes from a case table (it is fixed by which corners are
+//   high, and the sign of the spacings).
 #pragma once
 
 #include "Geometry2.h"
+#include "ParallelFor.h"
 
 #include <array>
 #include <cstdint>
@@ -69,7 +84,56 @@ SlabSurface extractSlab(const GridGeometry& grid, const double* values, double i
 /// Joins slabs (in any order) into one mesh: one point per crossed edge.
 TriangleMesh mergeSlabs(const std::vector<SlabSurface>& slabs);
 
-/// The iso-surface of `values` on the grid at `iso`. Throws
-/// std::invalid_argument for a grid with fewer than 2 points along an axis.
+/// The iso-surface of `values` on the grid at `iso`, on the calling thread
+/// (the fast path with sequentialFor). Throws std::invalid_argument for a
+/// grid with fewer than 2 points along an axis.
 TriangleMesh marchingTetrahedra(const GridGeometry& grid, const double* values, double iso);
+
+/// The same surface by the fast path, its passes run with `parallel`. Points
+/// are ordered by node row (y, then z), then edge direction, then x; the
+/// triangles by voxel (x fastest), as in extractSlab.
+TriangleMesh marchingTetrahedra(
+  const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
+
+/// The fast path in two steps for callers that own the output arrays (the VTK
+/// filter): the constructor classifies and counts, fill writes. `values`
+/// must outlive the object. Throws std::invalid_argument for a grid with
+/// fewer than 2 points along an axis.
+class MarchingTetrahedraExtraction
+{
+public:
+  MarchingTetrahedraExtraction(const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
+  ~MarchingTetrahedraExtraction();
+  MarchingTetrahedraExtraction(const MarchingTetrahedraExtraction&) = delete;
+  MarchingTetrahedraExtraction& operator=(const MarchingTetrahedraExtraction&) = delete;
+
+  std::int64_t numberOfPoints() const { return PointCount; }
+  std::int64_t numberOfTriangles() const { return TriangleCount; }
+
+  /// Writes 3 * numberOfPoints() coordinates (x, y, z of each point) and
+  /// 3 * numberOfTriangles() point ids. Points are computed in double; with
+  /// Real = float they are rounded, and the diagonal of a quadrilateral is
+  /// chosen on the rounded points (so in a near tie it may differ from the
+  /// double result). Instantiated for Real = float, double and Index =
+  /// std::int64_t, long long.
+  template <typename Real, typename Index>
+  void fill(Real* points, Index* triangles) const;
+
+private:
+  struct Row
+  {
+    int begin = 0, end = 0; // voxels [begin, end) of the row may be crossed
+  };
+  GridGeometry Grid;
+  const double* Values;
+  double Iso;
+  ParallelFor Parallel;
+  int Orientation = 1; // sign of the product of the spacings
+  std::vector<std::uint8_t> Side;          // 1 where value >= iso, per node
+  std::vector<int> XFirst, XLast;          // per node row: first and last crossed x-edge
+  std::vector<Row> Rows;                   // per row of voxels
+  std::vector<std::int64_t> FirstPoint;    // per node row and direction, then the total
+  std::vector<std::int64_t> FirstTriangle; // per row of voxels, then the total
+  std::int64_t PointCount = 0, TriangleCount = 0;
+};
 }
