@@ -2,9 +2,13 @@
 
 #include "MarchingTetrahedra.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -15,6 +19,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <vector>
 
 vtkStandardNewMacro(vtkMarchingTetrahedra);
@@ -37,7 +43,7 @@ namespace
 {
 /// The field's gradient at a grid point by central differences (one-sided
 /// on the grid's sides).
-Eigen::Vector3d gridGradient(const geosketch::GridGeometry& g, const std::vector<double>& f, int i, int j, int k)
+Eigen::Vector3d gridGradient(const geosketch::GridGeometry& g, const double* f, int i, int j, int k)
 {
   auto at = [&](int a, int b, int c)
   { return f[static_cast<std::size_t>(a + g.nx * (b + static_cast<std::int64_t>(g.ny) * c))]; };
@@ -53,6 +59,65 @@ Eigen::Vector3d gridGradient(const geosketch::GridGeometry& g, const std::vector
     out(a) = h > 0 ? (at(hi[0], hi[1], hi[2]) - at(lo[0], lo[1], lo[2])) / h : 0.0;
   }
   return out;
+}
+
+/// Copies component 0 of any array to double, without a virtual call per value.
+struct CopyComponent
+{
+  template <typename Array>
+  void operator()(Array* array, double* out) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    vtkSMPTools::For(0, tuples.size(),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType t = b; t < e; ++t)
+          out[t] = static_cast<double>(tuples[t][0]);
+      });
+  }
+};
+
+void smpFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+    [&](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
+}
+
+/// Normals: the gradient at each surface point, interpolated trilinearly
+/// between the grid gradients of the voxel holding it, normalised.
+template <typename Real>
+void gradientNormals(const geosketch::GridGeometry& grid, const double* values, const Real* points, vtkIdType count, float* normals)
+{
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType p = b; p < e; ++p)
+      {
+        const Real* x = points + 3 * p;
+        Eigen::Vector3d g = Eigen::Vector3d::Zero();
+        int c[3];
+        double w[3];
+        const int nd[3] = { grid.nx, grid.ny, grid.nz };
+        for (int a = 0; a < 3; ++a)
+        {
+          const double u = (static_cast<double>(x[a]) - grid.origin(a)) / grid.spacing(a);
+          c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, nd[a] - 2);
+          w[a] = std::clamp(u - c[a], 0.0, 1.0);
+        }
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+          const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
+          if (weight > 0)
+            g += weight * gridGradient(grid, values, c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+        }
+        const double len = g.norm();
+        if (len > 0)
+          g /= len;
+        float* n = normals + 3 * p;
+        n[0] = static_cast<float>(g.x()), n[1] = static_cast<float>(g.y()), n[2] = static_cast<float>(g.z());
+      }
+    });
 }
 }
 
@@ -84,45 +149,53 @@ int vtkMarchingTetrahedra::RequestData(
   grid.spacing = geosketch::Point3(spacing[0], spacing[1], spacing[2]);
   grid.nx = dims[0], grid.ny = dims[1], grid.nz = dims[2];
   const vtkIdType n = static_cast<vtkIdType>(grid.size());
-  std::vector<double> values(static_cast<std::size_t>(n));
-  const int component = 0;
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType p = b; p < e; ++p)
-        values[static_cast<std::size_t>(p)] = scalars->GetComponent(p, component);
-    });
+  if (scalars->GetNumberOfTuples() < n)
+  {
+    vtkErrorMacro(<< "the scalars have fewer values than the image has points");
+    return 0;
+  }
 
-  // Slabs of about 4 voxel layers, at least one per thread's worth of work.
-  const int layers = grid.nz - 1;
-  const int perSlab = std::max(1, std::min(4, layers / 8));
-  const int slabCount = (layers + perSlab - 1) / perSlab;
-  std::vector<geosketch::SlabSurface> slabs(static_cast<std::size_t>(slabCount));
-  vtkSMPTools::For(0, slabCount, 1,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType s = b; s < e; ++s)
-      {
-        const int k0 = static_cast<int>(s) * perSlab;
-        slabs[static_cast<std::size_t>(s)] =
-          geosketch::extractSlab(grid, values.data(), this->Value, k0, std::min(k0 + perSlab, layers));
-      }
-    });
-  this->UpdateProgress(0.7);
-  const geosketch::TriangleMesh mesh = geosketch::mergeSlabs(slabs);
+  // The values as double: in place when they already are, else copied.
+  const double* values = nullptr;
+  std::vector<double> copy;
+  vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(scalars);
+  if (doubles && doubles->GetNumberOfComponents() == 1)
+    values = doubles->GetPointer(0);
+  else
+  {
+    copy.resize(static_cast<std::size_t>(n));
+    if (!vtkArrayDispatch::Dispatch::Execute(scalars, CopyComponent{}, copy.data()))
+      CopyComponent{}(scalars, copy.data());
+    values = copy.data();
+  }
+
+  const geosketch::MarchingTetrahedraExtraction extraction(grid, values, this->Value, smpFor);
+  this->UpdateProgress(0.5);
+  const vtkIdType pointCount = extraction.numberOfPoints();
+  const vtkIdType triangleCount = extraction.numberOfTriangles();
 
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
-  for (std::size_t p = 0; p < mesh.points.size(); ++p)
-    points->SetPoint(static_cast<vtkIdType>(p), mesh.points[p].data());
+  const bool asDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION;
+  points->SetDataType(asDouble ? VTK_DOUBLE : VTK_FLOAT);
+  points->SetNumberOfPoints(pointCount);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * triangleCount);
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(triangleCount + 1);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkSMPTools::For(0, triangleCount + 1,
+    [offset](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+        offset[t] = 3 * t;
+    });
+  void* xyz = points->GetData()->GetVoidPointer(0);
+  if (asDouble)
+    extraction.fill(static_cast<double*>(xyz), connectivity->GetPointer(0));
+  else
+    extraction.fill(static_cast<float*>(xyz), connectivity->GetPointer(0));
   vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()), 3 * static_cast<vtkIdType>(mesh.triangles.size()));
-  for (const auto& t : mesh.triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    triangles->InsertNextCell(3, ids);
-  }
+  triangles->SetData(offsets, connectivity);
   output->SetPoints(points);
   output->SetPolys(triangles);
 
@@ -131,39 +204,11 @@ int vtkMarchingTetrahedra::RequestData(
     vtkNew<vtkFloatArray> normals;
     normals->SetName("Normals");
     normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(static_cast<vtkIdType>(mesh.points.size()));
-    // The gradient at a surface point: interpolated between the grid points
-    // of its edge (the nearest grid point's cell is found from the position).
-    vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.points.size()),
-      [&](vtkIdType b, vtkIdType e)
-      {
-        for (vtkIdType p = b; p < e; ++p)
-        {
-          const geosketch::Point3& x = mesh.points[static_cast<std::size_t>(p)];
-          Eigen::Vector3d g = Eigen::Vector3d::Zero();
-          // Trilinear interpolation of the grid gradients of the voxel holding x.
-          int c[3];
-          double w[3];
-          const int nd[3] = { grid.nx, grid.ny, grid.nz };
-          for (int a = 0; a < 3; ++a)
-          {
-            const double u = (x(a) - grid.origin(a)) / grid.spacing(a);
-            c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, nd[a] - 2);
-            w[a] = std::clamp(u - c[a], 0.0, 1.0);
-          }
-          for (int corner = 0; corner < 8; ++corner)
-          {
-            const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-            const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
-            if (weight > 0)
-              g += weight * gridGradient(grid, values, c[0] + d[0], c[1] + d[1], c[2] + d[2]);
-          }
-          const double len = g.norm();
-          if (len > 0)
-            g /= len;
-          normals->SetTuple3(p, g.x(), g.y(), g.z());
-        }
-      });
+    normals->SetNumberOfTuples(pointCount);
+    if (asDouble)
+      gradientNormals(grid, values, static_cast<const double*>(xyz), pointCount, normals->GetPointer(0));
+    else
+      gradientNormals(grid, values, static_cast<const float*>(xyz), pointCount, normals->GetPointer(0));
     output->GetPointData()->SetNormals(normals);
   }
   this->UpdateProgress(1.0);
@@ -175,4 +220,5 @@ void vtkMarchingTetrahedra::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Value: " << this->Value << "\n";
   os << indent << "ComputeNormals: " << (this->ComputeNormals ? "On" : "Off") << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
 }

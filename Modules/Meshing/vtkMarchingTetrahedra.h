@@ -8,8 +8,17 @@
  * does not leave the grid, 2-manifold and consistently oriented, with normals
  * (right-hand rule) toward higher values, and without the ambiguous cases of
  * marching cubes. Grid values equal to Value never yield degenerate
- * triangles (see Modules/Meshing/Kernel/MarchingTetrahedra.h). The voxels are
- * processed in slabs in parallel (vtkSMPTools); the slabs are then joined.
+ * triangles (see Modules/Meshing/Kernel/MarchingTetrahedra.h). The kernel's
+ * fast path runs its passes over rows of voxels in parallel (vtkSMPTools) and
+ * writes the points and triangles straight into the output arrays. A
+ * one-component double scalar is read in place; other types are copied to
+ * double first.
+ *
+ * The output points are float by default, as vtkFlyingEdges3D's
+ * (OutputPointsPrecision DEFAULT_PRECISION or SINGLE_PRECISION): computed in
+ * double, then rounded; the diagonal of a quadrilateral is then chosen on the
+ * rounded points, so in a near tie it can differ from the kernel's double
+ * result. With DOUBLE_PRECISION the output is exactly the kernel's surface.
  *
  * The scalar is chosen with SetInputArrayToProcess (default: the active
  * point scalars). With ComputeNormals, point data "Normals" are the
@@ -36,6 +45,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * vtkAlgorithm::SINGLE_PRECISION or DEFAULT_PRECISION (the default) for
+   * float output points, DOUBLE_PRECISION for double.
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  ///@{
   /** Point normals from the field's gradient. Default off. */
   vtkSetMacro(ComputeNormals, bool);
   vtkGetMacro(ComputeNormals, bool);
@@ -51,6 +69,7 @@ protected:
 
   double Value = 0.0;
   bool ComputeNormals = false;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
 
 private:
   vtkMarchingTetrahedra(const vtkMarchingTetrahedra&) = delete;

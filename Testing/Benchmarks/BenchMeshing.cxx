@@ -73,9 +73,10 @@ void BM_FlyingEdges3D(benchmark::State& state)
 }
 }
 
+// Arguments: nx, ny, nz, threads.
 BENCHMARK(BM_MarchingTetrahedra)->Args({ 200, 200, 72, 2 })->Args({ 200, 200, 72, 1 })->Args({ 50, 50, 18, 2 })
-  ->Unit(benchmark::kMillisecond)->UseRealTime();
+  ->Args({ 50, 50, 18, 1 })->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FlyingEdges3D)->Args({ 200, 200, 72, 2 })->Args({ 200, 200, 72, 1 })->Args({ 50, 50, 18, 2 })
-  ->Unit(benchmark::kMillisecond)->UseRealTime();
+  ->Args({ 50, 50, 18, 1 })->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -1,7 +1,9 @@
 // vtkMarchingTetrahedra in a pipeline: a sampled sphere gives a closed,
 // 2-manifold, consistently oriented surface (no boundary or non-manifold
 // edges; vtkMassProperties finds the sphere's volume), the same surface as
-// vtkFlyingEdges3D within sampling, and normals toward higher values.
+// vtkFlyingEdges3D within sampling, and normals toward higher values. Float
+// points by default, double on request (the same surface), and float input
+// scalars.
 #include "vtkMarchingTetrahedra.h"
 
 #include "vtkCellData.h"
@@ -11,11 +13,13 @@
 #include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSampleFunction.h"
 #include "vtkSphere.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -26,6 +30,18 @@ int check(bool ok, const std::string& what)
   if (!ok)
     std::cerr << "FAILED: " << what << "\n";
   return ok ? 0 : 1;
+}
+
+bool closedAndManifold(vtkPolyData* surface)
+{
+  vtkNew<vtkFeatureEdges> edges;
+  edges->SetInputData(surface);
+  edges->BoundaryEdgesOn();
+  edges->NonManifoldEdgesOn();
+  edges->FeatureEdgesOff();
+  edges->ManifoldEdgesOff();
+  edges->Update();
+  return edges->GetOutput()->GetNumberOfCells() == 0;
 }
 }
 
@@ -46,15 +62,9 @@ int TestMarchingTetrahedra(int, char*[])
   tets->Update();
   vtkPolyData* surface = tets->GetOutput();
   failures += check(surface->GetNumberOfCells() > 1000, "a surface");
+  failures += check(surface->GetPoints()->GetDataType() == VTK_FLOAT, "float points by default");
 
-  vtkNew<vtkFeatureEdges> edges;
-  edges->SetInputData(surface);
-  edges->BoundaryEdgesOn();
-  edges->NonManifoldEdgesOn();
-  edges->FeatureEdgesOff();
-  edges->ManifoldEdgesOff();
-  edges->Update();
-  failures += check(edges->GetOutput()->GetNumberOfCells() == 0, "closed and 2-manifold");
+  failures += check(closedAndManifold(surface), "closed and 2-manifold");
 
   // Consistent orientation: vtkPolyDataNormals with consistency on flips nothing.
   vtkNew<vtkPolyDataNormals> consistent;
@@ -113,5 +123,45 @@ int TestMarchingTetrahedra(int, char*[])
     }
     failures += check(outward == surface->GetNumberOfPoints(), "normals along the gradient");
   }
+
+  // Double points: the same surface, the points within float rounding.
+  vtkNew<vtkMarchingTetrahedra> precise;
+  precise->SetInputConnection(sample->GetOutputPort());
+  precise->SetValue(0.0);
+  precise->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  precise->Update();
+  vtkPolyData* exact64 = precise->GetOutput();
+  failures += check(exact64->GetPoints()->GetDataType() == VTK_DOUBLE, "double points on request");
+  failures += check(exact64->GetNumberOfPoints() == surface->GetNumberOfPoints() &&
+      exact64->GetNumberOfCells() == surface->GetNumberOfCells(),
+    "double points: as many points and triangles");
+  double worst = 0;
+  for (vtkIdType p = 0; p < std::min(exact64->GetNumberOfPoints(), surface->GetNumberOfPoints()); ++p)
+  {
+    double a[3], b[3];
+    exact64->GetPoint(p, a);
+    surface->GetPoint(p, b);
+    for (int k = 0; k < 3; ++k)
+      worst = std::max(worst, std::abs(a[k] - b[k]));
+  }
+  failures += check(worst < 1e-6, "double points: the float points unrounded");
+  failures += check(closedAndManifold(exact64), "double points: closed and 2-manifold");
+
+  // Float scalars are read through the array dispatch.
+  vtkNew<vtkSampleFunction> sampleFloat;
+  sampleFloat->SetImplicitFunction(sphere);
+  sampleFloat->SetModelBounds(-1, 1, -1, 1, -1, 1);
+  sampleFloat->SetSampleDimensions(48, 44, 40);
+  sampleFloat->ComputeNormalsOff();
+  sampleFloat->SetOutputScalarTypeToFloat();
+  vtkNew<vtkMarchingTetrahedra> fromFloat;
+  fromFloat->SetInputConnection(sampleFloat->GetOutputPort());
+  fromFloat->SetValue(0.0);
+  fromFloat->Update();
+  failures += check(closedAndManifold(fromFloat->GetOutput()), "float scalars: closed and 2-manifold");
+  vtkNew<vtkMassProperties> floatMass;
+  floatMass->SetInputConnection(fromFloat->GetOutputPort());
+  floatMass->Update();
+  failures += check(std::abs(floatMass->GetVolume() - exact) < 0.02 * exact, "float scalars: the sphere's volume");
   return failures == 0 ? 0 : 1;
 }
