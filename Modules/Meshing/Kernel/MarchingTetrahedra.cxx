@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -190,11 +191,12 @@ constexpr int DirectionBits[7] = { 1, 2, 4, 3, 5, 6, 7 };
 /// The 19 edges of a voxel's tetrahedra: every pair of corners a -> b with
 /// a's bits a proper subset of b's. Each is the edge of direction d of the
 /// node at corner a, in the node row a >> 1 (0: (j, k), 1: (j+1, k),
-/// 2: (j, k+1), 3: (j+1, k+1)) at x offset a & 1.
+/// 2: (j, k+1), 3: (j+1, k+1)) at x offset a & 1; its slot (node row * 7 +
+/// direction) names the counter of that row and direction.
 struct LocalEdges
 {
   int count = 0;
-  int from[19] = {}, to[19] = {};
+  int from[19] = {}, to[19] = {}, slot[19] = {};
   int index[8][8] = {};
   LocalEdges()
   {
@@ -206,11 +208,32 @@ struct LocalEdges
         if ((a & DirectionBits[d]) == 0)
         {
           const int b = a | DirectionBits[d];
-          from[count] = a, to[count] = b;
+          from[count] = a, to[count] = b, slot[count] = (a >> 1) * 7 + d;
           index[a][b] = index[b][a] = count++;
         }
   }
+  /// The edges whose points a voxel writes: those of its corner 0, those of
+  /// corners 2, 4, 6 in the last node rows along y and z (no voxel row
+  /// starts there), and in the last voxel of a row those of corners 1, 3, 5.
+  std::uint32_t owned(bool lastY, bool lastZ, bool lastVoxel) const
+  {
+    std::uint32_t mask = 0;
+    for (int e = 0; e < count; ++e)
+    {
+      const int a = from[e];
+      const bool y = (a & 2) == 0 || lastY, z = (a & 4) == 0 || lastZ, x = (a & 1) == 0 || lastVoxel;
+      if (x && y && z)
+        mask |= 1u << e;
+    }
+    return mask;
+  }
 };
+
+const LocalEdges& localEdges()
+{
+  static const LocalEdges edges;
+  return edges;
+}
 
 /// Everything a voxel case (bit c set when corner c is high) needs, with the
 /// triangle orientations for one sign of the spacings' product (+1, -1, or 0
@@ -219,15 +242,16 @@ struct CaseTable
 {
   struct Item
   {
-    std::uint8_t quad;     // 0: one triangle tri[0]; 1: a quadrilateral
-    std::uint8_t edge[4];  // quadrilateral u0d0, u0d1, u1d1, u1d0 (local edges)
+    std::uint8_t quad;      // 0: one triangle tri[0]; 1: a quadrilateral
+    std::uint8_t edge[4];   // quadrilateral u0d0, u0d1, u1d1, u1d0 (local edges)
     std::uint8_t tri[4][3]; // triangles: single, or diagonal 00-11 (0, 1), else (2, 3)
   };
   struct Case
   {
+    std::uint32_t crossed = 0; // local edges crossed, by bit
     std::uint8_t edgeCount = 0, incrementCount = 0, itemCount = 0, triangleCount = 0;
     std::uint8_t edge[19];      // crossed local edges
-    std::uint8_t slot[19];      // their counter: node row * 7 + direction
+    std::uint8_t slot[19];      // their counters
     std::uint8_t plus[19];      // 1 for an edge of the node at x + 1 whose twin at x is crossed
     std::uint8_t increment[14]; // counters advanced past this voxel
     Item item[6];
@@ -236,7 +260,7 @@ struct CaseTable
 
   explicit CaseTable(int orientation)
   {
-    const LocalEdges edges;
+    const LocalEdges& edges = localEdges();
     auto corner = [](int c) { return Point3(c & 1, (c >> 1) & 1, (c >> 2) & 1); };
     auto middle = [&](int e) { return Point3(0.5 * (corner(edges.from[e]) + corner(edges.to[e]))); };
     for (int code = 0; code < 256; ++code)
@@ -248,13 +272,14 @@ struct CaseTable
         const int a = edges.from[e], b = edges.to[e];
         if (high(a) == high(b))
           continue;
+        c.crossed |= 1u << e;
         c.edge[c.edgeCount] = static_cast<std::uint8_t>(e);
-        c.slot[c.edgeCount] = static_cast<std::uint8_t>((a >> 1) * 7 + direction(a, b));
+        c.slot[c.edgeCount] = static_cast<std::uint8_t>(edges.slot[e]);
         const int twin = (a & 1) ? edges.index[a & ~1][b & ~1] : -1;
         c.plus[c.edgeCount] = twin >= 0 && high(a & ~1) != high(b & ~1);
         ++c.edgeCount;
         if ((a & 1) == 0)
-          c.increment[c.incrementCount++] = static_cast<std::uint8_t>((a >> 1) * 7 + direction(a, b));
+          c.increment[c.incrementCount++] = static_cast<std::uint8_t>(edges.slot[e]);
       }
       for (const auto& tet : Tetrahedra)
       {
@@ -270,8 +295,10 @@ struct CaseTable
           lowCentre += corner(down[d]);
         const Point3 towardHigh = highCentre / nu - lowCentre / nd;
         // extractSlab's emit: b and c swap when the normal points to the low
-        // side. On the unit voxel with middle points the sign is never 0,
-        // and a grid's spacings scale it by their product's sign.
+        // side. The plane of the triangle separates the high corners from
+        // the low ones wherever its points lie inside their edges, so the
+        // sign is that of the unit voxel with middle points (never 0) times
+        // the sign of the spacings' product.
         auto oriented = [&](int a, int b, int cc, std::uint8_t out[3])
         {
           const double s = (middle(b) - middle(a)).cross(middle(cc) - middle(a)).dot(towardHigh);
@@ -327,23 +354,65 @@ inline int voxelCase(const std::uint8_t* const rows[4], int i)
     rows[2][i + 1] << 5 | rows[3][i] << 6 | rows[3][i + 1] << 7;
 }
 
-/// The edges (node row offset 0..3 as in LocalEdges, direction) whose points
-/// the voxel row (j, k) writes: all seven of its own node row, and those of
-/// the last node rows in y and z, which no voxel row starts from.
-template <typename F>
-void forOwnedEdges(const GridGeometry& g, int j, int k, F&& f)
+inline std::uint64_t load8(const std::uint8_t* p)
 {
-  for (int d = 0; d < 7; ++d)
-    f(0, d);
-  const bool lastY = j + 2 == g.ny, lastZ = k + 2 == g.nz;
-  if (lastY)
-    for (int d : { 0, 2, 4 }) // x, z, x+z
-      f(1, d);
-  if (lastZ)
-    for (int d : { 0, 1, 3 }) // x, y, x+y
-      f(2, d);
-  if (lastY && lastZ)
-    f(3, 0);
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  return w;
+}
+
+/// A row of voxels: its indices, its four node rows (as in LocalEdges) and
+/// their sides.
+struct VoxelRow
+{
+  int j, k;
+  std::size_t r[4];
+  const std::uint8_t* s[4];
+  VoxelRow(const std::uint8_t* side, int nx, int ny, std::size_t v)
+    : j(static_cast<int>(v % (ny - 1)))
+    , k(static_cast<int>(v / (ny - 1)))
+  {
+    r[0] = j + static_cast<std::size_t>(ny) * k, r[1] = r[0] + 1, r[2] = r[0] + ny, r[3] = r[0] + ny + 1;
+    for (int n = 0; n < 4; ++n)
+      s[n] = side + r[n] * nx;
+  }
+};
+
+inline void prefetch(const void* p)
+{
+  __builtin_prefetch(p);
+}
+
+/// f(i, case) for the voxels of [begin, end) that have corners on both
+/// sides, in increasing i. Sides are bytes 0 or 1, so eight voxels at a time
+/// are tested with 64-bit words: a byte of (or of the corners) & ~(and of
+/// the corners) is 1 exactly for a crossed voxel (little-endian byte order).
+template <typename F>
+inline void forCrossedVoxels(const std::uint8_t* const s[4], int begin, int end, int nx, F&& f)
+{
+  static_assert(sizeof(std::uint64_t) == 8, "eight voxels a word");
+  int i = begin;
+  for (; i < end && i + 9 <= nx; i += 8)
+  {
+    const std::uint64_t a0 = load8(s[0] + i), a1 = load8(s[1] + i), a2 = load8(s[2] + i), a3 = load8(s[3] + i);
+    const std::uint64_t b0 = load8(s[0] + i + 1), b1 = load8(s[1] + i + 1), b2 = load8(s[2] + i + 1),
+                        b3 = load8(s[3] + i + 1);
+    std::uint64_t mixed = (a0 | a1 | a2 | a3 | b0 | b1 | b2 | b3) & ~(a0 & a1 & a2 & a3 & b0 & b1 & b2 & b3);
+    if (end - i < 8)
+      mixed &= (std::uint64_t(1) << (8 * (end - i))) - 1;
+    while (mixed)
+    {
+      const int v = i + (__builtin_ctzll(mixed) >> 3);
+      f(v, voxelCase(s, v));
+      mixed &= mixed - 1;
+    }
+  }
+  for (; i < end; ++i)
+  {
+    const int code = voxelCase(s, i);
+    if (code != 0 && code != 255)
+      f(i, code);
+  }
 }
 }
 
@@ -360,7 +429,7 @@ MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const std::size_t nodeRows = static_cast<std::size_t>(ny) * nz;
   const std::size_t voxelRows = static_cast<std::size_t>(ny - 1) * (nz - 1);
-  Side.resize(grid.size());
+  Side.reset(new std::uint8_t[grid.size()]);
   XFirst.resize(nodeRows);
   XLast.resize(nodeRows);
   Rows.resize(voxelRows);
@@ -370,42 +439,61 @@ MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(
   // Pass 1: the side of every node, and per node row its first and last
   // crossed x-edge (nx and -1 when none).
   Parallel(nodeRows,
-    [&](std::size_t b, std::size_t e)
+    [this, nx, iso](std::size_t b, std::size_t e)
     {
+      std::uint8_t* const side = Side.get();
+      const double* const values = Values;
+      int* const xFirst = XFirst.data();
+      int* const xLast = XLast.data();
       for (std::size_t r = b; r < e; ++r)
       {
-        const double* f = Values + r * nx;
-        std::uint8_t* s = Side.data() + r * nx;
+        const double* f = values + r * nx;
+        std::uint8_t* s = side + r * nx;
         for (int i = 0; i < nx; ++i)
-          s[i] = f[i] >= Iso;
+          s[i] = f[i] >= iso;
+        // Crossed x-edge i: s[i] != s[i + 1]; eight at a time.
         int first = 0;
-        while (first + 1 < nx && s[first] == s[first + 1])
-          ++first;
+        for (; first + 9 <= nx; first += 8)
+          if (const std::uint64_t w = load8(s + first) ^ load8(s + first + 1))
+          {
+            first += __builtin_ctzll(w) >> 3;
+            break;
+          }
+        if (first + 9 > nx)
+          while (first + 1 < nx && s[first] == s[first + 1])
+            ++first;
         if (first + 1 >= nx)
         {
-          XFirst[r] = nx, XLast[r] = -1;
+          xFirst[r] = nx, xLast[r] = -1;
           continue;
         }
-        int last = nx - 2;
-        while (s[last] == s[last + 1])
-          --last;
-        XFirst[r] = first, XLast[r] = last;
+        int last = nx - 2; // there is a crossed edge in [first, last]
+        for (; last - 7 >= first; last -= 8)
+          if (const std::uint64_t w = load8(s + last - 7) ^ load8(s + last - 6))
+          {
+            last = last - 7 + ((63 - __builtin_clzll(w)) >> 3);
+            break;
+          }
+        if (last - 7 < first)
+          while (s[last] == s[last + 1])
+            --last;
+        xFirst[r] = first, xLast[r] = last;
       }
     });
 
   // Pass 2: per row of voxels, its trimmed range, its triangles, and the
   // crossed edges of the node rows it owns.
   const CaseTable& table = caseTable(Orientation);
+  const LocalEdges& edges = localEdges();
   Parallel(voxelRows,
     [&](std::size_t b, std::size_t e)
     {
       for (std::size_t v = b; v < e; ++v)
       {
-        const int j = static_cast<int>(v % (ny - 1)), k = static_cast<int>(v / (ny - 1));
-        const std::size_t r0 = j + static_cast<std::size_t>(ny) * k;
-        const std::size_t r[4] = { r0, r0 + 1, r0 + ny, r0 + ny + 1 };
-        const std::uint8_t* const s[4] = { Side.data() + r[0] * nx, Side.data() + r[1] * nx,
-          Side.data() + r[2] * nx, Side.data() + r[3] * nx };
+        const VoxelRow vr(Side.get(), nx, ny, v);
+        const int j = vr.j, k = vr.k;
+        const std::size_t* const r = vr.r;
+        const std::uint8_t* const* const s = vr.s;
         auto same = [&](int i) { return s[0][i] == s[1][i] && s[1][i] == s[2][i] && s[2][i] == s[3][i]; };
         const int first = std::min(std::min(XFirst[r[0]], XFirst[r[1]]), std::min(XFirst[r[2]], XFirst[r[3]]));
         const int last = std::max(std::max(XLast[r[0]], XLast[r[1]]), std::max(XLast[r[2]], XLast[r[3]]));
@@ -429,21 +517,23 @@ MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(
         Rows[v] = row;
         if (row.begin >= row.end)
           continue;
+        const bool lastY = j + 2 == ny, lastZ = k + 2 == nz;
+        const std::uint32_t owned = edges.owned(lastY, lastZ, false), ownedLast = edges.owned(lastY, lastZ, true);
         std::int64_t triangles = 0;
-        for (int i = row.begin; i < row.end; ++i)
-          triangles += table.cases[voxelCase(s, i)].triangleCount;
-        FirstTriangle[v] = triangles;
-        forOwnedEdges(Grid, j, k,
-          [&](int rr, int d)
+        int count[28] = {};
+        forCrossedVoxels(s, row.begin, row.end, nx,
+          [&](int i, int code)
           {
-            const int bits = DirectionBits[d], dx = bits & 1;
-            const std::uint8_t* a = s[rr];
-            const std::uint8_t* to = s[rr | (bits >> 1)] + dx;
-            int count = 0;
-            for (int i = row.begin; i <= row.end - dx; ++i)
-              count += a[i] != to[i];
-            FirstPoint[r[rr] * 7 + d] = count;
+            const CaseTable::Case& c = table.cases[code];
+            triangles += c.triangleCount;
+            for (std::uint32_t m = c.crossed & (i + 2 == nx ? ownedLast : owned); m; m &= m - 1)
+              ++count[edges.slot[__builtin_ctz(m)]];
           });
+        FirstTriangle[v] = triangles;
+        // Only the rows and directions this row of voxels owns can count.
+        for (int slot = 0; slot < 28; ++slot)
+          if (count[slot])
+            FirstPoint[r[slot / 7] * 7 + slot % 7] = count[slot];
       }
     });
 
@@ -473,12 +563,40 @@ template <typename Real, typename Index>
 void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
 {
   const GridGeometry& g = Grid;
-  const int nx = g.nx, ny = g.ny;
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
   const std::size_t voxelRows = Rows.size();
   const double iso = Iso;
+  const double* const values = Values;
+  const LocalEdges& edges = localEdges();
+  const CaseTable& table = caseTable(Orientation);
+  // Node index offsets of the corners.
+  std::size_t offset[8];
+  for (int c = 0; c < 8; ++c)
+    offset[c] = (c & 1) + static_cast<std::size_t>(nx) * (((c >> 1) & 1) + static_cast<std::size_t>(ny) * (c >> 2));
 
-  // Pass 3: the points of the edges each row of voxels owns, in the order of
-  // the counts.
+  // The value lines holding the crossed voxels of row v.
+  auto prefetchValues = [&](std::size_t v)
+  {
+    const Row row = Rows[v];
+    if (row.begin >= row.end)
+      return;
+    const VoxelRow vr(Side.get(), nx, ny, v);
+    for (int i = row.begin; i < row.end; i += 8)
+    {
+      std::uint64_t any = 0;
+      for (int n = 0; n < 4; ++n)
+        any |= i + 9 <= nx ? load8(vr.s[n] + i) ^ load8(vr.s[n] + i + 1) : 1;
+      if (any || i + 9 > nx)
+        for (int n = 0; n < 4; ++n)
+        {
+          prefetch(values + vr.r[n] * nx + i);
+          prefetch(values + vr.r[n] * nx + std::min(i + 8, nx - 1));
+        }
+    }
+  };
+
+  // Pass 3: the points of the edges each row of voxels owns, each at the
+  // next id of its node row and direction.
   Parallel(voxelRows,
     [&](std::size_t b, std::size_t e)
     {
@@ -487,30 +605,36 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
         const Row row = Rows[v];
         if (row.begin >= row.end)
           continue;
-        const int j = static_cast<int>(v % (ny - 1)), k = static_cast<int>(v / (ny - 1));
-        forOwnedEdges(g, j, k,
-          [&](int rr, int d)
+        const VoxelRow vr(Side.get(), nx, ny, v);
+        const int j = vr.j, k = vr.k;
+        const std::size_t* const r = vr.r;
+        const std::uint8_t* const* const s = vr.s;
+        const bool lastY = j + 2 == ny, lastZ = k + 2 == nz;
+        const std::uint32_t owned = edges.owned(lastY, lastZ, false), ownedLast = edges.owned(lastY, lastZ, true);
+        std::int64_t next[28];
+        for (int slot = 0; slot < 28; ++slot)
+          next[slot] = FirstPoint[r[slot / 7] * 7 + slot % 7];
+        const std::size_t rowBase = r[0] * nx;
+        // The values this row will read next come from memory while it works.
+        if (v + 1 < e)
+          prefetchValues(v + 1);
+        forCrossedVoxels(s, row.begin, row.end, nx,
+          [&](int i, int code)
           {
-            const int bits = DirectionBits[d], dx = bits & 1, dy = (bits >> 1) & 1, dz = bits >> 2;
-            const int jj = j + (rr & 1), kk = k + (rr >> 1);
-            const std::size_t n0 = static_cast<std::size_t>(nx) * (jj + static_cast<std::size_t>(ny) * kk);
-            const std::size_t step = dx + static_cast<std::size_t>(nx) * (dy + static_cast<std::size_t>(ny) * dz);
-            const std::uint8_t* s = Side.data() + n0;
-            const double* f = Values + n0;
-            Real* out = points + 3 * FirstPoint[(n0 / nx) * 7 + d];
-            for (int i = row.begin; i <= row.end - dx; ++i)
+            const std::uint32_t crossed = table.cases[code].crossed;
+            for (std::uint32_t m = crossed & (i + 2 == nx ? ownedLast : owned); m; m &= m - 1)
             {
-              if (s[i] == s[i + step])
-                continue;
+              const int le = __builtin_ctz(m);
+              const int a = edges.from[le], bb = edges.to[le];
               // As extractSlab's crossing, from the node at the lower corner.
-              const double fa = f[i], fb = f[i + step];
+              const double fa = values[rowBase + i + offset[a]], fb = values[rowBase + i + offset[bb]];
               double t = (iso - fa) / (fb - fa);
               t = std::clamp(t, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
-              const Point3 pa = g.point(i, jj, kk);
-              const Point3 pb = g.point(i + dx, jj + dy, kk + dz);
+              const Point3 pa = g.point(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+              const Point3 pb = g.point(i + (bb & 1), j + ((bb >> 1) & 1), k + ((bb >> 2) & 1));
               const Point3 p = pa + t * (pb - pa);
+              Real* out = points + 3 * next[edges.slot[le]]++;
               out[0] = static_cast<Real>(p.x()), out[1] = static_cast<Real>(p.y()), out[2] = static_cast<Real>(p.z());
-              out += 3;
             }
           });
       }
@@ -519,7 +643,6 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
   // Pass 4: the triangles, each row of voxels from its first triangle; the
   // point ids of its edges follow per node row and direction from the first
   // point, counting the crossed edges passed.
-  const CaseTable& table = caseTable(Orientation);
   auto point = [points](std::int64_t id)
   { return Point3(double(points[3 * id]), double(points[3 * id + 1]), double(points[3 * id + 2])); };
   Parallel(voxelRows,
@@ -530,47 +653,54 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
         const Row row = Rows[v];
         if (row.begin >= row.end)
           continue;
-        const int j = static_cast<int>(v % (ny - 1)), k = static_cast<int>(v / (ny - 1));
-        const std::size_t r0 = j + static_cast<std::size_t>(ny) * k;
-        const std::size_t r[4] = { r0, r0 + 1, r0 + ny, r0 + ny + 1 };
-        const std::uint8_t* const s[4] = { Side.data() + r[0] * nx, Side.data() + r[1] * nx,
-          Side.data() + r[2] * nx, Side.data() + r[3] * nx };
+        const VoxelRow vr(Side.get(), nx, ny, v);
+        const int j = vr.j, k = vr.k;
+        const std::size_t* const r = vr.r;
+        const std::uint8_t* const* const s = vr.s;
         std::int64_t counter[28];
-        for (int rr = 0; rr < 4; ++rr)
-          for (int d = 0; d < 7; ++d)
-            counter[rr * 7 + d] = FirstPoint[r[rr] * 7 + d];
+        for (int slot = 0; slot < 28; ++slot)
+          counter[slot] = FirstPoint[r[slot / 7] * 7 + slot % 7];
         Index* out = triangles + 3 * FirstTriangle[v];
-        for (int i = row.begin; i < row.end; ++i)
-        {
-          const int code = voxelCase(s, i);
-          if (code == 0 || code == 255)
-            continue;
-          const CaseTable::Case& c = table.cases[code];
-          std::int64_t id[19];
-          for (int n = 0; n < c.edgeCount; ++n)
-            id[c.edge[n]] = counter[c.slot[n]] + c.plus[n];
-          for (int n = 0; n < c.itemCount; ++n)
+        // The points of the next row's new node rows come from memory while
+        // this one works.
+        if (v + 1 < e)
+          for (int n : { 1, 3 })
           {
-            const CaseTable::Item& item = c.item[n];
-            const std::uint8_t* t = item.tri[0];
-            if (item.quad)
+            const std::size_t rn = VoxelRow(Side.get(), nx, ny, v + 1).r[n];
+            const char* from = reinterpret_cast<const char*>(points + 3 * FirstPoint[rn * 7]);
+            const char* to = reinterpret_cast<const char*>(points + 3 * FirstPoint[rn * 7 + 7]);
+            for (; from < to; from += 64)
+              prefetch(from);
+          }
+        forCrossedVoxels(s, row.begin, row.end, nx,
+          [&](int, int code)
+          {
+            const CaseTable::Case& c = table.cases[code];
+            std::int64_t id[19];
+            for (int n = 0; n < c.edgeCount; ++n)
+              id[c.edge[n]] = counter[c.slot[n]] + c.plus[n];
+            for (int n = 0; n < c.itemCount; ++n)
             {
-              const Point3 p00 = point(id[item.edge[0]]), p01 = point(id[item.edge[1]]);
-              const Point3 p11 = point(id[item.edge[2]]), p10 = point(id[item.edge[3]]);
-              if (!((p00 - p11).squaredNorm() <= (p01 - p10).squaredNorm()))
-                t = item.tri[2];
+              const CaseTable::Item& item = c.item[n];
+              const std::uint8_t* t = item.tri[0];
+              if (item.quad)
+              {
+                const Point3 p00 = point(id[item.edge[0]]), p01 = point(id[item.edge[1]]);
+                const Point3 p11 = point(id[item.edge[2]]), p10 = point(id[item.edge[3]]);
+                if (!((p00 - p11).squaredNorm() <= (p01 - p10).squaredNorm()))
+                  t = item.tri[2];
+                out[0] = static_cast<Index>(id[t[0]]), out[1] = static_cast<Index>(id[t[1]]),
+                out[2] = static_cast<Index>(id[t[2]]);
+                t += 3;
+                out += 3;
+              }
               out[0] = static_cast<Index>(id[t[0]]), out[1] = static_cast<Index>(id[t[1]]),
               out[2] = static_cast<Index>(id[t[2]]);
-              t += 3;
               out += 3;
             }
-            out[0] = static_cast<Index>(id[t[0]]), out[1] = static_cast<Index>(id[t[1]]),
-            out[2] = static_cast<Index>(id[t[2]]);
-            out += 3;
-          }
-          for (int n = 0; n < c.incrementCount; ++n)
-            ++counter[c.increment[n]];
-        }
+            for (int n = 0; n < c.incrementCount; ++n)
+              ++counter[c.increment[n]];
+          });
       }
     });
 }

@@ -44,6 +44,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace geosketch
@@ -129,7 +130,7 @@ private:
   double Iso;
   ParallelFor Parallel;
   int Orientation = 1; // sign of the product of the spacings
-  std::vector<std::uint8_t> Side;          // 1 where value >= iso, per node
+  std::unique_ptr<std::uint8_t[]> Side;    // 1 where value >= iso, per node
   std::vector<int> XFirst, XLast;          // per node row: first and last crossed x-edge
   std::vector<Row> Rows;                   // per row of voxels
   std::vector<std::int64_t> FirstPoint;    // per node row and direction, then the total
