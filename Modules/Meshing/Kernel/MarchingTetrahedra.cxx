@@ -383,6 +383,15 @@ inline void prefetch(const void* p)
   __builtin_prefetch(p);
 }
 
+/// Byte n is 1 when voxel i + n has corners on both sides (needs i + 9 <= nx).
+inline std::uint64_t crossedBlock(const std::uint8_t* const s[4], int i)
+{
+  const std::uint64_t a0 = load8(s[0] + i), a1 = load8(s[1] + i), a2 = load8(s[2] + i), a3 = load8(s[3] + i);
+  const std::uint64_t b0 = load8(s[0] + i + 1), b1 = load8(s[1] + i + 1), b2 = load8(s[2] + i + 1),
+                      b3 = load8(s[3] + i + 1);
+  return (a0 | a1 | a2 | a3 | b0 | b1 | b2 | b3) & ~(a0 & a1 & a2 & a3 & b0 & b1 & b2 & b3);
+}
+
 /// f(i, case) for the voxels of [begin, end) that have corners on both
 /// sides, in increasing i. Sides are bytes 0 or 1, so eight voxels at a time
 /// are tested with 64-bit words: a byte of (or of the corners) & ~(and of
@@ -394,10 +403,7 @@ inline void forCrossedVoxels(const std::uint8_t* const s[4], int begin, int end,
   int i = begin;
   for (; i < end && i + 9 <= nx; i += 8)
   {
-    const std::uint64_t a0 = load8(s[0] + i), a1 = load8(s[1] + i), a2 = load8(s[2] + i), a3 = load8(s[3] + i);
-    const std::uint64_t b0 = load8(s[0] + i + 1), b1 = load8(s[1] + i + 1), b2 = load8(s[2] + i + 1),
-                        b3 = load8(s[3] + i + 1);
-    std::uint64_t mixed = (a0 | a1 | a2 | a3 | b0 | b1 | b2 | b3) & ~(a0 & a1 & a2 & a3 & b0 & b1 & b2 & b3);
+    std::uint64_t mixed = crossedBlock(s, i);
     if (end - i < 8)
       mixed &= (std::uint64_t(1) << (8 * (end - i))) - 1;
     while (mixed)
@@ -574,24 +580,28 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
   for (int c = 0; c < 8; ++c)
     offset[c] = (c & 1) + static_cast<std::size_t>(nx) * (((c >> 1) & 1) + static_cast<std::size_t>(ny) * (c >> 2));
 
-  // The value lines holding the crossed voxels of row v.
+  // The value lines holding the crossed voxels of row v, each asked for once.
   auto prefetchValues = [&](std::size_t v)
   {
     const Row row = Rows[v];
     if (row.begin >= row.end)
       return;
     const VoxelRow vr(Side.get(), nx, ny, v);
+    bool previous = false; // the last block's lines were asked for
     for (int i = row.begin; i < row.end; i += 8)
     {
-      std::uint64_t any = 0;
-      for (int n = 0; n < 4; ++n)
-        any |= i + 9 <= nx ? load8(vr.s[n] + i) ^ load8(vr.s[n] + i + 1) : 1;
-      if (any || i + 9 > nx)
+      const bool any = i + 9 > nx || crossedBlock(vr.s, i) != 0;
+      if (any)
+      {
         for (int n = 0; n < 4; ++n)
         {
-          prefetch(values + vr.r[n] * nx + i);
-          prefetch(values + vr.r[n] * nx + std::min(i + 8, nx - 1));
+          const double* row = values + vr.r[n] * nx;
+          if (!previous)
+            prefetch(row + i);
+          prefetch(row + std::min(i + 8, nx - 1));
         }
+      }
+      previous = any;
     }
   };
 
