@@ -8,7 +8,8 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
-#include "vtkIdTypeArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -119,6 +120,31 @@ void gradientNormals(const geosketch::GridGeometry& grid, const double* values, 
       }
     });
 }
+
+/// Fills the points and the triangles (connectivity and offsets of type
+/// IdArray) of the extraction.
+template <typename IdArray>
+void fillCells(const geosketch::MarchingTetrahedraExtraction& extraction, void* xyz, bool asDouble, vtkCellArray* cells)
+{
+  using Id = typename IdArray::ValueType;
+  const vtkIdType count = extraction.numberOfTriangles();
+  vtkNew<IdArray> connectivity;
+  connectivity->SetNumberOfValues(3 * count);
+  vtkNew<IdArray> offsets;
+  offsets->SetNumberOfValues(count + 1);
+  Id* offset = offsets->GetPointer(0);
+  vtkSMPTools::For(0, count + 1,
+    [offset](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+        offset[t] = static_cast<Id>(3 * t);
+    });
+  if (asDouble)
+    extraction.fill(static_cast<double*>(xyz), connectivity->GetPointer(0));
+  else
+    extraction.fill(static_cast<float*>(xyz), connectivity->GetPointer(0));
+  cells->SetData(offsets, connectivity);
+}
 }
 
 int vtkMarchingTetrahedra::RequestData(
@@ -178,24 +204,13 @@ int vtkMarchingTetrahedra::RequestData(
   const bool asDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION;
   points->SetDataType(asDouble ? VTK_DOUBLE : VTK_FLOAT);
   points->SetNumberOfPoints(pointCount);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(3 * triangleCount);
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(triangleCount + 1);
-  vtkIdType* offset = offsets->GetPointer(0);
-  vtkSMPTools::For(0, triangleCount + 1,
-    [offset](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType t = b; t < e; ++t)
-        offset[t] = 3 * t;
-    });
   void* xyz = points->GetData()->GetVoidPointer(0);
-  if (asDouble)
-    extraction.fill(static_cast<double*>(xyz), connectivity->GetPointer(0));
-  else
-    extraction.fill(static_cast<float*>(xyz), connectivity->GetPointer(0));
   vtkNew<vtkCellArray> triangles;
-  triangles->SetData(offsets, connectivity);
+  // 32-bit cell storage when the ids fit: half the memory to write.
+  if (pointCount <= VTK_TYPE_INT32_MAX && 3 * triangleCount <= VTK_TYPE_INT32_MAX)
+    fillCells<vtkTypeInt32Array>(extraction, xyz, asDouble, triangles);
+  else
+    fillCells<vtkTypeInt64Array>(extraction, xyz, asDouble, triangles);
   output->SetPoints(points);
   output->SetPolys(triangles);
 

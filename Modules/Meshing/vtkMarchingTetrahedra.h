@@ -19,6 +19,8 @@
  * double, then rounded; the diagonal of a quadrilateral is then chosen on the
  * rounded points, so in a near tie it can differ from the kernel's double
  * result. With DOUBLE_PRECISION the output is exactly the kernel's surface.
+ * The triangles are stored with 32-bit offsets and connectivity
+ * (vtkCellArray's 32-bit storage) when the ids fit, else 64-bit.
  *
  * The scalar is chosen with SetInputArrayToProcess (default: the active
  * point scalars). With ComputeNormals, point data "Normals" are the

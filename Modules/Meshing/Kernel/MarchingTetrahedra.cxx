@@ -721,6 +721,8 @@ template void MarchingTetrahedraExtraction::fill(double*, std::int64_t*) const;
 template void MarchingTetrahedraExtraction::fill(float*, std::int64_t*) const;
 template void MarchingTetrahedraExtraction::fill(double*, OtherInt64*) const;
 template void MarchingTetrahedraExtraction::fill(float*, OtherInt64*) const;
+template void MarchingTetrahedraExtraction::fill(double*, std::int32_t*) const;
+template void MarchingTetrahedraExtraction::fill(float*, std::int32_t*) const;
 
 TriangleMesh marchingTetrahedra(const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel)
 {

@@ -116,7 +116,8 @@ public:
   /// Real = float they are rounded, and the diagonal of a quadrilateral is
   /// chosen on the rounded points (so in a near tie it may differ from the
   /// double result). Instantiated for Real = float, double and Index =
-  /// std::int64_t, long long.
+  /// std::int32_t, std::int64_t, long long (Index must hold the point ids
+  /// and 3 * numberOfTriangles()).
   template <typename Real, typename Index>
   void fill(Real* points, Index* triangles) const;
 
