@@ -580,31 +580,6 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
   for (int c = 0; c < 8; ++c)
     offset[c] = (c & 1) + static_cast<std::size_t>(nx) * (((c >> 1) & 1) + static_cast<std::size_t>(ny) * (c >> 2));
 
-  // The value lines holding the crossed voxels of row v, each asked for once.
-  auto prefetchValues = [&](std::size_t v)
-  {
-    const Row row = Rows[v];
-    if (row.begin >= row.end)
-      return;
-    const VoxelRow vr(Side.get(), nx, ny, v);
-    bool previous = false; // the last block's lines were asked for
-    for (int i = row.begin; i < row.end; i += 8)
-    {
-      const bool any = i + 9 > nx || crossedBlock(vr.s, i) != 0;
-      if (any)
-      {
-        for (int n = 0; n < 4; ++n)
-        {
-          const double* row = values + vr.r[n] * nx;
-          if (!previous)
-            prefetch(row + i);
-          prefetch(row + std::min(i + 8, nx - 1));
-        }
-      }
-      previous = any;
-    }
-  };
-
   // Pass 3: the points of the edges each row of voxels owns, each at the
   // next id of its node row and direction.
   Parallel(voxelRows,
@@ -625,12 +600,20 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
         for (int slot = 0; slot < 28; ++slot)
           next[slot] = FirstPoint[r[slot / 7] * 7 + slot % 7];
         const std::size_t rowBase = r[0] * nx;
-        // The values this row will read next come from memory while it works.
-        if (v + 1 < e)
-          prefetchValues(v + 1);
+        // The next row of voxels reads two new node rows of values, most
+        // likely near this row's crossings: ask for them while this row
+        // works (without it the pass waits on memory).
+        const bool ahead = j + 2 < ny;
+        const double* const aheadLow = values + (r[1] + 1) * nx;
+        const double* const aheadHigh = values + (r[3] + 1) * nx;
         forCrossedVoxels(s, row.begin, row.end, nx,
           [&](int i, int code)
           {
+            if (ahead)
+            {
+              prefetch(aheadLow + i);
+              prefetch(aheadHigh + i);
+            }
             const std::uint32_t crossed = table.cases[code].crossed;
             for (std::uint32_t m = crossed & (i + 2 == nx ? ownedLast : owned); m; m &= m - 1)
             {
