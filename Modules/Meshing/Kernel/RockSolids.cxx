@@ -802,15 +802,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             phi[q] = v;
           }
         });
-      const int layers = near.nz - 1;
-      std::vector<SlabSurface> slabs(static_cast<std::size_t>(layers));
-      parallel(static_cast<std::size_t>(layers),
-        [&](std::size_t from, std::size_t to)
-        {
-          for (std::size_t k = from; k < to; ++k)
-            slabs[k] = extractSlab(near, phi.data(), 0.0, static_cast<int>(k), static_cast<int>(k) + 1);
-        });
-      TriangleMesh piece = mergeSlabs(slabs);
+      TriangleMesh piece = marchingTetrahedra(near, phi.data(), 0.0, parallel);
       evaluated.extraction += since(phase);
       phase = Clock::now();
       if (piece.triangles.empty())
