@@ -64,10 +64,12 @@ TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
   const auto& B = solids[1].rock == m.model.rockIndex("B") ? solids[1] : solids[0];
   EXPECT_NEAR(B.volume, b, 0.002 * boxVolume(m.model));
   // The crease where the contact meets the map surface is sharp: some
-  // vertices lie on both (x = 500, z = 0) to well below the grid spacing.
+  // vertices lie on both (x = 500, z = 0), within the marching-tetrahedra
+  // snap of an edge (1e-3 of the 25 m spacing: the contact passes through
+  // grid nodes there).
   int onCrease = 0;
   for (const auto& p : B.mesh.points)
-    onCrease += std::abs(p.z()) < 1e-6 && std::abs(p.x() - 500) < 1e-3;
+    onCrease += std::abs(p.z()) < 1e-6 && std::abs(p.x() - 500) <= 25 * MarchingTetrahedraSnap + 1e-9;
   EXPECT_GE(onCrease, 5);
 }
 
@@ -114,10 +116,11 @@ TEST(RockSolids, NarrowBandSamplingChangesNothing)
 {
   // Without crease splitting the surfaces are exactly those of exact
   // sampling: same sides everywhere, exact values at both ends of every
-  // crossed edge. Crease splitting may then decide differently whether a
-  // handful of split points near a corner of the box project onto their
-  // crease or stay on their edge (where the vertex takes its term from
-  // interpolated samples): the volumes agree to 1e-4.
+  // crossed edge. Crease splitting takes each vertex's surface from the
+  // samples, so at vertices that lie on two surfaces at once (a contact
+  // crossing a face of the box along the face) it may split other edges,
+  // and a few split points may stay on their edges instead of projecting:
+  // the volumes agree to 1e-4, the numbers of points to 1%.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
   for (const bool snap : { false, true })
   {
@@ -131,10 +134,15 @@ TEST(RockSolids, NarrowBandSamplingChangesNothing)
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k)
     {
-      ASSERT_EQ(a[k].mesh.points.size(), b[k].mesh.points.size());
-      EXPECT_EQ(a[k].mesh.triangles, b[k].mesh.triangles);
-      if (!snap)
+      if (snap)
       {
+        const double n = static_cast<double>(b[k].mesh.points.size());
+        EXPECT_NEAR(static_cast<double>(a[k].mesh.points.size()), n, 1e-2 * n);
+      }
+      else
+      {
+        ASSERT_EQ(a[k].mesh.points.size(), b[k].mesh.points.size());
+        EXPECT_EQ(a[k].mesh.triangles, b[k].mesh.triangles);
         for (std::size_t p = 0; p < a[k].mesh.points.size(); ++p)
           ASSERT_LE((a[k].mesh.points[p] - b[k].mesh.points[p]).norm(), 1e-9 * a[k].volume) << p;
       }

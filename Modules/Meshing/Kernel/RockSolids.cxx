@@ -71,9 +71,12 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 /// `exact(q, x, g)` the exact value with its gradient.
 void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
   const std::function<double(std::size_t, const Point3&)>& sampled,
-  const std::function<double(std::size_t, const Point3&, Eigen::Vector3d&)>& exact, double hmin,
+  const std::function<double(std::size_t, const Point3&, Eigen::Vector3d&)>& exact, double hmin, const Box3& box,
   const ParallelFor& parallel)
 {
+  const double slack = 1e-9 * hmin;
+  auto inBox = [&](const Point3& y)
+  { return (y.array() >= box.min.array() - slack).all() && (y.array() <= box.max.array() + slack).all(); };
   // Every vertex takes the term that is smallest there (the surface it lies on).
   const std::size_t original = piece.points.size();
   std::vector<int> on(original, 0);
@@ -143,7 +146,9 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
           if (step.norm() < 1e-9 * hmin)
             break; // converged (at once for planes: the box, planar faults)
         }
-        if (crease && y.allFinite() && (y - q).norm() <= 0.5 * (pb - pa).norm())
+        // A crease outside the box is that of two surfaces meeting beyond
+        // the solid: the point stays on its edge.
+        if (crease && y.allFinite() && (y - q).norm() <= 1.5 * (pb - pa).norm() && inBox(y))
           projected[k] = y;
       }
     });
@@ -529,6 +534,25 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       terms.push_back({ Term::Cut, 0, -1.0, 0.0 });
   }
 
+  // The nodes on a face of the box (the second and the last but one of the
+  // grid along an axis) leave that face's plane out of their CSG fields: it
+  // is 0 there, and a field of 0 on the face would hide where the rocks'
+  // contacts cross the face (two rocks meeting there would each stop an
+  // edge short of the contact, leaving a seam). The nodes beyond the box
+  // take a field so low that the face is crossed at the face nodes (within
+  // the marching-tetrahedra snap of an edge).
+  auto onOwnFace = [&](const Term& t, const int c[3])
+  {
+    return t.kind == Term::Coordinate && (t.sign > 0 ? c[t.index] == 1 : c[t.index] == grid.n[t.index] - 2);
+  };
+  auto outsideBox = [&](const int c[3])
+  {
+    for (int a = 0; a < 3; ++a)
+      if (c[a] == 0 || c[a] == grid.n[a] - 1)
+        return true;
+    return false;
+  };
+
   // The rock at every node (as rockAt decides, from its own block's
   // series), and so the range of nodes each rock occupies in each block.
   std::vector<std::int16_t> label(nodes, -1);
@@ -758,8 +782,17 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             const Point3 x = nodePoint(p);
             double v = std::numeric_limits<double>::infinity();
             bool interpolatedMinimum = false;
+            int c[3];
+            nodeCoordinates(p, c);
+            if (outsideBox(c))
+            {
+              phi[q] = -1e30; // a face's crossing is at the face node (within the snap)
+              continue;
+            }
             for (const Term& t : terms)
             {
+              if (onOwnFace(t, c))
+                continue;
               bool isExact;
               const double term = termAt(t, p, x, &isExact);
               if (term < v)
@@ -796,9 +829,12 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
               continue;
             const Point3 x = inBox(nodePoint(fullIndex(q)));
             double v = std::numeric_limits<double>::infinity();
+            int n3[3];
+            nodeCoordinates(fullIndex(q), n3);
             for (const Term& t : terms)
-              v = std::min(v, t.kind == Term::Coordinate ? t.sign * (nodePoint(fullIndex(q))(t.index) - t.offset)
-                                                         : exactTerm(t, x, nullptr));
+              if (!onOwnFace(t, n3))
+                v = std::min(v, t.kind == Term::Coordinate ? t.sign * (nodePoint(fullIndex(q))(t.index) - t.offset)
+                                                           : exactTerm(t, x, nullptr));
             phi[q] = v;
           }
         });
@@ -837,7 +873,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         };
         auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
         { return exactTerm(terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
-        splitAtCreases(piece, terms.size(), sampled, exact, hmin, parallel);
+        splitAtCreases(piece, terms.size(), sampled, exact, hmin, box, parallel);
       }
       evaluated.creases += since(phase);
       phase = Clock::now();
