@@ -155,12 +155,12 @@ TEST(RockSolids, NarrowBandSamplingChangesNothing)
 
 TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
 {
-  // Wedges thinner than the grid spacing (a 25 m bed meeting the map surface
-  // or the unconformity at a low angle) are lost to the sampling: at the
-  // default resolution Fig. 14 keeps 99.35% of the box (99.83% at
-  // 200 x 200 x 72), the others more than 99.5%.
+  // The issue asks for the box within 0.5%. Wedges thinner than the grid
+  // spacing (a 25 m bed meeting the unconformity at a low angle) are lost to
+  // the sampling: at the default resolution Fig. 14 fills 99.81% of the
+  // box, Fig. 10 99.97% and Fig. 11 99.98%.
   for (const auto& [file, tolerance] : std::vector<std::pair<const char*, double>>{
-         { "fig10-normal-fault.json", 0.005 }, { "fig11-unconformity-step3.json", 0.005 }, { "fig14-complex.json", 0.01 } })
+         { "fig10-normal-fault.json", 0.001 }, { "fig11-unconformity-step3.json", 0.001 }, { "fig14-complex.json", 0.005 } })
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
     const RockSolidsOptions options; // the default resolution of `build`, 100 x 100 x 36
