@@ -18,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,14 +26,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkMarchingTetrahedra);
-
-vtkMarchingTetrahedra::vtkMarchingTetrahedra()
-{
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
-}
-
-vtkMarchingTetrahedra::~vtkMarchingTetrahedra() = default;
 
 int vtkMarchingTetrahedra::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -121,16 +114,31 @@ void gradientNormals(const geosketch::GridGeometry& grid, const double* values, 
     });
 }
 
-/// Fills the points and the triangles (connectivity and offsets of type
-/// IdArray) of the extraction.
+/// `cache` if nobody else holds it (the output that had it was released),
+/// else a new array put in the cache: steady runs refill the same memory
+/// instead of faulting in fresh pages.
+template <typename Array>
+Array* reusable(vtkSmartPointer<Array>& cache, int components)
+{
+  if (!cache || cache->GetReferenceCount() > 1)
+  {
+    cache = vtkSmartPointer<Array>::New();
+    cache->SetNumberOfComponents(components);
+  }
+  return cache;
+}
+
+/// Fills the points and the triangles (connectivity and offsets in arrays of
+/// type IdArray) of the extraction.
 template <typename IdArray>
-void fillCells(const geosketch::MarchingTetrahedraExtraction& extraction, void* xyz, bool asDouble, vtkCellArray* cells)
+void fillCells(const geosketch::MarchingTetrahedraExtraction& extraction, void* xyz, bool asDouble,
+  vtkSmartPointer<IdArray>& connectivityCache, vtkSmartPointer<IdArray>& offsetsCache, vtkCellArray* cells)
 {
   using Id = typename IdArray::ValueType;
   const vtkIdType count = extraction.numberOfTriangles();
-  vtkNew<IdArray> connectivity;
+  IdArray* connectivity = reusable(connectivityCache, 1);
   connectivity->SetNumberOfValues(3 * count);
-  vtkNew<IdArray> offsets;
+  IdArray* offsets = reusable(offsetsCache, 1);
   offsets->SetNumberOfValues(count + 1);
   Id* offset = offsets->GetPointer(0);
   vtkSMPTools::For(0, count + 1,
@@ -145,6 +153,29 @@ void fillCells(const geosketch::MarchingTetrahedraExtraction& extraction, void* 
     extraction.fill(static_cast<float*>(xyz), connectivity->GetPointer(0));
   cells->SetData(offsets, connectivity);
 }
+}
+
+/// What the filter keeps from one run to the next.
+struct vtkMarchingTetrahedra::Internals
+{
+  geosketch::MarchingTetrahedraExtraction Extraction{ smpFor };
+  std::vector<double> Values; // non-double scalars as double
+  vtkSmartPointer<vtkFloatArray> FloatPoints, Normals;
+  vtkSmartPointer<vtkDoubleArray> DoublePoints;
+  vtkSmartPointer<vtkTypeInt32Array> Connectivity32, Offsets32;
+  vtkSmartPointer<vtkTypeInt64Array> Connectivity64, Offsets64;
+};
+
+vtkMarchingTetrahedra::vtkMarchingTetrahedra()
+  : Internal(new Internals)
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkMarchingTetrahedra::~vtkMarchingTetrahedra()
+{
+  delete this->Internal;
 }
 
 int vtkMarchingTetrahedra::RequestData(
@@ -182,43 +213,45 @@ int vtkMarchingTetrahedra::RequestData(
   }
 
   // The values as double: in place when they already are, else copied.
+  Internals& kept = *this->Internal;
   const double* values = nullptr;
-  std::vector<double> copy;
   vtkDoubleArray* doubles = vtkDoubleArray::FastDownCast(scalars);
   if (doubles && doubles->GetNumberOfComponents() == 1)
     values = doubles->GetPointer(0);
   else
   {
-    copy.resize(static_cast<std::size_t>(n));
-    if (!vtkArrayDispatch::Dispatch::Execute(scalars, CopyComponent{}, copy.data()))
-      CopyComponent{}(scalars, copy.data());
-    values = copy.data();
+    kept.Values.resize(static_cast<std::size_t>(n));
+    if (!vtkArrayDispatch::Dispatch::Execute(scalars, CopyComponent{}, kept.Values.data()))
+      CopyComponent{}(scalars, kept.Values.data());
+    values = kept.Values.data();
   }
 
-  const geosketch::MarchingTetrahedraExtraction extraction(grid, values, this->Value, smpFor);
+  geosketch::MarchingTetrahedraExtraction& extraction = kept.Extraction;
+  extraction.extract(grid, values, this->Value);
   this->UpdateProgress(0.5);
   const vtkIdType pointCount = extraction.numberOfPoints();
   const vtkIdType triangleCount = extraction.numberOfTriangles();
 
   vtkNew<vtkPoints> points;
   const bool asDouble = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION;
-  points->SetDataType(asDouble ? VTK_DOUBLE : VTK_FLOAT);
-  points->SetNumberOfPoints(pointCount);
-  void* xyz = points->GetData()->GetVoidPointer(0);
+  vtkDataArray* coordinates = asDouble ? static_cast<vtkDataArray*>(reusable(kept.DoublePoints, 3))
+                                       : static_cast<vtkDataArray*>(reusable(kept.FloatPoints, 3));
+  coordinates->SetNumberOfTuples(pointCount);
+  points->SetData(coordinates);
+  void* xyz = coordinates->GetVoidPointer(0);
   vtkNew<vtkCellArray> triangles;
   // 32-bit cell storage when the ids fit: half the memory to write.
   if (pointCount <= VTK_TYPE_INT32_MAX && 3 * triangleCount <= VTK_TYPE_INT32_MAX)
-    fillCells<vtkTypeInt32Array>(extraction, xyz, asDouble, triangles);
+    fillCells(extraction, xyz, asDouble, kept.Connectivity32, kept.Offsets32, triangles);
   else
-    fillCells<vtkTypeInt64Array>(extraction, xyz, asDouble, triangles);
+    fillCells(extraction, xyz, asDouble, kept.Connectivity64, kept.Offsets64, triangles);
   output->SetPoints(points);
   output->SetPolys(triangles);
 
   if (this->ComputeNormals)
   {
-    vtkNew<vtkFloatArray> normals;
+    vtkFloatArray* normals = reusable(kept.Normals, 3);
     normals->SetName("Normals");
-    normals->SetNumberOfComponents(3);
     normals->SetNumberOfTuples(pointCount);
     if (asDouble)
       gradientNormals(grid, values, static_cast<const double*>(xyz), pointCount, normals->GetPointer(0));

@@ -22,6 +22,11 @@
  * The triangles are stored with 32-bit offsets and connectivity
  * (vtkCellArray's 32-bit storage) when the ids fit, else 64-bit.
  *
+ * The filter keeps its work buffers and the arrays of its last output: when
+ * nothing else holds an array any more (the output was re-initialised for
+ * the next run) the next run refills it instead of allocating, which saves
+ * the page faults of fresh memory.
+ *
  * The scalar is chosen with SetInputArrayToProcess (default: the active
  * point scalars). With ComputeNormals, point data "Normals" are the
  * normalised gradient of the field (central differences, interpolated along
@@ -74,6 +79,9 @@ protected:
   int OutputPointsPrecision = DEFAULT_PRECISION;
 
 private:
+  struct Internals;
+  Internals* Internal;
+
   vtkMarchingTetrahedra(const vtkMarchingTetrahedra&) = delete;
   void operator=(const vtkMarchingTetrahedra&) = delete;
 };

@@ -163,5 +163,57 @@ int TestMarchingTetrahedra(int, char*[])
   floatMass->SetInputConnection(fromFloat->GetOutputPort());
   floatMass->Update();
   failures += check(std::abs(floatMass->GetVolume() - exact) < 0.02 * exact, "float scalars: the sphere's volume");
+
+  // Re-running refills the arrays of the last output only when nothing else
+  // holds them: a shallow copy of the output keeps its surface.
+  vtkNew<vtkPolyData> held;
+  held->ShallowCopy(exact64);
+  vtkNew<vtkPolyData> snapshot;
+  snapshot->DeepCopy(exact64);
+  precise->SetValue(0.3);
+  precise->Update();
+  failures += check(precise->GetOutput()->GetNumberOfPoints() != snapshot->GetNumberOfPoints(), "another iso-value");
+  bool kept = held->GetNumberOfPoints() == snapshot->GetNumberOfPoints() &&
+    held->GetNumberOfCells() == snapshot->GetNumberOfCells();
+  for (vtkIdType p = 0; kept && p < held->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    held->GetPoint(p, a);
+    snapshot->GetPoint(p, b);
+    kept = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  }
+  for (vtkIdType c = 0; kept && c < held->GetNumberOfCells(); ++c)
+  {
+    vtkIdType na, nb;
+    const vtkIdType *ia, *ib;
+    held->GetCellPoints(c, na, ia);
+    snapshot->GetCellPoints(c, nb, ib);
+    kept = na == nb && std::equal(ia, ia + na, ib);
+  }
+  failures += check(kept, "a held output keeps its surface when the filter runs again");
+  // Back at 0 (refilling the unheld arrays of the 0.3 run): the first surface.
+  held->Initialize();
+  precise->SetValue(0.0);
+  precise->Update();
+  vtkPolyData* again = precise->GetOutput();
+  bool same = again->GetNumberOfPoints() == snapshot->GetNumberOfPoints() &&
+    again->GetNumberOfCells() == snapshot->GetNumberOfCells();
+  for (vtkIdType p = 0; same && p < again->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    again->GetPoint(p, a);
+    snapshot->GetPoint(p, b);
+    same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+  }
+  for (vtkIdType c = 0; same && c < again->GetNumberOfCells(); ++c)
+  {
+    vtkIdType na, nb;
+    const vtkIdType *ia, *ib;
+    again->GetCellPoints(c, na, ia);
+    snapshot->GetCellPoints(c, nb, ib);
+    same = na == nb && std::equal(ia, ia + na, ib);
+  }
+  failures += check(same, "running again gives the same surface");
+  failures += check(closedAndManifold(again), "running again: closed and 2-manifold");
   return failures == 0 ? 0 : 1;
 }

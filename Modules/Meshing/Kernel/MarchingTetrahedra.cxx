@@ -422,20 +422,30 @@ inline void forCrossedVoxels(const std::uint8_t* const s[4], int begin, int end,
 }
 }
 
+MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(const ParallelFor& parallel)
+  : Parallel(parallel)
+{
+}
+
 MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(
   const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel)
-  : Grid(grid)
-  , Values(values)
-  , Iso(iso)
-  , Parallel(parallel)
+  : Parallel(parallel)
+{
+  extract(grid, values, iso);
+}
+
+void MarchingTetrahedraExtraction::extract(const GridGeometry& grid, const double* values, double iso)
 {
   if (grid.nx < 2 || grid.ny < 2 || grid.nz < 2)
     throw std::invalid_argument("marching tetrahedra: the grid needs at least 2 points along each axis");
+  Grid = grid;
+  Values = values;
+  Iso = iso;
   Orientation = sign(grid.spacing.x()) * sign(grid.spacing.y()) * sign(grid.spacing.z());
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
   const std::size_t nodeRows = static_cast<std::size_t>(ny) * nz;
   const std::size_t voxelRows = static_cast<std::size_t>(ny - 1) * (nz - 1);
-  Side.reset(new std::uint8_t[grid.size()]);
+  Side.resize(grid.size()); // every byte is written below
   XFirst.resize(nodeRows);
   XLast.resize(nodeRows);
   Rows.resize(voxelRows);
@@ -447,7 +457,7 @@ MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(
   Parallel(nodeRows,
     [this, nx, iso](std::size_t b, std::size_t e)
     {
-      std::uint8_t* const side = Side.get();
+      std::uint8_t* const side = Side.data();
       const double* const values = Values;
       int* const xFirst = XFirst.data();
       int* const xLast = XLast.data();
@@ -496,7 +506,7 @@ MarchingTetrahedraExtraction::MarchingTetrahedraExtraction(
     {
       for (std::size_t v = b; v < e; ++v)
       {
-        const VoxelRow vr(Side.get(), nx, ny, v);
+        const VoxelRow vr(Side.data(), nx, ny, v);
         const int j = vr.j, k = vr.k;
         const std::size_t* const r = vr.r;
         const std::uint8_t* const* const s = vr.s;
@@ -590,7 +600,7 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
         const Row row = Rows[v];
         if (row.begin >= row.end)
           continue;
-        const VoxelRow vr(Side.get(), nx, ny, v);
+        const VoxelRow vr(Side.data(), nx, ny, v);
         const int j = vr.j, k = vr.k;
         const std::size_t* const r = vr.r;
         const std::uint8_t* const* const s = vr.s;
@@ -646,7 +656,7 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
         const Row row = Rows[v];
         if (row.begin >= row.end)
           continue;
-        const VoxelRow vr(Side.get(), nx, ny, v);
+        const VoxelRow vr(Side.data(), nx, ny, v);
         const int j = vr.j, k = vr.k;
         const std::size_t* const r = vr.r;
         const std::uint8_t* const* const s = vr.s;
@@ -659,7 +669,7 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
         if (v + 1 < e)
           for (int n : { 1, 3 })
           {
-            const std::size_t rn = VoxelRow(Side.get(), nx, ny, v + 1).r[n];
+            const std::size_t rn = VoxelRow(Side.data(), nx, ny, v + 1).r[n];
             const char* from = reinterpret_cast<const char*>(points + 3 * FirstPoint[rn * 7]);
             const char* to = reinterpret_cast<const char*>(points + 3 * FirstPoint[rn * 7 + 7]);
             for (; from < to; from += 64)

@@ -44,7 +44,6 @@
 
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace geosketch
@@ -97,14 +96,21 @@ TriangleMesh marchingTetrahedra(
   const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
 
 /// The fast path in two steps for callers that own the output arrays (the VTK
-/// filter): the constructor classifies and counts, fill writes. `values`
-/// must outlive the object. Throws std::invalid_argument for a grid with
-/// fewer than 2 points along an axis.
+/// filter): extract classifies and counts, fill writes. `values` must
+/// outlive the run. An object can run again and again: it keeps its buffers
+/// (no allocation when the grid does not grow).
 class MarchingTetrahedraExtraction
 {
 public:
+  explicit MarchingTetrahedraExtraction(const ParallelFor& parallel);
+  /// Constructs, then extract(grid, values, iso).
   MarchingTetrahedraExtraction(const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
   ~MarchingTetrahedraExtraction();
+
+  /// Classifies the nodes and counts the points and triangles, replacing the
+  /// last run. Throws std::invalid_argument (leaving the last run) for a grid
+  /// with fewer than 2 points along an axis.
+  void extract(const GridGeometry& grid, const double* values, double iso);
   MarchingTetrahedraExtraction(const MarchingTetrahedraExtraction&) = delete;
   MarchingTetrahedraExtraction& operator=(const MarchingTetrahedraExtraction&) = delete;
 
@@ -127,11 +133,11 @@ private:
     int begin = 0, end = 0; // voxels [begin, end) of the row may be crossed
   };
   GridGeometry Grid;
-  const double* Values;
-  double Iso;
+  const double* Values = nullptr;
+  double Iso = 0;
   ParallelFor Parallel;
   int Orientation = 1; // sign of the product of the spacings
-  std::unique_ptr<std::uint8_t[]> Side;    // 1 where value >= iso, per node
+  std::vector<std::uint8_t> Side;          // 1 where value >= iso, per node
   std::vector<int> XFirst, XLast;          // per node row: first and last crossed x-edge
   std::vector<Row> Rows;                   // per row of voxels
   std::vector<std::int64_t> FirstPoint;    // per node row and direction, then the total
