@@ -240,21 +240,21 @@ const LocalEdges& localEdges()
 /// for a flat grid, where extractSlab's test never swaps).
 struct CaseTable
 {
-  struct Item
+  struct Quad
   {
-    std::uint8_t quad;      // 0: one triangle tri[0]; 1: a quadrilateral
-    std::uint8_t edge[4];   // quadrilateral u0d0, u0d1, u1d1, u1d0 (local edges)
-    std::uint8_t tri[4][3]; // triangles: single, or diagonal 00-11 (0, 1), else (2, 3)
+    std::uint8_t edge[4];   // u0d0, u0d1, u1d1, u1d0 (local edges)
+    std::uint8_t tri[4][3]; // its triangles: diagonal 00-11 (0, 1), else (2, 3)
   };
   struct Case
   {
     std::uint32_t crossed = 0; // local edges crossed, by bit
-    std::uint8_t edgeCount = 0, incrementCount = 0, itemCount = 0, triangleCount = 0;
+    std::uint8_t edgeCount = 0, incrementCount = 0, singleCount = 0, quadCount = 0, triangleCount = 0;
     std::uint8_t edge[19];      // crossed local edges
     std::uint8_t slot[19];      // their counters
     std::uint8_t plus[19];      // 1 for an edge of the node at x + 1 whose twin at x is crossed
     std::uint8_t increment[14]; // counters advanced past this voxel
-    Item item[6];
+    std::uint8_t single[6][3];  // the tetrahedra with one corner apart: a triangle each
+    Quad quad[6];               // those with two and two: a quadrilateral each
   };
   Case cases[256];
 
@@ -308,27 +308,25 @@ struct CaseTable
           out[2] = static_cast<std::uint8_t>(cc);
         };
         auto edge = [&](int p, int q) { return edges.index[p][q]; };
-        Item& item = c.item[c.itemCount++];
         if (nu == 1 || nd == 1)
         {
           const int lone = nu == 1 ? up[0] : down[0];
           const int* others = nu == 1 ? down : up;
-          item.quad = 0;
-          oriented(edge(lone, others[0]), edge(lone, others[1]), edge(lone, others[2]), item.tri[0]);
+          oriented(edge(lone, others[0]), edge(lone, others[1]), edge(lone, others[2]), c.single[c.singleCount++]);
           c.triangleCount += 1;
         }
         else
         {
           const int e00 = edge(up[0], down[0]), e01 = edge(up[0], down[1]);
           const int e11 = edge(up[1], down[1]), e10 = edge(up[1], down[0]);
-          item.quad = 1;
+          Quad& quad = c.quad[c.quadCount++];
           const int q[4] = { e00, e01, e11, e10 };
           for (int k = 0; k < 4; ++k)
-            item.edge[k] = static_cast<std::uint8_t>(q[k]);
-          oriented(e00, e01, e11, item.tri[0]);
-          oriented(e00, e11, e10, item.tri[1]);
-          oriented(e01, e11, e10, item.tri[2]);
-          oriented(e01, e10, e00, item.tri[3]);
+            quad.edge[k] = static_cast<std::uint8_t>(q[k]);
+          oriented(e00, e01, e11, quad.tri[0]);
+          oriented(e00, e11, e10, quad.tri[1]);
+          oriented(e01, e11, e10, quad.tri[2]);
+          oriented(e01, e10, e00, quad.tri[3]);
           c.triangleCount += 2;
         }
       }
@@ -446,6 +444,13 @@ void MarchingTetrahedraExtraction::extract(const GridGeometry& grid, const doubl
   const std::size_t nodeRows = static_cast<std::size_t>(ny) * nz;
   const std::size_t voxelRows = static_cast<std::size_t>(ny - 1) * (nz - 1);
   Side.resize(grid.size()); // every byte is written below
+  const int n[3] = { nx, ny, nz };
+  for (int a = 0; a < 3; ++a)
+  {
+    Coordinates[a].resize(static_cast<std::size_t>(n[a]));
+    for (int i = 0; i < n[a]; ++i)
+      Coordinates[a][static_cast<std::size_t>(i)] = grid.origin(a) + i * grid.spacing(a);
+  }
   XFirst.resize(nodeRows);
   XLast.resize(nodeRows);
   Rows.resize(voxelRows);
@@ -590,6 +595,11 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
   for (int c = 0; c < 8; ++c)
     offset[c] = (c & 1) + static_cast<std::size_t>(nx) * (((c >> 1) & 1) + static_cast<std::size_t>(ny) * (c >> 2));
 
+  // The grid coordinates along each axis, as GridGeometry::point sums them.
+  const double* const x = Coordinates[0].data();
+  const double* const y = Coordinates[1].data();
+  const double* const z = Coordinates[2].data();
+
   // Pass 3: the points of the edges each row of voxels owns, each at the
   // next id of its node row and direction.
   Parallel(voxelRows,
@@ -631,10 +641,12 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
               const int a = edges.from[le], bb = edges.to[le];
               // As extractSlab's crossing, from the node at the lower corner.
               const double fa = values[rowBase + i + offset[a]], fb = values[rowBase + i + offset[bb]];
-              double t = (iso - fa) / (fb - fa);
-              t = std::clamp(t, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
-              const Point3 pa = g.point(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
-              const Point3 pb = g.point(i + (bb & 1), j + ((bb >> 1) & 1), k + ((bb >> 2) & 1));
+              // std::clamp for a t that is never NaN (fa and fb differ).
+              const double t =
+                std::max(MarchingTetrahedraSnap, std::min((iso - fa) / (fb - fa), 1.0 - MarchingTetrahedraSnap));
+              // GridGeometry::point from the coordinate tables: the same sums.
+              const Point3 pa(x[i + (a & 1)], y[j + ((a >> 1) & 1)], z[k + ((a >> 2) & 1)]);
+              const Point3 pb(x[i + (bb & 1)], y[j + ((bb >> 1) & 1)], z[k + ((bb >> 2) & 1)]);
               const Point3 p = pa + t * (pb - pa);
               Real* out = points + 3 * next[edges.slot[le]]++;
               out[0] = static_cast<Real>(p.x()), out[1] = static_cast<Real>(p.y()), out[2] = static_cast<Real>(p.z());
@@ -682,24 +694,21 @@ void MarchingTetrahedraExtraction::fill(Real* points, Index* triangles) const
             std::int64_t id[19];
             for (int n = 0; n < c.edgeCount; ++n)
               id[c.edge[n]] = counter[c.slot[n]] + c.plus[n];
-            for (int n = 0; n < c.itemCount; ++n)
+            for (int n = 0; n < c.singleCount; ++n, out += 3)
             {
-              const CaseTable::Item& item = c.item[n];
-              const std::uint8_t* t = item.tri[0];
-              if (item.quad)
-              {
-                const Point3 p00 = point(id[item.edge[0]]), p01 = point(id[item.edge[1]]);
-                const Point3 p11 = point(id[item.edge[2]]), p10 = point(id[item.edge[3]]);
-                if (!((p00 - p11).squaredNorm() <= (p01 - p10).squaredNorm()))
-                  t = item.tri[2];
-                out[0] = static_cast<Index>(id[t[0]]), out[1] = static_cast<Index>(id[t[1]]),
-                out[2] = static_cast<Index>(id[t[2]]);
-                t += 3;
-                out += 3;
-              }
+              const std::uint8_t* t = c.single[n];
               out[0] = static_cast<Index>(id[t[0]]), out[1] = static_cast<Index>(id[t[1]]),
               out[2] = static_cast<Index>(id[t[2]]);
-              out += 3;
+            }
+            for (int n = 0; n < c.quadCount; ++n, out += 6)
+            {
+              const CaseTable::Quad& quad = c.quad[n];
+              const Point3 p00 = point(id[quad.edge[0]]), p01 = point(id[quad.edge[1]]);
+              const Point3 p11 = point(id[quad.edge[2]]), p10 = point(id[quad.edge[3]]);
+              const std::uint8_t* t = (p00 - p11).squaredNorm() <= (p01 - p10).squaredNorm() ? quad.tri[0] : quad.tri[2];
+              out[0] = static_cast<Index>(id[t[0]]), out[1] = static_cast<Index>(id[t[1]]),
+              out[2] = static_cast<Index>(id[t[2]]), out[3] = static_cast<Index>(id[t[3]]),
+              out[4] = static_cast<Index>(id[t[4]]), out[5] = static_cast<Index>(id[t[5]]);
             }
             for (int n = 0; n < c.incrementCount; ++n)
               ++counter[c.increment[n]];

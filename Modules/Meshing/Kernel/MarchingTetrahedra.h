@@ -138,6 +138,7 @@ private:
   ParallelFor Parallel;
   int Orientation = 1; // sign of the product of the spacings
   std::vector<std::uint8_t> Side;          // 1 where value >= iso, per node
+  std::vector<double> Coordinates[3];      // of the grid points along x, y, z
   std::vector<int> XFirst, XLast;          // per node row: first and last crossed x-edge
   std::vector<Row> Rows;                   // per row of voxels
   std::vector<std::int64_t> FirstPoint;    // per node row and direction, then the total
