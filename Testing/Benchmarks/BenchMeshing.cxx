@@ -14,6 +14,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace
 {
@@ -73,10 +75,27 @@ void BM_FlyingEdges3D(benchmark::State& state)
 }
 }
 
-// Arguments: nx, ny, nz, threads.
-BENCHMARK(BM_MarchingTetrahedra)->Args({ 200, 200, 72, 2 })->Args({ 200, 200, 72, 1 })->Args({ 50, 50, 18, 2 })
-  ->Args({ 50, 50, 18, 1 })->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_FlyingEdges3D)->Args({ 200, 200, 72, 2 })->Args({ 200, 200, 72, 1 })->Args({ 50, 50, 18, 2 })
-  ->Args({ 50, 50, 18, 1 })->Unit(benchmark::kMillisecond)->UseRealTime();
-
-BENCHMARK_MAIN();
+// Arguments: nx, ny, nz, threads. Each configuration runs marching
+// tetrahedra, then flying edges, so that the two compared run close in time
+// on a shared machine.
+int main(int argc, char** argv)
+{
+  for (const std::vector<std::int64_t>& args : std::vector<std::vector<std::int64_t>>{
+         { 200, 200, 72, 2 }, { 200, 200, 72, 1 }, { 50, 50, 18, 2 }, { 50, 50, 18, 1 } })
+  {
+    benchmark::RegisterBenchmark("BM_MarchingTetrahedra", BM_MarchingTetrahedra)
+      ->Args(args)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_FlyingEdges3D", BM_FlyingEdges3D)
+      ->Args(args)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
