@@ -33,6 +33,8 @@
 //   owns; prefix sums give every row its first point and triangle; then the
 //   points and the triangles are written straight into the final arrays, the
 //   point of a crossed edge numbered from its row's count (no sort, no map).
+//   Inside a range, voxels with all corners on one side are skipped eight at
+//   a time, and each row of voxels prefetches the values the next one reads.
 //   The quadrilateral of a tetrahedron with two corners on each side is split
 //   along its shorter diagonal, as in extractSlab, and the orientation of
 //   every triangle comes from a case table (it is fixed by which corners are
@@ -91,7 +93,7 @@ TriangleMesh marchingTetrahedra(const GridGeometry& grid, const double* values, 
 
 /// The same surface by the fast path, its passes run with `parallel`. Points
 /// are ordered by node row (y, then z), then edge direction, then x; the
-/// triangles by voxel (x fastest), as in extractSlab.
+/// triangles by voxel (x, then y, then z), whatever the threads.
 TriangleMesh marchingTetrahedra(
   const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
 
