@@ -327,6 +327,35 @@ TEST(MarchingTetrahedra, ExtractionCountsWhatItFills)
   EXPECT_THROW(MarchingTetrahedraExtraction(flat, v.data(), 0.0, sequentialFor), std::invalid_argument);
 }
 
+TEST(MarchingTetrahedra, ExtractionRunsAgainOnOtherGrids)
+{
+  // One object, grids that grow and shrink: each run as a fresh one.
+  MarchingTetrahedraExtraction reused(threadedFor);
+  for (const int n : { 14, 6, 23, 2, 9 })
+  {
+    GridGeometry g;
+    g.origin = Point3(-1, -1, -1);
+    g.spacing = Point3::Constant(2.0 / (n - 1));
+    g.nx = n, g.ny = n + 1, g.nz = n + 2;
+    const auto v = sample(g, [](const Point3& p) { return 0.8 - p.norm() + 0.1 * std::sin(5 * p.x()); });
+    reused.extract(g, v.data(), 0.0);
+    const TriangleMesh fresh = marchingTetrahedra(g, v.data(), 0.0);
+    ASSERT_EQ(reused.numberOfPoints(), static_cast<std::int64_t>(fresh.points.size())) << n;
+    ASSERT_EQ(reused.numberOfTriangles(), static_cast<std::int64_t>(fresh.triangles.size())) << n;
+    TriangleMesh again;
+    again.points.resize(fresh.points.size());
+    again.triangles.resize(fresh.triangles.size());
+    reused.fill(again.points.empty() ? nullptr : again.points.front().data(),
+      again.triangles.empty() ? nullptr : again.triangles.front().data());
+    EXPECT_EQ(again.points, fresh.points) << n;
+    EXPECT_EQ(again.triangles, fresh.triangles) << n;
+  }
+  GridGeometry flat;
+  flat.nx = 3, flat.ny = 1, flat.nz = 3;
+  std::vector<double> v(9, 0.0);
+  EXPECT_THROW(reused.extract(flat, v.data(), 0.0), std::invalid_argument);
+}
+
 TEST(MarchingTetrahedra, RejectsFlatGrids)
 {
   GridGeometry g;
