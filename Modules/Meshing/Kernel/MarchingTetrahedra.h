@@ -33,6 +33,8 @@
 //   owns; prefix sums give every row its first point and triangle; then the
 //   points and the triangles are written straight into the final arrays, the
 //   point of a crossed edge numbered from its row's count (no sort, no map).
+//   Inside a range, voxels with all corners on one side are skipped eight at
+//   a time, and each row of voxels prefetches the values the next one reads.
 //   The quadrilateral of a tetrahedron with two corners on each side is split
 //   along its shorter diagonal, as in extractSlab, and the orientation of
 //   every triangle comes from a case table (it is fixed by which corners are
@@ -44,7 +46,6 @@
 
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace geosketch
@@ -92,19 +93,26 @@ TriangleMesh marchingTetrahedra(const GridGeometry& grid, const double* values, 
 
 /// The same surface by the fast path, its passes run with `parallel`. Points
 /// are ordered by node row (y, then z), then edge direction, then x; the
-/// triangles by voxel (x fastest), as in extractSlab.
+/// triangles by voxel (x, then y, then z), whatever the threads.
 TriangleMesh marchingTetrahedra(
   const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
 
 /// The fast path in two steps for callers that own the output arrays (the VTK
-/// filter): the constructor classifies and counts, fill writes. `values`
-/// must outlive the object. Throws std::invalid_argument for a grid with
-/// fewer than 2 points along an axis.
+/// filter): extract classifies and counts, fill writes. `values` must
+/// outlive the run. An object can run again and again: it keeps its buffers
+/// (no allocation when the grid does not grow).
 class MarchingTetrahedraExtraction
 {
 public:
+  explicit MarchingTetrahedraExtraction(const ParallelFor& parallel);
+  /// Constructs, then extract(grid, values, iso).
   MarchingTetrahedraExtraction(const GridGeometry& grid, const double* values, double iso, const ParallelFor& parallel);
   ~MarchingTetrahedraExtraction();
+
+  /// Classifies the nodes and counts the points and triangles, replacing the
+  /// last run. Throws std::invalid_argument (leaving the last run) for a grid
+  /// with fewer than 2 points along an axis.
+  void extract(const GridGeometry& grid, const double* values, double iso);
   MarchingTetrahedraExtraction(const MarchingTetrahedraExtraction&) = delete;
   MarchingTetrahedraExtraction& operator=(const MarchingTetrahedraExtraction&) = delete;
 
@@ -127,11 +135,12 @@ private:
     int begin = 0, end = 0; // voxels [begin, end) of the row may be crossed
   };
   GridGeometry Grid;
-  const double* Values;
-  double Iso;
+  const double* Values = nullptr;
+  double Iso = 0;
   ParallelFor Parallel;
   int Orientation = 1; // sign of the product of the spacings
-  std::unique_ptr<std::uint8_t[]> Side;    // 1 where value >= iso, per node
+  std::vector<std::uint8_t> Side;          // 1 where value >= iso, per node
+  std::vector<double> Coordinates[3];      // of the grid points along x, y, z
   std::vector<int> XFirst, XLast;          // per node row: first and last crossed x-edge
   std::vector<Row> Rows;                   // per row of voxels
   std::vector<std::int64_t> FirstPoint;    // per node row and direction, then the total
