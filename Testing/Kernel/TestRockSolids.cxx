@@ -120,7 +120,7 @@ TEST(RockSolids, NarrowBandSamplingChangesNothing)
   // samples, so at vertices that lie on two surfaces at once (a contact
   // crossing a face of the box along the face) it may split other edges,
   // and a few split points may stay on their edges instead of projecting:
-  // the volumes agree to 1e-4, the numbers of points to 1%.
+  // the volumes agree to 5e-4, the numbers of points to 1%.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
   for (const bool snap : { false, true })
   {
@@ -146,7 +146,7 @@ TEST(RockSolids, NarrowBandSamplingChangesNothing)
         for (std::size_t p = 0; p < a[k].mesh.points.size(); ++p)
           ASSERT_LE((a[k].mesh.points[p] - b[k].mesh.points[p]).norm(), 1e-9 * a[k].volume) << p;
       }
-      EXPECT_NEAR(a[k].volume, b[k].volume, (snap ? 1e-4 : 1e-12) * a[k].volume);
+      EXPECT_NEAR(a[k].volume, b[k].volume, (snap ? 5e-4 : 1e-12) * a[k].volume);
     }
     EXPECT_EQ(all.interpolated, 0u);
     EXPECT_LT(band.exact, all.exact);

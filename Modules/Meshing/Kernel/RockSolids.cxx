@@ -67,9 +67,11 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 }
 
 /// Splits the edges of `piece` that cross a crease between CSG terms (see
-/// RockSolids.h). `sampled(q, x)` is term q at x from the grid samples,
-/// `exact(q, x, g)` the exact value with its gradient.
-void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
+/// RockSolids.h). The terms come in groups of `termCount` (one per fault
+/// block); vertex v chooses among those of group[v]. `sampled(q, x)` is term
+/// q at x from the grid samples, `exact(q, x, g)` the exact value with its
+/// gradient.
+void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vector<int>& group,
   const std::function<double(std::size_t, const Point3&)>& sampled,
   const std::function<double(std::size_t, const Point3&, Eigen::Vector3d&)>& exact, double hmin, const Box3& box,
   const ParallelFor& parallel)
@@ -86,7 +88,9 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
       for (std::size_t v = b; v < e; ++v)
       {
         double best = std::numeric_limits<double>::infinity();
-        for (std::size_t q = 0; q < termCount; ++q)
+        const std::size_t first = static_cast<std::size_t>(group[v]) * termCount;
+        on[v] = static_cast<int>(first);
+        for (std::size_t q = first; q < first + termCount; ++q)
         {
           const double d = sampled(q, piece.points[v]);
           if (d < best)
@@ -120,7 +124,10 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
         const Point3 pa = piece.points[static_cast<std::size_t>(edges[k].first)];
         const Point3 pb = piece.points[static_cast<std::size_t>(edges[k].second)];
         const double da = sampled(A, pa) - sampled(B, pa), db = sampled(A, pb) - sampled(B, pb);
-        const double s = std::clamp(da != db ? da / (da - db) : 0.5, 0.05, 0.95);
+        // (Samples of a block's terms may be missing far from the block:
+        // then the middle of the edge.)
+        const double ratio = da / (da - db);
+        const double s = std::clamp(std::isfinite(ratio) ? ratio : 0.5, 0.05, 0.95);
         const Point3 q = pa + s * (pb - pa);
         fallback[k] = q;
         projected[k] = q;
@@ -148,7 +155,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount,
         }
         // A crease outside the box is that of two surfaces meeting beyond
         // the solid: the point stays on its edge.
-        if (crease && y.allFinite() && (y - q).norm() <= 1.5 * (pb - pa).norm() && inBox(y))
+        if (crease && y.allFinite() && (y - q).norm() <= 0.5 * (pb - pa).norm() && inBox(y))
           projected[k] = y;
       }
     });
@@ -585,311 +592,421 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           break;
         }
     });
-  std::vector<std::array<int, 6>> range(blocks.size() * static_cast<std::size_t>(rocks),
-    { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
+  std::vector<std::array<int, 6>> range(static_cast<std::size_t>(rocks), { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
+  for (std::size_t p = 0; p < nodes; ++p)
+    if (label[p] >= 0)
+    {
+      auto& box6 = range[static_cast<std::size_t>(label[p])];
+      int c[3];
+      nodeCoordinates(p, c);
+      for (int a = 0; a < 3; ++a)
+      {
+        box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
+        box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
+      }
+    }
+  std::vector<std::size_t> blockOfNode(nodes, 0);
   {
     std::size_t last = 0;
     for (std::size_t p = 0; p < nodes; ++p)
-      if (label[p] >= 0)
-      {
-        if (blocks[last].mask != mask[p])
-          last = blockIndex(mask[p]);
-        auto& box6 = range[last * static_cast<std::size_t>(rocks) + static_cast<std::size_t>(label[p])];
-        int c[3];
-        nodeCoordinates(p, c);
-        for (int a = 0; a < 3; ++a)
-        {
-          box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
-          box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
-        }
-      }
+    {
+      if (blocks[last].mask != mask[p])
+        last = blockIndex(mask[p]);
+      blockOfNode[p] = last;
+    }
   }
 
-  std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
-  for (int r = 0; r < rocks; ++r)
+  // Function `fn` (faults first, then series) as in block b at node p: its
+  // own value in the block, the continued one at a ghost of the block
+  // (ghosts are sorted), NaN elsewhere.
+  auto valueAt = [&](std::size_t b, std::size_t fn, std::size_t p, bool* isExact) -> double
   {
-    solids[static_cast<std::size_t>(r)].rock = r;
-    solids[static_cast<std::size_t>(r)].series = model.seriesOfRock(r);
-  }
-  for (std::size_t b = 0; b < blocks.size(); ++b)
+    if (blockOfNode[p] == b)
+    {
+      if (fn < faultCount)
+      {
+        *isExact = faultExact[fn][p];
+        return faultValue[fn][p];
+      }
+      *isExact = seriesExact[fn - faultCount][p];
+      return seriesValue[fn - faultCount][p];
+    }
+    const auto it = std::lower_bound(ghosts[b].begin(), ghosts[b].end(), p);
+    if (it == ghosts[b].end() || *it != p)
+    {
+      *isExact = false;
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    const std::size_t slot = static_cast<std::size_t>(it - ghosts[b].begin());
+    *isExact = ghostExact[b][fn][slot];
+    return ghostValue[b][fn][slot];
+  };
+  auto termAt = [&](std::size_t b, const Term& t, std::size_t p, const Point3& x, bool* isExact) -> double
+  {
+    *isExact = true;
+    double value;
+    switch (t.kind)
+    {
+      case Term::Series:
+        value = valueAt(b, faultCount + static_cast<std::size_t>(t.index), p, isExact);
+        break;
+      case Term::Fault:
+        value = valueAt(b, static_cast<std::size_t>(t.index), p, isExact);
+        break;
+      case Term::Cut:
+        value = cutValue[p];
+        *isExact = cutExact[p];
+        break;
+      default:
+        value = x(t.index);
+    }
+    return t.sign * (value - t.offset);
+  };
+  auto exactTerm = [&](std::size_t b, const Term& t, const Point3& x, Eigen::Vector3d* g) -> double
   {
     const std::uint64_t m = blocks[b].mask;
-    for (std::size_t g = 0; g < ghosts[b].size(); ++g)
-      ghostSlot[ghosts[b][g]] = static_cast<std::int32_t>(g);
-    // Function `fn` (faults first, then series) as in block m at node p:
-    // its own value in the block, the continued one at a ghost, NaN elsewhere.
-    auto valueAt = [&](std::size_t fn, std::size_t p, bool* isExact) -> double
+    double value;
+    switch (t.kind)
     {
-      if (mask[p] == m)
-      {
-        if (fn < faultCount)
-        {
-          *isExact = faultExact[fn][p];
-          return faultValue[fn][p];
-        }
-        *isExact = seriesExact[fn - faultCount][p];
-        return seriesValue[fn - faultCount][p];
-      }
-      const std::int32_t slot = ghostSlot[p];
-      if (slot < 0)
-      {
-        *isExact = false;
-        return std::numeric_limits<double>::quiet_NaN();
-      }
-      *isExact = ghostExact[b][fn][static_cast<std::size_t>(slot)];
-      return ghostValue[b][fn][static_cast<std::size_t>(slot)];
-    };
-    auto termAt = [&](const Term& t, std::size_t p, const Point3& x, bool* isExact) -> double
-    {
-      *isExact = true;
-      double value;
-      switch (t.kind)
-      {
-        case Term::Series:
-          value = valueAt(faultCount + static_cast<std::size_t>(t.index), p, isExact);
-          break;
-        case Term::Fault:
-          value = valueAt(static_cast<std::size_t>(t.index), p, isExact);
-          break;
-        case Term::Cut:
-          value = cutValue[p];
-          *isExact = cutExact[p];
-          break;
-        default:
-          value = x(t.index);
-      }
-      return t.sign * (value - t.offset);
-    };
-    auto exactTerm = [&](const Term& t, const Point3& x, Eigen::Vector3d* g) -> double
-    {
-      double value;
-      switch (t.kind)
-      {
-        case Term::Series:
-          value = model.seriesInBlock(t.index, x, m, g);
-          break;
-        case Term::Fault:
-          value = model.faultInBlock(t.index, x, m, g);
-          break;
-        case Term::Cut:
-          value = options.cut(x, g);
-          break;
-        default:
-          value = x(t.index);
-          if (g)
-            *g = Eigen::Vector3d::Unit(t.index);
-      }
-      if (g)
-        *g *= t.sign;
-      return t.sign * (value - t.offset);
-    };
+      case Term::Series:
+        value = model.seriesInBlock(t.index, x, m, g);
+        break;
+      case Term::Fault:
+        value = model.faultInBlock(t.index, x, m, g);
+        break;
+      case Term::Cut:
+        value = options.cut(x, g);
+        break;
+      default:
+        value = x(t.index);
+        if (g)
+          *g = Eigen::Vector3d::Unit(t.index);
+    }
+    if (g)
+      *g *= t.sign;
+    return t.sign * (value - t.offset);
+  };
 
-    for (int r = 0; r < rocks; ++r)
+  // One surface per rock around all its fault blocks at once: a node's
+  // field is the rock's CSG field of the node's own block, so where the rock
+  // lies on both sides of a fault there is no surface on the fault (the
+  // rock is one solid there, not two touching ones), and where it meets
+  // another rock across a fault the crossing is placed with the functions of
+  // the block of the edge's inside end.
+  std::vector<RockSolid> solids;
+  for (int r = 0; r < rocks; ++r)
+  {
+    const auto& rockRange = range[static_cast<std::size_t>(r)];
+    if (!rockBuilt[static_cast<std::size_t>(r)] || rockRange[3] < 0)
+      continue; // not built, or nowhere on the grid
+    // The terms of each block: the rock's, then its side of every fault.
+    const std::size_t termCount = rockTerms[static_cast<std::size_t>(r)].size() + faultCount;
+    std::vector<Term> terms; // block b's are [b * termCount, (b + 1) * termCount)
+    for (const Block& block : blocks)
     {
-      const auto& rockRange = range[b * static_cast<std::size_t>(rocks) + static_cast<std::size_t>(r)];
-      if (!rockBuilt[static_cast<std::size_t>(r)] || rockRange[3] < 0)
-        continue; // not built, or not in this block
-      std::vector<Term> terms = rockTerms[static_cast<std::size_t>(r)];
+      terms.insert(terms.end(), rockTerms[static_cast<std::size_t>(r)].begin(), rockTerms[static_cast<std::size_t>(r)].end());
       for (std::size_t f = 0; f < faultCount; ++f)
-        terms.push_back({ Term::Fault, static_cast<int>(f), ((m >> f) & 1) ? 1.0 : -1.0, 0.0 });
-      // The CSG field on the nodes around the rock (two more on every side).
-      int rlo[3], rdims[3];
+        terms.push_back({ Term::Fault, static_cast<int>(f), ((block.mask >> f) & 1) ? 1.0 : -1.0, 0.0 });
+    }
+    // The nodes around the rock (two more on every side).
+    int rlo[3], rdims[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      rlo[a] = std::max(0, rockRange[static_cast<std::size_t>(a)] - 2);
+      rdims[a] = std::min(grid.n[a] - 1, rockRange[static_cast<std::size_t>(a + 3)] + 2) - rlo[a] + 1;
+    }
+    if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
+      continue;
+    GridGeometry near;
+    near.origin = grid.node(rlo[0], rlo[1], rlo[2]);
+    near.spacing = grid.spacing;
+    near.nx = rdims[0], near.ny = rdims[1], near.nz = rdims[2];
+    const std::size_t nearCount = near.size();
+    auto fullIndex = [&](std::size_t q)
+    {
+      return nodeIndex(rlo[0] + static_cast<int>(q % rdims[0]), rlo[1] + static_cast<int>((q / rdims[0]) % rdims[1]),
+        rlo[2] + static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])));
+    };
+    // Where the field is needed: the CSG field is positive exactly on the
+    // nodes labelled with the rock, so it is computed only within one node
+    // of them, and nodes whose whole neighbourhood is the rock (inside the
+    // box, on the kept side of a cut) are inside.
+    std::vector<char> near1(nearCount), inside(nearCount);
+    parallel(nearCount,
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t q = from; q < to; ++q)
+        {
+          const std::size_t p = fullIndex(q);
+          const bool rock = label[p] == r;
+          int c[3];
+          nodeCoordinates(p, c);
+          near1[q] = rock;
+          inside[q] = rock && c[0] >= 1 && c[1] >= 1 && c[2] >= 1 && c[0] <= grid.n[0] - 2 && c[1] <= grid.n[1] - 2 &&
+            c[2] <= grid.n[2] - 2 && (!options.cut || cutValue[p] < 0);
+        }
+      });
+    // Dilate near1 and erode inside by one node along each axis in turn
+    // (together: the 26-neighbourhood).
+    {
+      std::vector<char> grown(nearCount), shrunk(nearCount);
+      const std::size_t stride[3] = { 1, static_cast<std::size_t>(rdims[0]),
+        static_cast<std::size_t>(rdims[0]) * static_cast<std::size_t>(rdims[1]) };
       for (int a = 0; a < 3; ++a)
       {
-        rlo[a] = std::max(0, rockRange[static_cast<std::size_t>(a)] - 2);
-        rdims[a] = std::min(grid.n[a] - 1, rockRange[static_cast<std::size_t>(a + 3)] + 2) - rlo[a] + 1;
+        parallel(nearCount,
+          [&](std::size_t from, std::size_t to)
+          {
+            for (std::size_t q = from; q < to; ++q)
+            {
+              const int c = static_cast<int>((q / stride[a]) % static_cast<std::size_t>(rdims[a]));
+              char any = near1[q], all = inside[q];
+              if (c > 0)
+                any |= near1[q - stride[a]], all &= inside[q - stride[a]];
+              else
+                all = 0;
+              if (c + 1 < rdims[a])
+                any |= near1[q + stride[a]], all &= inside[q + stride[a]];
+              else
+                all = 0;
+              grown[q] = any;
+              shrunk[q] = all;
+            }
+          });
+        near1.swap(grown);
+        inside.swap(shrunk);
       }
-      if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
-        continue;
-      GridGeometry near;
-      near.origin = grid.node(rlo[0], rlo[1], rlo[2]);
-      near.spacing = grid.spacing;
-      near.nx = rdims[0], near.ny = rdims[1], near.nz = rdims[2];
-      const std::size_t nearCount = near.size();
-      auto fullIndex = [&](std::size_t q)
+    }
+    std::vector<double> phi(nearCount);
+    std::vector<char> inexact(nearCount, 0); // the smallest term was interpolated
+    parallel(nearCount,
+      [&](std::size_t from, std::size_t to)
       {
-        return nodeIndex(rlo[0] + static_cast<int>(q % rdims[0]), rlo[1] + static_cast<int>((q / rdims[0]) % rdims[1]),
-          rlo[2] + static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])));
-      };
-      // Where the field is needed: the CSG field is positive exactly on the
-      // nodes labelled with the rock in this block, so it is computed only
-      // within one node of them, and nodes whose whole neighbourhood is the
-      // rock (inside the box, on the kept side of a cut) are inside.
-      std::vector<char> near1(nearCount), inside(nearCount);
-      parallel(nearCount,
-        [&](std::size_t from, std::size_t to)
+        for (std::size_t q = from; q < to; ++q)
         {
-          for (std::size_t q = from; q < to; ++q)
+          const std::size_t p = fullIndex(q);
+          if (!near1[q])
           {
-            const std::size_t p = fullIndex(q);
-            const bool rock = label[p] == r && mask[p] == m;
-            int c[3];
-            nodeCoordinates(p, c);
-            near1[q] = rock;
-            inside[q] = rock && c[0] >= 1 && c[1] >= 1 && c[2] >= 1 && c[0] <= grid.n[0] - 2 && c[1] <= grid.n[1] - 2 &&
-              c[2] <= grid.n[2] - 2 && (!options.cut || cutValue[p] < 0);
+            phi[q] = -hmin; // away from the rock: outside
+            continue;
           }
-        });
-      // Dilate near1 and erode inside by one node along each axis in turn
-      // (together: the 26-neighbourhood).
-      {
-        std::vector<char> grown(nearCount), shrunk(nearCount);
-        const std::size_t stride[3] = { 1, static_cast<std::size_t>(rdims[0]),
-          static_cast<std::size_t>(rdims[0]) * static_cast<std::size_t>(rdims[1]) };
-        for (int a = 0; a < 3; ++a)
-        {
-          parallel(nearCount,
-            [&](std::size_t from, std::size_t to)
-            {
-              for (std::size_t q = from; q < to; ++q)
-              {
-                const int c = static_cast<int>((q / stride[a]) % static_cast<std::size_t>(rdims[a]));
-                char any = near1[q], all = inside[q];
-                if (c > 0)
-                  any |= near1[q - stride[a]], all &= inside[q - stride[a]];
-                else
-                  all = 0;
-                if (c + 1 < rdims[a])
-                  any |= near1[q + stride[a]], all &= inside[q + stride[a]];
-                else
-                  all = 0;
-                grown[q] = any;
-                shrunk[q] = all;
-              }
-            });
-          near1.swap(grown);
-          inside.swap(shrunk);
-        }
-      }
-      std::vector<double> phi(nearCount);
-      std::vector<char> inexact(nearCount, 0); // the smallest term was interpolated
-      parallel(nearCount,
-        [&](std::size_t from, std::size_t to)
-        {
-          for (std::size_t q = from; q < to; ++q)
+          if (inside[q])
           {
-            const std::size_t p = fullIndex(q);
-            if (!near1[q] || (mask[p] != m && ghostSlot[p] < 0))
-            {
-              phi[q] = -hmin; // away from the rock: outside
-              continue;
-            }
-            if (inside[q])
-            {
-              phi[q] = hmin; // deep in the rock
-              continue;
-            }
-            const Point3 x = nodePoint(p);
-            double v = std::numeric_limits<double>::infinity();
-            bool interpolatedMinimum = false;
-            int c[3];
-            nodeCoordinates(p, c);
-            if (outsideBox(c))
-            {
-              phi[q] = -1e30; // a face's crossing is at the face node (within the snap)
-              continue;
-            }
-            for (const Term& t : terms)
-            {
-              if (onOwnFace(t, c))
-                continue;
-              bool isExact;
-              const double term = termAt(t, p, x, &isExact);
-              if (term < v)
-                v = term, interpolatedMinimum = !isExact;
-            }
-            phi[q] = v;
-            inexact[q] = interpolatedMinimum;
+            phi[q] = hmin; // deep in the rock
+            continue;
           }
-        });
-      // Interpolated values have the right sides but not the exact size:
-      // where one is the smallest term at an inside node next to an outside
-      // one, a crossing would be placed with it, so such nodes take exact
-      // values.
-      parallel(nearCount,
-        [&](std::size_t from, std::size_t to)
-        {
-          for (std::size_t q = from; q < to; ++q)
-          {
-            if (!inexact[q] || !(phi[q] >= 0))
-              continue;
-            const int c[3] = { static_cast<int>(q % rdims[0]), static_cast<int>((q / rdims[0]) % rdims[1]),
-              static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])) };
-            bool boundary = false;
-            for (int dk = -1; dk <= 1 && !boundary; ++dk)
-              for (int dj = -1; dj <= 1 && !boundary; ++dj)
-                for (int di = -1; di <= 1 && !boundary; ++di)
-                {
-                  const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
-                  if (i < 0 || j < 0 || k < 0 || i >= rdims[0] || j >= rdims[1] || k >= rdims[2])
-                    continue;
-                  boundary = phi[static_cast<std::size_t>(i) + rdims[0] * (static_cast<std::size_t>(j) + rdims[1] * static_cast<std::size_t>(k))] < 0;
-                }
-            if (!boundary)
-              continue;
-            const Point3 x = inBox(nodePoint(fullIndex(q)));
-            double v = std::numeric_limits<double>::infinity();
-            int n3[3];
-            nodeCoordinates(fullIndex(q), n3);
-            for (const Term& t : terms)
-              if (!onOwnFace(t, n3))
-                v = std::min(v, t.kind == Term::Coordinate ? t.sign * (nodePoint(fullIndex(q))(t.index) - t.offset)
-                                                           : exactTerm(t, x, nullptr));
-            phi[q] = v;
-          }
-        });
-      TriangleMesh piece = marchingTetrahedra(near, phi.data(), 0.0, parallel);
-      evaluated.extraction += since(phase);
-      phase = Clock::now();
-      if (piece.triangles.empty())
-        continue;
-
-      if (options.snap)
-      {
-        // Term q at x from the samples: trilinear in the voxel holding x.
-        auto sampled = [&](std::size_t q, const Point3& x)
-        {
-          const Term& t = terms[q];
-          if (t.kind == Term::Coordinate)
-            return t.sign * (x(t.index) - t.offset);
           int c[3];
-          double w[3];
+          nodeCoordinates(p, c);
+          if (outsideBox(c))
+          {
+            phi[q] = -1e30; // a face's crossing is at the face node (within the snap)
+            continue;
+          }
+          const Point3 x = nodePoint(p);
+          const std::size_t b = blockOfNode[p];
+          double v = std::numeric_limits<double>::infinity();
+          bool interpolatedMinimum = false;
+          for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
+          {
+            if (onOwnFace(terms[k], c))
+              continue;
+            bool isExact;
+            const double term = termAt(b, terms[k], p, x, &isExact);
+            if (term < v)
+              v = term, interpolatedMinimum = !isExact;
+          }
+          phi[q] = v;
+          inexact[q] = interpolatedMinimum;
+        }
+      });
+    // Interpolated values have the right sides but not the exact size:
+    // where one is the smallest term at an inside node next to an outside
+    // one, a crossing would be placed with it, so such nodes take exact
+    // values.
+    parallel(nearCount,
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t q = from; q < to; ++q)
+        {
+          if (!inexact[q] || !(phi[q] >= 0))
+            continue;
+          const int c[3] = { static_cast<int>(q % rdims[0]), static_cast<int>((q / rdims[0]) % rdims[1]),
+            static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])) };
+          bool boundary = false;
+          for (int dk = -1; dk <= 1 && !boundary; ++dk)
+            for (int dj = -1; dj <= 1 && !boundary; ++dj)
+              for (int di = -1; di <= 1 && !boundary; ++di)
+              {
+                const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+                if (i < 0 || j < 0 || k < 0 || i >= rdims[0] || j >= rdims[1] || k >= rdims[2])
+                  continue;
+                boundary = phi[static_cast<std::size_t>(i) + rdims[0] * (static_cast<std::size_t>(j) + rdims[1] * static_cast<std::size_t>(k))] < 0;
+              }
+          if (!boundary)
+            continue;
+          const std::size_t p = fullIndex(q);
+          const Point3 node = nodePoint(p), x = inBox(node);
+          const std::size_t b = blockOfNode[p];
+          int n3[3];
+          nodeCoordinates(p, n3);
+          double v = std::numeric_limits<double>::infinity();
+          for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
+            if (!onOwnFace(terms[k], n3))
+              v = std::min(v, terms[k].kind == Term::Coordinate ? terms[k].sign * (node(terms[k].index) - terms[k].offset)
+                                                                : exactTerm(b, terms[k], x, nullptr));
+          phi[q] = v;
+        }
+      });
+    TriangleMesh piece = marchingTetrahedra(near, phi.data(), 0.0, parallel);
+    // Each crossing again, term by term: marching tetrahedra interpolate
+    // the minimum of the terms, which near a crease (two terms small at
+    // once) puts the crossing where neither term is 0, differently for the
+    // two rocks that meet there. On its edge, from the inside end (every
+    // term >= 0) to the outside end, the field first reaches 0 where the
+    // earliest of the terms that are negative at the outside end does, each
+    // interpolated linearly, with the functions of the inside end's block:
+    // neighbouring rocks then share the points of their common contact.
+    const std::vector<Point3> interpolated = piece.points;
+    std::vector<int> vertexBlock(piece.points.size(), 0);
+    parallel(piece.points.size(),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t v = from; v < to; ++v)
+        {
+          Point3& point = piece.points[v];
+          int lower[3], direction[3];
+          const int n[3] = { near.nx, near.ny, near.nz };
+          double t = 0;
           for (int a = 0; a < 3; ++a)
           {
-            const double u = (x(a) - grid.origin(a)) / grid.spacing(a);
-            c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.n[a] - 2);
-            w[a] = std::clamp(u - c[a], 0.0, 1.0);
+            const double u = (point(a) - near.origin(a)) / near.spacing(a);
+            const int i = std::clamp(static_cast<int>(std::floor(u + 1e-9)), 0, n[a] - 1);
+            const double f = u - i;
+            direction[a] = f > 1e-6;
+            lower[a] = i;
+            t = std::max(t, f);
           }
-          double out = 0;
-          for (int corner = 0; corner < 8; ++corner)
+          if (!direction[0] && !direction[1] && !direction[2])
+            continue;
+          const std::size_t qa = static_cast<std::size_t>(lower[0]) +
+            rdims[0] * (static_cast<std::size_t>(lower[1]) + rdims[1] * static_cast<std::size_t>(lower[2]));
+          const std::size_t qb = static_cast<std::size_t>(std::min(lower[0] + direction[0], n[0] - 1)) +
+            rdims[0] * (static_cast<std::size_t>(std::min(lower[1] + direction[1], n[1] - 1)) +
+                         rdims[1] * static_cast<std::size_t>(std::min(lower[2] + direction[2], n[2] - 1)));
+          if ((phi[qa] >= 0) == (phi[qb] >= 0))
+            continue;
+          const bool aInside = phi[qa] >= 0;
+          const std::size_t in = aInside ? qa : qb, out = aInside ? qb : qa;
+          const std::size_t pin = fullIndex(in), pout = fullIndex(out);
+          const std::size_t b = blockOfNode[pin];
+          vertexBlock[v] = static_cast<int>(b);
+          if (inside[in] || !near1[out])
+            continue; // shortcut values: keep the crossing as it is
+          int cin[3], cout[3];
+          nodeCoordinates(pin, cin);
+          nodeCoordinates(pout, cout);
+          const Point3 xin = nodePoint(pin), xout = nodePoint(pout);
+          double first = 1.0;
+          bool found = false;
+          for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
           {
-            const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-            const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
-            const std::size_t p = nodeIndex(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
-            bool isExact;
-            out += weight * termAt(t, p, Point3::Zero(), &isExact);
+            const Term& term = terms[k];
+            if (onOwnFace(term, cin))
+              continue;
+            bool exactIn, exactOut;
+            const double bv = outsideBox(cout) && term.kind != Term::Coordinate ? 1.0 : termAt(b, term, pout, xout, &exactOut);
+            if (!(bv < 0))
+              continue;
+            const double av = std::max(0.0, termAt(b, term, pin, xin, &exactIn));
+            first = std::min(first, av / (av - bv));
+            found = true;
           }
-          return std::isnan(out) ? std::numeric_limits<double>::infinity() : out;
-        };
-        auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
-        { return exactTerm(terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
-        splitAtCreases(piece, terms.size(), sampled, exact, hmin, box, parallel);
-      }
-      evaluated.creases += since(phase);
-      phase = Clock::now();
-      // Marching tetrahedra orient toward higher values, into the rock: turn
-      // the triangles outward.
-      for (auto& t : piece.triangles)
-        std::swap(t[1], t[2]);
-      TriangleMesh& mesh = solids[static_cast<std::size_t>(r)].mesh;
-      const std::int64_t offset = static_cast<std::int64_t>(mesh.points.size());
-      mesh.points.insert(mesh.points.end(), piece.points.begin(), piece.points.end());
+          if (!found || !std::isfinite(first))
+            continue;
+          first = std::clamp(first, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
+          point = xin + first * (xout - xin);
+        }
+      });
+    // A point moved along its edge may fold a triangle where two creases
+    // pass close together: such triangles take their interpolated points back.
+    for (int pass = 0; pass < 4; ++pass)
+    {
+      bool changed = false;
       for (const auto& t : piece.triangles)
-        mesh.triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+      {
+        const auto& p0 = piece.points[static_cast<std::size_t>(t[0])];
+        const auto& p1 = piece.points[static_cast<std::size_t>(t[1])];
+        const auto& p2 = piece.points[static_cast<std::size_t>(t[2])];
+        const auto& q0 = interpolated[static_cast<std::size_t>(t[0])];
+        const auto& q1 = interpolated[static_cast<std::size_t>(t[1])];
+        const auto& q2 = interpolated[static_cast<std::size_t>(t[2])];
+        const Eigen::Vector3d now = (p1 - p0).cross(p2 - p0), before = (q1 - q0).cross(q2 - q0);
+        if (now.dot(before) > 0 && 0.5 * now.norm() >= 1e-6 * hmin * hmin)
+          continue;
+        for (const auto id : t)
+          if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
+          {
+            piece.points[static_cast<std::size_t>(id)] = interpolated[static_cast<std::size_t>(id)];
+            changed = true;
+          }
+      }
+      if (!changed)
+        break;
     }
-    for (std::size_t g : ghosts[b])
-      ghostSlot[g] = -1;
+    evaluated.extraction += since(phase);
+    phase = Clock::now();
+    if (piece.triangles.empty())
+      continue;
+
+    if (options.snap)
+    {
+      // Term q (of block q / termCount) at x from the samples: trilinear in
+      // the voxel holding x.
+      auto sampled = [&](std::size_t q, const Point3& x)
+      {
+        const Term& t = terms[q];
+        if (t.kind == Term::Coordinate)
+          return t.sign * (x(t.index) - t.offset);
+        const std::size_t b = q / termCount;
+        int c[3];
+        double w[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          const double u = (x(a) - grid.origin(a)) / grid.spacing(a);
+          c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.n[a] - 2);
+          w[a] = std::clamp(u - c[a], 0.0, 1.0);
+        }
+        double out = 0;
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+          const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
+          if (weight == 0)
+            continue;
+          const std::size_t p = nodeIndex(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+          bool isExact;
+          out += weight * termAt(b, t, p, Point3::Zero(), &isExact);
+        }
+        return std::isnan(out) ? std::numeric_limits<double>::infinity() : out;
+      };
+      auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
+      { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
+      splitAtCreases(piece, termCount, vertexBlock, sampled, exact, hmin, box, parallel);
+    }
+    evaluated.creases += since(phase);
+    phase = Clock::now();
+    // Marching tetrahedra orient toward higher values, into the rock: turn
+    // the triangles outward.
+    for (auto& t : piece.triangles)
+      std::swap(t[1], t[2]);
+    RockSolid solid;
+    solid.rock = r;
+    solid.series = model.seriesOfRock(r);
+    solid.mesh = std::move(piece);
+    solid.volume = enclosedVolume(solid.mesh);
+    solids.push_back(std::move(solid));
   }
+  evaluated.extraction += since(phase);
   if (report)
     *report = evaluated;
   std::vector<RockSolid> out;
