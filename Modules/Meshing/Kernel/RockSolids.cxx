@@ -68,11 +68,12 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 
 /// Splits the edges of `piece` that cross a crease between CSG terms (see
 /// RockSolids.h). The terms come in groups of `termCount` (one per fault
-/// block); vertex v chooses among those of group[v]. `sampled(q, x)` is term
+/// block); vertex v is on term known[v] when that is >= 0, else it chooses
+/// among those of group[v] the smallest from the samples. `sampled(q, x)` is term
 /// q at x from the grid samples, `exact(q, x, g)` the exact value with its
 /// gradient.
 void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vector<int>& group,
-  const std::function<double(std::size_t, const Point3&)>& sampled,
+  const std::vector<int>& known, const std::function<double(std::size_t, const Point3&)>& sampled,
   const std::function<double(std::size_t, const Point3&, Eigen::Vector3d&)>& exact, double hmin, const Box3& box,
   const ParallelFor& parallel)
 {
@@ -87,6 +88,11 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
     {
       for (std::size_t v = b; v < e; ++v)
       {
+        if (known[v] >= 0)
+        {
+          on[v] = known[v];
+          continue;
+        }
         double best = std::numeric_limits<double>::infinity();
         const std::size_t first = static_cast<std::size_t>(group[v]) * termCount;
         on[v] = static_cast<int>(first);
@@ -867,7 +873,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // interpolated linearly, with the functions of the inside end's block:
     // neighbouring rocks then share the points of their common contact.
     const std::vector<Point3> interpolated = piece.points;
-    std::vector<int> vertexBlock(piece.points.size(), 0);
+    std::vector<int> vertexBlock(piece.points.size(), 0), vertexTerm(piece.points.size(), -1);
     parallel(piece.points.size(),
       [&](std::size_t from, std::size_t to)
       {
@@ -908,6 +914,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           const Point3 xin = nodePoint(pin), xout = nodePoint(pout);
           double first = 1.0;
           bool found = false;
+          int firstTerm = -1;
           for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
           {
             const Term& term = terms[k];
@@ -918,11 +925,14 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             if (!(bv < 0))
               continue;
             const double av = std::max(0.0, termAt(b, term, pin, xin, &exactIn));
-            first = std::min(first, av / (av - bv));
+            const double at = av / (av - bv);
+            if (at < first || !found)
+              first = at, firstTerm = static_cast<int>(k);
             found = true;
           }
           if (!found || !std::isfinite(first))
             continue;
+          vertexTerm[v] = firstTerm; // the surface the point lies on
           first = std::clamp(first, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
           point = xin + first * (xout - xin);
         }
@@ -991,7 +1001,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       };
       auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
       { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
-      splitAtCreases(piece, termCount, vertexBlock, sampled, exact, hmin, box, parallel);
+      // (A point that a fold put back keeps its term: it is still on it, near.)
+      splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel);
     }
     evaluated.creases += since(phase);
     phase = Clock::now();
