@@ -6,10 +6,12 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 
@@ -43,11 +45,10 @@ struct Term
   double offset;
 };
 
-/// A fault block: its mask and its range of nodes.
+/// A fault block: its mask (bit f set: the hanging wall of fault f).
 struct Block
 {
   std::uint64_t mask = 0;
-  int lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 }; // node range [lo, hi] of the full grid
 };
 
 struct FullGrid
@@ -334,18 +335,27 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             values[p] = v, exact[p] = isExact;
         });
       count();
-      bool hanging = false, foot = false;
-      for (std::size_t p = 0; p < nodes; ++p)
-        if (needed[p])
+      std::atomic<bool> hanging{ false }, foot{ false };
+      parallel(nodes,
+        [&](std::size_t from, std::size_t to)
         {
-          if (faultValue[f][p] > 0)
-          {
-            mask[p] |= bit;
+          bool h = false, w = false;
+          for (std::size_t p = from; p < to; ++p)
+            if (needed[p])
+            {
+              if (faultValue[f][p] > 0)
+              {
+                mask[p] |= bit;
+                h = true;
+              }
+              else
+                w = true;
+            }
+          if (h)
             hanging = true;
-          }
-          else
+          if (w)
             foot = true;
-        }
+        });
       if (foot)
         next.push_back(partial);
       if (hanging)
@@ -354,31 +364,12 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     present = std::move(next);
   }
   std::sort(present.begin(), present.end());
-  // Each block's range of nodes.
+  // The blocks found.
   std::vector<Block> blocks(present.size());
   auto blockIndex = [&](std::uint64_t m)
   { return static_cast<std::size_t>(std::lower_bound(present.begin(), present.end(), m) - present.begin()); };
-  {
-    for (std::size_t b = 0; b < blocks.size(); ++b)
-    {
-      blocks[b].mask = present[b];
-      for (int a = 0; a < 3; ++a)
-        blocks[b].lo[a] = grid.n[a], blocks[b].hi[a] = -1;
-    }
-    std::size_t last = 0;
-    for (std::size_t p = 0; p < nodes; ++p)
-    {
-      if (blocks[last].mask != mask[p])
-        last = blockIndex(mask[p]);
-      int c[3];
-      nodeCoordinates(p, c);
-      for (int a = 0; a < 3; ++a)
-      {
-        blocks[last].lo[a] = std::min(blocks[last].lo[a], c[a]);
-        blocks[last].hi[a] = std::max(blocks[last].hi[a], c[a]);
-      }
-    }
-  }
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    blocks[b].mask = present[b];
   // The nodes next to another block (26-neighbourhood).
   std::vector<char> edgeOfBlock(nodes, 0);
   if (blocks.size() > 1)
@@ -598,28 +589,41 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           break;
         }
     });
+  // Each rock's range of nodes, and each node's block (by index).
   std::vector<std::array<int, 6>> range(static_cast<std::size_t>(rocks), { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
-  for (std::size_t p = 0; p < nodes; ++p)
-    if (label[p] >= 0)
-    {
-      auto& box6 = range[static_cast<std::size_t>(label[p])];
-      int c[3];
-      nodeCoordinates(p, c);
-      for (int a = 0; a < 3; ++a)
-      {
-        box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
-        box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
-      }
-    }
-  std::vector<std::size_t> blockOfNode(nodes, 0);
+  std::vector<std::uint32_t> blockOfNode(nodes, 0);
   {
-    std::size_t last = 0;
-    for (std::size_t p = 0; p < nodes; ++p)
-    {
-      if (blocks[last].mask != mask[p])
-        last = blockIndex(mask[p]);
-      blockOfNode[p] = last;
-    }
+    std::mutex merging;
+    parallel(nodes,
+      [&](std::size_t from, std::size_t to)
+      {
+        std::vector<std::array<int, 6>> mine(static_cast<std::size_t>(rocks), { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
+        std::size_t last = 0;
+        for (std::size_t p = from; p < to; ++p)
+        {
+          if (blocks[last].mask != mask[p])
+            last = blockIndex(mask[p]);
+          blockOfNode[p] = static_cast<std::uint32_t>(last);
+          if (label[p] < 0)
+            continue;
+          auto& box6 = mine[static_cast<std::size_t>(label[p])];
+          int c[3];
+          nodeCoordinates(p, c);
+          for (int a = 0; a < 3; ++a)
+          {
+            box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
+            box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
+          }
+        }
+        const std::lock_guard<std::mutex> lock(merging);
+        for (std::size_t r = 0; r < range.size(); ++r)
+          for (int a = 0; a < 3; ++a)
+          {
+            range[r][static_cast<std::size_t>(a)] = std::min(range[r][static_cast<std::size_t>(a)], mine[r][static_cast<std::size_t>(a)]);
+            range[r][static_cast<std::size_t>(a + 3)] =
+              std::max(range[r][static_cast<std::size_t>(a + 3)], mine[r][static_cast<std::size_t>(a + 3)]);
+          }
+      });
   }
 
   // Function `fn` (faults first, then series) as in block b at node p: its
@@ -700,6 +704,9 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // another rock across a fault the crossing is placed with the functions of
   // the block of the edge's inside end.
   std::vector<RockSolid> solids;
+  // Work arrays over a rock's nodes, kept from rock to rock (no fresh pages).
+  std::vector<char> near1, inside, grown, shrunk, inexact;
+  std::vector<double> phi;
   for (int r = 0; r < rocks; ++r)
   {
     const auto& rockRange = range[static_cast<std::size_t>(r)];
@@ -737,7 +744,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // nodes labelled with the rock, so it is computed only within one node
     // of them, and nodes whose whole neighbourhood is the rock (inside the
     // box, on the kept side of a cut) are inside.
-    std::vector<char> near1(nearCount), inside(nearCount);
+    near1.resize(nearCount);
+    inside.resize(nearCount);
     parallel(nearCount,
       [&](std::size_t from, std::size_t to)
       {
@@ -755,7 +763,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // Dilate near1 and erode inside by one node along each axis in turn
     // (together: the 26-neighbourhood).
     {
-      std::vector<char> grown(nearCount), shrunk(nearCount);
+      grown.resize(nearCount);
+      shrunk.resize(nearCount);
       const std::size_t stride[3] = { 1, static_cast<std::size_t>(rdims[0]),
         static_cast<std::size_t>(rdims[0]) * static_cast<std::size_t>(rdims[1]) };
       for (int a = 0; a < 3; ++a)
@@ -783,14 +792,15 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         inside.swap(shrunk);
       }
     }
-    std::vector<double> phi(nearCount);
-    std::vector<char> inexact(nearCount, 0); // the smallest term was interpolated
+    phi.resize(nearCount);
+    inexact.resize(nearCount); // the smallest term was interpolated
     parallel(nearCount,
       [&](std::size_t from, std::size_t to)
       {
         for (std::size_t q = from; q < to; ++q)
         {
           const std::size_t p = fullIndex(q);
+          inexact[q] = 0;
           if (!near1[q])
           {
             phi[q] = -hmin; // away from the rock: outside
