@@ -11,13 +11,14 @@ set(geosketch_cxx_tests
 set(geosketch_image_tests
   TestBlockRender.cxx
   TestCutRender.cxx
+  TestPolylineCutRender.cxx
   TestExplodedRender.cxx
   TestContactGraphRender.cxx)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
   ${geosketch_cxx_tests} ${geosketch_image_tests})
 add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})
 target_link_libraries(GeoSketchCxxTests PRIVATE
-  GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::Rendering VTK::ImagingHybrid
+  GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::MeshingKernel GeoSketch::Rendering VTK::ImagingHybrid
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
   VTK::TestingRendering)

@@ -945,6 +945,15 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           vertexTerm[v] = firstTerm; // the surface the point lies on
           first = std::clamp(first, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
           point = xin + first * (xout - xin);
+          // A cut is a distance (|grad| = 1) but not linear along an edge
+          // where its line bends: the point goes onto it.
+          if (terms[static_cast<std::size_t>(firstTerm)].kind == Term::Cut)
+          {
+            Eigen::Vector3d g;
+            const double c = options.cut(point, &g);
+            if (std::isfinite(c) && g.allFinite() && g.squaredNorm() > 0 && std::abs(c) < (xout - xin).norm())
+              point -= c / g.squaredNorm() * g;
+          }
         }
       });
     // A point moved along its edge may fold a triangle where two creases
