@@ -157,7 +157,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
           }
           const Eigen::Vector3d step = J.transpose() * JJ.inverse() * r;
           y -= step;
-          if (step.norm() < 1e-9 * hmin)
+          if (step.norm() < 1e-7 * hmin)
             break; // converged (at once for planes: the box, planar faults)
         }
         // A crease outside the box is that of two surfaces meeting beyond
