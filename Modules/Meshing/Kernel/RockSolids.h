@@ -3,25 +3,24 @@
 // next rock, inside its series' region of the series tree, after the faults'
 // displacement), capped at the model box.
 //
-// For every fault block (faults' sides, see GeologicModel::blockOf) and every
-// rock, a CSG field is sampled on a grid one node larger than the box on each
-// side: the minimum of
+// For every rock a CSG field is sampled on a grid one node larger than the
+// box on each side. At a node it is the rock's field in the node's own fault
+// block (faults' sides, see GeologicModel::blockOf): the minimum of
 //   f_s - v_a            (above the rock's base; not for the oldest rock),
 //   v_{a+1} - f_s        (below the next rock's base; not for the youngest),
 //   v_0(t) - f_t         (outside every younger series t),
 //   +-g_f                (on the block's side of every fault),
-//   the six box planes,
+//   the six box planes   (left out on the nodes of their own face),
 //   -c                   (the kept side of a cut c, when one is given),
-// with every function evaluated as in that block, so each is smooth across
-// the faults. Marching tetrahedra extract its zero set: a closed, 2-manifold
-// surface (one per block and rock, all of a rock's pieces together).
-// Sharp CSG edges: every vertex takes the term that is smallest there (the
-// surface it lies on); an edge between vertices on different terms crosses
-// their crease (a layer meeting an unconformity, a fault or the box), so it
-// is split at the crease point (both terms zero, found with the exact
-// functions by Gauss-Newton) and its triangles are re-triangulated; split
-// points that would fold a triangle stay on their edges. So CSG edges are
-// sharp rather than rounded off by the sampling. Triangles face outward.
+// with every function evaluated as in that block; a block's functions are
+// also known at the nodes next to it (continued across its faults).
+// Marching tetrahedra extract its zero set: one closed, 2-manifold surface
+// per rock across its blocks. Each crossing is then placed where the first
+// term that is negative at the edge's outside end reaches 0 (each term
+// interpolated on its own, with the inside end's block), so rocks meeting at
+// a contact share its points. Sharp CSG edges: edges between vertices on
+// different terms are split at their crease (CreaseSplitting.h). Triangles
+// face outward.
 //
 // Each function is sampled exactly only near its iso-values (the bases of
 // its rocks, the fault's zero) and interpolated elsewhere: the grid of a
