@@ -21,6 +21,7 @@ add_executable(GeoSketchKernelTests
   TestPolylineCut.cxx
   TestPolylineFilters.cxx
   TestRockSolids.cxx
+  TestRockVolumes.cxx
   TestSegmentPredicates.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE

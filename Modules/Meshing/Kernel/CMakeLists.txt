@@ -1,6 +1,7 @@
 # GeoSketch meshing kernel: marching tetrahedra, rock solids by CSG, the
-# vertical cut along a polyline (more follows: volumes).
+# vertical cut along a polyline, tetrahedral solids of the rocks (CGAL Mesh_3).
 geosketch_add_kernel(Meshing
-  SOURCES MarchingTetrahedra.cxx NarrowBandSampling.cxx ParallelFor.cxx PolylineCut.cxx RockSolids.cxx
-  HEADERS MarchingTetrahedra.h NarrowBandSampling.h ParallelFor.h PolylineCut.h RockSolids.h
-  PUBLIC_LINK GeoSketchCoreKernel GeoSketchImplicitKernel)
+  SOURCES MarchingTetrahedra.cxx NarrowBandSampling.cxx ParallelFor.cxx PolylineCut.cxx RockSolids.cxx RockVolumes.cxx
+  HEADERS MarchingTetrahedra.h NarrowBandSampling.h ParallelFor.h PolylineCut.h RockSolids.h RockVolumes.h
+  PUBLIC_LINK GeoSketchCoreKernel GeoSketchImplicitKernel
+  PRIVATE_LINK CGAL::CGAL)
