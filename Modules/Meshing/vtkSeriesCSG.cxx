@@ -4,6 +4,7 @@
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
+#include "RockVolumes.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -11,7 +12,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
-#include <algorithm>
 #include "vtkInformationVector.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImplicitFunction.h"
@@ -21,9 +21,83 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkCellType.h"
 #include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkSeriesCSG);
+
+namespace
+{
+/// Points as one contiguous copy (Point3 is three packed doubles).
+vtkSmartPointer<vtkPoints> pointsOf(const std::vector<geosketch::Point3>& from)
+{
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(from.size()));
+  static_assert(sizeof(geosketch::Point3) == 3 * sizeof(double), "Point3 is three packed doubles");
+  if (!from.empty())
+    std::copy_n(from.front().data(), 3 * from.size(), coordinates->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  return points;
+}
+
+/// Cells of K points each, as VTK's offsets and connectivity.
+template <std::size_t K>
+vtkSmartPointer<vtkCellArray> cellsOf(const std::vector<std::array<std::int64_t, K>>& from)
+{
+  const vtkIdType n = static_cast<vtkIdType>(from.size());
+  const vtkIdType k = static_cast<vtkIdType>(K);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(k * n);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* connection = connectivity->GetPointer(0);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        offset[c] = k * c;
+        std::copy_n(from[static_cast<std::size_t>(c)].data(), K, connection + k * c);
+      }
+    });
+  offset[n] = k * n;
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+/// Cell data `rock` and `series`, field data `Volume` and `AgeRank`.
+void addRockArrays(vtkDataSet* block, const std::string& name, int series, double volume, int ageRank)
+{
+  const vtkIdType n = block->GetNumberOfCells();
+  vtkNew<vtkStringArray> rock;
+  rock->SetName("rock");
+  rock->SetNumberOfValues(n);
+  vtkNew<vtkIntArray> seriesIds;
+  seriesIds->SetName("series");
+  seriesIds->SetNumberOfValues(n);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    rock->SetValue(c, name);
+    seriesIds->SetValue(c, series);
+  }
+  block->GetCellData()->AddArray(rock);
+  block->GetCellData()->AddArray(seriesIds);
+  vtkNew<vtkDoubleArray> enclosed;
+  enclosed->SetName("Volume");
+  enclosed->InsertNextValue(volume);
+  block->GetFieldData()->AddArray(enclosed);
+  vtkNew<vtkIntArray> rank;
+  rank->SetName("AgeRank");
+  rank->InsertNextValue(ageRank);
+  block->GetFieldData()->AddArray(rank);
+}
+}
 
 vtkSeriesCSG::vtkSeriesCSG()
 {
@@ -110,66 +184,53 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
           if (model.seriesOfRock(r) == s)
             ageRank[static_cast<std::size_t>(r)] = next++;
     }
-    output->SetNumberOfBlocks(static_cast<unsigned int>(solids.size()));
-    for (std::size_t b = 0; b < solids.size(); ++b)
+    const std::size_t rocks = solids.size();
+    output->SetNumberOfBlocks(static_cast<unsigned int>(this->Volume ? 2 * rocks : rocks));
+    for (std::size_t b = 0; b < rocks; ++b)
     {
       const auto& solid = solids[b];
       const std::string& name = model.rockNames()[static_cast<std::size_t>(solid.rock)];
-      vtkNew<vtkPolyData> surface;
-      // Straight copies into VTK's arrays (points are 3 doubles, triangles
-      // 3 int64 ids, both contiguous).
-      vtkNew<vtkDoubleArray> coordinates;
-      coordinates->SetNumberOfComponents(3);
-      coordinates->SetNumberOfTuples(static_cast<vtkIdType>(solid.mesh.points.size()));
-      static_assert(sizeof(geosketch::Point3) == 3 * sizeof(double), "Point3 is three packed doubles");
-      std::copy_n(solid.mesh.points.front().data(), 3 * solid.mesh.points.size(), coordinates->GetPointer(0));
-      vtkNew<vtkPoints> points;
-      points->SetData(coordinates);
-      const vtkIdType n = static_cast<vtkIdType>(solid.mesh.triangles.size());
-      vtkNew<vtkIdTypeArray> offsets, connectivity;
-      offsets->SetNumberOfValues(n + 1);
-      connectivity->SetNumberOfValues(3 * n);
-      vtkIdType* offset = offsets->GetPointer(0);
-      vtkIdType* connection = connectivity->GetPointer(0);
-      vtkSMPTools::For(0, n,
-        [&](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType c = begin; c < end; ++c)
-          {
-            const auto& t = solid.mesh.triangles[static_cast<std::size_t>(c)];
-            offset[c] = 3 * c;
-            connection[3 * c] = t[0], connection[3 * c + 1] = t[1], connection[3 * c + 2] = t[2];
-          }
-        });
-      offset[n] = 3 * n;
-      vtkNew<vtkCellArray> triangles;
-      triangles->SetData(offsets, connectivity);
-      surface->SetPoints(points);
-      surface->SetPolys(triangles);
-      vtkNew<vtkStringArray> rock;
-      rock->SetName("rock");
-      rock->SetNumberOfValues(n);
-      vtkNew<vtkIntArray> series;
-      series->SetName("series");
-      series->SetNumberOfValues(n);
       const int id = static_cast<std::size_t>(solid.series) < ids.size() ? ids[static_cast<std::size_t>(solid.series)] : solid.series;
-      for (vtkIdType c = 0; c < n; ++c)
-      {
-        rock->SetValue(c, name);
-        series->SetValue(c, id);
-      }
-      surface->GetCellData()->AddArray(rock);
-      surface->GetCellData()->AddArray(series);
-      vtkNew<vtkDoubleArray> volume;
-      volume->SetName("Volume");
-      volume->InsertNextValue(solid.volume);
-      surface->GetFieldData()->AddArray(volume);
-      vtkNew<vtkIntArray> rank;
-      rank->SetName("AgeRank");
-      rank->InsertNextValue(ageRank[static_cast<std::size_t>(solid.rock)]);
-      surface->GetFieldData()->AddArray(rank);
+      const int rank = ageRank[static_cast<std::size_t>(solid.rock)];
+      vtkNew<vtkPolyData> surface;
+      surface->SetPoints(pointsOf(solid.mesh.points));
+      surface->SetPolys(cellsOf(solid.mesh.triangles));
+      addRockArrays(surface, name, id, solid.volume, rank);
       output->SetBlock(static_cast<unsigned int>(b), surface);
       output->GetMetaData(static_cast<unsigned int>(b))->Set(vtkCompositeDataSet::NAME(), name.c_str());
+    }
+    if (this->Volume)
+    {
+      // Progress from 0.9 to 1 in proportion to the surfaces' triangles.
+      double total = 0, done = 0;
+      for (const auto& solid : solids)
+        total += static_cast<double>(solid.mesh.triangles.size());
+      geosketch::RockVolumeOptions volumeOptions;
+      volumeOptions.sizeFactor = this->VolumeSizeFactor;
+      for (std::size_t b = 0; b < rocks; ++b)
+      {
+        const auto& solid = solids[b];
+        const std::string& name = model.rockNames()[static_cast<std::size_t>(solid.rock)];
+        geosketch::TetrahedralMesh tetrahedra;
+        try
+        {
+          tetrahedra = geosketch::tetrahedralize(solid.mesh, volumeOptions);
+        }
+        catch (const std::exception& e)
+        {
+          throw std::runtime_error("rock " + name + ": " + e.what());
+        }
+        vtkNew<vtkUnstructuredGrid> grid;
+        grid->SetPoints(pointsOf(tetrahedra.points));
+        grid->SetCells(VTK_TETRA, cellsOf(tetrahedra.tetrahedra));
+        const int id = static_cast<std::size_t>(solid.series) < ids.size() ? ids[static_cast<std::size_t>(solid.series)] : solid.series;
+        addRockArrays(grid, name, id, geosketch::tetrahedraVolume(tetrahedra), ageRank[static_cast<std::size_t>(solid.rock)]);
+        const auto block = static_cast<unsigned int>(rocks + b);
+        output->SetBlock(block, grid);
+        output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), (name + " (volume)").c_str());
+        done += static_cast<double>(solid.mesh.triangles.size());
+        this->UpdateProgress(0.9 + 0.1 * (total > 0 ? done / total : 1.0));
+      }
     }
   }
   catch (const std::exception& e)
@@ -189,5 +250,7 @@ void vtkSeriesCSG::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Resolution: " << this->Resolution[0] << " " << this->Resolution[1] << " " << this->Resolution[2]
      << "\n";
   os << indent << "Snap: " << (this->Snap ? "On" : "Off") << "\n";
+  os << indent << "Volume: " << (this->Volume ? "On" : "Off") << "\n";
+  os << indent << "VolumeSizeFactor: " << this->VolumeSizeFactor << "\n";
   os << indent << "CutFunction: " << this->CutFunction << "\n";
 }

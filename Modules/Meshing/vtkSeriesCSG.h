@@ -26,6 +26,16 @@
  * coloured by rock with no separate capping step. The function is evaluated
  * from several threads at once (as vtkSampleFunction does) and should have a
  * bounded gradient (a distance or a plane).
+ *
+ * Volume (off by default) adds the tetrahedral solids: after the n surface
+ * blocks (unchanged: blocks 0 to n-1 are the rocks' vtkPolyData as without
+ * it, so whatever reads the surfaces reads them alike), n more blocks, one
+ * per rock in the same order, named "<rock> (volume)": a
+ * vtkUnstructuredGrid of VTK_TETRA cells filling that rock's surface
+ * (CGAL Mesh_3, see Modules/Meshing/Kernel/RockVolumes.h), with the same
+ * cell data `rock` and `series` and field data `AgeRank`, and field data
+ * `Volume` the sum of its tetrahedra's volumes. VolumeSizeFactor scales the
+ * tetrahedra's size bound, in mean edge lengths of the rock's surface.
  */
 #ifndef vtkSeriesCSG_h
 #define vtkSeriesCSG_h
@@ -70,6 +80,22 @@ public:
   ///@}
 
   ///@{
+  /** Add a tetrahedral solid block per rock (default off). */
+  vtkSetMacro(Volume, bool);
+  vtkGetMacro(Volume, bool);
+  vtkBooleanMacro(Volume, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Size bound of the tetrahedra in mean surface edge lengths of each rock
+   * (default 2, RockVolumeOptions::sizeFactor).
+   */
+  vtkSetClampMacro(VolumeSizeFactor, double, 0.1, 100.0);
+  vtkGetMacro(VolumeSizeFactor, double);
+  ///@}
+
+  ///@{
   /** The cut (none by default): the part where it is positive is removed. */
   void SetCutFunction(vtkImplicitFunction* cut);
   vtkGetObjectMacro(CutFunction, vtkImplicitFunction);
@@ -99,6 +125,8 @@ protected:
   std::string FileName;
   int Resolution[3] = { 100, 100, 36 };
   bool Snap = true;
+  bool Volume = false;
+  double VolumeSizeFactor = 2.0;
   vtkImplicitFunction* CutFunction = nullptr;
   std::string LastError;
   std::shared_ptr<const geosketch::GeologicModel> Model;
