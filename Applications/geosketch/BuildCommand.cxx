@@ -1,6 +1,8 @@
-// `geosketch build MAP.json -o MODEL.vtm|MODEL.ts|MODEL.obj [--resolution NXxNYxNZ]`
+// `geosketch build MAP.json -o MODEL.vtm|MODEL.ts|MODEL.obj [--resolution NXxNYxNZ] [--volume]`
 // (cli.md): the rock solids of the map's geologic model, written to a
-// temporary name and renamed.
+// temporary name and renamed. --volume adds the tetrahedral solids
+// (vtkSeriesCSG::Volume) and needs .vtm: OBJ has no volumes, and GOCAD
+// TSolid is not written (exit 2 for both, before any work).
 #include "CommandLine.h"
 #include "MapModel.h"
 
@@ -105,6 +107,7 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
   struct Options
   {
     std::string map, output, resolution = "100x100x36";
+    bool volume = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("build",
@@ -114,6 +117,9 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
   cmd->add_option("MAP.json", o->map, "a geosketch-map/1 document")->required();
   cmd->add_option("-o,--output", o->output, "MODEL.vtm, MODEL.ts or MODEL.obj")->required();
   cmd->add_option("--resolution", o->resolution, "grid points across the model box, NXxNYxNZ (default 100x100x36)");
+  cmd->add_flag("--volume", o->volume,
+    "also write tetrahedral solids: a vtkUnstructuredGrid block \"ROCK (volume)\" per rock after the surfaces "
+    "(.vtm only)");
   cmd->callback(
     [o, &run]()
     {
@@ -122,6 +128,9 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
         const std::string ext = extensionOf(o->output);
         if (ext != ".vtm" && ext != ".ts" && ext != ".obj")
           throw DocumentError(o->output, "", "the output must end in .vtm, .ts or .obj");
+        if (o->volume && ext != ".vtm")
+          throw DocumentError(o->output, "",
+            std::string("--volume needs a .vtm output (") + (ext == ".obj" ? "OBJ has no volumes" : "GOCAD TSolid is not written") + ")");
         const std::array<int, 3> resolution = parseResolution(o->resolution);
         MapModel m = loadMapModel(o->map);
         if (!m.anythingBuilt())
@@ -129,7 +138,7 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
           std::cerr << "error: " << o->map << ": no series of the map could be modelled\n";
           return NothingBuilt;
         }
-        const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map);
+        const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map, nullptr, o->volume);
         vtkMultiBlockDataSet* blocks = solids;
         if (ext == ".vtm")
           writeMultiBlock(blocks, o->output);

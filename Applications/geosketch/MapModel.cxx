@@ -83,7 +83,7 @@ std::array<int, 3> parseResolution(const std::string& text)
 }
 
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const std::array<int, 3>& resolution,
-  const std::string& label, vtkImplicitFunction* cut)
+  const std::string& label, vtkImplicitFunction* cut, bool volume)
 {
   std::vector<int> ids;
   for (const auto& s : m.interpretation.series)
@@ -92,6 +92,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const st
   csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
   csg->SetResolution(resolution[0], resolution[1], resolution[2]);
   csg->SetCutFunction(cut);
+  csg->SetVolume(volume);
   Progress progress("meshing " + label);
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&progress);

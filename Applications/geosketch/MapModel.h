@@ -34,10 +34,10 @@ MapModel loadMapModel(const std::string& path);
 std::array<int, 3> parseResolution(const std::string& text);
 
 /// The rock solids of a model (vtkSeriesCSG), cut when `cut` is not null,
-/// with a progress bar on a terminal. Throws std::runtime_error when
-/// meshing fails.
+/// with their tetrahedral solids after them when `volume` is set, with a
+/// progress bar on a terminal. Throws std::runtime_error when meshing fails.
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& model, const std::array<int, 3>& resolution,
-  const std::string& label, vtkImplicitFunction* cut = nullptr);
+  const std::string& label, vtkImplicitFunction* cut = nullptr, bool volume = false);
 
 /// The rock solids of MAP.json (modelled and meshed at `resolution`) or of a
 /// MODEL.vtm written by build: what `view` shows. For a map, `colorsFromMap`

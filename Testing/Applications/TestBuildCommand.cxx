@@ -1,7 +1,21 @@
 // `geosketch build` as a user runs it: a multiblock, TSurf or OBJ file with
 // one solid per rock, written whole or not at all; bad outputs and
-// resolutions are input errors; a map with nothing to model exits 1.
+// resolutions are input errors; a map with nothing to model exits 1;
+// --volume adds tetrahedral solids to a .vtm and refuses .obj and .ts.
 #include "CliRun.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLMultiBlockDataReader.h"
 
 #include <gtest/gtest.h>
 
@@ -66,4 +80,71 @@ TEST(BuildCommand, BadOutputsAndResolutionsAreInputErrors)
   const Outcome none = run("build " GEOSKETCH_DATA_DIR "/maps/fig11-unconformity-step1.json -o " + out);
   EXPECT_EQ(none.code, 1);
   EXPECT_FALSE(exists(out));
+}
+
+TEST(BuildCommand, VolumeAddsTetrahedralSolidsAfterTheSurfaces)
+{
+  // A planar dip: two rocks, each surface block followed (after all the
+  // surfaces) by "<rock> (volume)", VTK_TETRA cells with rock and series.
+  const std::string map = tempPath("planar.json"), vtm = tempPath("planar.vtm");
+  {
+    std::ofstream out(map);
+    out << R"({"format": "geosketch-map/1",
+      "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+      "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
+      "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})";
+  }
+  const Outcome r = run("build " + map + " -o " + vtm + " --resolution 21x11x9 --volume");
+  ASSERT_EQ(r.code, 0) << r.err;
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  reader->SetFileName(vtm.c_str());
+  reader->Update();
+  auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(blocks, nullptr);
+  ASSERT_EQ(blocks->GetNumberOfBlocks(), 4u);
+  double surfaces = 0, volumes = 0;
+  for (unsigned int b = 0; b < 4; ++b)
+  {
+    const std::string name = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+    const std::string rock = b < 2 ? name : blocks->GetMetaData(b - 2)->Get(vtkCompositeDataSet::NAME());
+    auto* set = vtkDataSet::SafeDownCast(blocks->GetBlock(b));
+    ASSERT_NE(set, nullptr) << name;
+    auto* volume = vtkDoubleArray::SafeDownCast(set->GetFieldData()->GetAbstractArray("Volume"));
+    ASSERT_NE(volume, nullptr) << name;
+    auto* rocks = vtkStringArray::SafeDownCast(set->GetCellData()->GetAbstractArray("rock"));
+    ASSERT_NE(rocks, nullptr) << name;
+    EXPECT_NE(set->GetCellData()->GetAbstractArray("series"), nullptr) << name;
+    EXPECT_EQ(rocks->GetValue(0), rock) << name;
+    if (b < 2)
+    {
+      EXPECT_TRUE(vtkPolyData::SafeDownCast(set)) << name;
+      surfaces += volume->GetValue(0);
+      continue;
+    }
+    EXPECT_EQ(name, rock + " (volume)");
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(set);
+    ASSERT_NE(grid, nullptr) << name;
+    ASSERT_GT(grid->GetNumberOfCells(), 100) << name;
+    int others = 0;
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      others += grid->GetCellType(c) != VTK_TETRA;
+    EXPECT_EQ(others, 0) << name << ": cells that are not VTK_TETRA";
+    volumes += volume->GetValue(0);
+  }
+  EXPECT_NEAR(volumes, surfaces, 0.01 * surfaces);
+  EXPECT_NEAR(surfaces, 1000.0 * 1000 * 400, 0.005 * 1000.0 * 1000 * 400);
+}
+
+TEST(BuildCommand, VolumeNeedsAMultiBlock)
+{
+  for (const std::string& name : { "never.obj", "never.ts" })
+  {
+    const std::string out = tempPath(name);
+    std::remove(out.c_str());
+    const Outcome r = run("build " + Fig14 + " -o " + out + " --volume --resolution 21x21x9");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--volume needs a .vtm"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(out), std::string::npos) << "the message names the file: " << r.err;
+    EXPECT_FALSE(exists(out));
+  }
 }
