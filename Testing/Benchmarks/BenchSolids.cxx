@@ -6,10 +6,14 @@
 // extraction (labels, CSG fields, marching tetrahedra) and crease splitting,
 // in seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
 // last argument (0: vtkSMPTools' default).
+// BM_VolumesFig14: the tetrahedral solids of those rock surfaces (build
+// --volume; RockVolumes.h at its default size), one rock after another; the
+// surfaces are meshed once, outside the timing.
 #include "GeologicModel.h"
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
+#include "RockVolumes.h"
 
 #include <vtkSMPTools.h>
 
@@ -64,7 +68,47 @@ void BM_BuildFig14(benchmark::State& state)
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
 }
+
+void BM_VolumesFig14(benchmark::State& state)
+{
+  RockSolidsOptions options;
+  options.nx = static_cast<int>(state.range(0));
+  options.ny = static_cast<int>(state.range(1));
+  options.nz = static_cast<int>(state.range(2));
+  const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
+  const GeologicModel model = GeologicModel::build(document, interpretMap(document));
+  const auto solids = rockSolids(model, options, smpFor);
+  double domain = 0, meshing = 0;
+  std::size_t tetrahedra = 0, triangles = 0;
+  for (auto _ : state)
+  {
+    tetrahedra = 0, triangles = 0;
+    for (const auto& s : solids)
+    {
+      RockVolumeReport report;
+      const TetrahedralMesh volume = tetrahedralize(s.mesh, {}, &report);
+      domain += report.domain;
+      meshing += report.meshing;
+      tetrahedra += volume.tetrahedra.size();
+      triangles += s.mesh.triangles.size();
+      benchmark::DoNotOptimize(volume.points.data());
+    }
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["domain_s"] = domain / n;
+  state.counters["meshing_s"] = meshing / n;
+  state.counters["rocks"] = static_cast<double>(solids.size());
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["tetrahedra"] = static_cast<double>(tetrahedra);
 }
+}
+
+BENCHMARK(BM_VolumesFig14)
+  ->Args({ 50, 50, 18 })
+  ->Args({ 100, 100, 36 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime()
+  ->Iterations(1);
 
 BENCHMARK(BM_BuildFig14)
   ->Args({ 50, 50, 18, 0 })
