@@ -4,13 +4,13 @@
 // geometry: every cut rock is still closed (no holes), every cap is flat and
 // lies in the plane, nothing is left on the removed side, and the caps
 // together cover the plane's section of the model box.
+#include "OpenEdges.h"
 #include "TestArguments.h"
 #include "vtkCutBlockScene.h"
 #include "vtkSeriesCSG.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkFeatureEdges.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -92,17 +92,9 @@ int TestCutRender(int argc, char* argv[])
     }
     cutRocks += capped;
     // Closed: no edge used by one polygon only, none by more than two.
-    vtkNew<vtkFeatureEdges> edges;
-    edges->SetInputData(rock);
-    edges->BoundaryEdgesOn();
-    edges->NonManifoldEdgesOn();
-    edges->FeatureEdgesOff();
-    edges->ManifoldEdgesOff();
-    edges->Update();
-    if (edges->GetOutput()->GetNumberOfCells() != 0)
+    if (const vtkIdType open = openEdges(rock))
     {
-      std::cerr << "FAILED: cut rock " << b << " has " << edges->GetOutput()->GetNumberOfCells()
-                << " open or non-manifold edges\n";
+      std::cerr << "FAILED: cut rock " << b << " has " << open << " open or non-manifold edges\n";
       ok = false;
     }
   }

@@ -8,10 +8,11 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkFeatureEdges.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkMassProperties.h"
 #include "vtkNew.h"
+
+#include "OpenEdges.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -34,14 +35,7 @@ int check(bool ok, const std::string& what)
 
 bool closedAndManifold(vtkPolyData* surface)
 {
-  vtkNew<vtkFeatureEdges> edges;
-  edges->SetInputData(surface);
-  edges->BoundaryEdgesOn();
-  edges->NonManifoldEdgesOn();
-  edges->FeatureEdgesOff();
-  edges->ManifoldEdgesOff();
-  edges->Update();
-  return edges->GetOutput()->GetNumberOfCells() == 0;
+  return openEdges(surface) == 0;
 }
 }
 

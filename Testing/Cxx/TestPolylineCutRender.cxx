@@ -8,12 +8,12 @@
 // cut's distance being bent where the line bends).
 #include "PolylineCut.h"
 #include "MapDocumentIO.h"
+#include "OpenEdges.h"
 #include "TestArguments.h"
 #include "vtkGeologicBlockScene.h"
 #include "vtkPolylineCutFunction.h"
 #include "vtkSeriesCSG.h"
 
-#include "vtkFeatureEdges.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -56,16 +56,9 @@ int TestPolylineCutRender(int argc, char* argv[])
     auto* rock = vtkPolyData::SafeDownCast(solids->GetBlock(b));
     if (!rock)
       continue;
-    vtkNew<vtkFeatureEdges> edges;
-    edges->SetInputData(rock);
-    edges->BoundaryEdgesOn();
-    edges->NonManifoldEdgesOn();
-    edges->FeatureEdgesOff();
-    edges->ManifoldEdgesOff();
-    edges->Update();
-    if (edges->GetOutput()->GetNumberOfCells() != 0)
+    if (const vtkIdType open = openEdges(rock))
     {
-      std::cerr << "FAILED: rock " << b << " has " << edges->GetOutput()->GetNumberOfCells() << " open edges\n";
+      std::cerr << "FAILED: rock " << b << " has " << open << " open edges\n";
       ok = false;
     }
     for (vtkIdType p = 0; p < rock->GetNumberOfPoints(); ++p)

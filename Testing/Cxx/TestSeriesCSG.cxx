@@ -2,13 +2,13 @@
 // rock (no boundary or non-manifold edges), named blocks with cell data
 // rock and series, volumes that tile the model box, and an error naming the
 // file for a missing map.
+#include "OpenEdges.h"
 #include "TestArguments.h"
 #include "vtkSeriesCSG.h"
 
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
-#include "vtkFeatureEdges.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMassProperties.h"
@@ -53,14 +53,7 @@ int TestSeriesCSG(int argc, char* argv[])
     failures += check(rock && rock->GetValue(0) == name, name + ": cell data rock");
     vtkDataArray* series = surface->GetCellData()->GetArray("series");
     failures += check(series && (series->GetTuple1(0) == 0 || series->GetTuple1(0) == 1), name + ": cell data series");
-    vtkNew<vtkFeatureEdges> edges;
-    edges->SetInputData(surface);
-    edges->BoundaryEdgesOn();
-    edges->NonManifoldEdgesOn();
-    edges->FeatureEdgesOff();
-    edges->ManifoldEdgesOff();
-    edges->Update();
-    failures += check(edges->GetOutput()->GetNumberOfCells() == 0, name + ": closed and 2-manifold");
+    failures += check(openEdges(surface) == 0, name + ": closed and 2-manifold");
     vtkNew<vtkMassProperties> mass;
     mass->SetInputData(surface);
     mass->Update();
