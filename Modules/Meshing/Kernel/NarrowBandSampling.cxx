@@ -9,18 +9,11 @@ namespace geosketch
 {
 std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g,
   const std::vector<double>& isoValues, const NarrowBandOptions& options, const ParallelFor& parallel,
-  NarrowBandStatistics* statistics, const std::vector<char>* needed, std::vector<char>* exactOut)
+  NarrowBandStatistics* statistics)
 {
-  std::vector<double> out(g.size(), std::numeric_limits<double>::quiet_NaN());
-  if (exactOut)
-    exactOut->assign(g.size(), 0);
-  sampleNarrowBand(f, g, isoValues, options, parallel, statistics, needed,
-    [&](std::size_t p, double v, bool isExact)
-    {
-      out[p] = v;
-      if (exactOut)
-        (*exactOut)[p] = isExact;
-    });
+  std::vector<double> out(g.size());
+  sampleNarrowBand(f, g, isoValues, options, parallel, statistics, nullptr,
+    [&](std::size_t p, double v, bool) { out[p] = v; });
   return out;
 }
 

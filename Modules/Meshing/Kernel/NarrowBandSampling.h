@@ -60,11 +60,8 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid, const s
   const std::vector<char>* needed, const SampleSink& sink);
 
 /// f on every node of `grid` (x fastest). `isoValues` are the values whose
-/// sides matter. `needed` (null: all) flags the nodes wanted, one char per
-/// node; others may be NaN. `exact` (when not null) receives 1 for every
-/// node whose value is exact, 0 for the interpolated ones.
+/// sides matter.
 std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid,
   const std::vector<double>& isoValues, const NarrowBandOptions& options, const ParallelFor& parallel,
-  NarrowBandStatistics* statistics = nullptr, const std::vector<char>* needed = nullptr,
-  std::vector<char>* exact = nullptr);
+  NarrowBandStatistics* statistics = nullptr);
 }

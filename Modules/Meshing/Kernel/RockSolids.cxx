@@ -235,7 +235,12 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // Ghost values: per block, per function (faults first, then series).
   std::vector<std::vector<std::vector<double>>> ghostValue(blocks.size());
   std::vector<std::vector<std::vector<char>>> ghostExact(blocks.size());
-  std::vector<std::int32_t> ghostSlot(nodes, -1);
+  // Where node p is among block b's ghosts (which are sorted), or -1.
+  auto ghostSlot = [&](std::size_t b, std::size_t p) -> std::ptrdiff_t
+  {
+    const auto it = std::lower_bound(ghosts[b].begin(), ghosts[b].end(), p);
+    return it != ghosts[b].end() && *it == p ? it - ghosts[b].begin() : -1;
+  };
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     ghostValue[b].assign(faultCount + seriesCount, std::vector<double>(ghosts[b].size()));
@@ -252,18 +257,15 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         for (std::size_t p = from; p < to; ++p)
           needed[p] = mask[p] == m;
       });
-    for (std::size_t g = 0; g < ghosts[b].size(); ++g)
-    {
-      needed[ghosts[b][g]] = 2;
-      ghostSlot[ghosts[b][g]] = static_cast<std::int32_t>(g);
-    }
+    for (const std::size_t g : ghosts[b])
+      needed[g] = 2;
     for (std::size_t s = 0; s < seriesCount; ++s)
     {
       if (!model.seriesBuilt(static_cast<int>(s)))
         continue;
       std::vector<double> isoValues;
       for (int a = 0; a < static_cast<int>(model.rockNames().size()); ++a)
-        if (a < static_cast<int>(model.rockNames().size()) && model.seriesOfRock(a) == static_cast<int>(s) &&
+        if (model.seriesOfRock(a) == static_cast<int>(s) &&
           std::isfinite(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a))))
           isoValues.push_back(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a)));
       seriesValue[s].resize(nodes);
@@ -281,7 +283,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             own[p] = v, ownExact[p] = isExact;
           else if (needed[p] == 2)
           {
-            const auto slot = static_cast<std::size_t>(ghostSlot[p]);
+            const auto slot = static_cast<std::size_t>(ghostSlot(b, p));
             ghost[slot] = v, ghostIsExact[slot] = isExact;
           }
         });
@@ -299,11 +301,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           }
       });
     evaluated.exact += ghosts[b].size() * faultCount;
-    for (std::size_t g : ghosts[b])
-    {
-      needed[g] = 0;
-      ghostSlot[g] = -1;
-    }
   }
   // The cut, exactly near its zero.
   std::vector<double> cutValue;
@@ -462,13 +459,13 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       *isExact = seriesExact[fn - faultCount][p];
       return seriesValue[fn - faultCount][p];
     }
-    const auto it = std::lower_bound(ghosts[b].begin(), ghosts[b].end(), p);
-    if (it == ghosts[b].end() || *it != p)
+    const std::ptrdiff_t at = ghostSlot(b, p);
+    if (at < 0)
     {
       *isExact = false;
       return std::numeric_limits<double>::quiet_NaN();
     }
-    const std::size_t slot = static_cast<std::size_t>(it - ghosts[b].begin());
+    const std::size_t slot = static_cast<std::size_t>(at);
     *isExact = ghostExact[b][fn][slot];
     return ghostValue[b][fn][slot];
   };
