@@ -10,6 +10,7 @@ find_package(OpenMP COMPONENTS CXX)
 if (OpenMP_CXX_FOUND)
   target_link_libraries(GeoSketchImplicitKernel PRIVATE OpenMP::OpenMP_CXX)
 endif ()
-# sqrt without errno lets the evaluation loops vectorise.
+# sqrt without errno lets the evaluation loops vectorise; `omp simd` (only
+# the directive, no OpenMP run time) lets their sums use one accumulator per lane.
 target_compile_options(GeoSketchImplicitKernel PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fopenmp-simd>)

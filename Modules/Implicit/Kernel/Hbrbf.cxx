@@ -455,7 +455,17 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
 }
 
 // The loops below run over plain arrays (structure of arrays) without
-// branches, so the compiler vectorises them (with -fno-math-errno for sqrt).
+// branches, so the compiler vectorises them (with -fno-math-errno for sqrt;
+// `omp simd` lets the sums run in one accumulator per lane).
+// On x86-64 with GCC each is also compiled for AVX2 with FMA (four lanes
+// instead of SSE2's two), chosen at load time where the processor has it.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define GEOSKETCH_EVALUATION_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define GEOSKETCH_EVALUATION_CLONES
+#endif
+
+GEOSKETCH_EVALUATION_CLONES
 double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) const
 {
   const Point3 x = normalise(xIn);
@@ -464,6 +474,7 @@ double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) con
   double gx = Linear.x(), gy = Linear.y(), gz = Linear.z();
   const std::size_t nv = VW.size(), ng = BX.size();
   const double *vx = VX.data(), *vy = VY.data(), *vz = VZ.data(), *vw = VW.data();
+#pragma omp simd reduction(+ : f, gx, gy, gz)
   for (std::size_t i = 0; i < nv; ++i)
   {
     const double dx = px - vx[i], dy = py - vy[i], dz = pz - vz[i];
@@ -476,6 +487,7 @@ double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) con
   }
   const double *cx = GX.data(), *cy = GY.data(), *cz = GZ.data();
   const double *bx = BX.data(), *by = BY.data(), *bz = BZ.data();
+#pragma omp simd reduction(- : f, gx, gy, gz)
   for (std::size_t j = 0; j < ng; ++j)
   {
     const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
@@ -483,8 +495,8 @@ double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) con
     const double r = std::sqrt(r2);
     const double bd = bx[j] * dx + by[j] * dy + bz[j] * dz;
     f -= 3.0 * r * bd;
-    // -H(d) b = -3 (r b + d (d.b) / r); 0 at r = 0.
-    const double q = r2 > 0 ? bd / r : 0.0;
+    // -H(d) b = -3 (r b + d (d.b) / r); 0 at r = 0 (where d.b = 0 too).
+    const double q = bd / std::max(r, std::numeric_limits<double>::min());
     gx -= 3.0 * (r * bx[j] + dx * q);
     gy -= 3.0 * (r * by[j] + dy * q);
     gz -= 3.0 * (r * bz[j] + dz * q);
@@ -493,6 +505,7 @@ double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) con
   return f;
 }
 
+GEOSKETCH_EVALUATION_CLONES
 double Hbrbf::value(const Point3& xIn) const
 {
   const Point3 x = normalise(xIn);
@@ -501,6 +514,7 @@ double Hbrbf::value(const Point3& xIn) const
   const std::size_t nv = VW.size(), ng = BX.size();
   const double *vx = VX.data(), *vy = VY.data(), *vz = VZ.data(), *vw = VW.data();
   double fv = 0.0;
+#pragma omp simd reduction(+ : fv)
   for (std::size_t i = 0; i < nv; ++i)
   {
     const double dx = px - vx[i], dy = py - vy[i], dz = pz - vz[i];
@@ -510,6 +524,7 @@ double Hbrbf::value(const Point3& xIn) const
   const double *cx = GX.data(), *cy = GY.data(), *cz = GZ.data();
   const double *bx = BX.data(), *by = BY.data(), *bz = BZ.data();
   double fg = 0.0;
+#pragma omp simd reduction(+ : fg)
   for (std::size_t j = 0; j < ng; ++j)
   {
     const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
