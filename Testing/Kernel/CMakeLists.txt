@@ -22,10 +22,12 @@ add_executable(GeoSketchKernelTests
   TestPolylineFilters.cxx
   TestRockSolids.cxx
   TestRockVolumes.cxx
+  TestSectionCaps.cxx
   TestSegmentPredicates.cxx
+  TestSurfaceCrossings.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GTest::gtest GTest::gtest_main)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"

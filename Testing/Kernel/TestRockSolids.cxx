@@ -192,3 +192,66 @@ TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
         << file << " " << m.model.rockNames()[static_cast<std::size_t>(s.rock)];
   }
 }
+
+TEST(RockSolids, TheBoxFacesAndEdgesAreExact)
+{
+  // The solids end exactly on the faces of the model box (no vertex beyond
+  // it, the vertices on a face exactly on its plane), and the box's edges
+  // and corners are sharp: vertices on each edge of the box (on two faces
+  // at once) and at its eight corners.
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig09-dome.json"));
+  RockSolidsOptions options;
+  options.nx = 30, options.ny = 26, options.nz = 12;
+  const auto solids = rockSolids(m.model, options);
+  const Box3& box = m.model.box();
+  int beyond = 0, corners = 0, onEdges = 0;
+  for (const auto& s : solids)
+    for (const auto& p : s.mesh.points)
+    {
+      int faces = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        beyond += p(a) < box.min(a) || p(a) > box.max(a);
+        faces += p(a) == box.min(a) || p(a) == box.max(a);
+      }
+      onEdges += faces == 2;
+      corners += faces == 3;
+    }
+  EXPECT_EQ(beyond, 0);
+  EXPECT_GE(corners, 8); // each corner in one rock at least
+  EXPECT_GE(onEdges, 2 * (options.nx + options.ny + options.nz));
+}
+
+TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
+{
+  // Where a contact meets another surface (the map surface, an
+  // unconformity, a fault) the solids have a sharp edge: the edges across
+  // it are split at points on both exact surfaces, not rounded off by the
+  // sampling. A split point goes part of the way, or stays on its edge,
+  // where the whole way would fold a triangle (a crease passing close to a
+  // vertex); shallow creases (a bed thinning out against the map surface)
+  // need long moves and fold more often. Each projected point is on both
+  // its exact surfaces to 2e-3 of the spacing (the projection stops when a
+  // step moves less than 1e-2), and most points of the creases steeper
+  // than 45 degrees end within 5% of the spacing of both surfaces: at
+  // 50 x 50 x 18, 769 of 1359 in Fig. 14, 1234 of 2000 in Fig. 10 (Fig. 11
+  // has two such: its unconformity is flat, its beds dip gently). The
+  // others were pulled back because the whole way would fold a triangle or
+  // push the surface through itself (SurfaceCrossings.h).
+  std::size_t steep = 0, sharp = 0;
+  for (const char* file : { "fig14-complex.json", "fig11-unconformity-step3.json", "fig10-normal-fault.json" })
+  {
+    const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
+    RockSolidsOptions options;
+    options.nx = 50, options.ny = 50, options.nz = 18;
+    RockSolidsReport report;
+    rockSolids(m.model, options, sequentialFor, &report);
+    EXPECT_GT(report.creaseSplits, 100u) << file;
+    EXPECT_GE(10 * (report.creaseProjected + report.creasePartly), 4 * report.creaseSplits) << file;
+    EXPECT_LT(report.creaseResidual, 2e-3) << file;
+    steep += report.steepCreaseSplits;
+    sharp += report.steepCreaseSharp;
+  }
+  EXPECT_GT(steep, 1000u);
+  EXPECT_GE(static_cast<double>(sharp), 0.55 * static_cast<double>(steep)) << sharp << " of " << steep;
+}

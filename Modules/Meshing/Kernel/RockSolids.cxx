@@ -57,15 +57,77 @@ struct FullGrid
   Point3 origin;
   Point3 spacing;
   int n[3];
+  Box3 box; // nodes 1 and n - 2 along each axis lie on its faces
   Point3 node(int i, int j, int k) const
   {
-    return origin + Point3(i * spacing.x(), j * spacing.y(), k * spacing.z());
+    const int c[3] = { i, j, k };
+    Point3 x;
+    for (int a = 0; a < 3; ++a) // (the faces exactly, free of rounding)
+      x(a) = c[a] == 1 ? box.min(a) : c[a] == n[a] - 2 ? box.max(a) : origin(a) + c[a] * spacing(a);
+    return x;
   }
 };
 
 Point3 clampToBox(const Point3& p, const Box3& box)
 {
   return p.cwiseMax(box.min).cwiseMin(box.max);
+}
+
+/// Welds the points v with the same faceNode[v] >= 0 into one, at that
+/// grid node (nodePoint), drops the triangles that collapse, and compacts
+/// the points, `interpolated`, `block` and `term` alike. The welded points
+/// are the crossings of the edges from one node to its neighbours beyond
+/// the box, all within a snap of the node, so this collapses edges a snap
+/// long: the surface stays closed and 2-manifold.
+void weldFaceCrossings(TriangleMesh& mesh, const std::vector<std::int64_t>& faceNode,
+  const std::function<Point3(std::size_t)>& nodePoint, std::vector<Point3>& interpolated, std::vector<int>& block,
+  std::vector<int>& term)
+{
+  const std::size_t n = mesh.points.size();
+  std::vector<std::pair<std::int64_t, std::size_t>> welded;
+  for (std::size_t v = 0; v < n; ++v)
+    if (faceNode[v] >= 0)
+      welded.emplace_back(faceNode[v], v);
+  if (welded.empty())
+    return;
+  std::sort(welded.begin(), welded.end());
+  std::vector<std::size_t> into(n);
+  std::iota(into.begin(), into.end(), std::size_t(0));
+  for (std::size_t k = 0; k < welded.size();)
+  {
+    std::size_t e = k;
+    const std::size_t first = welded[k].second;
+    while (e < welded.size() && welded[e].first == welded[k].first)
+      into[welded[e++].second] = first;
+    mesh.points[first] = interpolated[first] = nodePoint(static_cast<std::size_t>(welded[k].first));
+    term[first] = -1; // on every face the node is on: from the samples
+    k = e;
+  }
+  std::vector<std::int64_t> index(n, -1);
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (into[v] == v)
+    {
+      index[v] = static_cast<std::int64_t>(kept);
+      mesh.points[kept] = mesh.points[v];
+      interpolated[kept] = interpolated[v];
+      block[kept] = block[v];
+      term[kept] = term[v];
+      ++kept;
+    }
+  mesh.points.resize(kept);
+  interpolated.resize(kept);
+  block.resize(kept);
+  term.resize(kept);
+  std::size_t triangles = 0;
+  for (const auto& t : mesh.triangles)
+  {
+    const std::int64_t a = index[into[static_cast<std::size_t>(t[0])]], b = index[into[static_cast<std::size_t>(t[1])]],
+                       c = index[into[static_cast<std::size_t>(t[2])]];
+    if (a != b && b != c && c != a)
+      mesh.triangles[triangles++] = { a, b, c };
+  }
+  mesh.triangles.resize(triangles);
 }
 
 }
@@ -90,6 +152,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     grid.n[a] = res[a] + 2; // one node outside the box on each side
   }
   grid.origin = box.min - grid.spacing;
+  grid.box = box;
   const std::size_t nodes = static_cast<std::size_t>(grid.n[0]) * grid.n[1] * grid.n[2];
   const std::size_t sx = 1, sy = static_cast<std::size_t>(grid.n[0]), sz = sy * static_cast<std::size_t>(grid.n[1]);
   auto nodeIndex = [&](int i, int j, int k)
@@ -700,8 +763,26 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // earliest of the terms that are negative at the outside end does, each
     // interpolated linearly, with the functions of the inside end's block:
     // neighbouring rocks then share the points of their common contact.
-    const std::vector<Point3> interpolated = piece.points;
+    // (Points on a face of the box exactly on it: the grid's nodes there
+    // carry the rounding of origin + i * spacing.)
+    parallel(piece.points.size(),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t v = from; v < to; ++v)
+          for (int a = 0; a < 3; ++a)
+          {
+            double& x = piece.points[v](a);
+            if (std::abs(x - box.min(a)) < 1e-9 * grid.spacing(a))
+              x = box.min(a);
+            else if (std::abs(x - box.max(a)) < 1e-9 * grid.spacing(a))
+              x = box.max(a);
+          }
+      });
+    std::vector<Point3> interpolated = piece.points;
     std::vector<int> vertexBlock(piece.points.size(), 0), vertexTerm(piece.points.size(), -1);
+    // The face node of each crossing from a node on a face of the box to a
+    // node beyond it (or -1).
+    std::vector<std::int64_t> faceNode(piece.points.size(), -1);
     parallel(piece.points.size(),
       [&](std::size_t from, std::size_t to)
       {
@@ -734,6 +815,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           const std::size_t pin = fullIndex(in), pout = fullIndex(out);
           const std::size_t b = blockOfNode[pin];
           vertexBlock[v] = static_cast<int>(b);
+          {
+            int ci[3], co[3];
+            nodeCoordinates(pin, ci);
+            nodeCoordinates(pout, co);
+            if (outsideBox(co) && !outsideBox(ci))
+            {
+              faceNode[v] = static_cast<std::int64_t>(pin);
+              continue;
+            }
+          }
           if (inside[in] || !near1[out])
             continue; // shortcut values: keep the crossing as it is
           int cin[3], cout[3];
@@ -774,6 +865,12 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           }
         }
       });
+    // The crossings of a face node toward the nodes beyond the box are a
+    // tiny ring of points around it (marching tetrahedra keep crossings a
+    // snap away from the nodes): they become one point at the node, on the
+    // face, and the slivers between them go.
+    weldFaceCrossings(piece, faceNode, [&](std::size_t p) { return nodePoint(p); },
+      interpolated, vertexBlock, vertexTerm);
     // A point moved along its edge may fold a triangle where two creases
     // pass close together: such triangles take their interpolated points back.
     for (int pass = 0; pass < 4; ++pass)
@@ -808,12 +905,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     if (options.snap)
     {
       // Term q (of block q / termCount) at x from the samples: trilinear in
-      // the voxel holding x.
-      auto sampled = [&](std::size_t q, const Point3& x)
+      // the voxel holding x, with its gradient when g is not null.
+      auto sampled = [&](std::size_t q, const Point3& x, Eigen::Vector3d* g)
       {
         const Term& t = terms[q];
         if (t.kind == Term::Coordinate)
+        {
+          if (g)
+            *g = t.sign * Eigen::Vector3d::Unit(t.index);
           return t.sign * (x(t.index) - t.offset);
+        }
         const std::size_t b = q / termCount;
         int c[3];
         double w[3];
@@ -824,22 +925,37 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           w[a] = std::clamp(u - c[a], 0.0, 1.0);
         }
         double out = 0;
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
         for (int corner = 0; corner < 8; ++corner)
         {
-          const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-          const double weight = (d[0] ? w[0] : 1 - w[0]) * (d[1] ? w[1] : 1 - w[1]) * (d[2] ? w[2] : 1 - w[2]);
-          if (weight == 0)
+          const int e[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+          const double f[3] = { e[0] ? w[0] : 1 - w[0], e[1] ? w[1] : 1 - w[1], e[2] ? w[2] : 1 - w[2] };
+          const double weight = f[0] * f[1] * f[2];
+          if (weight == 0 && !g)
             continue;
-          const std::size_t p = nodeIndex(c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+          const std::size_t p = nodeIndex(c[0] + e[0], c[1] + e[1], c[2] + e[2]);
           bool isExact;
-          out += weight * termAt(b, t, p, Point3::Zero(), &isExact);
+          const double v = termAt(b, t, p, Point3::Zero(), &isExact);
+          out += weight * v;
+          if (g)
+            d += v * Eigen::Vector3d((e[0] ? 1 : -1) * f[1] * f[2], (e[1] ? 1 : -1) * f[0] * f[2], (e[2] ? 1 : -1) * f[0] * f[1]);
         }
+        if (g)
+          *g = d.cwiseQuotient(grid.spacing);
         return std::isnan(out) ? std::numeric_limits<double>::infinity() : out;
       };
       auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
       { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
       // (A point that a fold put back keeps its term: it is still on it, near.)
-      splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel);
+      CreaseStatistics creaseStatistics;
+      splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel,
+        report ? &creaseStatistics : nullptr);
+      evaluated.creaseSplits += creaseStatistics.splits;
+      evaluated.creaseProjected += creaseStatistics.projected;
+      evaluated.creasePartly += creaseStatistics.partly;
+      evaluated.steepCreaseSplits += creaseStatistics.steepSplits;
+      evaluated.steepCreaseSharp += creaseStatistics.steepSharp;
+      evaluated.creaseResidual = std::max(evaluated.creaseResidual, creaseStatistics.largestResidual / hmin);
     }
     evaluated.creases += since(phase);
     phase = Clock::now();

@@ -68,6 +68,10 @@ struct RockSolidsReport
   double sampling = 0.0;   // the functions on the grid (blocks, series, faults)
   double extraction = 0.0; // labels, CSG fields and marching tetrahedra
   double creases = 0.0;    // splitting at CSG edges
+  // Crease splitting (CreaseSplitting.h), over all rocks; the residual in
+  // units of the smallest grid spacing.
+  std::size_t creaseSplits = 0, creaseProjected = 0, creasePartly = 0, steepCreaseSplits = 0, steepCreaseSharp = 0;
+  double creaseResidual = 0.0;
 };
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling
