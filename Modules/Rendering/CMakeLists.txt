@@ -5,4 +5,4 @@ set(classes
   vtkGeologicBlockScene)
 vtk_module_add_module(GeoSketch::Rendering
   CLASSES ${classes})
-vtk_module_link(GeoSketch::Rendering PRIVATE GeoSketch::CoreKernel)
+vtk_module_link(GeoSketch::Rendering PRIVATE GeoSketch::CoreKernel GeoSketch::MeshingKernel)
