@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace geosketch
 {
@@ -339,8 +340,25 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   // Then, as moving points off their edges may also push the surface
   // through another part of itself (across a bed thinner than the grid),
   // the pieces that cross another triangle (SurfaceCrossings.h) are pulled
-  // back the same way, and the folds checked again.
-  for (int round = 0; round < 5; ++round)
+  // back the same way, and the folds checked again. The index of the
+  // triangles near the moved pieces is made once, for all places between
+  // their projections and their edges; each round checks the pieces whose
+  // points moved in the last one.
+  std::vector<std::pair<std::size_t, std::size_t>> piecesOf; // split point, piece
+  for (const std::size_t k : split)
+    for (auto v : triangles[k])
+      if (static_cast<std::size_t>(v) >= original)
+        piecesOf.emplace_back(static_cast<std::size_t>(v) - original, k);
+  std::sort(piecesOf.begin(), piecesOf.end());
+  std::vector<std::size_t> suspects;
+  for (const auto& [e, k] : piecesOf)
+    if (projected[e] != fallback[e])
+      suspects.push_back(k);
+  std::sort(suspects.begin(), suspects.end());
+  suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
+  std::unique_ptr<CrossingIndex> index;
+  std::vector<double> last(edges.size(), 1.0); // the weights the last check saw
+  for (int round = 0; round < 5 && !suspects.empty(); ++round)
   {
     for (int pass = 0; pass < 5; ++pass)
     {
@@ -358,24 +376,35 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
       if (!changed)
         break;
     }
-    std::vector<std::size_t> moved; // the pieces with a split point off its edge
-    for (const std::size_t k : split)
-      for (auto v : triangles[k])
-        if (static_cast<std::size_t>(v) >= original && weight[static_cast<std::size_t>(v) - original] > 0 &&
-          projected[static_cast<std::size_t>(v) - original] != fallback[static_cast<std::size_t>(v) - original])
+    piece.triangles.swap(triangles);
+    if (!index)
+      index = std::make_unique<CrossingIndex>(piece, suspects, fallback, original, hmin, parallel);
+    // (Pieces whose split points all went back onto their edges need no look.)
+    std::vector<std::size_t> look;
+    for (const std::size_t k : suspects)
+      for (auto v : piece.triangles[k])
+        if (static_cast<std::size_t>(v) >= original && weight[static_cast<std::size_t>(v) - original] > 0)
         {
-          moved.push_back(k);
+          look.push_back(k);
           break;
         }
+    const std::vector<char> crossing = index->crossing(piece, look, parallel);
     piece.triangles.swap(triangles);
-    const std::vector<char> crossing = crossingTriangles(piece, moved, hmin, parallel);
-    piece.triangles.swap(triangles);
-    bool changed = false;
-    for (std::size_t q = 0; q < moved.size(); ++q)
+    for (std::size_t q = 0; q < look.size(); ++q)
       if (crossing[q])
-        changed |= pullBack(triangles[moved[q]], round >= 3);
-    if (!changed)
-      break;
+        pullBack(triangles[look[q]], round >= 3);
+    // The next round looks at the pieces of the points that moved.
+    suspects.clear();
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (weight[e] != last[e])
+      {
+        last[e] = weight[e];
+        for (auto it = std::lower_bound(piecesOf.begin(), piecesOf.end(), std::make_pair(e, std::size_t(0)));
+             it != piecesOf.end() && it->first == e; ++it)
+          suspects.push_back(it->second);
+      }
+    std::sort(suspects.begin(), suspects.end());
+    suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
   }
   piece.triangles = std::move(triangles);
   if (statistics)

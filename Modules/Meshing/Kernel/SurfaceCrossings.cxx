@@ -3,8 +3,11 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace geosketch
 {
@@ -17,6 +20,28 @@ Kernel::Point_3 point(const Point3& p)
   return Kernel::Point_3(p.x(), p.y(), p.z());
 }
 
+/// Whether the corners of t that are not corners of s all lie strictly on
+/// one side of s's plane (then the two meet at most in shared corners), in
+/// double precision with a margin.
+bool apart(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const std::array<std::int64_t, 3>& t)
+{
+  const Point3& a = mesh.points[static_cast<std::size_t>(s[0])];
+  const Eigen::Vector3d n =
+    (mesh.points[static_cast<std::size_t>(s[1])] - a).cross(mesh.points[static_cast<std::size_t>(s[2])] - a);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, scale = 0;
+  for (const auto v : t)
+  {
+    if (v == s[0] || v == s[1] || v == s[2])
+      continue;
+    const Eigen::Vector3d d = mesh.points[static_cast<std::size_t>(v)] - a;
+    const double side = n.dot(d);
+    lo = std::min(lo, side), hi = std::max(hi, side);
+    scale = std::max(scale, d.norm());
+  }
+  const double margin = 1e-9 * n.norm() * scale;
+  return lo > margin || hi < -margin;
+}
+
 /// Whether triangles s and t (vertex indices) cross, as crossingTriangles says.
 bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const std::array<std::int64_t, 3>& t)
 {
@@ -25,11 +50,14 @@ bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
     for (int j = 0; j < 3; ++j)
       if (s[static_cast<std::size_t>(i)] == t[static_cast<std::size_t>(j)])
         ++shared, si = i, ti = j;
-  auto corner = [&](const std::array<std::int64_t, 3>& u, int i) { return point(mesh.points[static_cast<std::size_t>(u[static_cast<std::size_t>(i)])]); };
-  if (shared >= 2)
+  if (shared >= 2 || apart(mesh, s, t) || apart(mesh, t, s))
     return false;
+  auto corner = [&](const std::array<std::int64_t, 3>& u, int i)
+  { return point(mesh.points[static_cast<std::size_t>(u[static_cast<std::size_t>(i)])]); };
   const Kernel::Triangle_3 a(corner(s, 0), corner(s, 1), corner(s, 2)), b(corner(t, 0), corner(t, 1), corner(t, 2));
-  if (a.is_degenerate() || b.is_degenerate())
+  // (Degenerate triangles, collinear corners, are not compared: CGAL's
+  // predicates want proper ones.)
+  if (CGAL::collinear(a[0], a[1], a[2]) || CGAL::collinear(b[0], b[1], b[2]))
     return false;
   if (shared == 0)
     return CGAL::do_intersect(a, b);
@@ -39,52 +67,44 @@ bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
 }
 }
 
-std::vector<char> crossingTriangles(
-  const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, double cell, const ParallelFor& parallel)
+CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const std::vector<Point3>& sweep,
+  std::size_t sweepFrom, double cell, const ParallelFor& parallel)
 {
-  std::vector<char> out(suspects.size(), 0);
   if (suspects.empty() || !(cell > 0))
-    return out;
-  auto bounds = [&](std::size_t t, Point3& lo, Point3& hi)
+    return;
+  // A triangle's box over all the places its corners may take.
+  auto extent = [&](std::size_t t, Point3& lo, Point3& hi)
   {
-    const auto& tri = mesh.triangles[t];
-    lo = hi = mesh.points[static_cast<std::size_t>(tri[0])];
-    for (int k = 1; k < 3; ++k)
+    lo = Point3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const auto v : mesh.triangles[t])
     {
-      lo = lo.cwiseMin(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
-      hi = hi.cwiseMax(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
+      const auto u = static_cast<std::size_t>(v);
+      lo = lo.cwiseMin(mesh.points[u]), hi = hi.cwiseMax(mesh.points[u]);
+      if (u >= sweepFrom && u - sweepFrom < sweep.size())
+        lo = lo.cwiseMin(sweep[u - sweepFrom]), hi = hi.cwiseMax(sweep[u - sweepFrom]);
     }
   };
   // The grid over the suspects (with a cell of margin), at most 2^24 cells.
-  Point3 lo = Point3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  Low = Point3::Constant(std::numeric_limits<double>::infinity());
+  Point3 high = -Low;
   for (const std::size_t t : suspects)
   {
     Point3 a, b;
-    bounds(t, a, b);
-    lo = lo.cwiseMin(a), hi = hi.cwiseMax(b);
+    extent(t, a, b);
+    Low = Low.cwiseMin(a), high = high.cwiseMax(b);
   }
-  lo.array() -= cell, hi.array() += cell;
-  double size = cell;
-  while (((hi - lo) / size).array().ceil().prod() > double(1 << 24))
-    size *= 2;
-  const std::array<std::int64_t, 3> n = { static_cast<std::int64_t>(std::ceil((hi.x() - lo.x()) / size)),
-    static_cast<std::int64_t>(std::ceil((hi.y() - lo.y()) / size)), static_cast<std::int64_t>(std::ceil((hi.z() - lo.z()) / size)) };
-  auto range = [&](const Point3& a, const Point3& b, std::array<std::int64_t, 6>& r)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      r[static_cast<std::size_t>(k)] = std::clamp(static_cast<std::int64_t>(std::floor((a(k) - lo(k)) / size)), std::int64_t(0), n[static_cast<std::size_t>(k)] - 1);
-      r[static_cast<std::size_t>(k + 3)] = std::clamp(static_cast<std::int64_t>(std::floor((b(k) - lo(k)) / size)), std::int64_t(0), n[static_cast<std::size_t>(k)] - 1);
-    }
-    return a.x() <= hi.x() && a.y() <= hi.y() && a.z() <= hi.z() && b.x() >= lo.x() && b.y() >= lo.y() && b.z() >= lo.z();
-  };
-  auto cellIndex = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return static_cast<std::size_t>(i + n[0] * (j + n[1] * k)); };
-  // The cells the suspects touch.
-  std::vector<char> touched(static_cast<std::size_t>(n[0] * n[1] * n[2]), 0);
+  Low.array() -= cell, high.array() += cell;
+  Size = cell;
+  while (((high - Low) / Size).array().ceil().prod() > double(1 << 24))
+    Size *= 2;
+  for (int k = 0; k < 3; ++k)
+    Cells[static_cast<std::size_t>(k)] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((high(k) - Low(k)) / Size)));
+  // The cells the suspects may touch.
+  std::vector<char> touched(static_cast<std::size_t>(Cells[0] * Cells[1] * Cells[2]), 0);
   for (const std::size_t t : suspects)
   {
     Point3 a, b;
-    bounds(t, a, b);
+    extent(t, a, b);
     std::array<std::int64_t, 6> r;
     range(a, b, r);
     for (std::int64_t k = r[2]; k <= r[5]; ++k)
@@ -92,7 +112,7 @@ std::vector<char> crossingTriangles(
         for (std::int64_t i = r[0]; i <= r[3]; ++i)
           touched[cellIndex(i, j, k)] = 1;
   }
-  // Every triangle in a touched cell, listed by cell.
+  // Every triangle that may be in a touched cell, listed by cell.
   std::vector<char> near(mesh.triangles.size(), 0);
   parallel(mesh.triangles.size(),
     [&](std::size_t from, std::size_t to)
@@ -100,7 +120,7 @@ std::vector<char> crossingTriangles(
       for (std::size_t t = from; t < to; ++t)
       {
         Point3 a, b;
-        bounds(t, a, b);
+        extent(t, a, b);
         std::array<std::int64_t, 6> r;
         if (!range(a, b, r))
           continue;
@@ -114,21 +134,57 @@ std::vector<char> crossingTriangles(
               }
       }
     });
-  std::vector<std::pair<std::size_t, std::size_t>> byCell; // cell, triangle
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     if (near[t])
     {
       Point3 a, b;
-      bounds(t, a, b);
+      extent(t, a, b);
       std::array<std::int64_t, 6> r;
       range(a, b, r);
       for (std::int64_t k = r[2]; k <= r[5]; ++k)
         for (std::int64_t j = r[1]; j <= r[4]; ++j)
           for (std::int64_t i = r[0]; i <= r[3]; ++i)
             if (touched[cellIndex(i, j, k)])
-              byCell.emplace_back(cellIndex(i, j, k), t);
+              ByCell.emplace_back(cellIndex(i, j, k), t);
     }
-  std::sort(byCell.begin(), byCell.end());
+  std::sort(ByCell.begin(), ByCell.end());
+}
+
+bool CrossingIndex::range(const Point3& a, const Point3& b, std::array<std::int64_t, 6>& r) const
+{
+  bool overlaps = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::int64_t last = Cells[static_cast<std::size_t>(k)] - 1;
+    const double lo = std::floor((a(k) - Low(k)) / Size), hi = std::floor((b(k) - Low(k)) / Size);
+    overlaps = overlaps && hi >= 0 && lo <= double(last);
+    r[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::clamp(lo, 0.0, double(last)));
+    r[static_cast<std::size_t>(k + 3)] = static_cast<std::int64_t>(std::clamp(hi, 0.0, double(last)));
+  }
+  return overlaps;
+}
+
+std::size_t CrossingIndex::cellIndex(std::int64_t i, std::int64_t j, std::int64_t k) const
+{
+  return static_cast<std::size_t>(i + Cells[0] * (j + Cells[1] * k));
+}
+
+std::vector<char> CrossingIndex::crossing(
+  const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const
+{
+  std::vector<char> out(suspects.size(), 0);
+  if (ByCell.empty())
+    return out;
+  auto bounds = [&](std::size_t t, Point3& lo, Point3& hi)
+  {
+    const auto& tri = mesh.triangles[t];
+    lo = hi = mesh.points[static_cast<std::size_t>(tri[0])];
+    for (int k = 1; k < 3; ++k)
+    {
+      lo = lo.cwiseMin(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
+      hi = hi.cwiseMax(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
+    }
+  };
   parallel(suspects.size(),
     [&](std::size_t from, std::size_t to)
     {
@@ -138,20 +194,22 @@ std::vector<char> crossingTriangles(
         Point3 a, b;
         bounds(s, a, b);
         std::array<std::int64_t, 6> r;
-        range(a, b, r);
+        if (!range(a, b, r))
+          continue;
         for (std::int64_t k = r[2]; k <= r[5] && !out[q]; ++k)
           for (std::int64_t j = r[1]; j <= r[4] && !out[q]; ++j)
             for (std::int64_t i = r[0]; i <= r[3] && !out[q]; ++i)
             {
-              auto it = std::lower_bound(byCell.begin(), byCell.end(), std::make_pair(cellIndex(i, j, k), std::size_t(0)));
-              for (; it != byCell.end() && it->first == cellIndex(i, j, k); ++it)
+              const std::size_t c = cellIndex(i, j, k);
+              auto it = std::lower_bound(ByCell.begin(), ByCell.end(), std::make_pair(c, std::size_t(0)));
+              for (; it != ByCell.end() && it->first == c; ++it)
               {
                 const std::size_t t = it->second;
                 if (t == s)
                   continue;
-                Point3 c, d;
-                bounds(t, c, d);
-                if ((d.array() < a.array()).any() || (c.array() > b.array()).any())
+                Point3 lo, hi;
+                bounds(t, lo, hi);
+                if ((hi.array() < a.array()).any() || (lo.array() > b.array()).any())
                   continue;
                 if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
                 {
@@ -163,5 +221,11 @@ std::vector<char> crossingTriangles(
       }
     });
   return out;
+}
+
+std::vector<char> crossingTriangles(
+  const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, double cell, const ParallelFor& parallel)
+{
+  return CrossingIndex(mesh, suspects, {}, 0, cell, parallel).crossing(mesh, suspects, parallel);
 }
 }

@@ -15,6 +15,30 @@
 
 namespace geosketch
 {
+/// The triangles of a surface near some of its triangles (the suspects),
+/// indexed in a uniform grid of cells `cell` wide over the suspects'
+/// bounding box, to ask repeatedly which suspects cross another triangle
+/// while points move: point v >= sweepFrom may move anywhere on the segment
+/// from where it is to sweep[v - sweepFrom], and the index holds for all
+/// those places. (The mesh's triangles must stay the same.)
+class CrossingIndex
+{
+public:
+  CrossingIndex(const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const std::vector<Point3>& sweep,
+    std::size_t sweepFrom, double cell, const ParallelFor& parallel);
+  /// As crossingTriangles, for suspects among those the index was made for,
+  /// at the points' present places.
+  std::vector<char> crossing(const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const;
+
+private:
+  bool range(const Point3& lo, const Point3& hi, std::array<std::int64_t, 6>& cells) const;
+  std::size_t cellIndex(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  Point3 Low = Point3::Zero();
+  double Size = 1;
+  std::array<std::int64_t, 3> Cells{ { 1, 1, 1 } };
+  std::vector<std::pair<std::size_t, std::size_t>> ByCell; // cell, triangle (sorted)
+};
+
 /// For each of `suspects` (indices into mesh.triangles), 1 when it crosses
 /// another triangle of `mesh`: a triangle sharing no corner with it that it
 /// meets, or one sharing a single corner whose opposite edge meets it (or
