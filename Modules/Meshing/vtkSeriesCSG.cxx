@@ -32,7 +32,8 @@ vtkStandardNewMacro(vtkSeriesCSG);
 namespace
 {
 /// Points as one contiguous copy (Point3 is three packed doubles).
-vtkSmartPointer<vtkPoints> pointsOf(const std::vector<geosketch::Point3>& from)
+template <class Allocator>
+vtkSmartPointer<vtkPoints> pointsOf(const std::vector<geosketch::Point3, Allocator>& from)
 {
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);
@@ -46,8 +47,8 @@ vtkSmartPointer<vtkPoints> pointsOf(const std::vector<geosketch::Point3>& from)
 }
 
 /// Cells of K points each, as VTK's offsets and connectivity.
-template <std::size_t K>
-vtkSmartPointer<vtkCellArray> cellsOf(const std::vector<std::array<std::int64_t, K>>& from)
+template <std::size_t K, class Allocator>
+vtkSmartPointer<vtkCellArray> cellsOf(const std::vector<std::array<std::int64_t, K>, Allocator>& from)
 {
   const vtkIdType n = static_cast<vtkIdType>(from.size());
   const vtkIdType k = static_cast<vtkIdType>(K);

@@ -22,8 +22,8 @@ namespace
 TriangleMesh mesh(std::vector<Point3> points, std::vector<std::array<std::int64_t, 3>> triangles)
 {
   TriangleMesh m;
-  m.points = std::move(points);
-  m.triangles = std::move(triangles);
+  m.points.assign(points.begin(), points.end());
+  m.triangles.assign(triangles.begin(), triangles.end());
   return m;
 }
 

@@ -259,7 +259,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
     });
   for (std::size_t k = 0; k < count; ++k)
     place[k + 1] += place[k];
-  std::vector<std::array<std::int64_t, 3>> triangles(place[count]);
+  LargeVector<std::array<std::int64_t, 3>> triangles(place[count]);
   parallel(count,
     [&](std::size_t from, std::size_t to)
     {

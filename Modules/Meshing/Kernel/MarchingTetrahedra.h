@@ -41,6 +41,8 @@
 //   high, and the sign of the spacings).
 #pragma once
 
+#include "LargeBuffer.h"
+
 #include "Geometry2.h"
 #include "ParallelFor.h"
 
@@ -63,10 +65,11 @@ struct GridGeometry
   }
 };
 
+/// (In large buffers: LargeBuffer.h.)
 struct TriangleMesh
 {
-  std::vector<Point3> points;
-  std::vector<std::array<std::int64_t, 3>> triangles;
+  LargeVector<Point3> points;
+  LargeVector<std::array<std::int64_t, 3>> triangles;
 };
 
 /// What one slab found: its crossing points with their global edge ids, and

@@ -19,7 +19,7 @@ std::vector<double> sampleNarrowBand(const ScalarFunction& f, const GridGeometry
 
 void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std::vector<double>& isoIn,
   const NarrowBandOptions& options, const ParallelFor& parallel, NarrowBandStatistics* statistics,
-  const std::vector<char>* needed, const SampleSink& sink)
+  const char* needed, const SampleSink& sink)
 {
   const int step = std::max(1, options.step);
   const int n[3] = { g.nx, g.ny, g.nz };
@@ -49,7 +49,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           for (int k = coarse[2][ck]; k <= coarse[2][ck + 1] && !any; ++k)
             for (int j = coarse[1][cj]; j <= coarse[1][cj + 1] && !any; ++j)
             {
-              const char* row = needed->data() + fine(0, j, k);
+              const char* row = needed + fine(0, j, k);
               for (int i = coarse[0][ci]; i <= coarse[0][ci + 1]; ++i)
                 any |= row[i];
             }

@@ -54,10 +54,11 @@ using ScalarFunction = std::function<double(const Point3&, Eigen::Vector3d*)>;
 using SampleSink = std::function<void(std::size_t node, double value, bool exact)>;
 
 /// f on the nodes of `grid`, handed to `sink`: every node when `needed` is
-/// null, else at least every node flagged non-zero in `needed`.
+/// null, else at least every node flagged non-zero in `needed` (grid.size()
+/// flags, x fastest).
 void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid, const std::vector<double>& isoValues,
   const NarrowBandOptions& options, const ParallelFor& parallel, NarrowBandStatistics* statistics,
-  const std::vector<char>* needed, const SampleSink& sink);
+  const char* needed, const SampleSink& sink);
 
 /// f on every node of `grid` (x fastest). `isoValues` are the values whose
 /// sides matter.

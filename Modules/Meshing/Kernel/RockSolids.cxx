@@ -1,6 +1,7 @@
 #include "RockSolids.h"
 
 #include "CreaseSplitting.h"
+#include "LargeBuffer.h"
 #include "NarrowBandSampling.h"
 
 #include <Eigen/Geometry>
@@ -80,7 +81,7 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 /// the box, all within a snap of the node, so this collapses edges a snap
 /// long: the surface stays closed and 2-manifold.
 void weldFaceCrossings(TriangleMesh& mesh, const std::vector<std::int64_t>& faceNode,
-  const std::function<Point3(std::size_t)>& nodePoint, std::vector<Point3>& interpolated, std::vector<int>& block,
+  const std::function<Point3(std::size_t)>& nodePoint, LargeVector<Point3>& interpolated, std::vector<int>& block,
   std::vector<int>& term)
 {
   const std::size_t n = mesh.points.size();
@@ -189,10 +190,10 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
 
   // The functions at every node as in the node's own block: fault f's
   // (which with the younger faults' sides gives the block) and every series'.
-  std::vector<std::uint64_t> mask(nodes, 0);
-  std::vector<std::vector<double>> faultValue(faultCount, std::vector<double>(nodes)), seriesValue(seriesCount);
-  std::vector<std::vector<char>> faultExact(faultCount, std::vector<char>(nodes)), seriesExact(seriesCount);
-  std::vector<char> needed(nodes, 0);
+  LargeVector<std::uint64_t> mask(nodes, 0);
+  std::vector<LargeVector<double>> faultValue(faultCount, LargeVector<double>(nodes)), seriesValue(seriesCount);
+  std::vector<LargeVector<char>> faultExact(faultCount, LargeVector<char>(nodes)), seriesExact(seriesCount);
+  LargeVector<char> needed(nodes, 0);
   std::vector<std::uint64_t> present{ 0 }; // the blocks of the younger faults found so far
   for (std::size_t f = 0; f < faultCount; ++f)
   {
@@ -212,7 +213,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       auto& values = faultValue[f];
       auto& exact = faultExact[f];
       sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.faultInBlock(fault, inBox(x), partial, g); },
-        full, { 0.0 }, band, parallel, &statistics, &needed,
+        full, { 0.0 }, band, parallel, &statistics, needed.data(),
         [&](std::size_t p, double v, bool isExact)
         {
           if (needed[p])
@@ -255,7 +256,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   for (std::size_t b = 0; b < blocks.size(); ++b)
     blocks[b].mask = present[b];
   // The nodes next to another block (26-neighbourhood).
-  std::vector<char> edgeOfBlock(nodes, 0);
+  LargeVector<char> edgeOfBlock(nodes, 0);
   if (blocks.size() > 1)
     parallel(nodes,
       [&](std::size_t b, std::size_t e)
@@ -339,7 +340,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       auto& ghost = ghostValue[b][faultCount + s];
       auto& ghostIsExact = ghostExact[b][faultCount + s];
       sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.seriesInBlock(series, inBox(x), m, g); },
-        full, isoValues, band, parallel, &statistics, &needed,
+        full, isoValues, band, parallel, &statistics, needed.data(),
         [&](std::size_t p, double v, bool isExact)
         {
           if (needed[p] == 1)
@@ -366,8 +367,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     evaluated.exact += ghosts[b].size() * faultCount;
   }
   // The cut, exactly near its zero.
-  std::vector<double> cutValue;
-  std::vector<char> cutExact;
+  LargeVector<double> cutValue;
+  LargeVector<char> cutExact;
   if (options.cut)
   {
     cutValue.resize(nodes);
@@ -440,7 +441,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
 
   // The rock at every node (as rockAt decides, from its own block's
   // series), and so the range of nodes each rock occupies in each block.
-  std::vector<std::int16_t> label(nodes, -1);
+  LargeVector<std::int16_t> label(nodes, -1);
   parallel(nodes,
     [&](std::size_t b, std::size_t e)
     {
@@ -472,7 +473,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     });
   // Each rock's range of nodes, and each node's block (by index).
   std::vector<std::array<int, 6>> range(static_cast<std::size_t>(rocks), { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
-  std::vector<std::uint32_t> blockOfNode(nodes, 0);
+  LargeVector<std::uint32_t> blockOfNode(nodes, 0);
   {
     std::mutex merging;
     parallel(nodes,
@@ -586,8 +587,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // the block of the edge's inside end.
   std::vector<RockSolid> solids;
   // Work arrays over a rock's nodes, kept from rock to rock (no fresh pages).
-  std::vector<char> near1, inside, grown, shrunk, inexact;
-  std::vector<double> phi;
+  LargeVector<char> near1, inside, grown, shrunk, inexact;
+  LargeVector<double> phi;
   for (int r = 0; r < rocks; ++r)
   {
     const auto& rockRange = range[static_cast<std::size_t>(r)];
@@ -778,7 +779,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
               x = box.max(a);
           }
       });
-    std::vector<Point3> interpolated = piece.points;
+    LargeVector<Point3> interpolated = piece.points;
     std::vector<int> vertexBlock(piece.points.size(), 0), vertexTerm(piece.points.size(), -1);
     // The face node of each crossing from a node on a face of the box to a
     // node beyond it (or -1).

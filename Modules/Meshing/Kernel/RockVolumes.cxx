@@ -158,7 +158,7 @@ TriangleMesh boundaryOf(const TetrahedralMesh& mesh)
       use.second = face;
     }
   TriangleMesh boundary;
-  boundary.points = mesh.points;
+  boundary.points.assign(mesh.points.begin(), mesh.points.end());
   for (const auto& [key, use] : uses)
     if (use.first == 1)
       boundary.triangles.push_back(use.second);

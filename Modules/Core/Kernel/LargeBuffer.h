@@ -1,0 +1,50 @@
+// Buffers of millions of elements (a value per grid node, the points of a
+// surface) in memory the kernel backs with 2 MiB pages where it can.
+//
+// A fresh 4 KiB page costs a page fault on first touch; the per-node arrays
+// of a 200 x 200 x 72 model (hundreds of MiB) cost some hundred thousand of
+// them, which on a virtual machine is a fifth of a build. Allocations of
+// 2 MiB or more are aligned to 2 MiB and marked MADV_HUGEPAGE (Linux), so
+// with transparent huge pages in "madvise" or "always" mode they take one
+// fault per 2 MiB; elsewhere, or with huge pages off, they are ordinary
+// allocations. Smaller ones are plain malloc.
+#pragma once
+
+#include <cstddef>
+#include <new>
+#include <vector>
+
+namespace geosketch
+{
+/// Allocates `bytes` (huge-page backed when large, see above); release with
+/// releaseLarge.
+void* allocateLarge(std::size_t bytes);
+void releaseLarge(void* p) noexcept;
+
+/// A standard allocator over allocateLarge.
+template <class T>
+struct LargeAllocator
+{
+  using value_type = T;
+  LargeAllocator() = default;
+  template <class U>
+  LargeAllocator(const LargeAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(std::size_t n) { return static_cast<T*>(allocateLarge(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { releaseLarge(p); }
+  template <class U>
+  bool operator==(const LargeAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const LargeAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+
+template <class T>
+using LargeVector = std::vector<T, LargeAllocator<T>>;
+}
