@@ -628,18 +628,25 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // box, on the kept side of a cut) are inside.
     near1.resize(nearCount);
     inside.resize(nearCount);
-    parallel(nearCount,
+    // (Row by row: x fastest, the row's y and z tested once.)
+    const std::size_t rows = static_cast<std::size_t>(rdims[1]) * static_cast<std::size_t>(rdims[2]);
+    parallel(rows,
       [&](std::size_t from, std::size_t to)
       {
-        for (std::size_t q = from; q < to; ++q)
+        for (std::size_t row = from; row < to; ++row)
         {
-          const std::size_t p = fullIndex(q);
-          const bool rock = label[p] == r;
-          int c[3];
-          nodeCoordinates(p, c);
-          near1[q] = rock;
-          inside[q] = rock && c[0] >= 1 && c[1] >= 1 && c[2] >= 1 && c[0] <= grid.n[0] - 2 && c[1] <= grid.n[1] - 2 &&
-            c[2] <= grid.n[2] - 2 && (!options.cut || cutValue[p] < 0);
+          const int cj = rlo[1] + static_cast<int>(row % static_cast<std::size_t>(rdims[1]));
+          const int ck = rlo[2] + static_cast<int>(row / static_cast<std::size_t>(rdims[1]));
+          const bool rowInBox = cj >= 1 && ck >= 1 && cj <= grid.n[1] - 2 && ck <= grid.n[2] - 2;
+          const std::size_t q0 = row * static_cast<std::size_t>(rdims[0]), p0 = nodeIndex(rlo[0], cj, ck);
+          for (int i = 0; i < rdims[0]; ++i)
+          {
+            const std::size_t q = q0 + static_cast<std::size_t>(i), p = p0 + static_cast<std::size_t>(i);
+            const int ci = rlo[0] + i;
+            const bool rock = label[p] == r;
+            near1[q] = rock;
+            inside[q] = rock && rowInBox && ci >= 1 && ci <= grid.n[0] - 2 && (!options.cut || cutValue[p] < 0);
+          }
         }
       });
     // Dilate near1 and erode inside by one node along each axis in turn
@@ -651,23 +658,48 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         static_cast<std::size_t>(rdims[0]) * static_cast<std::size_t>(rdims[1]) };
       for (int a = 0; a < 3; ++a)
       {
-        parallel(nearCount,
+        parallel(rows,
           [&](std::size_t from, std::size_t to)
           {
-            for (std::size_t q = from; q < to; ++q)
+            for (std::size_t row = from; row < to; ++row)
             {
-              const int c = static_cast<int>((q / stride[a]) % static_cast<std::size_t>(rdims[a]));
-              char any = near1[q], all = inside[q];
-              if (c > 0)
-                any |= near1[q - stride[a]], all &= inside[q - stride[a]];
-              else
-                all = 0;
-              if (c + 1 < rdims[a])
-                any |= near1[q + stride[a]], all &= inside[q + stride[a]];
-              else
-                all = 0;
-              grown[q] = any;
-              shrunk[q] = all;
+              const std::size_t q0 = row * static_cast<std::size_t>(rdims[0]);
+              const int n = rdims[0];
+              if (a == 0)
+              {
+                for (int i = 0; i < n; ++i)
+                {
+                  const std::size_t q = q0 + static_cast<std::size_t>(i);
+                  char any = near1[q], all = inside[q];
+                  if (i > 0)
+                    any |= near1[q - 1], all &= inside[q - 1];
+                  else
+                    all = 0;
+                  if (i + 1 < n)
+                    any |= near1[q + 1], all &= inside[q + 1];
+                  else
+                    all = 0;
+                  grown[q] = any;
+                  shrunk[q] = all;
+                }
+                continue;
+              }
+              // Along y or z the whole row has the same neighbours' rows.
+              const int c = a == 1 ? static_cast<int>(row % static_cast<std::size_t>(rdims[1]))
+                                   : static_cast<int>(row / static_cast<std::size_t>(rdims[1]));
+              const bool before = c > 0, after = c + 1 < rdims[a];
+              const std::size_t d = stride[a];
+              for (int i = 0; i < n; ++i)
+              {
+                const std::size_t q = q0 + static_cast<std::size_t>(i);
+                char any = near1[q], all = static_cast<char>(inside[q] && before && after);
+                if (before)
+                  any |= near1[q - d], all &= inside[q - d];
+                if (after)
+                  any |= near1[q + d], all &= inside[q + d];
+                grown[q] = any;
+                shrunk[q] = all;
+              }
             }
           });
         near1.swap(grown);
@@ -681,7 +713,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       {
         for (std::size_t q = from; q < to; ++q)
         {
-          const std::size_t p = fullIndex(q);
           inexact[q] = 0;
           if (!near1[q])
           {
@@ -693,6 +724,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             phi[q] = hmin; // deep in the rock
             continue;
           }
+          const std::size_t p = fullIndex(q);
           int c[3];
           nodeCoordinates(p, c);
           if (outsideBox(c))
@@ -874,27 +906,35 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       interpolated, vertexBlock, vertexTerm);
     // A point moved along its edge may fold a triangle where two creases
     // pass close together: such triangles take their interpolated points back.
+    // (Each pass finds such triangles in parallel, then restores them.)
+    std::vector<char> folded(piece.triangles.size());
     for (int pass = 0; pass < 4; ++pass)
     {
-      bool changed = false;
-      for (const auto& t : piece.triangles)
-      {
-        const auto& p0 = piece.points[static_cast<std::size_t>(t[0])];
-        const auto& p1 = piece.points[static_cast<std::size_t>(t[1])];
-        const auto& p2 = piece.points[static_cast<std::size_t>(t[2])];
-        const auto& q0 = interpolated[static_cast<std::size_t>(t[0])];
-        const auto& q1 = interpolated[static_cast<std::size_t>(t[1])];
-        const auto& q2 = interpolated[static_cast<std::size_t>(t[2])];
-        const Eigen::Vector3d now = (p1 - p0).cross(p2 - p0), before = (q1 - q0).cross(q2 - q0);
-        if (now.dot(before) > 0 && 0.5 * now.norm() >= 1e-6 * hmin * hmin)
-          continue;
-        for (const auto id : t)
-          if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
+      parallel(piece.triangles.size(),
+        [&](std::size_t from, std::size_t to)
+        {
+          for (std::size_t k = from; k < to; ++k)
           {
-            piece.points[static_cast<std::size_t>(id)] = interpolated[static_cast<std::size_t>(id)];
-            changed = true;
+            const auto& t = piece.triangles[k];
+            const auto& p0 = piece.points[static_cast<std::size_t>(t[0])];
+            const auto& p1 = piece.points[static_cast<std::size_t>(t[1])];
+            const auto& p2 = piece.points[static_cast<std::size_t>(t[2])];
+            const auto& q0 = interpolated[static_cast<std::size_t>(t[0])];
+            const auto& q1 = interpolated[static_cast<std::size_t>(t[1])];
+            const auto& q2 = interpolated[static_cast<std::size_t>(t[2])];
+            const Eigen::Vector3d now = (p1 - p0).cross(p2 - p0), before = (q1 - q0).cross(q2 - q0);
+            folded[k] = !(now.dot(before) > 0 && 0.5 * now.norm() >= 1e-6 * hmin * hmin);
           }
-      }
+        });
+      bool changed = false;
+      for (std::size_t k = 0; k < piece.triangles.size(); ++k)
+        if (folded[k])
+          for (const auto id : piece.triangles[k])
+            if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
+            {
+              piece.points[static_cast<std::size_t>(id)] = interpolated[static_cast<std::size_t>(id)];
+              changed = true;
+            }
       if (!changed)
         break;
     }
