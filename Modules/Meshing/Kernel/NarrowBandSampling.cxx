@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <mutex>
 
 namespace geosketch
 {
@@ -65,6 +66,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
       }
   }
   std::vector<double> cv(cx * cy * cz, std::numeric_limits<double>::quiet_NaN()), cg(cx * cy * cz, 0.0);
+  std::vector<Eigen::Vector3d> cgv(options.curvature ? cx * cy * cz : 0, Eigen::Vector3d::Zero());
   std::atomic<std::size_t> evaluations{ 0 }, exact{ 0 }, interpolated{ 0 };
   parallel(cv.size(),
     [&](std::size_t b, std::size_t e)
@@ -77,10 +79,14 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           Eigen::Vector3d grad;
           cv[p] = f(g.point(coarse[0][i], coarse[1][j], coarse[2][k]), &grad);
           cg[p] = grad.norm();
+          if (options.curvature)
+            cgv[p] = grad;
           ++mine;
         }
       evaluations += mine;
     });
+  std::vector<std::pair<std::size_t, double>> shared; // exact values for nodes other cells own
+  std::mutex handing;
   std::vector<double> iso = isoIn;
   std::sort(iso.begin(), iso.end());
   parallel(cells,
@@ -89,6 +95,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
       std::size_t myExact = 0, myInterpolated = 0, myOwnedExact = 0;
       std::vector<double> local;
       std::vector<char> state; // 0 unknown, 1 interpolated, 2 exact
+      std::vector<std::pair<std::size_t, double>> mine; // exact, on faces of the next cells
       for (std::size_t c = b; c < e; ++c)
       {
         if (!active[c])
@@ -111,6 +118,26 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           grad = std::max(grad, cg[p]);
         }
         const double bound = options.safety * grad; // on |grad f| in the coarse cell
+        // On the Hessian's norm in the coarse cell: safety times the largest
+        // change of the gradient along its edges per length.
+        double curvature = std::numeric_limits<double>::infinity();
+        const bool outerLayer = i0 == 0 || j0 == 0 || k0 == 0 || i1 == n[0] - 1 || j1 == n[1] - 1 || k1 == n[2] - 1;
+        if (options.curvature && !(options.kinkAtOuterLayer && outerLayer))
+        {
+          curvature = 0;
+          for (int corner = 0; corner < 8; ++corner)
+            for (int axis = 0; axis < 3; ++axis)
+              if (!((corner >> axis) & 1))
+              {
+                const int other = corner | (1 << axis);
+                auto id = [&](int c)
+                { return (ci + (c & 1)) + cx * ((cj + ((c >> 1) & 1)) + cy * (ck + ((c >> 2) & 1))); };
+                const double length = (axis == 0 ? (i1 - i0) * g.spacing.x() : axis == 1 ? (j1 - j0) * g.spacing.y() : (k1 - k0) * g.spacing.z());
+                if (length > 0)
+                  curvature = std::max(curvature, (cgv[id(other)] - cgv[id(corner)]).norm() / length);
+              }
+          curvature *= options.safety;
+        }
         auto exactAt = [&](int i, int j, int k)
         {
           const std::size_t q = at(i, j, k);
@@ -135,7 +162,11 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           }
           const double halfDiagonal =
             0.5 * Point3((a1 - a0) * g.spacing.x(), (b1 - b0) * g.spacing.y(), (c1 - c0) * g.spacing.z()).norm();
-          const double margin = bound * halfDiagonal;
+          // (The trilinear interpolant of the corners differs from f by at
+          // most curvature * |cell diagonal|^2 / 8, and stays within the
+          // corners' range: so does f, up to that.)
+          const Point3 size((a1 - a0) * g.spacing.x(), (b1 - b0) * g.spacing.y(), (c1 - c0) * g.spacing.z());
+          const double margin = std::min(bound * halfDiagonal, curvature * size.squaredNorm() / 8);
           const auto first = std::lower_bound(iso.begin(), iso.end(), lo - margin);
           if (first == iso.end() || *first > hi + margin)
           {
@@ -192,11 +223,34 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
               myInterpolated += state[q] == 1;
               myOwnedExact += state[q] == 2;
             }
+        // Its exact values on the faces that belong to the next cells: a
+        // next cell that interpolates gives them its interpolated values,
+        // and a surface crossing an edge from this cell onto such a face
+        // needs them exact (they are handed over after all cells).
+        for (int k = k0; k <= k1; ++k)
+          for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i)
+              if ((i > ie || j > je || k > ke) && state[at(i, j, k)] == 2)
+                mine.emplace_back(fine(i, j, k), local[at(i, j, k)]);
       }
       evaluations += myExact;
       exact += myOwnedExact;
       interpolated += myInterpolated;
+      if (!mine.empty())
+      {
+        const std::lock_guard<std::mutex> lock(handing);
+        shared.insert(shared.end(), mine.begin(), mine.end());
+      }
     });
+  // (A node may come from several cells, with the same exact value.)
+  std::sort(shared.begin(), shared.end());
+  for (std::size_t k = 0; k < shared.size(); ++k)
+    if (k == 0 || shared[k].first != shared[k - 1].first)
+    {
+      const std::size_t p = shared[k].first;
+      if (!needed || needed[p])
+        sink(p, shared[k].second, true);
+    }
   if (statistics)
   {
     statistics->evaluations = evaluations;

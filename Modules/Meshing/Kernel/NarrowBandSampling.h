@@ -16,6 +16,19 @@
 // follow the surfaces in a band a few voxels wide. Tests check the sides
 // against exact sampling.
 //
+// For a function with continuous second derivatives (`curvature`), the
+// interpolation error is also bounded by H |d|^2 / 8, with d the cell's
+// diagonal and H the Hessian's norm, taken as `safety` times the largest
+// change of the gradient along the coarse cell's edges per length; the
+// smaller bound decides. Near the surfaces it is the tighter one by far:
+// the band is about half as thick (at 200 x 200 x 72, Fig. 14 takes 1.1 M
+// exact evaluations instead of 2.6 M).
+//
+// A node on a face shared by two cells belongs to one of them; when the
+// other evaluated it exactly (a surface crossing the edge from that cell),
+// the exact value is handed over after all cells, so every end of an edge
+// that a surface crosses is exact.
+//
 // A caller that needs only some nodes (one fault block of a model and the
 // nodes next to it) passes them as `needed`: coarse cells without a needed
 // node are skipped, and the nodes that only they hold are NaN.
@@ -35,6 +48,16 @@ struct NarrowBandOptions
 {
   int step = 8;        // coarse spacing in fine nodes (refined by halves)
   double safety = 2.0; // gradient bound: safety * the largest at the corners
+  // Also bound the interpolation error by the curvature (the Hessian's
+  // norm, taken as safety times the largest change of the gradient along
+  // the coarse cell's edges per length), and use the smaller bound. Only
+  // for functions with continuous second derivatives (a series across its
+  // faults is not; one fault block of it is).
+  bool curvature = false;
+  // The function has a kink at the grid's first and last layers of nodes
+  // (rock solids take the functions beyond the model box at the nearest
+  // point of the box): no curvature bound in cells that reach them.
+  bool kinkAtOuterLayer = false;
 };
 
 struct NarrowBandStatistics

@@ -178,6 +178,10 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   const std::size_t faultCount = model.faults().size(), seriesCount = model.numberOfSeries();
   NarrowBandOptions band;
   band.step = options.coarseStep;
+  // (Each function is smooth within one fault block, and taken at the
+  // nearest point of the box beyond it.)
+  band.curvature = true;
+  band.kinkAtOuterLayer = true;
   NarrowBandStatistics statistics;
   auto count = [&]()
   {
@@ -588,7 +592,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   std::vector<RockSolid> solids;
   // Work arrays over a rock's nodes, kept from rock to rock (no fresh pages).
   LargeVector<char> near1, inside, grown, shrunk, inexact;
-  LargeVector<double> phi;
+  LargeVector<double> phi, fixedPhi;
   for (int r = 0; r < rocks; ++r)
   {
     const auto& rockRange = range[static_cast<std::size_t>(r)];
@@ -707,6 +711,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       }
     }
     phi.resize(nearCount);
+    fixedPhi.resize(nearCount);
     inexact.resize(nearCount); // the smallest term was interpolated
     parallel(nearCount,
       [&](std::size_t from, std::size_t to)
@@ -750,16 +755,20 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         }
       });
     // Interpolated values have the right sides but not the exact size:
-    // where one is the smallest term at an inside node next to an outside
-    // one, a crossing would be placed with it, so such nodes take exact
-    // values.
+    // where one is the smallest term at a node next to one on the other
+    // side, marching tetrahedra would place a crossing with it (where the
+    // crossing keeps that place: a fold takes it back there), so such nodes
+    // take exact values (found first, then written: the neighbours' signs
+    // are read meanwhile).
     parallel(nearCount,
       [&](std::size_t from, std::size_t to)
       {
         for (std::size_t q = from; q < to; ++q)
         {
-          if (!inexact[q] || !(phi[q] >= 0))
+          grown[q] = 0;
+          if (!inexact[q])
             continue;
+          const bool in = phi[q] >= 0;
           const int c[3] = { static_cast<int>(q % rdims[0]), static_cast<int>((q / rdims[0]) % rdims[1]),
             static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])) };
           bool boundary = false;
@@ -770,7 +779,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
                 const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
                 if (i < 0 || j < 0 || k < 0 || i >= rdims[0] || j >= rdims[1] || k >= rdims[2])
                   continue;
-                boundary = phi[static_cast<std::size_t>(i) + rdims[0] * (static_cast<std::size_t>(j) + rdims[1] * static_cast<std::size_t>(k))] < 0;
+                boundary = (phi[static_cast<std::size_t>(i) + rdims[0] * (static_cast<std::size_t>(j) + rdims[1] * static_cast<std::size_t>(k))] >= 0) != in;
               }
           if (!boundary)
             continue;
@@ -784,8 +793,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             if (!onOwnFace(terms[k], n3))
               v = std::min(v, terms[k].kind == Term::Coordinate ? terms[k].sign * (node(terms[k].index) - terms[k].offset)
                                                                 : exactTerm(b, terms[k], x, nullptr));
-          phi[q] = v;
+          fixedPhi[q] = v;
+          grown[q] = 1;
         }
+      });
+    parallel(nearCount,
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t q = from; q < to; ++q)
+          if (grown[q])
+            phi[q] = fixedPhi[q];
       });
     TriangleMesh piece = marchingTetrahedra(near, phi.data(), 0.0, parallel);
     // Each crossing again, term by term: marching tetrahedra interpolate
