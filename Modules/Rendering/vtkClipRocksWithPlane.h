@@ -5,9 +5,13 @@
  * Input: rock solids as vtkSeriesCSG (or vtkExplodeRocks) makes them, a
  * vtkMultiBlockDataSet of one closed vtkPolyData per rock. Output: the same
  * blocks (names and field data kept), each clipped by the plane with
- * vtkClipClosedSurface and GenerateFaces, so every rock stays a closed
- * surface: the part of its boundary on the kept side plus a flat cap where
- * the plane crosses it (the rock's section). The part on the side the
+ * vtkPolyDataPlaneClipper and closed again by a flat cap where the plane
+ * crosses it (the rock's section), triangulated in the plane on the clipped
+ * surface's own points by CGAL's constrained Delaunay triangulation
+ * (geosketch::capSection), so every rock stays a closed surface.
+ * (vtkClipClosedSurface's ear cutting fails on long sections with small
+ * features; its caps are the fallback, with a warning, when the section's
+ * loops are not simple.) The part on the side the
  * normal points to is removed; the cap faces the normal. Cell data
  * `section` (unsigned char) is 1 on cap cells and 0 on the rock's own
  * surface, so a mapper can tell them apart; each block carries one rock, so
