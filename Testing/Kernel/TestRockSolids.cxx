@@ -232,9 +232,9 @@ TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
   // vertex); shallow creases (a bed thinning out against the map surface)
   // need long moves and fold more often. Each projected point is on both
   // its exact surfaces to 2e-3 of the spacing (the projection stops when a
-  // step moves less than 1e-2), and most points of the creases steeper
+  // step moves less than 2e-3), and most points of the creases steeper
   // than 45 degrees end within 5% of the spacing of both surfaces: at
-  // 50 x 50 x 18, 769 of 1359 in Fig. 14, 1234 of 2000 in Fig. 10 (Fig. 11
+  // 50 x 50 x 18, 932 of 1356 in Fig. 14, 1230 of 1999 in Fig. 10 (Fig. 11
   // has two such: its unconformity is flat, its beds dip gently). The
   // others were pulled back because the whole way would fold a triangle or
   // push the surface through itself (SurfaceCrossings.h).
@@ -253,5 +253,5 @@ TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
     sharp += report.steepCreaseSharp;
   }
   EXPECT_GT(steep, 1000u);
-  EXPECT_GE(static_cast<double>(sharp), 0.55 * static_cast<double>(steep)) << sharp << " of " << steep;
+  EXPECT_GE(static_cast<double>(sharp), 0.6 * static_cast<double>(steep)) << sharp << " of " << steep;
 }

@@ -106,7 +106,10 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   // `fixed` flags the axes along which y stays (an edge on a face of the
   // box keeps its split point on that face: where the crease of A and B
   // meets the face).
-  auto step = [&](std::size_t A, std::size_t B, Point3& y, bool exactly, const bool fixed[3], double* moved)
+  // (`inward` is set to the mean of the two surfaces' unit normals into the
+  // rock, the terms' gradients.)
+  auto step = [&](std::size_t A, std::size_t B, Point3& y, bool exactly, const bool fixed[3], double* moved,
+                Eigen::Vector3d* inward)
   {
     Eigen::Matrix<double, 2, 3> J;
     Eigen::Vector2d r;
@@ -115,6 +118,8 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
     J.row(0) = g.transpose();
     r(1) = exactly ? exact(B, y, g) : sampled(B, y, &g);
     J.row(1) = g.transpose();
+    if (inward)
+      *inward = (J.row(0).transpose().normalized() + J.row(1).transpose().normalized()).normalized();
     for (int a = 0; a < 3; ++a)
       if (fixed[a])
         J.col(a).setZero();
@@ -130,6 +135,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   // the samples), then onto the crease (both zero): on the samples' crease,
   // then exactly.
   std::vector<Point3> fallback(edges.size()), projected(edges.size());
+  std::vector<Eigen::Vector3d> inward(edges.size(), Eigen::Vector3d::Zero()); // at the crease point
   std::vector<char> isCrease(edges.size(), 1);
   parallel(edges.size(),
     [&](std::size_t b, std::size_t e)
@@ -170,21 +176,21 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         for (int iteration = 0; iteration < 3; ++iteration)
         {
           Point3 next = y;
-          if (!step(A, B, next, false, fixed, &moved) || !next.allFinite() || (next - q).norm() > hmin)
+          if (!step(A, B, next, false, fixed, &moved, nullptr) || !next.allFinite() || (next - q).norm() > hmin)
             break;
           y = next;
           if (moved < 1e-3 * hmin)
             break;
         }
-        // Then exactly, until a step moves less than 1% of the spacing
-        // (one step from a good start; the error left is then of the order
-        // of that step squared times the curvature).
+        // Then exactly, until a step moves less than 0.2% of the spacing
+        // (one or two steps from a good start; the error left is then of the
+        // order of that step squared times the curvature).
         bool converged = false;
         for (int iteration = 0; iteration < 3 && !converged; ++iteration)
         {
-          if (!step(A, B, y, true, fixed, &moved) || !y.allFinite())
+          if (!step(A, B, y, true, fixed, &moved, &inward[k]) || !y.allFinite())
             break;
-          converged = moved < 1e-2 * hmin;
+          converged = moved < 2e-3 * hmin;
         }
         // A crease outside the box is that of two surfaces meeting beyond
         // the solid, one more than a voxel away is not this edge's: the
@@ -192,7 +198,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         // Nor is a crease point where another term of the rock is negative
         // (beyond a third surface: a crease of the surfaces continued
         // outside the rock, such as past a cut).
-        if (!converged || !((y - q).norm() <= (pb - pa).norm()) || !inBox(y))
+        if (!converged || !((y - q).norm() <= std::max((pb - pa).norm(), hmin)) || !inBox(y))
           continue;
         y = y.cwiseMax(box.min).cwiseMin(box.max); // (rounding off a face)
         // The crease passes through a third vertex of the edge's triangles
@@ -225,11 +231,13 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         edges[kept] = edges[k];
         fallback[kept] = fallback[k];
         projected[kept] = projected[k];
+        inward[kept] = inward[k];
         ++kept;
       }
     edges.resize(kept);
     fallback.resize(kept);
     projected.resize(kept);
+    inward.resize(kept);
   }
   piece.points.insert(piece.points.end(), projected.begin(), projected.end());
   auto splitVertex = [&](std::int64_t a, std::int64_t b) -> std::int64_t
@@ -343,7 +351,9 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   // back the same way, and the folds checked again. The index of the
   // triangles near the moved pieces is made once, for all places between
   // their projections and their edges; each round checks the pieces whose
-  // points moved in the last one.
+  // points moved in the last one, until none moves (from the fourth round on
+  // a crossing piece's points go all the way back, so this ends: with every
+  // point on its edge the surface is that of marching tetrahedra).
   std::vector<std::pair<std::size_t, std::size_t>> piecesOf; // split point, piece
   for (const std::size_t k : split)
     for (auto v : triangles[k])
@@ -358,7 +368,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
   std::unique_ptr<CrossingIndex> index;
   std::vector<double> last(edges.size(), 1.0); // the weights the last check saw
-  for (int round = 0; round < 5 && !suspects.empty(); ++round)
+  for (int round = 0; !suspects.empty() && round < 12; ++round)
   {
     for (int pass = 0; pass < 5; ++pass)
     {
@@ -369,7 +379,23 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         const Eigen::Vector3d before = (at(t[1], true) - at(t[0], true)).cross(at(t[2], true) - at(t[0], true));
         const Eigen::Vector3d now = (at(t[1], false) - at(t[0], false)).cross(at(t[2], false) - at(t[0], false));
         const bool proper = before.norm() >= tiny;
-        if (now.dot(before) > 0 && (proper ? now.norm() >= tiny : now.norm() >= 1e-3 * before.norm()))
+        // (Turned over against its triangle, a piece may still be right: at
+        // a crease of 90 degrees or more a piece that cut the corner turns
+        // by about that much onto its surface. It is folded when it also
+        // faces away from the crease's surfaces, their normals into the
+        // rock, where marching tetrahedra's triangles face.)
+        bool facing = now.dot(before) > 0;
+        if (!facing)
+        {
+          facing = true;
+          for (auto v : t)
+            if (static_cast<std::size_t>(v) >= original)
+            {
+              const Eigen::Vector3d& n = inward[static_cast<std::size_t>(v) - original];
+              facing = facing && n.squaredNorm() > 0 && now.dot(n) > 0;
+            }
+        }
+        if (facing && (proper ? now.norm() >= tiny : now.norm() >= 1e-3 * before.norm()))
           continue;
         changed |= pullBack(t, pass == 4);
       }
@@ -388,11 +414,16 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
           look.push_back(k);
           break;
         }
-    const std::vector<char> crossing = index->crossing(piece, look, parallel);
+    const std::vector<std::int64_t> crossing = index->partners(piece, look, parallel);
     piece.triangles.swap(triangles);
+    // (Both: the piece that moved, and what it crosses, which may have
+    // moved in an earlier round.)
     for (std::size_t q = 0; q < look.size(); ++q)
-      if (crossing[q])
+      if (crossing[q] >= 0)
+      {
         pullBack(triangles[look[q]], round >= 3);
+        pullBack(triangles[static_cast<std::size_t>(crossing[q])], round >= 3);
+      }
     // The next round looks at the pieces of the points that moved.
     suspects.clear();
     for (std::size_t e = 0; e < edges.size(); ++e)

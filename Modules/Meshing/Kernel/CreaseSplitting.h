@@ -12,7 +12,7 @@
 // - The crease point: minimum-norm Gauss-Newton steps from where the two
 //   terms' samples are equal along the edge, first on the trilinear
 //   interpolants of the samples (cheap, to within the sampling error), then
-//   with the exact functions until a step moves less than 1% of the spacing.
+//   with the exact functions until a step moves less than 0.2% of the spacing.
 //   An edge on a face of the box keeps its point on that face.
 // - It stays on its edge when the projection fails, leaves the box, moves
 //   farther than the edge is long, or lands where another term of the rock

@@ -889,6 +889,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             const Term& term = terms[k];
             if (onOwnFace(term, cin))
               continue;
+            // Where the rock goes on across the fault (the outside end is the
+            // same rock in its own block, outside by another term, a cut),
+            // the fault bounds nothing here.
+            if (term.kind == Term::Fault && label[pout] == r)
+              continue;
             bool exactIn, exactOut;
             const double bv = outsideBox(cout) && term.kind != Term::Coordinate ? 1.0 : termAt(b, term, pout, xout, &exactOut);
             if (!(bv < 0))

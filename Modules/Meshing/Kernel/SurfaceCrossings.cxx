@@ -50,7 +50,26 @@ bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
     for (int j = 0; j < 3; ++j)
       if (s[static_cast<std::size_t>(i)] == t[static_cast<std::size_t>(j)])
         ++shared, si = i, ti = j;
-  if (shared >= 2 || apart(mesh, s, t) || apart(mesh, t, s))
+  if (shared == 3)
+    return false;
+  if (shared == 2)
+  {
+    // Folded flat onto each other: the opposite corners in one plane with
+    // the edge, on the same side of it.
+    int so = 0, to = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      if (s[static_cast<std::size_t>(i)] != t[0] && s[static_cast<std::size_t>(i)] != t[1] && s[static_cast<std::size_t>(i)] != t[2])
+        so = i;
+      if (t[static_cast<std::size_t>(i)] != s[0] && t[static_cast<std::size_t>(i)] != s[1] && t[static_cast<std::size_t>(i)] != s[2])
+        to = i;
+    }
+    const auto p = [&](std::int64_t v) { return point(mesh.points[static_cast<std::size_t>(v)]); };
+    const Kernel::Point_3 a = p(s[static_cast<std::size_t>((so + 1) % 3)]), b = p(s[static_cast<std::size_t>((so + 2) % 3)]),
+                          c = p(s[static_cast<std::size_t>(so)]), d = p(t[static_cast<std::size_t>(to)]);
+    return !CGAL::collinear(a, b, c) && CGAL::coplanar(a, b, c, d) && CGAL::coplanar_orientation(a, b, c, d) == CGAL::POSITIVE;
+  }
+  if (apart(mesh, s, t) || apart(mesh, t, s))
     return false;
   auto corner = [&](const std::array<std::int64_t, 3>& u, int i)
   { return point(mesh.points[static_cast<std::size_t>(u[static_cast<std::size_t>(i)])]); };
@@ -172,7 +191,17 @@ std::size_t CrossingIndex::cellIndex(std::int64_t i, std::int64_t j, std::int64_
 std::vector<char> CrossingIndex::crossing(
   const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const
 {
+  const std::vector<std::int64_t> partner = partners(mesh, suspects, parallel);
   std::vector<char> out(suspects.size(), 0);
+  for (std::size_t q = 0; q < suspects.size(); ++q)
+    out[q] = partner[q] >= 0;
+  return out;
+}
+
+std::vector<std::int64_t> CrossingIndex::partners(
+  const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const
+{
+  std::vector<std::int64_t> out(suspects.size(), -1);
   if (ByCell.empty())
     return out;
   auto bounds = [&](std::size_t t, Point3& lo, Point3& hi)
@@ -196,9 +225,9 @@ std::vector<char> CrossingIndex::crossing(
         std::array<std::int64_t, 6> r;
         if (!range(a, b, r))
           continue;
-        for (std::int64_t k = r[2]; k <= r[5] && !out[q]; ++k)
-          for (std::int64_t j = r[1]; j <= r[4] && !out[q]; ++j)
-            for (std::int64_t i = r[0]; i <= r[3] && !out[q]; ++i)
+        for (std::int64_t k = r[2]; k <= r[5] && out[q] < 0; ++k)
+          for (std::int64_t j = r[1]; j <= r[4] && out[q] < 0; ++j)
+            for (std::int64_t i = r[0]; i <= r[3] && out[q] < 0; ++i)
             {
               const std::size_t c = cellIndex(i, j, k);
               auto it = std::lower_bound(ByCell.begin(), ByCell.end(), std::make_pair(c, std::size_t(0)));
@@ -213,7 +242,7 @@ std::vector<char> CrossingIndex::crossing(
                   continue;
                 if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
                 {
-                  out[q] = 1;
+                  out[q] = static_cast<std::int64_t>(t);
                   break;
                 }
               }

@@ -29,6 +29,9 @@ public:
   /// As crossingTriangles, for suspects among those the index was made for,
   /// at the points' present places.
   std::vector<char> crossing(const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const;
+  /// The same, giving for each suspect a triangle it crosses, or -1.
+  std::vector<std::int64_t> partners(
+    const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const;
 
 private:
   bool range(const Point3& lo, const Point3& hi, std::array<std::int64_t, 6>& cells) const;
@@ -42,8 +45,8 @@ private:
 /// For each of `suspects` (indices into mesh.triangles), 1 when it crosses
 /// another triangle of `mesh`: a triangle sharing no corner with it that it
 /// meets, or one sharing a single corner whose opposite edge meets it (or
-/// the reverse). Triangles sharing an edge are not compared (a fold about
-/// the edge is a flip, which the caller checks by orientation). Candidates
+/// the reverse), or one sharing an edge that lies folded flat onto it (in
+/// its plane, on the same side of the edge). Candidates
 /// are found through a uniform grid of cells `cell` wide over the suspects'
 /// bounding box; the predicates are CGAL's exact ones.
 std::vector<char> crossingTriangles(
