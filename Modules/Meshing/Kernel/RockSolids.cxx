@@ -589,15 +589,20 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // rock is one solid there, not two touching ones), and where it meets
   // another rock across a fault the crossing is placed with the functions of
   // the block of the edge's inside end.
-  std::vector<RockSolid> solids;
-  // Work arrays over a rock's nodes, kept from rock to rock (no fresh pages).
-  LargeVector<char> near1, inside, grown, shrunk, inexact;
-  LargeVector<double> phi, fixedPhi;
-  for (int r = 0; r < rocks; ++r)
+  // The rocks in parallel (and the loops within each too): a rock's work
+  // is independent of the others'.
+  std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
+  std::vector<CreaseStatistics> creasesOf(static_cast<std::size_t>(rocks));
+  std::vector<double> extractionTime(static_cast<std::size_t>(rocks), 0.0), creaseTime(static_cast<std::size_t>(rocks), 0.0);
+  auto buildRock = [&](const int r)
   {
+    auto rockPhase = Clock::now();
+    // Work arrays over the rock's nodes.
+    LargeVector<char> near1, inside, grown, shrunk, inexact;
+    LargeVector<double> phi, fixedPhi;
     const auto& rockRange = range[static_cast<std::size_t>(r)];
     if (!rockBuilt[static_cast<std::size_t>(r)] || rockRange[3] < 0)
-      continue; // not built, or nowhere on the grid
+      return; // not built, or nowhere on the grid
     // The terms of each block: the rock's, then its side of every fault.
     const std::size_t termCount = rockTerms[static_cast<std::size_t>(r)].size() + faultCount;
     std::vector<Term> terms; // block b's are [b * termCount, (b + 1) * termCount)
@@ -615,7 +620,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       rdims[a] = std::min(grid.n[a] - 1, rockRange[static_cast<std::size_t>(a + 3)] + 2) - rlo[a] + 1;
     }
     if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
-      continue;
+      return;
     GridGeometry near;
     near.origin = grid.node(rlo[0], rlo[1], rlo[2]);
     near.spacing = grid.spacing;
@@ -960,10 +965,10 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       if (!changed)
         break;
     }
-    evaluated.extraction += since(phase);
-    phase = Clock::now();
+    extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
+    rockPhase = Clock::now();
     if (piece.triangles.empty())
-      continue;
+      return;
 
     if (options.snap)
     {
@@ -1010,18 +1015,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
       { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
       // (A point that a fold put back keeps its term: it is still on it, near.)
-      CreaseStatistics creaseStatistics;
       splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel,
-        report ? &creaseStatistics : nullptr);
-      evaluated.creaseSplits += creaseStatistics.splits;
-      evaluated.creaseProjected += creaseStatistics.projected;
-      evaluated.creasePartly += creaseStatistics.partly;
-      evaluated.steepCreaseSplits += creaseStatistics.steepSplits;
-      evaluated.steepCreaseSharp += creaseStatistics.steepSharp;
-      evaluated.creaseResidual = std::max(evaluated.creaseResidual, creaseStatistics.largestResidual / hmin);
+        report ? &creasesOf[static_cast<std::size_t>(r)] : nullptr);
     }
-    evaluated.creases += since(phase);
-    phase = Clock::now();
+    creaseTime[static_cast<std::size_t>(r)] += since(rockPhase);
+    rockPhase = Clock::now();
     // Marching tetrahedra orient toward higher values, into the rock: turn
     // the triangles outward.
     for (auto& t : piece.triangles)
@@ -1031,7 +1029,36 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     solid.series = model.seriesOfRock(r);
     solid.mesh = std::move(piece);
     solid.volume = enclosedVolume(solid.mesh);
-    solids.push_back(std::move(solid));
+    solids[static_cast<std::size_t>(r)] = std::move(solid);
+    extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
+  };
+  {
+    const auto loop = Clock::now();
+    parallel(static_cast<std::size_t>(rocks),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t r = from; r < to; ++r)
+          buildRock(static_cast<int>(r));
+      });
+    // The wall time of the rocks, split as their own times add up.
+    const double wall = since(loop);
+    double extraction = 0, creases = 0;
+    for (int r = 0; r < rocks; ++r)
+    {
+      extraction += extractionTime[static_cast<std::size_t>(r)];
+      creases += creaseTime[static_cast<std::size_t>(r)];
+      const CreaseStatistics& c = creasesOf[static_cast<std::size_t>(r)];
+      evaluated.creaseSplits += c.splits;
+      evaluated.creaseProjected += c.projected;
+      evaluated.creasePartly += c.partly;
+      evaluated.steepCreaseSplits += c.steepSplits;
+      evaluated.steepCreaseSharp += c.steepSharp;
+      evaluated.creaseResidual = std::max(evaluated.creaseResidual, c.largestResidual / hmin);
+    }
+    const double both = extraction + creases;
+    evaluated.extraction += both > 0 ? wall * extraction / both : wall;
+    evaluated.creases += both > 0 ? wall * creases / both : 0.0;
+    phase = Clock::now();
   }
   evaluated.extraction += since(phase);
   if (report)
