@@ -1,8 +1,9 @@
 // Tetrahedral solids of closed surfaces: every tetrahedron positively
 // oriented, their volumes summing to the volume the surface encloses, their
-// boundary a closed surface on the input (a unit cube, with its corners and
-// edges kept sharp as features; two disjoint cubes; the rocks of a planar
-// dip, features off as by default); an open surface is refused.
+// boundary a closed, 2-manifold surface on the input (a unit cube, with its
+// corners and edges kept sharp as features; two disjoint cubes; the rocks of
+// a planar dip, with the box corners and the crease where the dipping
+// contact meets the map surface kept sharp); an open surface is refused.
 #include "MapDocumentIO.h"
 #include "ModelProbes.h"
 #include "RockSolids.h"
@@ -235,8 +236,53 @@ TEST(RockVolumes, AnOpenSurfaceIsRefusedNamingAnEdge)
   EXPECT_THROW(tetrahedralize(boxSurface({ 0, 0, 0 }, { 1, 1, 1 }), negative), std::invalid_argument);
 }
 
-TEST(RockVolumes, PlanarDipRocksAreFilledToTheirSurfaces)
+/// The smallest distance from p to a vertex of the boundary of `solid`.
+double nearestBoundaryVertex(const TetrahedralMesh& solid, const Point3& p)
 {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : boundaryOf(solid).triangles)
+    for (auto v : t)
+      best = std::min(best, (solid.points[static_cast<std::size_t>(v)] - p).norm());
+  return best;
+}
+
+struct Worst
+{
+  double worst = 0;
+  int count = 0;
+};
+struct CreaseDistances
+{
+  Worst top, front;
+};
+
+/// The planar dip's creases (below): the largest distance from the
+/// surface's vertices within 1 m of each crease line to `boundary`.
+CreaseDistances creaseDistances(const TriangleMesh& surface, const TriangleMesh& boundary)
+{
+  const double slope = std::tan(30.0 * M_PI / 180.0);
+  CreaseDistances d;
+  for (const auto& p : surface.points)
+  {
+    Worst* line = nullptr;
+    if (std::abs(p.z()) < 1e-6 && std::abs(p.x() - 500) < 1 && p.y() > 50 && p.y() < 950)
+      line = &d.top; // on the map surface, away from the box's faces
+    else if (std::abs(p.y()) < 1e-6 && p.x() > 550 && p.x() < 950 && std::abs(p.z() + (p.x() - 500) * slope) < 1)
+      line = &d.front;
+    if (!line)
+      continue;
+    line->worst = std::max(line->worst, distanceToSurface(p, boundary));
+    ++line->count;
+  }
+  return d;
+}
+
+TEST(RockVolumes, PlanarDipRocksAreFilledToTheirSurfacesWithSharpEdges)
+{
+  // Contact B over A dipping 30 degrees east, through (500, y, 0) on the map
+  // surface (z = 0): the crease where it meets the map surface is the line
+  // x = 500, z = 0; where it meets the box's front face y = 0 the line
+  // z = -(x - 500) tan 30.
   const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
     "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
     "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
@@ -252,8 +298,47 @@ TEST(RockVolumes, PlanarDipRocksAreFilledToTheirSurfaces)
     const TetrahedralMesh solid = tetrahedralize(s.mesh, {}, &report);
     // Boundary vertices are on the surface up to rounding of the mesher's
     // intersections (1e-6 of the 1000 m box).
-    // Closed but not always 2-manifold on these surfaces (RockVolumes.h).
-    expectSolidOf(s.mesh, solid, 0.01, 1e-3, name, false);
-    EXPECT_EQ(report.featureCurves, 0u) << name << ": features are off by default";
+    expectSolidOf(s.mesh, solid, 0.01, 1e-3, name);
+    EXPECT_EQ(report.nonManifoldEdges, 0u) << name;
+    EXPECT_GT(report.featureCurves, 0u) << name << ": features are on by default";
+    // Sharp corners: every box corner the rock's surface reaches is a
+    // vertex of the boundary (protected), within 1 mm.
+    for (double x : { 0.0, 1000.0 })
+      for (double y : { 0.0, 1000.0 })
+        for (double z : { -400.0, 0.0 })
+        {
+          const Point3 corner(x, y, z);
+          if (distanceToSurface(corner, s.mesh) > 1e-6)
+            continue;
+          EXPECT_LT(nearestBoundaryVertex(solid, corner), 1e-3) << name << ": corner " << corner.transpose();
+        }
+    // Sharp creases: the input's vertices on the crease lines (within 1 m
+    // of them) are within 0.2 m of the boundary; cut by the boundary
+    // facets, as without features (next test), they are metres off.
+    const CreaseDistances crease = creaseDistances(s.mesh, boundaryOf(solid));
+    EXPECT_GT(crease.top.count, 3) << name;
+    EXPECT_GT(crease.front.count, 3) << name;
+    EXPECT_LT(crease.top.worst, 0.2) << name << ": the crease on the map surface is cut";
+    EXPECT_LT(crease.front.worst, 0.2) << name << ": the crease on the box's front face is cut";
   }
+}
+
+TEST(RockVolumes, WithoutFeaturesACreaseIsCut)
+{
+  // The reverse check, so that the crease test above can fail: with
+  // featureAngle = 0 the same crease is cut by the boundary facets.
+  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
+    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
+    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  RockSolidsOptions options;
+  options.nx = 21, options.ny = 11, options.nz = 9;
+  const auto solids = rockSolids(m.model, options);
+  ASSERT_EQ(solids.size(), 2u);
+  RockVolumeOptions off;
+  off.featureAngle = 0;
+  off.repair = false;
+  const TetrahedralMesh solid = tetrahedralize(solids[0].mesh, off);
+  const CreaseDistances crease = creaseDistances(solids[0].mesh, boundaryOf(solid));
+  EXPECT_GT(std::max(crease.top.worst, crease.front.worst), 0.5) << "the creases were kept without features";
 }

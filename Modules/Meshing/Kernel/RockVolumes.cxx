@@ -11,6 +11,7 @@
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
+#include <CGAL/refine_mesh_3.h>
 
 #include <Eigen/Geometry>
 
@@ -19,7 +20,11 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <functional>
+#include <limits>
 #include <map>
+#include <numeric>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -126,6 +131,308 @@ SurfaceMesh toSurfaceMesh(const TriangleMesh& surface)
     throw std::invalid_argument("tetrahedralize: the surface is not closed once pinched vertices are separated");
   return mesh;
 }
+
+using Polyline = std::vector<K::Point_3>;
+
+/// The sharp edges of the surface as polylines. Triangles are grouped into
+/// smooth patches (grown across edges whose normals turn by less than
+/// `angle`); patches smaller than `minArea` (needles and slivers along a
+/// crease, whose normals mean little) join the neighbour they share the
+/// longest boundary with; the features are the edges between patches,
+/// chained into polylines between corners (vertices of other than two
+/// feature edges). Lines shorter than `eps` between two corners are
+/// collapsed (their corners merged), and polyline vertices closer than `eps`
+/// to the previous one are dropped: Mesh_3's protection balls would
+/// otherwise shrink to those distances.
+std::vector<Polyline> featurePolylines(const TriangleMesh& surface, double angle, double minArea, double eps)
+{
+  const std::size_t nt = surface.triangles.size();
+  const auto& pts = surface.points;
+  const auto at = [&](std::int64_t v) -> const Point3& { return pts[static_cast<std::size_t>(v)]; };
+  std::vector<Point3> normal(nt);
+  std::vector<double> area(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const auto& tri = surface.triangles[t];
+    const Point3 c = (at(tri[1]) - at(tri[0])).cross(at(tri[2]) - at(tri[0]));
+    area[t] = 0.5 * c.norm();
+    normal[t] = area[t] > 0 ? Point3(c / (2 * area[t])) : Point3(0, 0, 0);
+  }
+  // Undirected edges with their two triangles (the surface is closed).
+  struct Edge
+  {
+    std::int64_t a, b;
+    std::size_t t;
+  };
+  std::vector<Edge> halves;
+  halves.reserve(3 * nt);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int e = 0; e < 3; ++e)
+    {
+      const std::int64_t a = surface.triangles[t][e], b = surface.triangles[t][(e + 1) % 3];
+      halves.push_back({ std::min(a, b), std::max(a, b), t });
+    }
+  std::sort(halves.begin(), halves.end(), [](const Edge& x, const Edge& y) { return std::tie(x.a, x.b, x.t) < std::tie(y.a, y.b, y.t); });
+  struct Pair
+  {
+    std::int64_t a, b;
+    std::size_t t0, t1;
+    double length;
+  };
+  std::vector<Pair> edges;
+  edges.reserve(halves.size() / 2);
+  for (std::size_t k = 0; k + 1 < halves.size(); k += 2)
+    edges.push_back({ halves[k].a, halves[k].b, halves[k].t, halves[k + 1].t, (at(halves[k].a) - at(halves[k].b)).norm() });
+
+  std::vector<std::size_t> parent(nt);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  const std::function<std::size_t(std::size_t)> find = [&](std::size_t x)
+  {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  const double cosine = std::cos(angle * M_PI / 180.0);
+  for (const auto& e : edges)
+    if (normal[e.t0].dot(normal[e.t1]) >= cosine)
+      parent[find(e.t0)] = find(e.t1);
+  for (int pass = 0; pass < 10; ++pass)
+  {
+    std::unordered_map<std::size_t, double> patchArea;
+    for (std::size_t t = 0; t < nt; ++t)
+      patchArea[find(t)] += area[t];
+    std::map<std::pair<std::size_t, std::size_t>, double> shared; // (small patch, neighbour) -> boundary length
+    for (const auto& e : edges)
+    {
+      const std::size_t p = find(e.t0), q = find(e.t1);
+      if (p == q)
+        continue;
+      if (patchArea[p] < minArea)
+        shared[{ p, q }] += e.length;
+      if (patchArea[q] < minArea)
+        shared[{ q, p }] += e.length;
+    }
+    std::map<std::size_t, std::pair<double, std::size_t>> best;
+    for (const auto& [key, length] : shared)
+    {
+      auto& b = best[key.first];
+      if (length > b.first)
+        b = { length, key.second };
+    }
+    std::size_t merged = 0;
+    for (const auto& [p, b] : best)
+    {
+      const std::size_t x = find(p), y = find(b.second);
+      if (x != y)
+        parent[x] = y, ++merged;
+    }
+    if (merged == 0)
+      break;
+  }
+
+  // Feature edges and their chains.
+  std::unordered_map<std::int64_t, std::vector<std::int64_t>> adjacent;
+  for (const auto& e : edges)
+    if (find(e.t0) != find(e.t1))
+    {
+      adjacent[e.a].push_back(e.b);
+      adjacent[e.b].push_back(e.a);
+    }
+  std::set<std::pair<std::int64_t, std::int64_t>> used;
+  const auto key = [](std::int64_t a, std::int64_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  const auto walk = [&](std::int64_t start, std::int64_t next)
+  {
+    std::vector<std::int64_t> line{ start, next };
+    used.insert(key(start, next));
+    std::int64_t previous = start, current = next;
+    while (current != start && adjacent[current].size() == 2)
+    {
+      const std::int64_t n = adjacent[current][0] == previous ? adjacent[current][1] : adjacent[current][0];
+      if (!used.insert(key(current, n)).second)
+        break;
+      previous = current, current = n;
+      line.push_back(current);
+    }
+    return line;
+  };
+  std::vector<std::int64_t> vertices;
+  for (const auto& [v, n] : adjacent)
+    vertices.push_back(v);
+  std::sort(vertices.begin(), vertices.end()); // a reproducible order
+  std::vector<std::vector<std::int64_t>> lines;
+  for (int loops = 0; loops < 2; ++loops) // chains from corners first, then closed loops
+    for (const std::int64_t v : vertices)
+      if (loops == 1 || adjacent[v].size() != 2)
+        for (const std::int64_t w : adjacent[v])
+          if (!used.count(key(v, w)))
+            lines.push_back(walk(v, w));
+  const auto lengthOf = [&](const std::vector<std::int64_t>& line)
+  {
+    double sum = 0;
+    for (std::size_t i = 1; i < line.size(); ++i)
+      sum += (at(line[i]) - at(line[i - 1])).norm();
+    return sum;
+  };
+  std::unordered_map<std::int64_t, std::int64_t> corner; // merged corners
+  const std::function<std::int64_t(std::int64_t)> cornerOf = [&](std::int64_t v)
+  {
+    const auto it = corner.find(v);
+    return it == corner.end() || it->second == v ? v : (it->second = cornerOf(it->second));
+  };
+  std::vector<bool> collapsed(lines.size(), false);
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    if (lines[l].front() != lines[l].back() && lengthOf(lines[l]) < eps)
+    {
+      collapsed[l] = true;
+      const std::int64_t a = cornerOf(lines[l].front()), b = cornerOf(lines[l].back());
+      if (a != b)
+        corner[b] = a;
+    }
+  std::vector<Polyline> out;
+  const auto point = [&](std::int64_t v) { const Point3& p = at(v); return K::Point_3(p.x(), p.y(), p.z()); };
+  for (std::size_t l = 0; l < lines.size(); ++l)
+  {
+    if (collapsed[l])
+      continue;
+    const auto& line = lines[l];
+    const Point3 last = at(cornerOf(line.back()));
+    Point3 kept = at(cornerOf(line.front()));
+    Polyline polyline{ point(cornerOf(line.front())) };
+    for (std::size_t i = 1; i + 1 < line.size(); ++i)
+      if ((at(line[i]) - kept).norm() >= eps && (at(line[i]) - last).norm() >= eps)
+      {
+        kept = at(line[i]);
+        polyline.push_back(point(line[i]));
+      }
+    polyline.push_back(point(cornerOf(line.back())));
+    if (polyline.size() == 2 && polyline.front() == polyline.back())
+      continue; // a loop shorter than eps
+    if (polyline.size() == 3 && polyline.front() == polyline.back())
+      continue; // a loop of two segments: a back-and-forth, not a curve
+    out.push_back(std::move(polyline));
+  }
+  return out;
+}
+
+/// Boundary edges of the complex's cells with more than two boundary faces
+/// (two wedges of cells meeting along an edge) are made manifold: around
+/// such an edge, either every run of outside cells but the largest is
+/// added, or every run of inside cells but the largest removed, whichever
+/// changes less volume (never adding an infinite cell). A cell is changed
+/// once at most, so this ends.
+void repairNonManifoldEdges(Complex& complex, std::size_t& repaired)
+{
+  using Vertex = Triangulation::Vertex_handle;
+  using Cell = Triangulation::Cell_handle;
+  Triangulation& tr = complex.triangulation();
+  std::set<Cell> changed;
+  const auto volumeOf = [&](const std::vector<Cell>& cells)
+  {
+    double sum = 0;
+    for (const Cell& c : cells)
+    {
+      if (tr.is_infinite(c))
+        return std::numeric_limits<double>::infinity();
+      sum += std::abs(CGAL::volume(tr.point(c->vertex(0)).point(), tr.point(c->vertex(1)).point(),
+        tr.point(c->vertex(2)).point(), tr.point(c->vertex(3)).point()));
+    }
+    return sum;
+  };
+  for (int round = 0; round < 16; ++round)
+  {
+    std::map<std::pair<Vertex, Vertex>, std::pair<int, Cell>> uses;
+    for (auto c = complex.cells_in_complex_begin(); c != complex.cells_in_complex_end(); ++c)
+      for (int i = 0; i < 4; ++i)
+        if (!complex.is_in_complex(c->neighbor(i)))
+          for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b)
+              if (a != i && b != i)
+              {
+                Vertex va = c->vertex(a), vb = c->vertex(b);
+                if (vb < va)
+                  std::swap(va, vb);
+                auto& use = uses[{ va, vb }];
+                ++use.first;
+                use.second = c;
+              }
+    std::size_t fixed = 0;
+    for (const auto& [edge, use] : uses)
+    {
+      if (use.first <= 2)
+        continue;
+      // The status may have changed since the count: look again.
+      Cell c;
+      int i, j;
+      if (!tr.is_edge(edge.first, edge.second, c, i, j))
+        continue;
+      std::vector<Cell> ring;
+      auto circulator = tr.incident_cells(c, i, j), done = circulator;
+      do
+        ring.push_back(circulator);
+      while (++circulator != done);
+      const std::size_t m = ring.size();
+      std::size_t start = 0;
+      while (start < m && complex.is_in_complex(ring[start]) == complex.is_in_complex(ring[(start + m - 1) % m]))
+        ++start;
+      if (start == m)
+        continue; // all in or all out now
+      std::vector<std::pair<bool, std::vector<Cell>>> runs;
+      for (std::size_t k = 0; k < m; ++k)
+      {
+        const Cell& cell = ring[(start + k) % m];
+        const bool in = complex.is_in_complex(cell);
+        if (runs.empty() || runs.back().first != in)
+          runs.push_back({ in, {} });
+        runs.back().second.push_back(cell);
+      }
+      if (runs.size() <= 2)
+        continue;
+      // Per option (fill: outside runs added; otherwise inside runs
+      // removed): its cost and the run it keeps.
+      double cost[2] = { 0, 0 }, largest[2] = { -1, -1 };
+      std::size_t keep[2] = { 0, 0 };
+      bool allowed[2] = { true, true };
+      for (std::size_t r = 0; r < runs.size(); ++r)
+      {
+        const int option = runs[r].first ? 0 : 1; // inside runs are what option 0 removes
+        const double v = volumeOf(runs[r].second);
+        cost[option] += v;
+        if (v > largest[option])
+          largest[option] = v, keep[option] = r;
+      }
+      for (int option = 0; option < 2; ++option)
+      {
+        cost[option] -= largest[option];
+        for (std::size_t r = 0; r < runs.size(); ++r)
+          if ((runs[r].first ? 0 : 1) == option && r != keep[option])
+            for (const Cell& cell : runs[r].second)
+              if (changed.count(cell) || tr.is_infinite(cell))
+                allowed[option] = false;
+      }
+      int option = -1;
+      if (allowed[0] && (!allowed[1] || cost[0] <= cost[1]))
+        option = 0;
+      else if (allowed[1])
+        option = 1;
+      if (option < 0)
+        continue;
+      for (std::size_t r = 0; r < runs.size(); ++r)
+        if ((runs[r].first ? 0 : 1) == option && r != keep[option])
+          for (const Cell& cell : runs[r].second)
+          {
+            if (option == 0)
+              complex.remove_from_complex(cell);
+            else
+              complex.add_to_complex(cell, 1);
+            changed.insert(cell);
+          }
+      ++fixed;
+    }
+    repaired += fixed;
+    if (fixed == 0)
+      break;
+  }
+}
 }
 
 double tetrahedronVolume(const Point3& a, const Point3& b, const Point3& c, const Point3& d)
@@ -177,13 +484,16 @@ TetrahedralMesh tetrahedralize(const TriangleMesh& surface, const RockVolumeOpti
                                 "negative and the radius-edge ratio at least 2");
 
   auto start = std::chrono::steady_clock::now();
-  const SurfaceMesh polyhedron = toSurfaceMesh(surface);
-  Domain domain(polyhedron);
-  if (options.featureAngle > 0)
-    domain.detect_features(options.featureAngle);
   RockVolumeReport local;
   local.size = size;
-  domain.get_curves(boost::make_function_output_iterator([&](const auto&) { ++local.featureCurves; }));
+  std::vector<Polyline> features;
+  if (options.featureAngle > 0)
+    features = featurePolylines(surface, options.featureAngle, options.patchAreaFactor * size * size,
+      options.featureMergeFactor * size);
+  const SurfaceMesh polyhedron = toSurfaceMesh(surface);
+  Domain domain(polyhedron);
+  domain.add_features(features.begin(), features.end());
+  local.featureCurves = features.size();
   local.domain = secondsSince(start);
 
   start = std::chrono::steady_clock::now();
@@ -192,12 +502,36 @@ TetrahedralMesh tetrahedralize(const TriangleMesh& surface, const RockVolumeOpti
     params::facet_distance = options.distanceFactor * size, params::cell_radius_edge_ratio = options.radiusEdgeRatio,
     params::cell_size = size);
   CGAL::get_default_random() = CGAL::Random(options.seed);
-  Complex complex = CGAL::make_mesh_3<Complex>(domain, criteria, params::no_perturb(), params::no_exude());
+  Complex complex;
+  if (!features.empty())
+  {
+    // make_mesh_3's protection, with a smallest ball radius: without one,
+    // balls shrink to the distance between nearby features and CGAL 5.5
+    // refines them without end.
+    using Sizing = CGAL::Mesh_3::internal::Edge_criteria_sizing_field_wrapper<Criteria::Edge_criteria>;
+    CGAL::Mesh_3::Protect_edges_sizing_field<Complex, Domain, Sizing> protect(
+      complex, domain, Sizing(criteria.edge_criteria_object()), options.minimalBallFactor * size);
+    protect(true);
+  }
+  bool initialize = complex.triangulation().dimension() != 3;
+  if (!initialize)
+  {
+    CGAL::Mesh_3::C3T3_helpers<Complex, Domain> helper(complex, domain);
+    helper.update_restricted_facets();
+    initialize = complex.number_of_facets() == 0;
+  }
+  if (initialize)
+    CGAL::Mesh_3::internal::init_c3t3(complex, domain, criteria, -1);
+  CGAL::refine_mesh_3(complex, domain, criteria, params::no_perturb(), params::no_exude(), params::no_reset_c3t3());
   if (options.perturb)
     CGAL::perturb_mesh_3(complex, domain, params::time_limit = 0);
   if (options.exude)
-    CGAL::exude_mesh_3(complex, params::time_limit = 0);
+    CGAL::exude_mesh_3(complex, params::time_limit = 0, params::sliver_bound = options.sliverBound);
   local.meshing = secondsSince(start);
+  start = std::chrono::steady_clock::now();
+  if (options.repair)
+    repairNonManifoldEdges(complex, local.repairedEdges);
+  local.repair = secondsSince(start);
 
   TetrahedralMesh out;
   const Triangulation& tr = complex.triangulation();
@@ -228,6 +562,15 @@ TetrahedralMesh tetrahedralize(const TriangleMesh& surface, const RockVolumeOpti
   if (out.tetrahedra.empty())
     throw std::runtime_error("tetrahedralize: no tetrahedron inside the surface at size " + std::to_string(size) +
       " (a solid thinner than the size everywhere)");
+  {
+    const TriangleMesh boundary = boundaryOf(out);
+    std::map<std::pair<std::int64_t, std::int64_t>, int> uses;
+    for (const auto& t : boundary.triangles)
+      for (int e = 0; e < 3; ++e)
+        ++uses[{ std::min(t[e], t[(e + 1) % 3]), std::max(t[e], t[(e + 1) % 3]) }];
+    for (const auto& [edge, n] : uses)
+      local.nonManifoldEdges += n != 2;
+  }
   if (report)
     *report = local;
   return out;

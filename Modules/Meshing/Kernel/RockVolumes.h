@@ -8,38 +8,39 @@
 // of several parts, and neither the orientation of the triangles nor the
 // order of the components matters. The boundary facets are restricted
 // Delaunay facets: their vertices lie on the surface and their centres
-// within `distance` of it, so sharp edges are cut by at most about that
-// distance. The boundary is closed (every edge used as often in each
-// direction) but not always 2-manifold: a few edges of a planar dip's rock
-// (8 at 21x11x9) are shared by four boundary faces. Refining until it is
-// (CGAL::parameters::manifold()) does not end within minutes on the
-// marching-tetrahedra surfaces, so it is not asked for.
+// within `distance` of it.
 //
-// Sharp features: with featureAngle > 0, surface edges whose triangles'
-// normals turn by more than that are polylines the mesher protects first
-// (weighted points along them), so the boundary keeps them sharp. That is
-// off by default: the marching-tetrahedra surfaces of RockSolids.h have
-// needle triangles along their creases (about one in seven on a planar dip
-// at 21x11x9), whose normals make short, spurious sharp edges and corners
-// 0.05 m apart; CGAL 5.5's protection then refines without end (more than
-// ten minutes on 8730 triangles). On clean surfaces (a box) it works.
+// Sharp features (on by default, featureAngle 25 degrees: a 30-degree dip
+// meeting a flat face turns the normals by 30; shallower creases are cut): the triangles
+// are grouped into smooth patches (grown across edges whose normals turn by
+// less than the angle); patches smaller than patchAreaFactor x size^2 (the
+// needles and slivers along the creases of the marching-tetrahedra
+// surfaces, whose normals mean nothing) join the neighbour they share the
+// longest boundary with. The edges between patches, chained between corners
+// (box corners, where a contact meets a box edge, ...), are the polylines
+// Mesh_3 protects first; lines shorter than featureMergeFactor x size
+// between two corners are collapsed and polyline vertices closer than that
+// dropped. Protection balls are at least minimalBallFactor x size: without
+// that bound CGAL 5.5 shrank them to the distance between nearby creases
+// and refined without end.
+//
+// 2-manifold boundary: CGAL's manifold() criterion did not end (or failed
+// an assertion, "already inserted on surface") on the Fig. 14 rocks, so the
+// boundary edges of more than two faces left by the refinement are repaired
+// afterwards (cells added or removed around the edge, the smaller volume
+// change; each cell changed once at most). RockVolumeReport counts what is
+// left (0 on the tests' surfaces and, at 50x50x18, on most Fig. 14 rocks).
 //
 // Size: `size` bounds the circumradius of the tetrahedra and of the
 // boundary facets and the spacing along features. By default it is
-// `sizeFactor` times the mean edge length of the surface (the marching
-// tetrahedra make edges of about the grid spacing, so the volume mesh is a
-// little coarser than the sampling and its boundary keeps the surface's
-// detail through the distance bound, a twentieth of the size by default).
-// Exudation (sliver removal by weights) is on, perturbation off: on a
-// planar dip at 21x11x9 refinement takes 0.16 s, exudation 0.5 s more,
-// perturbation several seconds more.
+// `sizeFactor` times the mean edge length of the surface (about the grid
+// spacing); the facet distance is a twentieth of it. Exudation (sliver
+// removal by weights) is on up to a smallest dihedral angle of sliverBound
+// (10 degrees; with no bound it took 25 times longer on Fig. 14's Dolomite
+// for the same worst tetrahedra), perturbation off.
 //
-// Known limit: a rock surface that Mesh_3's initial points miss (its
-// random rays from the centre of the bounding box) gives no tetrahedra
-// (std::runtime_error): Limestone of Data/maps/fig14-complex.json at
-// 50x50x18 does.
-//
-// Reproducible: the mesher's random choices start from a fixed seed.
+// Reproducible: the mesher's random choices start from a fixed seed (CGAL's
+// default random is thread-local, so rocks can be meshed in parallel).
 #pragma once
 
 #include "MarchingTetrahedra.h"
@@ -68,15 +69,27 @@ struct RockVolumeOptions
   /// Bound on the distance of a boundary facet's centre to the surface, as
   /// a fraction of the size.
   double distanceFactor = 0.05;
-  /// Surface edges whose two triangles' normals differ by more than this
-  /// (degrees) are kept as sharp features; 0: none (the default, see above).
-  double featureAngle = 0.0;
+  /// Edges between smooth patches whose normals differ by more than this
+  /// (degrees) are kept as sharp features; 0: none.
+  double featureAngle = 25.0;
+  /// Patches smaller than this x size^2 are merged into a neighbour.
+  double patchAreaFactor = 0.25;
+  /// Feature lines and polyline segments shorter than this x size are
+  /// collapsed.
+  double featureMergeFactor = 0.05;
+  /// Smallest protection ball radius, x size.
+  double minimalBallFactor = 0.1;
   /// Bound on the radius-edge ratio of the tetrahedra (at least 2 for the
   /// refinement to end).
   double radiusEdgeRatio = 3.0;
   /// Sliver removal: perturbation of vertices, then exudation (weights).
   bool perturb = false;
   bool exude = true;
+  /// Exudation stops once every tetrahedron's smallest dihedral angle is
+  /// above this (degrees; 0: no bound).
+  double sliverBound = 10.0;
+  /// Boundary edges of more than two faces repaired (see above).
+  bool repair = true;
   /// Seed of the mesher's random choices.
   unsigned seed = 0;
 };
@@ -88,6 +101,9 @@ struct RockVolumeReport
   // Wall-clock seconds of the phases.
   double domain = 0.0;    // the surface's AABB tree and its features
   double meshing = 0.0;   // protection, refinement and optimisation
+  double repair = 0.0;    // the non-manifold edges' repair
+  std::size_t repairedEdges = 0;    // non-manifold boundary edges repaired
+  std::size_t nonManifoldEdges = 0; // boundary edges not of two faces, left
 };
 
 /// The tetrahedra filling a closed surface (every undirected edge shared by
@@ -95,7 +111,8 @@ struct RockVolumeReport
 /// Throws std::invalid_argument naming the first offending edge for an
 /// open, non-manifold or inconsistently oriented surface, an empty one, or
 /// a size that is not positive; std::runtime_error when the mesher finds no
-/// interior (a surface thinner than the size everywhere).
+/// interior (a surface thinner than the size everywhere). Thread-safe:
+/// separate surfaces can be meshed at the same time.
 TetrahedralMesh tetrahedralize(
   const TriangleMesh& surface, const RockVolumeOptions& options = {}, RockVolumeReport* report = nullptr);
 
