@@ -26,6 +26,8 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkSeriesCSG);
 
@@ -201,25 +203,40 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     }
     if (this->Volume)
     {
-      // Progress from 0.9 to 1 in proportion to the surfaces' triangles.
-      double total = 0, done = 0;
-      for (const auto& solid : solids)
-        total += static_cast<double>(solid.mesh.triangles.size());
+      // The rocks are meshed in parallel (Mesh_3 itself is sequential
+      // here), the largest surfaces first so that the last to start are
+      // the quick ones.
       geosketch::RockVolumeOptions volumeOptions;
       volumeOptions.sizeFactor = this->VolumeSizeFactor;
+      std::vector<std::size_t> order(rocks);
+      for (std::size_t b = 0; b < rocks; ++b)
+        order[b] = b;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y)
+        { return solids[x].mesh.triangles.size() > solids[y].mesh.triangles.size(); });
+      std::vector<geosketch::TetrahedralMesh> volumes(rocks);
+      std::vector<std::string> errors(rocks);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(rocks), 1, [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType k = begin; k < end; ++k)
+          {
+            const std::size_t b = order[static_cast<std::size_t>(k)];
+            try
+            {
+              volumes[b] = geosketch::tetrahedralize(solids[b].mesh, volumeOptions);
+            }
+            catch (const std::exception& e)
+            {
+              errors[b] = e.what();
+            }
+          }
+        });
       for (std::size_t b = 0; b < rocks; ++b)
       {
         const auto& solid = solids[b];
         const std::string& name = model.rockNames()[static_cast<std::size_t>(solid.rock)];
-        geosketch::TetrahedralMesh tetrahedra;
-        try
-        {
-          tetrahedra = geosketch::tetrahedralize(solid.mesh, volumeOptions);
-        }
-        catch (const std::exception& e)
-        {
-          throw std::runtime_error("rock " + name + ": " + e.what());
-        }
+        if (!errors[b].empty())
+          throw std::runtime_error("rock " + name + ": " + errors[b]);
+        const geosketch::TetrahedralMesh& tetrahedra = volumes[b];
         vtkNew<vtkUnstructuredGrid> grid;
         grid->SetPoints(pointsOf(tetrahedra.points));
         grid->SetCells(VTK_TETRA, cellsOf(tetrahedra.tetrahedra));
@@ -228,9 +245,8 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
         const auto block = static_cast<unsigned int>(rocks + b);
         output->SetBlock(block, grid);
         output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), (name + " (volume)").c_str());
-        done += static_cast<double>(solid.mesh.triangles.size());
-        this->UpdateProgress(0.9 + 0.1 * (total > 0 ? done / total : 1.0));
       }
+      this->UpdateProgress(1.0);
     }
   }
   catch (const std::exception& e)

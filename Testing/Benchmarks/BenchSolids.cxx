@@ -7,8 +7,10 @@
 // in seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
 // last argument (0: vtkSMPTools' default).
 // BM_VolumesFig14: the tetrahedral solids of those rock surfaces (build
-// --volume; RockVolumes.h at its default size), one rock after another; the
-// surfaces are meshed once, outside the timing.
+// --volume; RockVolumes.h at its defaults), the rocks in parallel, largest
+// first, as vtkSeriesCSG does; the surfaces are meshed once, outside the
+// timing. Counters: the per-rock phases summed over the rocks (seconds),
+// feature curves, repaired and remaining non-manifold boundary edges.
 #include "GeologicModel.h"
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
@@ -19,7 +21,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 using namespace geosketch;
 
@@ -78,27 +82,42 @@ void BM_VolumesFig14(benchmark::State& state)
   const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
   const GeologicModel model = GeologicModel::build(document, interpretMap(document));
   const auto solids = rockSolids(model, options, smpFor);
-  double domain = 0, meshing = 0;
-  std::size_t tetrahedra = 0, triangles = 0;
+  std::vector<std::size_t> order(solids.size());
+  for (std::size_t b = 0; b < order.size(); ++b)
+    order[b] = b;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y)
+    { return solids[x].mesh.triangles.size() > solids[y].mesh.triangles.size(); });
+  std::vector<RockVolumeReport> reports(solids.size());
+  std::vector<std::size_t> cells(solids.size());
   for (auto _ : state)
   {
-    tetrahedra = 0, triangles = 0;
-    for (const auto& s : solids)
-    {
-      RockVolumeReport report;
-      const TetrahedralMesh volume = tetrahedralize(s.mesh, {}, &report);
-      domain += report.domain;
-      meshing += report.meshing;
-      tetrahedra += volume.tetrahedra.size();
-      triangles += s.mesh.triangles.size();
-      benchmark::DoNotOptimize(volume.points.data());
-    }
+    vtkSMPTools::For(0, static_cast<vtkIdType>(solids.size()), 1, [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          const std::size_t b = order[static_cast<std::size_t>(k)];
+          const TetrahedralMesh volume = tetrahedralize(solids[b].mesh, {}, &reports[b]);
+          cells[b] = volume.tetrahedra.size();
+          benchmark::DoNotOptimize(volume.points.data());
+        }
+      });
   }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["domain_s"] = domain / n;
-  state.counters["meshing_s"] = meshing / n;
+  double domain = 0, meshing = 0, repair = 0;
+  std::size_t tetrahedra = 0, triangles = 0, curves = 0, repaired = 0, left = 0;
+  for (std::size_t b = 0; b < solids.size(); ++b)
+  {
+    domain += reports[b].domain, meshing += reports[b].meshing, repair += reports[b].repair;
+    curves += reports[b].featureCurves, repaired += reports[b].repairedEdges, left += reports[b].nonManifoldEdges;
+    tetrahedra += cells[b], triangles += solids[b].mesh.triangles.size();
+  }
+  state.counters["domain_s"] = domain;
+  state.counters["meshing_s"] = meshing;
+  state.counters["repair_s"] = repair;
   state.counters["rocks"] = static_cast<double>(solids.size());
   state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["feature_curves"] = static_cast<double>(curves);
+  state.counters["repaired_edges"] = static_cast<double>(repaired);
+  state.counters["nonmanifold_edges"] = static_cast<double>(left);
   state.counters["tetrahedra"] = static_cast<double>(tetrahedra);
 }
 }
