@@ -131,41 +131,43 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
         for (std::int64_t i = r[0]; i <= r[3]; ++i)
           touched[cellIndex(i, j, k)] = 1;
   }
-  // Every triangle that may be in a touched cell, listed by cell.
+  // The touched cells triangle t may be in: visit(cell) for each, until it
+  // returns false.
+  auto touchedCells = [&](std::size_t t, const auto& visit)
+  {
+    Point3 a, b;
+    extent(t, a, b);
+    std::array<std::int64_t, 6> r;
+    if (!range(a, b, r))
+      return;
+    for (std::int64_t k = r[2]; k <= r[5]; ++k)
+      for (std::int64_t j = r[1]; j <= r[4]; ++j)
+        for (std::int64_t i = r[0]; i <= r[3]; ++i)
+          if (touched[cellIndex(i, j, k)] && !visit(cellIndex(i, j, k)))
+            return;
+  };
+  // Every triangle that may be in a touched cell (found in parallel), listed
+  // by cell.
   std::vector<char> near(mesh.triangles.size(), 0);
   parallel(mesh.triangles.size(),
     [&](std::size_t from, std::size_t to)
     {
       for (std::size_t t = from; t < to; ++t)
-      {
-        Point3 a, b;
-        extent(t, a, b);
-        std::array<std::int64_t, 6> r;
-        if (!range(a, b, r))
-          continue;
-        for (std::int64_t k = r[2]; k <= r[5] && !near[t]; ++k)
-          for (std::int64_t j = r[1]; j <= r[4] && !near[t]; ++j)
-            for (std::int64_t i = r[0]; i <= r[3]; ++i)
-              if (touched[cellIndex(i, j, k)])
-              {
-                near[t] = 1;
-                break;
-              }
-      }
+        touchedCells(t,
+          [&](std::size_t)
+          {
+            near[t] = 1;
+            return false;
+          });
     });
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     if (near[t])
-    {
-      Point3 a, b;
-      extent(t, a, b);
-      std::array<std::int64_t, 6> r;
-      range(a, b, r);
-      for (std::int64_t k = r[2]; k <= r[5]; ++k)
-        for (std::int64_t j = r[1]; j <= r[4]; ++j)
-          for (std::int64_t i = r[0]; i <= r[3]; ++i)
-            if (touched[cellIndex(i, j, k)])
-              ByCell.emplace_back(cellIndex(i, j, k), t);
-    }
+      touchedCells(t,
+        [&](std::size_t c)
+        {
+          ByCell.emplace_back(c, t);
+          return true;
+        });
   std::sort(ByCell.begin(), ByCell.end());
 }
 
