@@ -54,7 +54,7 @@ case "$mode" in
     CC=clang CXX=clang++ cmake -S "$top" -B "$top/build-fuzz" -G Ninja \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined
     cmake --build "$top/build-fuzz" -j "$jobs"
-    (cd "$top/build-fuzz" && ctest --output-on-failure)
+    (cd "$top/build-fuzz" && ctest --output-on-failure -j "$jobs")
 
     echo "== the whole suite"
     cd "$top/build"

@@ -125,8 +125,9 @@ foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel)
       "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${geosketch_fuzz_dict}"
       -P "${geosketch_fuzz_driver}")
   # -max_total_time is checked between inputs; leave room for a slow last one
-  # (-timeout) and for the seeds.
+  # (-timeout) and for the seeds. (Each fuzzer is one process on one core:
+  # with ctest -j they run side by side, each for its own wall time.)
   math(EXPR geosketch_fuzz_test_timeout "${GEOSKETCH_FUZZ_SECONDS} + 300")
   set_tests_properties(${name}.run PROPERTIES
-    LABELS "fuzz;fuzz-run" TIMEOUT ${geosketch_fuzz_test_timeout} RUN_SERIAL ON)
+    LABELS "fuzz;fuzz-run" TIMEOUT ${geosketch_fuzz_test_timeout})
 endforeach ()
