@@ -3,6 +3,7 @@
 #pragma once
 
 #include "GeologicModel.h"
+#include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 
 #include <gtest/gtest.h>
@@ -27,6 +28,17 @@ inline BuiltModel buildModel(const MapDocument& doc)
   m.interpretation = interpretMap(doc);
   m.model = GeologicModel::build(doc, m.interpretation, &m.report);
   return m;
+}
+
+/// The planar dip of the rock-solid tests: contact B over A through
+/// x = 500 on the map surface (z = 0), dipping 30 degrees east, in a
+/// 1000 x 1000 x 400 box.
+inline BuiltModel planarDipModel()
+{
+  return buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
+    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
+    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
 }
 
 inline std::string rockName(const GeologicModel& model, const Point3& p)

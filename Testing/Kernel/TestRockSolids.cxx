@@ -43,10 +43,7 @@ double boxVolume(const GeologicModel& model)
 
 TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
 {
-  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
-    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
-    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
-    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  const auto m = planarDipModel();
   RockSolidsOptions options;
   options.nx = 41, options.ny = 11, options.nz = 17;
   const auto solids = rockSolids(m.model, options);
@@ -81,10 +78,7 @@ TEST(RockSolids, AVerticalCutKeepsTheLeftWithAFlatSection)
   // the contact meets the map surface is what the sampling loses). (Not on a
   // grid plane: a node exactly on the cut gives its CSG field 0 there, and
   // the section then stops at that node layer; see solids.md.)
-  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
-    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
-    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
-    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  const auto m = planarDipModel();
   const PolylineCut cut({ Point2(710, 0), Point2(710, 1000) });
   RockSolidsOptions options;
   options.nx = 41, options.ny = 11, options.nz = 17;

@@ -283,10 +283,7 @@ TEST(RockVolumes, PlanarDipRocksAreFilledToTheirSurfacesWithSharpEdges)
   // surface (z = 0): the crease where it meets the map surface is the line
   // x = 500, z = 0; where it meets the box's front face y = 0 the line
   // z = -(x - 500) tan 30.
-  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
-    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
-    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
-    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  const auto m = planarDipModel();
   RockSolidsOptions options;
   options.nx = 21, options.ny = 11, options.nz = 9;
   const auto solids = rockSolids(m.model, options);
@@ -327,10 +324,7 @@ TEST(RockVolumes, WithoutFeaturesACreaseIsCut)
 {
   // The reverse check, so that the crease test above can fail: with
   // featureAngle = 0 the same crease is cut by the boundary facets.
-  const auto m = buildModel(parseMapDocument(R"({"format": "geosketch-map/1",
-    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
-    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
-    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})", "planar.json"));
+  const auto m = planarDipModel();
   RockSolidsOptions options;
   options.nx = 21, options.ny = 11, options.nz = 9;
   const auto solids = rockSolids(m.model, options);
