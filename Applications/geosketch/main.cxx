@@ -1,5 +1,6 @@
 // geosketch: one executable, one sub-command per job (../shared/spec/cli.md).
 #include "CommandLine.h"
+#include "LargeBuffer.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,6 +9,8 @@
 int main(int argc, char** argv)
 {
   using namespace geosketch::cli;
+  // (A model built again and again, in `view`, reuses its memory.)
+  geosketch::keepFreedMemory();
   CLI::App app("GeoSketch: geologic map and section sketches to 3D geological models.\n"
                "Exit codes: 0 done, 1 nothing could be built, 2 the input cannot be used.",
     "geosketch");

@@ -12,6 +12,7 @@
 // timing. Counters: the per-rock phases summed over the rocks (seconds),
 // feature curves, repaired and remaining non-manifold boundary edges.
 #include "GeologicModel.h"
+#include "LargeBuffer.h"
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
@@ -23,6 +24,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <vector>
 
 using namespace geosketch;
@@ -136,4 +138,17 @@ BENCHMARK(BM_BuildFig14)
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 
-BENCHMARK_MAIN();
+// The process keeps the memory it frees, as the geosketch applications do
+// (keepFreedMemory, LargeBuffer.h): a model built again and again as the pen
+// moves reuses its buffers. GEOSKETCH_FRESH_MEMORY=1 measures without.
+int main(int argc, char** argv)
+{
+  if (!std::getenv("GEOSKETCH_FRESH_MEMORY"))
+    keepFreedMemory();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -5,6 +5,9 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace geosketch
 {
@@ -37,5 +40,16 @@ void* allocateLarge(std::size_t bytes)
 void releaseLarge(void* p) noexcept
 {
   std::free(p);
+}
+
+bool keepFreedMemory()
+{
+#if defined(__GLIBC__)
+  // (Setting the trim threshold turns glibc's moving mmap threshold off:
+  // it is set too, to the largest glibc takes.)
+  return mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1 && mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1;
+#else
+  return false;
+#endif
 }
 }

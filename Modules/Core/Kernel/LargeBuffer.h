@@ -21,6 +21,15 @@ namespace geosketch
 void* allocateLarge(std::size_t bytes);
 void releaseLarge(void* p) noexcept;
 
+/// Keeps the memory a process frees for its next allocations instead of
+/// handing it back to the system (glibc: a trim threshold of 1 GiB and a
+/// fixed mmap threshold of 32 MiB; elsewhere nothing). A program that builds
+/// a model again and again (as the pen moves) otherwise takes every page of
+/// every build's buffers fresh from the kernel, a fault each: at 50 x 50 x 18
+/// that is a third of a build. A process-wide policy, so the applications
+/// call it, not the library; returns whether it took effect.
+bool keepFreedMemory();
+
 /// A standard allocator over allocateLarge.
 template <class T>
 struct LargeAllocator
