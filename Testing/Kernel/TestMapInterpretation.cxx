@@ -189,3 +189,52 @@ TEST(MapInterpretation, ColumnDecidesAndMustAgree)
   EXPECT_EQ(merged.errors[0].rule, "column-disagreement");
   EXPECT_NE(merged.errors[0].message.find("All"), std::string::npos);
 }
+
+// Point location takes a double-precision ray where its answer is certain
+// and shoots exactly elsewhere: on every bundled map it must give what
+// exact shooting gives, on a grid over the map, beside the contacts (as the
+// model's constraints ask, 1e-4 of the diagonal off), very near them
+// (1e-10, where the quick path must step aside) and on their points.
+TEST(MapInterpretation, QuickPointLocationAgreesWithExactShooting)
+{
+  for (const char* file : { "fig09-anticline.json", "fig09-basin.json", "fig10-normal-fault.json",
+         "fig11-unconformity-step3.json", "fig12-plunging-w.json", "fig13-plunging-v.json", "fig14-complex.json" })
+  {
+    const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/" + std::string(file));
+    const MapInterpretation in = interpretMap(document);
+    ASSERT_TRUE(in.graph) << file;
+    const ContactGraph& graph = *in.graph;
+    const Box2& b = document.map.bounds;
+    std::size_t checked = 0;
+    auto same = [&](const Point2& p)
+    {
+      const auto quick = graph.locate(p), exact = graph.locateExactly(p);
+      ASSERT_EQ(quick.has_value(), exact.has_value()) << file << " at " << p.transpose();
+      if (quick)
+      {
+        EXPECT_EQ(quick->rock, exact->rock) << file << " at " << p.transpose();
+        EXPECT_EQ(quick->series, exact->series) << file << " at " << p.transpose();
+      }
+      ++checked;
+    };
+    for (int j = 0; j <= 40; ++j)
+      for (int i = 0; i <= 40; ++i)
+        same(Point2(b.xmin + b.width() * (i + 0.013) / 40.0, b.ymin + b.height() * (j + 0.029) / 40.0));
+    const double diagonal = b.diagonal();
+    for (const auto& curve : graph.contacts())
+      for (std::size_t k = 0; k + 1 < curve.points.size(); ++k)
+      {
+        const Point2 a = curve.points[k], c = curve.points[k + 1];
+        if ((c - a).norm() == 0)
+          continue;
+        const Point2 mid = 0.5 * (a + c), normal = Point2(a.y() - c.y(), c.x() - a.x()).normalized();
+        for (const double off : { 1e-4, 1e-10 })
+        {
+          same(mid + off * diagonal * normal);
+          same(mid - off * diagonal * normal);
+        }
+        same(a);
+      }
+    EXPECT_GT(checked, 2000u) << file;
+  }
+}

@@ -429,7 +429,87 @@ struct ContactGraph::Impl
     return o == CGAL::RIGHT_TURN ? h->twin()->face() : h->face();
   }
 
+  /// The face holding p from a ray shot in double precision, when the
+  /// answer is certain with margins of 1e-9 of the map's diagonal: the
+  /// nearest edge the ray meets is crossed away from its ends (no vertex
+  /// near the ray), no other edge is met about as near, and p lies off the
+  /// edge. Nothing otherwise (exact shooting then decides). Point location
+  /// is most of building a model's constraints (two per contact sample), and
+  /// exact constructions of every crossing made it ten times slower.
+  std::optional<Face> locateFaceQuickly(const Point2& p) const
+  {
+    const double diagonal = Bounds.diagonal();
+    if (!(diagonal > 0) || !std::isfinite(diagonal))
+      return std::nullopt;
+    const double tol = 1e-9 * diagonal;
+    const Point2 dir = probeDirections().front().normalized();
+    const double reach = 4.0 * diagonal + (p - Point2(Bounds.xmin, Bounds.ymin)).norm();
+    const Point2 far = p + dir * reach;
+    auto cross = [](const Point2& u, const Point2& v) { return u.x() * v.y() - u.y() * v.x(); };
+    bool doubtful = false, found = false;
+    double best = std::numeric_limits<double>::infinity(), second = best, bestSide = 0;
+    Halfedge bestEdge;
+    const std::uint32_t stamp = Grid.nextStamp();
+    Grid.walk(p, far,
+      [&](const std::vector<Halfedge>& cell, double exitT)
+      {
+        for (Halfedge h : cell)
+        {
+          if (h->data().visit == stamp)
+            continue;
+          h->data().visit = stamp;
+          const Point2 a = approx(h->source()->point()), b = approx(h->target()->point());
+          // The ends' distances from the ray's line (signed).
+          const double da = cross(dir, a - p), db = cross(dir, b - p);
+          if ((da > tol && db > tol) || (da < -tol && db < -tol))
+            continue; // both on one side
+          if (std::abs(da) <= tol || std::abs(db) <= tol)
+          {
+            // An end near the line: doubtful if it is ahead of p.
+            const Point2& end = std::abs(da) <= tol ? a : b;
+            if ((end - p).dot(dir) >= -tol)
+              doubtful = true;
+            continue;
+          }
+          const double u = da / (da - db);
+          const double along = (a + u * (b - a) - p).dot(dir);
+          if (along < -tol)
+            continue; // behind p
+          if (along <= tol)
+          {
+            doubtful = true; // p on the edge, or about
+            continue;
+          }
+          if (along < best)
+          {
+            second = best;
+            best = along;
+            bestEdge = h;
+            bestSide = cross(b - a, p - a) / (b - a).norm(); // p's distance from the edge's line, signed
+            found = true;
+          }
+          else
+            second = std::min(second, along);
+        }
+        // (Stop once no later cell can hold a hit as near as the best.)
+        return !doubtful && !(found && best + tol <= exitT * reach);
+      });
+    if (doubtful || !found || second - best <= tol || std::abs(bestSide) <= tol)
+      return std::nullopt;
+    // The incident face of a halfedge lies to its left.
+    return bestSide < 0 ? bestEdge->twin()->face() : bestEdge->face();
+  }
+
   Face locateFace(const Point2& p) const
+  {
+    if (!Bounds.contains(p))
+      return Arr.unbounded_face();
+    if (const auto quick = locateFaceQuickly(p))
+      return *quick;
+    return locateFaceExactly(p);
+  }
+
+  Face locateFaceExactly(const Point2& p) const
   {
     if (!Bounds.contains(p))
       return Arr.unbounded_face();
@@ -1225,6 +1305,14 @@ std::vector<std::string> ContactGraph::seriesErrors() const
 std::optional<ContactGraph::Location> ContactGraph::locate(const Point2& p) const
 {
   Face f = D->locateFace(p);
+  if (!D->inMap(f))
+    return std::nullopt;
+  return Location{ D->RockNames[f->data().rock], D->publicSeries(f->data().series) };
+}
+
+std::optional<ContactGraph::Location> ContactGraph::locateExactly(const Point2& p) const
+{
+  Face f = D->locateFaceExactly(p);
   if (!D->inMap(f))
     return std::nullopt;
   return Location{ D->RockNames[f->data().rock], D->publicSeries(f->data().series) };

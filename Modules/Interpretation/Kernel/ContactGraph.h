@@ -117,7 +117,11 @@ public:
     std::string rock;
     int series = -1;
   };
+  /// (In double precision where the answer is certain with a margin,
+  /// exactly where it is not.)
   std::optional<Location> locate(const Point2& p) const;
+  /// The same by exact ray shooting only: slower, for checks.
+  std::optional<Location> locateExactly(const Point2& p) const;
 
   /// The first contact (or the map boundary) that the ray from `from` along
   /// `direction` crosses; nothing when `from` is outside the map.

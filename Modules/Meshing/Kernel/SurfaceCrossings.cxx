@@ -219,6 +219,9 @@ std::vector<std::int64_t> CrossingIndex::partners(
   parallel(suspects.size(),
     [&](std::size_t from, std::size_t to)
     {
+      // The triangles whose boxes meet a suspect's, each once (a triangle
+      // is listed in every cell it may touch).
+      std::vector<std::size_t> candidates;
       for (std::size_t q = from; q < to; ++q)
       {
         const std::size_t s = suspects[q];
@@ -227,28 +230,33 @@ std::vector<std::int64_t> CrossingIndex::partners(
         std::array<std::int64_t, 6> r;
         if (!range(a, b, r))
           continue;
-        for (std::int64_t k = r[2]; k <= r[5] && out[q] < 0; ++k)
-          for (std::int64_t j = r[1]; j <= r[4] && out[q] < 0; ++j)
-            for (std::int64_t i = r[0]; i <= r[3] && out[q] < 0; ++i)
+        candidates.clear();
+        for (std::int64_t k = r[2]; k <= r[5]; ++k)
+          for (std::int64_t j = r[1]; j <= r[4]; ++j)
+          {
+            // (The row's cells are consecutive in the sorted list.)
+            const std::size_t first = cellIndex(r[0], j, k), last = cellIndex(r[3], j, k);
+            for (auto it = std::lower_bound(ByCell.begin(), ByCell.end(), std::make_pair(first, std::size_t(0)));
+                 it != ByCell.end() && it->first <= last; ++it)
             {
-              const std::size_t c = cellIndex(i, j, k);
-              auto it = std::lower_bound(ByCell.begin(), ByCell.end(), std::make_pair(c, std::size_t(0)));
-              for (; it != ByCell.end() && it->first == c; ++it)
-              {
-                const std::size_t t = it->second;
-                if (t == s)
-                  continue;
-                Point3 lo, hi;
-                bounds(t, lo, hi);
-                if ((hi.array() < a.array()).any() || (lo.array() > b.array()).any())
-                  continue;
-                if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
-                {
-                  out[q] = static_cast<std::int64_t>(t);
-                  break;
-                }
-              }
+              const std::size_t t = it->second;
+              if (t == s)
+                continue;
+              Point3 lo, hi;
+              bounds(t, lo, hi);
+              if ((hi.array() < a.array()).any() || (lo.array() > b.array()).any())
+                continue;
+              candidates.push_back(t);
             }
+          }
+        std::sort(candidates.begin(), candidates.end());
+        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+        for (const std::size_t t : candidates)
+          if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
+          {
+            out[q] = static_cast<std::int64_t>(t);
+            break;
+          }
       }
     });
   return out;
