@@ -1066,10 +1066,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   std::vector<RockSolid> out;
   for (auto& s : solids)
     if (!s.mesh.triangles.empty())
-    {
-      s.volume = enclosedVolume(s.mesh);
-      out.push_back(std::move(s));
-    }
+      out.push_back(std::move(s)); // (its volume found with its surface)
   return out;
 }
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace geosketch
 {
@@ -64,6 +65,17 @@ bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
       if (t[static_cast<std::size_t>(i)] != s[0] && t[static_cast<std::size_t>(i)] != s[1] && t[static_cast<std::size_t>(i)] != s[2])
         to = i;
     }
+    // (Most neighbours are plainly not in one plane: decided in double
+    // precision with a margin far above its rounding.)
+    {
+      const Point3& a = mesh.points[static_cast<std::size_t>(s[static_cast<std::size_t>((so + 1) % 3)])];
+      const Eigen::Vector3d u = mesh.points[static_cast<std::size_t>(s[static_cast<std::size_t>((so + 2) % 3)])] - a,
+                            v = mesh.points[static_cast<std::size_t>(s[static_cast<std::size_t>(so)])] - a,
+                            w = mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>(to)])] - a;
+      const double volume = u.cross(v).dot(w);
+      if (std::abs(volume) > 1e-9 * u.norm() * v.norm() * w.norm())
+        return false;
+    }
     const auto p = [&](std::int64_t v) { return point(mesh.points[static_cast<std::size_t>(v)]); };
     const Kernel::Point_3 a = p(s[static_cast<std::size_t>((so + 1) % 3)]), b = p(s[static_cast<std::size_t>((so + 2) % 3)]),
                           c = p(s[static_cast<std::size_t>(so)]), d = p(t[static_cast<std::size_t>(to)]);
@@ -91,6 +103,8 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
 {
   if (suspects.empty() || !(cell > 0))
     return;
+  if (mesh.triangles.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("surface crossings: more than 2^32 triangles");
   // A triangle's box over all the places its corners may take.
   auto extent = [&](std::size_t t, Point3& lo, Point3& hi)
   {
@@ -103,7 +117,7 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
         lo = lo.cwiseMin(sweep[u - sweepFrom]), hi = hi.cwiseMax(sweep[u - sweepFrom]);
     }
   };
-  // The grid over the suspects (with a cell of margin), at most 2^24 cells.
+  // The grid over the suspects (with a cell of margin), at most 2^22 cells.
   Low = Point3::Constant(std::numeric_limits<double>::infinity());
   Point3 high = -Low;
   for (const std::size_t t : suspects)
@@ -114,12 +128,14 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
   }
   Low.array() -= cell, high.array() += cell;
   Size = cell;
-  while (((high - Low) / Size).array().ceil().prod() > double(1 << 24))
+  while (((high - Low) / Size).array().ceil().prod() > double(1 << 22))
     Size *= 2;
+  InverseSize = 1.0 / Size;
   for (int k = 0; k < 3; ++k)
     Cells[static_cast<std::size_t>(k)] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((high(k) - Low(k)) / Size)));
+  const std::size_t cellCount = static_cast<std::size_t>(Cells[0] * Cells[1] * Cells[2]);
   // The cells the suspects may touch.
-  std::vector<char> touched(static_cast<std::size_t>(Cells[0] * Cells[1] * Cells[2]), 0);
+  std::vector<char> touched(cellCount, 0);
   for (const std::size_t t : suspects)
   {
     Point3 a, b;
@@ -146,8 +162,8 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
           if (touched[cellIndex(i, j, k)] && !visit(cellIndex(i, j, k)))
             return;
   };
-  // Every triangle that may be in a touched cell (found in parallel), listed
-  // by cell.
+  // Every triangle that may be in a touched cell (found in parallel), then
+  // listed cell by cell (a counting sort).
   std::vector<char> near(mesh.triangles.size(), 0);
   parallel(mesh.triangles.size(),
     [&](std::size_t from, std::size_t to)
@@ -162,13 +178,36 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
     });
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
     if (near[t])
-      touchedCells(t,
-        [&](std::size_t c)
-        {
-          ByCell.emplace_back(c, t);
-          return true;
-        });
-  std::sort(ByCell.begin(), ByCell.end());
+      Near.push_back(static_cast<std::uint32_t>(t));
+  std::vector<std::array<std::int64_t, 6>> ranges(Near.size());
+  parallel(Near.size(),
+    [&](std::size_t from, std::size_t to)
+    {
+      for (std::size_t n = from; n < to; ++n)
+      {
+        Point3 a, b;
+        extent(Near[n], a, b);
+        range(a, b, ranges[n]);
+      }
+    });
+  auto forCells = [&](std::size_t n, const auto& visit)
+  {
+    const auto& r = ranges[n];
+    for (std::int64_t k = r[2]; k <= r[5]; ++k)
+      for (std::int64_t j = r[1]; j <= r[4]; ++j)
+        for (std::int64_t i = r[0]; i <= r[3]; ++i)
+          if (touched[cellIndex(i, j, k)])
+            visit(cellIndex(i, j, k));
+  };
+  Start.assign(cellCount + 1, 0);
+  for (std::size_t n = 0; n < Near.size(); ++n)
+    forCells(n, [&](std::size_t c) { ++Start[c + 1]; });
+  for (std::size_t c = 0; c < cellCount; ++c)
+    Start[c + 1] += Start[c];
+  Entry.resize(Start[cellCount]);
+  std::vector<std::uint32_t> fill(Start.begin(), Start.end() - 1);
+  for (std::size_t n = 0; n < Near.size(); ++n)
+    forCells(n, [&](std::size_t c) { Entry[fill[c]++] = static_cast<std::uint32_t>(n); });
 }
 
 bool CrossingIndex::range(const Point3& a, const Point3& b, std::array<std::int64_t, 6>& r) const
@@ -176,18 +215,12 @@ bool CrossingIndex::range(const Point3& a, const Point3& b, std::array<std::int6
   bool overlaps = true;
   for (int k = 0; k < 3; ++k)
   {
-    const std::int64_t last = Cells[static_cast<std::size_t>(k)] - 1;
-    const double lo = std::floor((a(k) - Low(k)) / Size), hi = std::floor((b(k) - Low(k)) / Size);
-    overlaps = overlaps && hi >= 0 && lo <= double(last);
-    r[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::clamp(lo, 0.0, double(last)));
-    r[static_cast<std::size_t>(k + 3)] = static_cast<std::int64_t>(std::clamp(hi, 0.0, double(last)));
+    const double last = static_cast<double>(Cells[static_cast<std::size_t>(k)] - 1);
+    overlaps = overlaps && std::floor((b(k) - Low(k)) * InverseSize) >= 0 && std::floor((a(k) - Low(k)) * InverseSize) <= last;
+    r[static_cast<std::size_t>(k)] = cellOf(k, a(k));
+    r[static_cast<std::size_t>(k + 3)] = cellOf(k, b(k));
   }
   return overlaps;
-}
-
-std::size_t CrossingIndex::cellIndex(std::int64_t i, std::int64_t j, std::int64_t k) const
-{
-  return static_cast<std::size_t>(i + Cells[0] * (j + Cells[1] * k));
 }
 
 std::vector<char> CrossingIndex::crossing(
@@ -204,7 +237,7 @@ std::vector<std::int64_t> CrossingIndex::partners(
   const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const
 {
   std::vector<std::int64_t> out(suspects.size(), -1);
-  if (ByCell.empty())
+  if (Entry.empty())
     return out;
   auto bounds = [&](std::size_t t, Point3& lo, Point3& hi)
   {
@@ -216,12 +249,21 @@ std::vector<std::int64_t> CrossingIndex::partners(
       hi = hi.cwiseMax(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
     }
   };
+  // The indexed triangles' boxes where their points are now, side by side.
+  std::vector<std::array<double, 6>> box(Near.size());
+  parallel(Near.size(),
+    [&](std::size_t from, std::size_t to)
+    {
+      for (std::size_t n = from; n < to; ++n)
+      {
+        Point3 lo, hi;
+        bounds(Near[n], lo, hi);
+        box[n] = { lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z() };
+      }
+    });
   parallel(suspects.size(),
     [&](std::size_t from, std::size_t to)
     {
-      // The triangles whose boxes meet a suspect's, each once (a triangle
-      // is listed in every cell it may touch).
-      std::vector<std::size_t> candidates;
       for (std::size_t q = from; q < to; ++q)
       {
         const std::size_t s = suspects[q];
@@ -230,33 +272,32 @@ std::vector<std::int64_t> CrossingIndex::partners(
         std::array<std::int64_t, 6> r;
         if (!range(a, b, r))
           continue;
-        candidates.clear();
-        for (std::int64_t k = r[2]; k <= r[5]; ++k)
-          for (std::int64_t j = r[1]; j <= r[4]; ++j)
-          {
-            // (The row's cells are consecutive in the sorted list.)
-            const std::size_t first = cellIndex(r[0], j, k), last = cellIndex(r[3], j, k);
-            for (auto it = std::lower_bound(ByCell.begin(), ByCell.end(), std::make_pair(first, std::size_t(0)));
-                 it != ByCell.end() && it->first <= last; ++it)
+        for (std::int64_t k = r[2]; k <= r[5] && out[q] < 0; ++k)
+          for (std::int64_t j = r[1]; j <= r[4] && out[q] < 0; ++j)
+            for (std::int64_t i = r[0]; i <= r[3] && out[q] < 0; ++i)
             {
-              const std::size_t t = it->second;
-              if (t == s)
-                continue;
-              Point3 lo, hi;
-              bounds(t, lo, hi);
-              if ((hi.array() < a.array()).any() || (lo.array() > b.array()).any())
-                continue;
-              candidates.push_back(t);
+              const std::size_t c = cellIndex(i, j, k);
+              for (std::uint32_t e = Start[c]; e < Start[c + 1]; ++e)
+              {
+                const std::uint32_t n = Entry[e];
+                const std::size_t t = Near[n];
+                const auto& u = box[n];
+                if (t == s || u[3] < a.x() || u[4] < a.y() || u[5] < a.z() || u[0] > b.x() || u[1] > b.y() || u[2] > b.z())
+                  continue;
+                // (A pair is looked at once: in the cell of the low corner
+                // of where the two boxes overlap, which both are listed in.)
+                // (The same rounding as range's: the corner lies in both
+                // boxes, so its cell is in both ranges.)
+                if (cellOf(0, std::max(a.x(), u[0])) != i || cellOf(1, std::max(a.y(), u[1])) != j ||
+                  cellOf(2, std::max(a.z(), u[2])) != k)
+                  continue;
+                if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
+                {
+                  out[q] = static_cast<std::int64_t>(t);
+                  break;
+                }
+              }
             }
-          }
-        std::sort(candidates.begin(), candidates.end());
-        candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-        for (const std::size_t t : candidates)
-          if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
-          {
-            out[q] = static_cast<std::int64_t>(t);
-            break;
-          }
       }
     });
   return out;

@@ -10,6 +10,7 @@
 #include "ParallelFor.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -35,11 +36,24 @@ public:
 
 private:
   bool range(const Point3& lo, const Point3& hi, std::array<std::int64_t, 6>& cells) const;
-  std::size_t cellIndex(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  std::size_t cellIndex(std::int64_t i, std::int64_t j, std::int64_t k) const
+  {
+    return static_cast<std::size_t>(i + Cells[0] * (j + Cells[1] * k));
+  }
+  /// The cell along `axis` holding coordinate x, clamped to the grid (as
+  /// range gives it: the same rounding).
+  std::int64_t cellOf(int axis, double x) const
+  {
+    const double last = static_cast<double>(Cells[static_cast<std::size_t>(axis)] - 1);
+    const double c = std::floor((x - Low(axis)) * InverseSize);
+    return static_cast<std::int64_t>(c < 0 ? 0 : c > last ? last : c);
+  }
   Point3 Low = Point3::Zero();
-  double Size = 1;
+  double Size = 1, InverseSize = 1;
   std::array<std::int64_t, 3> Cells{ { 1, 1, 1 } };
-  std::vector<std::pair<std::size_t, std::size_t>> ByCell; // cell, triangle (sorted)
+  std::vector<std::uint32_t> Near;  // the triangles that may be in a touched cell
+  std::vector<std::uint32_t> Start; // per cell, where its entries begin (and the end)
+  std::vector<std::uint32_t> Entry; // indices into Near, cell by cell
 };
 
 /// For each of `suspects` (indices into mesh.triangles), 1 when it crosses
