@@ -103,3 +103,63 @@ TEST(NarrowBandSampling, TheCurvatureBoundKeepsTheSidesWithAThinnerBand)
     EXPECT_EQ(inexactAtCrossing, 0) << file;
   }
 }
+
+TEST(NarrowBandSampling, AGridWithinALargerOneNumbersItsNodesAsTheLargerOne)
+{
+  // Rock solids sample the box's nodes of a grid one node larger on every
+  // side: `needed` and the sink then speak of the larger grid's nodes, and
+  // the values are those of the box's grid sampled alone.
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig09-dome.json"));
+  GridGeometry inner;
+  inner.origin = m.model.box().min;
+  inner.nx = 23, inner.ny = 19, inner.nz = 11;
+  const Point3 d = m.model.box().max - m.model.box().min;
+  inner.spacing = Point3(d.x() / (inner.nx - 1), d.y() / (inner.ny - 1), d.z() / (inner.nz - 1));
+  const int nx = inner.nx + 2, ny = inner.ny + 2, nz = inner.nz + 2;
+  auto outerIndex = [&](int i, int j, int k)
+  { return static_cast<std::size_t>(i) + nx * (static_cast<std::size_t>(j) + ny * static_cast<std::size_t>(k)); };
+  std::vector<double> iso{ m.model.surfaceValue(0, 1), m.model.surfaceValue(0, 2) };
+  const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g) { return m.model.seriesInBlock(0, x, 0, g); };
+  // Only the nodes with x below the middle are needed.
+  std::vector<char> needed(static_cast<std::size_t>(nx) * ny * nz, 0), neededAlone(inner.size(), 0);
+  for (int k = 1; k <= inner.nz; ++k)
+    for (int j = 1; j <= inner.ny; ++j)
+      for (int i = 1; i <= inner.nx / 2; ++i)
+      {
+        needed[outerIndex(i, j, k)] = 1;
+        neededAlone[static_cast<std::size_t>(i - 1) + inner.nx * (static_cast<std::size_t>(j - 1) + inner.ny * static_cast<std::size_t>(k - 1))] = 1;
+      }
+  std::vector<double> alone(inner.size(), std::nan(""));
+  sampleNarrowBand(f, inner, iso, NarrowBandOptions(), sequentialFor, nullptr, neededAlone.data(),
+    [&](std::size_t q, double v, bool) { alone[q] = v; });
+  NarrowBandOptions within;
+  within.numbering = { outerIndex(1, 1, 1), 1, static_cast<std::size_t>(nx), static_cast<std::size_t>(nx) * ny };
+  std::vector<double> values(needed.size(), std::nan(""));
+  sampleNarrowBand(f, inner, iso, within, sequentialFor, nullptr, needed.data(),
+    [&](std::size_t p, double v, bool)
+    {
+      ASSERT_LT(p, values.size());
+      values[p] = v;
+    });
+  int wrong = 0, missing = 0;
+  for (int k = 0; k < inner.nz; ++k)
+    for (int j = 0; j < inner.ny; ++j)
+      for (int i = 0; i < inner.nx; ++i)
+      {
+        const double v = values[outerIndex(i + 1, j + 1, k + 1)];
+        if (needed[outerIndex(i + 1, j + 1, k + 1)] && std::isnan(v))
+          ++missing;
+        else if (!std::isnan(v))
+        {
+          const double a = alone[static_cast<std::size_t>(i) + inner.nx * (static_cast<std::size_t>(j) + inner.ny * static_cast<std::size_t>(k))];
+          wrong += !(v == a);
+        }
+      }
+  EXPECT_EQ(missing, 0);
+  EXPECT_EQ(wrong, 0);
+  // Nothing is written beyond the inner grid.
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (const int i : { 0, nx - 1 })
+        EXPECT_TRUE(std::isnan(values[outerIndex(i, j, k)]));
+}

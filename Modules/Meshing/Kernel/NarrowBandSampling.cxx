@@ -34,8 +34,12 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
   }
   const std::size_t cx = coarse[0].size(), cy = coarse[1].size(), cz = coarse[2].size();
   const std::size_t cells = (cx - 1) * (cy - 1) * (cz - 1);
+  const bool own = options.numbering == std::array<std::size_t, 4>{ { 0, 0, 0, 0 } };
+  const std::size_t origin = own ? 0 : options.numbering[0], sx = own ? 1 : options.numbering[1];
+  const std::size_t sy = own ? static_cast<std::size_t>(g.nx) : options.numbering[2];
+  const std::size_t sz = own ? static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny) : options.numbering[3];
   auto fine = [&](int i, int j, int k)
-  { return static_cast<std::size_t>(i) + g.nx * (static_cast<std::size_t>(j) + g.ny * static_cast<std::size_t>(k)); };
+  { return origin + static_cast<std::size_t>(i) * sx + static_cast<std::size_t>(j) * sy + static_cast<std::size_t>(k) * sz; };
   // The coarse cells that hold a needed node, and their corners.
   std::vector<char> active(cells, 1), corner(cx * cy * cz, needed ? 0 : 1);
   if (needed)
@@ -52,7 +56,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
             {
               const char* row = needed + fine(0, j, k);
               for (int i = coarse[0][ci]; i <= coarse[0][ci + 1]; ++i)
-                any |= row[i];
+                any |= row[static_cast<std::size_t>(i) * sx];
             }
           active[c] = any;
         }

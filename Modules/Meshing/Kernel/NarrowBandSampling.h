@@ -39,6 +39,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -58,6 +59,11 @@ struct NarrowBandOptions
   // (rock solids take the functions beyond the model box at the nearest
   // point of the box): no curvature bound in cells that reach them.
   bool kinkAtOuterLayer = false;
+  // How `needed` and the sink number node (i, j, k) of the grid:
+  // numbering[0] + i numbering[1] + j numbering[2] + k numbering[3]. All
+  // zero (the default): the grid's own numbering, x fastest. (A grid that is
+  // part of a larger one passes the larger one's.)
+  std::array<std::size_t, 4> numbering{ { 0, 0, 0, 0 } };
 };
 
 struct NarrowBandStatistics
@@ -71,14 +77,15 @@ struct NarrowBandStatistics
 /// (asked for on the coarse grid only).
 using ScalarFunction = std::function<double(const Point3&, Eigen::Vector3d*)>;
 
-/// Receives the value of a node: its index (x fastest), the value and
+/// Receives the value of a node: its index (x fastest, or as
+/// NarrowBandOptions::numbering says), the value and
 /// whether it is exact. Called once per node, from several threads at once
 /// for different nodes.
 using SampleSink = std::function<void(std::size_t node, double value, bool exact)>;
 
 /// f on the nodes of `grid`, handed to `sink`: every node when `needed` is
 /// null, else at least every node flagged non-zero in `needed` (grid.size()
-/// flags, x fastest).
+/// flags, x fastest, or as NarrowBandOptions::numbering says).
 void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid, const std::vector<double>& isoValues,
   const NarrowBandOptions& options, const ParallelFor& parallel, NarrowBandStatistics* statistics,
   const char* needed, const SampleSink& sink);

@@ -178,10 +178,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   const std::size_t faultCount = model.faults().size(), seriesCount = model.numberOfSeries();
   NarrowBandOptions band;
   band.step = options.coarseStep;
-  // (Each function is smooth within one fault block, and taken at the
-  // nearest point of the box beyond it.)
+  // (Each function is smooth within one fault block.)
   band.curvature = true;
-  band.kinkAtOuterLayer = true;
   NarrowBandStatistics statistics;
   auto count = [&]()
   {
@@ -191,6 +189,35 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // Nodes outside the box take the functions at the nearest point of the
   // box: the box planes decide there, and the block is that of the box.
   auto inBox = [&](const Point3& x) { return clampToBox(x, box); };
+  // So a node of the outer layer has the values of the node of the box it
+  // is nearest to (and the same block, and is a ghost of the same blocks):
+  // the functions are sampled on the box's nodes, where they are smooth (no
+  // kink at the faces to widen the band), and the outer layer copies them.
+  GridGeometry boxGrid;
+  boxGrid.origin = box.min;
+  boxGrid.spacing = grid.spacing;
+  boxGrid.nx = grid.n[0] - 2, boxGrid.ny = grid.n[1] - 2, boxGrid.nz = grid.n[2] - 2;
+  NarrowBandOptions boxBand = band;
+  boxBand.numbering = { nodeIndex(1, 1, 1), sx, sy, sz };
+  // The outer layer's nodes, each with the node of the box it copies.
+  std::vector<std::pair<std::size_t, std::size_t>> outerLayer;
+  for (int k = 0; k < grid.n[2]; ++k)
+    for (int j = 0; j < grid.n[1]; ++j)
+      for (int i = 0; i < grid.n[0]; ++i)
+      {
+        const int c[3] = { i, j, k };
+        int nearest[3];
+        bool outer = false;
+        for (int a = 0; a < 3; ++a)
+        {
+          nearest[a] = std::clamp(c[a], 1, grid.n[a] - 2);
+          outer = outer || nearest[a] != c[a];
+        }
+        if (outer)
+          outerLayer.emplace_back(nodeIndex(i, j, k), nodeIndex(nearest[0], nearest[1], nearest[2]));
+        else if (i == 1)
+          i = grid.n[0] - 2; // (the row's inner nodes)
+      }
 
   // The functions at every node as in the node's own block: fault f's
   // (which with the younger faults' sides gives the block) and every series'.
@@ -217,12 +244,15 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       auto& values = faultValue[f];
       auto& exact = faultExact[f];
       sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.faultInBlock(fault, inBox(x), partial, g); },
-        full, { 0.0 }, band, parallel, &statistics, needed.data(),
+        boxGrid, { 0.0 }, boxBand, parallel, &statistics, needed.data(),
         [&](std::size_t p, double v, bool isExact)
         {
           if (needed[p])
             values[p] = v, exact[p] = isExact;
         });
+      for (const auto& [p, from] : outerLayer)
+        if (needed[p])
+          values[p] = values[from], exact[p] = exact[from];
       count();
       std::atomic<bool> hanging{ false }, foot{ false };
       parallel(nodes,
@@ -344,7 +374,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       auto& ghost = ghostValue[b][faultCount + s];
       auto& ghostIsExact = ghostExact[b][faultCount + s];
       sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.seriesInBlock(series, inBox(x), m, g); },
-        full, isoValues, band, parallel, &statistics, needed.data(),
+        boxGrid, isoValues, boxBand, parallel, &statistics, needed.data(),
         [&](std::size_t p, double v, bool isExact)
         {
           if (needed[p] == 1)
@@ -355,6 +385,19 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             ghost[slot] = v, ghostIsExact[slot] = isExact;
           }
         });
+      for (const auto& [p, from] : outerLayer)
+        if (needed[p] == 1)
+          own[p] = own[from], ownExact[p] = ownExact[from];
+        else if (needed[p] == 2)
+        {
+          // (A node of the box next to the same block's nodes: a ghost too.)
+          const std::ptrdiff_t slot = ghostSlot(b, p), at = ghostSlot(b, from);
+          if (slot >= 0 && at >= 0)
+          {
+            ghost[static_cast<std::size_t>(slot)] = ghost[static_cast<std::size_t>(at)];
+            ghostIsExact[static_cast<std::size_t>(slot)] = ghostIsExact[static_cast<std::size_t>(at)];
+          }
+        }
       count();
     }
     // The faults at the ghosts, as in this block (few nodes: exactly).

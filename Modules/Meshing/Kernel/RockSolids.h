@@ -25,6 +25,9 @@
 // Each function is sampled exactly only near its iso-values (the bases of
 // its rocks, the fault's zero) and interpolated elsewhere: the grid of a
 // geologic model is mostly far from any surface (NarrowBandSampling.h).
+// It is sampled on the box's nodes only: beyond the box the functions are
+// taken at the nearest point of the box, so the layer of nodes outside it
+// copies the nearest node of the box.
 #pragma once
 
 #include "GeologicModel.h"
