@@ -135,7 +135,9 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
     Cells[static_cast<std::size_t>(k)] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((high(k) - Low(k)) / Size)));
   const std::size_t cellCount = static_cast<std::size_t>(Cells[0] * Cells[1] * Cells[2]);
   // The cells the suspects may touch.
-  std::vector<char> touched(cellCount, 0);
+  // (A bit per cell, and per word of bits the count of those before it:
+  // the touched cells are numbered by rank, so only they take room.)
+  Touched.assign((cellCount + 63) / 64, 0);
   for (const std::size_t t : suspects)
   {
     Point3 a, b;
@@ -145,7 +147,7 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
     for (std::int64_t k = r[2]; k <= r[5]; ++k)
       for (std::int64_t j = r[1]; j <= r[4]; ++j)
         for (std::int64_t i = r[0]; i <= r[3]; ++i)
-          touched[cellIndex(i, j, k)] = 1;
+          Touched[cellIndex(i, j, k) >> 6] |= std::uint64_t(1) << (cellIndex(i, j, k) & 63);
   }
   // The touched cells triangle t may be in: visit(cell) for each, until it
   // returns false.
@@ -159,7 +161,7 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
     for (std::int64_t k = r[2]; k <= r[5]; ++k)
       for (std::int64_t j = r[1]; j <= r[4]; ++j)
         for (std::int64_t i = r[0]; i <= r[3]; ++i)
-          if (touched[cellIndex(i, j, k)] && !visit(cellIndex(i, j, k)))
+          if (isTouched(cellIndex(i, j, k)) && !visit(cellIndex(i, j, k)))
             return;
   };
   // Every triangle that may be in a touched cell (found in parallel), then
@@ -196,15 +198,22 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
     for (std::int64_t k = r[2]; k <= r[5]; ++k)
       for (std::int64_t j = r[1]; j <= r[4]; ++j)
         for (std::int64_t i = r[0]; i <= r[3]; ++i)
-          if (touched[cellIndex(i, j, k)])
-            visit(cellIndex(i, j, k));
+          if (isTouched(cellIndex(i, j, k)))
+            visit(slotOf(cellIndex(i, j, k)));
   };
-  Start.assign(cellCount + 1, 0);
+  Rank.resize(Touched.size());
+  std::uint32_t slots = 0;
+  for (std::size_t w = 0; w < Touched.size(); ++w)
+  {
+    Rank[w] = slots;
+    slots += static_cast<std::uint32_t>(__builtin_popcountll(Touched[w]));
+  }
+  Start.assign(std::size_t(slots) + 1, 0);
   for (std::size_t n = 0; n < Near.size(); ++n)
     forCells(n, [&](std::size_t c) { ++Start[c + 1]; });
-  for (std::size_t c = 0; c < cellCount; ++c)
+  for (std::size_t c = 0; c < slots; ++c)
     Start[c + 1] += Start[c];
-  Entry.resize(Start[cellCount]);
+  Entry.resize(Start[slots]);
   std::vector<std::uint32_t> fill(Start.begin(), Start.end() - 1);
   for (std::size_t n = 0; n < Near.size(); ++n)
     forCells(n, [&](std::size_t c) { Entry[fill[c]++] = static_cast<std::uint32_t>(n); });
@@ -276,7 +285,10 @@ std::vector<std::int64_t> CrossingIndex::partners(
           for (std::int64_t j = r[1]; j <= r[4] && out[q] < 0; ++j)
             for (std::int64_t i = r[0]; i <= r[3] && out[q] < 0; ++i)
             {
-              const std::size_t c = cellIndex(i, j, k);
+              const std::size_t cell = cellIndex(i, j, k);
+              if (!isTouched(cell))
+                continue;
+              const std::size_t c = slotOf(cell);
               for (std::uint32_t e = Start[c]; e < Start[c + 1]; ++e)
               {
                 const std::uint32_t n = Entry[e];

@@ -51,9 +51,18 @@ private:
   Point3 Low = Point3::Zero();
   double Size = 1, InverseSize = 1;
   std::array<std::int64_t, 3> Cells{ { 1, 1, 1 } };
-  std::vector<std::uint32_t> Near;  // the triangles that may be in a touched cell
-  std::vector<std::uint32_t> Start; // per cell, where its entries begin (and the end)
-  std::vector<std::uint32_t> Entry; // indices into Near, cell by cell
+  bool isTouched(std::size_t cell) const { return (Touched[cell >> 6] >> (cell & 63)) & 1; }
+  /// A touched cell's number among the touched cells.
+  std::size_t slotOf(std::size_t cell) const
+  {
+    const std::uint64_t below = Touched[cell >> 6] & ((std::uint64_t(1) << (cell & 63)) - 1);
+    return Rank[cell >> 6] + static_cast<std::size_t>(__builtin_popcountll(below));
+  }
+  std::vector<std::uint64_t> Touched; // a bit per cell: may a suspect be in it
+  std::vector<std::uint32_t> Rank;    // per word of Touched, the touched cells before it
+  std::vector<std::uint32_t> Near;    // the triangles that may be in a touched cell
+  std::vector<std::uint32_t> Start;   // per touched cell, where its entries begin (and the end)
+  std::vector<std::uint32_t> Entry;   // indices into Near, cell by cell
 };
 
 /// For each of `suspects` (indices into mesh.triangles), 1 when it crosses
