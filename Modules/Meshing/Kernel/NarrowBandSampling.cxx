@@ -174,23 +174,29 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           const auto first = std::lower_bound(iso.begin(), iso.end(), lo - margin);
           if (first == iso.end() || *first > hi + margin)
           {
+            // (Trilinear: along a row of x, linear between the row's ends,
+            // which are bilinear in y and z.)
+            const double du = a1 > a0 ? 1.0 / (a1 - a0) : 0.0;
             for (int k = c0; k <= c1; ++k)
+            {
+              const double t = c1 > c0 ? double(k - c0) / (c1 - c0) : 0.0;
               for (int j = b0; j <= b1; ++j)
+              {
+                const double w = b1 > b0 ? double(j - b0) / (b1 - b0) : 0.0;
+                const double low = (1 - t) * ((1 - w) * v[0] + w * v[2]) + t * ((1 - w) * v[4] + w * v[6]);
+                const double high = (1 - t) * ((1 - w) * v[1] + w * v[3]) + t * ((1 - w) * v[5] + w * v[7]);
+                const std::size_t row = at(a0, j, k);
                 for (int i = a0; i <= a1; ++i)
                 {
-                  const std::size_t q = at(i, j, k);
+                  const std::size_t q = row + static_cast<std::size_t>(i - a0);
                   if (state[q] != 0)
                     continue;
-                  const double u = a1 > a0 ? double(i - a0) / (a1 - a0) : 0.0;
-                  const double w = b1 > b0 ? double(j - b0) / (b1 - b0) : 0.0;
-                  const double t = c1 > c0 ? double(k - c0) / (c1 - c0) : 0.0;
-                  double value = 0;
-                  for (int corner = 0; corner < 8; ++corner)
-                    value += v[corner] * ((corner & 1) ? u : 1 - u) * (((corner >> 1) & 1) ? w : 1 - w) *
-                      (((corner >> 2) & 1) ? t : 1 - t);
-                  local[q] = value;
+                  const double u = (i - a0) * du;
+                  local[q] = (1 - u) * low + u * high;
                   state[q] = 1;
                 }
+              }
+            }
             return;
           }
           if (a1 - a0 <= 1 && b1 - b0 <= 1 && c1 - c0 <= 1)

@@ -289,24 +289,60 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   { return static_cast<std::size_t>(std::lower_bound(present.begin(), present.end(), m) - present.begin()); };
   for (std::size_t b = 0; b < blocks.size(); ++b)
     blocks[b].mask = present[b];
-  // The nodes next to another block (26-neighbourhood).
+  // The nodes that may be next to another block (26-neighbourhood): those
+  // with an axis neighbour in another block, and the nodes around them (a
+  // node with a diagonal neighbour in another block is next to one of
+  // those). The ghosts are then found among them exactly.
   LargeVector<char> edgeOfBlock(nodes, 0);
   if (blocks.size() > 1)
-    parallel(nodes,
-      [&](std::size_t b, std::size_t e)
+  {
+    const std::size_t rowCount = static_cast<std::size_t>(grid.n[1]) * static_cast<std::size_t>(grid.n[2]);
+    const std::size_t stride[3] = { sx, sy, sz };
+    parallel(rowCount,
+      [&](std::size_t from, std::size_t to)
       {
-        for (std::size_t p = b; p < e; ++p)
+        for (std::size_t row = from; row < to; ++row)
         {
-          int c[3];
-          nodeCoordinates(p, c);
-          char any = 0;
-          for (int k = std::max(0, c[2] - 1); k <= std::min(grid.n[2] - 1, c[2] + 1) && !any; ++k)
-            for (int j = std::max(0, c[1] - 1); j <= std::min(grid.n[1] - 1, c[1] + 1) && !any; ++j)
-              for (int i = std::max(0, c[0] - 1); i <= std::min(grid.n[0] - 1, c[0] + 1); ++i)
-                any |= mask[nodeIndex(i, j, k)] != mask[p];
-          edgeOfBlock[p] = any;
+          const int j = static_cast<int>(row % static_cast<std::size_t>(grid.n[1]));
+          const int k = static_cast<int>(row / static_cast<std::size_t>(grid.n[1]));
+          const std::size_t p0 = nodeIndex(0, j, k);
+          for (int i = 0; i < grid.n[0]; ++i)
+          {
+            const std::size_t p = p0 + static_cast<std::size_t>(i);
+            const std::uint64_t m = mask[p];
+            edgeOfBlock[p] = (i > 0 && mask[p - 1] != m) || (i + 1 < grid.n[0] && mask[p + 1] != m) ||
+              (j > 0 && mask[p - sy] != m) || (j + 1 < grid.n[1] && mask[p + sy] != m) ||
+              (k > 0 && mask[p - sz] != m) || (k + 1 < grid.n[2] && mask[p + sz] != m);
+          }
         }
       });
+    LargeVector<char> grown(nodes);
+    for (int a = 0; a < 3; ++a)
+    {
+      parallel(rowCount,
+        [&](std::size_t from, std::size_t to)
+        {
+          for (std::size_t row = from; row < to; ++row)
+          {
+            const int c[3] = { 0, static_cast<int>(row % static_cast<std::size_t>(grid.n[1])),
+              static_cast<int>(row / static_cast<std::size_t>(grid.n[1])) };
+            const std::size_t p0 = nodeIndex(0, c[1], c[2]);
+            const bool before = a == 0 || c[a] > 0, after = a == 0 || c[a] + 1 < grid.n[a];
+            for (int i = 0; i < grid.n[0]; ++i)
+            {
+              const std::size_t p = p0 + static_cast<std::size_t>(i);
+              char any = edgeOfBlock[p];
+              if (a == 0)
+                any |= (i > 0 && edgeOfBlock[p - 1]) | (i + 1 < grid.n[0] && edgeOfBlock[p + 1]);
+              else
+                any |= (before && edgeOfBlock[p - stride[a]]) | (after && edgeOfBlock[p + stride[a]]);
+              grown[p] = any;
+            }
+          }
+        });
+      edgeOfBlock.swap(grown);
+    }
+  }
   // Per block, the nodes of other blocks next to it (the far ends of the
   // grid edges its surfaces may cross), where its functions continued
   // across its faults are needed too.
