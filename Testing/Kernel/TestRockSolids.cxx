@@ -238,8 +238,20 @@ TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
     RockSolidsOptions options;
     options.nx = 50, options.ny = 50, options.nz = 18;
+    options.measureCreases = true;
     RockSolidsReport report;
-    rockSolids(m.model, options, sequentialFor, &report);
+    const auto measured = rockSolids(m.model, options, sequentialFor, &report);
+    // (Measuring changes nothing of the solids; unasked, it is not done.)
+    options.measureCreases = false;
+    RockSolidsReport unmeasured;
+    const auto plain = rockSolids(m.model, options, sequentialFor, &unmeasured);
+    EXPECT_EQ(unmeasured.creaseSplits, 0u) << file;
+    ASSERT_EQ(plain.size(), measured.size()) << file;
+    for (std::size_t b = 0; b < plain.size(); ++b)
+    {
+      EXPECT_EQ(plain[b].mesh.triangles, measured[b].mesh.triangles) << file;
+      EXPECT_EQ(plain[b].mesh.points, measured[b].mesh.points) << file;
+    }
     EXPECT_GT(report.creaseSplits, 100u) << file;
     EXPECT_GE(10 * (report.creaseProjected + report.creasePartly), 4 * report.creaseSplits) << file;
     EXPECT_LT(report.creaseResidual, 2e-3) << file;

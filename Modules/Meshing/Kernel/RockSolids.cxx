@@ -1095,7 +1095,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
       // (A point that a fold put back keeps its term: it is still on it, near.)
       splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel,
-        report ? &creasesOf[static_cast<std::size_t>(r)] : nullptr);
+        report && options.measureCreases ? &creasesOf[static_cast<std::size_t>(r)] : nullptr);
     }
     creaseTime[static_cast<std::size_t>(r)] += since(rockPhase);
     rockPhase = Clock::now();

@@ -61,6 +61,10 @@ struct RockSolidsOptions
   /// is not null, sets *g to the gradient. It must be continuous with a
   /// bounded gradient (a signed distance, a plane).
   std::function<double(const Point3&, Eigen::Vector3d*)> cut;
+  /// Measure the creases for the report (how many split points reached
+  /// both surfaces, and how near): two more exact evaluations per split
+  /// point, so off unless asked for.
+  bool measureCreases = false;
 };
 
 struct RockSolidsReport
@@ -72,7 +76,8 @@ struct RockSolidsReport
   double extraction = 0.0; // labels, CSG fields and marching tetrahedra
   double creases = 0.0;    // splitting at CSG edges
   // Crease splitting (CreaseSplitting.h), over all rocks; the residual in
-  // units of the smallest grid spacing.
+  // units of the smallest grid spacing. Only with
+  // RockSolidsOptions::measureCreases (zero otherwise).
   std::size_t creaseSplits = 0, creaseProjected = 0, creasePartly = 0, steepCreaseSplits = 0, steepCreaseSharp = 0;
   double creaseResidual = 0.0;
 };

@@ -21,30 +21,47 @@ Kernel::Point_3 point(const Point3& p)
   return Kernel::Point_3(p.x(), p.y(), p.z());
 }
 
-/// Whether the corners of t that are not corners of s all lie strictly on
-/// one side of s's plane (then the two meet at most in shared corners), in
-/// double precision with a margin.
-bool apart(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const std::array<std::int64_t, 3>& t)
+/// A triangle's normal n, the cross product of its edges from its first
+/// corner (not normalised), and |n|.
+struct Plane
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  double length = 0;
+};
+
+Plane planeOf(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s)
 {
   const Point3& a = mesh.points[static_cast<std::size_t>(s[0])];
-  const Eigen::Vector3d n =
-    (mesh.points[static_cast<std::size_t>(s[1])] - a).cross(mesh.points[static_cast<std::size_t>(s[2])] - a);
+  Plane p;
+  p.n = (mesh.points[static_cast<std::size_t>(s[1])] - a).cross(mesh.points[static_cast<std::size_t>(s[2])] - a);
+  p.length = p.n.norm();
+  return p;
+}
+
+/// Whether the corners of t that are not corners of s all lie strictly on
+/// one side of s's plane (then the two meet at most in shared corners), in
+/// double precision with a margin far above its rounding.
+bool apart(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const Plane& plane,
+  const std::array<std::int64_t, 3>& t)
+{
+  const Point3& a = mesh.points[static_cast<std::size_t>(s[0])];
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, scale = 0;
   for (const auto v : t)
   {
     if (v == s[0] || v == s[1] || v == s[2])
       continue;
     const Eigen::Vector3d d = mesh.points[static_cast<std::size_t>(v)] - a;
-    const double side = n.dot(d);
+    const double side = plane.n.dot(d);
     lo = std::min(lo, side), hi = std::max(hi, side);
-    scale = std::max(scale, d.norm());
+    scale = std::max(scale, d.squaredNorm());
   }
-  const double margin = 1e-9 * n.norm() * scale;
+  const double margin = 1e-9 * plane.length * std::sqrt(scale);
   return lo > margin || hi < -margin;
 }
 
 /// Whether triangles s and t (vertex indices) cross, as crossingTriangles says.
-bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const std::array<std::int64_t, 3>& t)
+bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const Plane& ps, const std::array<std::int64_t, 3>& t,
+  const Plane& pt)
 {
   int shared = 0, si = -1, ti = -1;
   for (int i = 0; i < 3; ++i)
@@ -81,7 +98,7 @@ bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
                           c = p(s[static_cast<std::size_t>(so)]), d = p(t[static_cast<std::size_t>(to)]);
     return !CGAL::collinear(a, b, c) && CGAL::coplanar(a, b, c, d) && CGAL::coplanar_orientation(a, b, c, d) == CGAL::POSITIVE;
   }
-  if (apart(mesh, s, t) || apart(mesh, t, s))
+  if (apart(mesh, s, ps, t) || apart(mesh, t, pt, s))
     return false;
   auto corner = [&](const std::array<std::int64_t, 3>& u, int i)
   { return point(mesh.points[static_cast<std::size_t>(u[static_cast<std::size_t>(i)])]); };
@@ -258,8 +275,10 @@ std::vector<std::int64_t> CrossingIndex::partners(
       hi = hi.cwiseMax(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
     }
   };
-  // The indexed triangles' boxes where their points are now, side by side.
+  // The indexed triangles' boxes and planes where their points are now,
+  // side by side.
   std::vector<std::array<double, 6>> box(Near.size());
+  std::vector<Plane> plane(Near.size());
   parallel(Near.size(),
     [&](std::size_t from, std::size_t to)
     {
@@ -268,6 +287,7 @@ std::vector<std::int64_t> CrossingIndex::partners(
         Point3 lo, hi;
         bounds(Near[n], lo, hi);
         box[n] = { lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z() };
+        plane[n] = planeOf(mesh, mesh.triangles[Near[n]]);
       }
     });
   parallel(suspects.size(),
@@ -278,6 +298,7 @@ std::vector<std::int64_t> CrossingIndex::partners(
         const std::size_t s = suspects[q];
         Point3 a, b;
         bounds(s, a, b);
+        const Plane ps = planeOf(mesh, mesh.triangles[s]);
         std::array<std::int64_t, 6> r;
         if (!range(a, b, r))
           continue;
@@ -303,7 +324,7 @@ std::vector<std::int64_t> CrossingIndex::partners(
                 if (cellOf(0, std::max(a.x(), u[0])) != i || cellOf(1, std::max(a.y(), u[1])) != j ||
                   cellOf(2, std::max(a.z(), u[2])) != k)
                   continue;
-                if (cross(mesh, mesh.triangles[s], mesh.triangles[t]))
+                if (cross(mesh, mesh.triangles[s], ps, mesh.triangles[t], plane[n]))
                 {
                   out[q] = static_cast<std::int64_t>(t);
                   break;
