@@ -213,7 +213,7 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         const std::size_t first = A / termCount * termCount;
         bool within = true;
         for (std::size_t t = first; t < first + termCount && within; ++t)
-          if (t != A && t != B)
+          if (t != A && t != B && !(sampled(t, y, nullptr) >= 0)) // (the gradient only where it is needed)
           {
             Eigen::Vector3d g;
             within = sampled(t, y, &g) >= -1e-2 * hmin * g.norm();
