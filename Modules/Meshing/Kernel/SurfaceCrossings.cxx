@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -262,9 +263,9 @@ std::vector<char> CrossingIndex::crossing(
 std::vector<std::int64_t> CrossingIndex::partners(
   const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const
 {
-  std::vector<std::int64_t> out(suspects.size(), -1);
+  std::vector<std::int64_t> result(suspects.size(), -1);
   if (Entry.empty())
-    return out;
+    return result;
   auto bounds = [&](std::size_t t, Point3& lo, Point3& hi)
   {
     const auto& tri = mesh.triangles[t];
@@ -275,10 +276,25 @@ std::vector<std::int64_t> CrossingIndex::partners(
       hi = hi.cwiseMax(mesh.points[static_cast<std::size_t>(tri[static_cast<std::size_t>(k)])]);
     }
   };
-  // The indexed triangles' boxes and planes where their points are now,
-  // side by side.
+  // The indexed triangles' boxes and normals where their points are now,
+  // side by side, and which of them are suspects (by their place in
+  // `suspects`): a pair of suspects is looked at once, from the one
+  // listed first in the mesh, and both learn of a crossing.
   std::vector<std::array<double, 6>> box(Near.size());
   std::vector<Plane> plane(Near.size());
+  // (A suspect not in the index is found by no other: it looks at all its
+  // pairs itself.)
+  std::vector<std::int64_t> suspectAt(Near.size(), -1);
+  std::vector<char> indexed(suspects.size(), 0);
+  for (std::size_t q = 0; q < suspects.size(); ++q)
+  {
+    const auto it = std::lower_bound(Near.begin(), Near.end(), static_cast<std::uint32_t>(suspects[q]));
+    if (it != Near.end() && *it == suspects[q])
+    {
+      suspectAt[static_cast<std::size_t>(it - Near.begin())] = static_cast<std::int64_t>(q);
+      indexed[q] = 1;
+    }
+  }
   parallel(Near.size(),
     [&](std::size_t from, std::size_t to)
     {
@@ -290,6 +306,9 @@ std::vector<std::int64_t> CrossingIndex::partners(
         plane[n] = planeOf(mesh, mesh.triangles[Near[n]]);
       }
     });
+  std::vector<std::atomic<std::int64_t>> out(suspects.size());
+  for (auto& o : out)
+    o.store(-1, std::memory_order_relaxed);
   parallel(suspects.size(),
     [&](std::size_t from, std::size_t to)
     {
@@ -302,9 +321,9 @@ std::vector<std::int64_t> CrossingIndex::partners(
         std::array<std::int64_t, 6> r;
         if (!range(a, b, r))
           continue;
-        for (std::int64_t k = r[2]; k <= r[5] && out[q] < 0; ++k)
-          for (std::int64_t j = r[1]; j <= r[4] && out[q] < 0; ++j)
-            for (std::int64_t i = r[0]; i <= r[3] && out[q] < 0; ++i)
+        for (std::int64_t k = r[2]; k <= r[5]; ++k)
+          for (std::int64_t j = r[1]; j <= r[4]; ++j)
+            for (std::int64_t i = r[0]; i <= r[3]; ++i)
             {
               const std::size_t cell = cellIndex(i, j, k);
               if (!isTouched(cell))
@@ -315,7 +334,9 @@ std::vector<std::int64_t> CrossingIndex::partners(
                 const std::uint32_t n = Entry[e];
                 const std::size_t t = Near[n];
                 const auto& u = box[n];
-                if (t == s || u[3] < a.x() || u[4] < a.y() || u[5] < a.z() || u[0] > b.x() || u[1] > b.y() || u[2] > b.z())
+                if (t == s || (t < s && suspectAt[n] >= 0 && indexed[q]))
+                  continue; // (itself, or a suspect that looks at this pair)
+                if (u[3] < a.x() || u[4] < a.y() || u[5] < a.z() || u[0] > b.x() || u[1] > b.y() || u[2] > b.z())
                   continue;
                 // (A pair is looked at once: in the cell of the low corner
                 // of where the two boxes overlap, which both are listed in.)
@@ -326,14 +347,17 @@ std::vector<std::int64_t> CrossingIndex::partners(
                   continue;
                 if (cross(mesh, mesh.triangles[s], ps, mesh.triangles[t], plane[n]))
                 {
-                  out[q] = static_cast<std::int64_t>(t);
-                  break;
+                  out[q].store(static_cast<std::int64_t>(t), std::memory_order_relaxed);
+                  if (suspectAt[n] >= 0)
+                    out[static_cast<std::size_t>(suspectAt[n])].store(static_cast<std::int64_t>(s), std::memory_order_relaxed);
                 }
               }
             }
       }
     });
-  return out;
+  for (std::size_t q = 0; q < suspects.size(); ++q)
+    result[q] = out[q].load(std::memory_order_relaxed);
+  return result;
 }
 
 std::vector<char> crossingTriangles(
