@@ -93,17 +93,22 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
   std::mutex handing;
   std::vector<double> iso = isoIn;
   std::sort(iso.begin(), iso.end());
-  parallel(cells,
+  // (In parallel over the active cells only: a block of a faulted model
+  // may hold a few neighbouring cells, which one thread would get whole.)
+  std::vector<std::size_t> work;
+  for (std::size_t c = 0; c < cells; ++c)
+    if (active[c])
+      work.push_back(c);
+  parallel(work.size(),
     [&](std::size_t b, std::size_t e)
     {
       std::size_t myExact = 0, myInterpolated = 0, myOwnedExact = 0;
       std::vector<double> local;
       std::vector<char> state; // 0 unknown, 1 interpolated, 2 exact
       std::vector<std::pair<std::size_t, double>> mine; // exact, on faces of the next cells
-      for (std::size_t c = b; c < e; ++c)
+      for (std::size_t w = b; w < e; ++w)
       {
-        if (!active[c])
-          continue;
+        const std::size_t c = work[w];
         const std::size_t ci = c % (cx - 1), cj = (c / (cx - 1)) % (cy - 1), ck = c / ((cx - 1) * (cy - 1));
         const int i0 = coarse[0][ci], i1 = coarse[0][ci + 1], j0 = coarse[1][cj], j1 = coarse[1][cj + 1];
         const int k0 = coarse[2][ck], k1 = coarse[2][ck + 1];
