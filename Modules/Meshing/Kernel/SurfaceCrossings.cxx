@@ -280,7 +280,14 @@ std::vector<std::int64_t> CrossingIndex::partners(
   // side by side, and which of them are suspects (by their place in
   // `suspects`): a pair of suspects is looked at once, from the one
   // listed first in the mesh, and both learn of a crossing.
-  std::vector<std::array<double, 6>> box(Near.size());
+  // (One cache line per triangle: what the look at a candidate reads.)
+  struct alignas(64) Candidate
+  {
+    double box[6];
+    std::uint32_t triangle;
+    std::int32_t suspect; // its place in `suspects`, or -1
+  };
+  std::vector<Candidate> candidate(Near.size());
   std::vector<Plane> plane(Near.size());
   // (A suspect not in the index is found by no other: it looks at all its
   // pairs itself.)
@@ -302,7 +309,11 @@ std::vector<std::int64_t> CrossingIndex::partners(
       {
         Point3 lo, hi;
         bounds(Near[n], lo, hi);
-        box[n] = { lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z() };
+        Candidate& c = candidate[n];
+        for (int k = 0; k < 3; ++k)
+          c.box[k] = lo(k), c.box[k + 3] = hi(k);
+        c.triangle = Near[n];
+        c.suspect = static_cast<std::int32_t>(suspectAt[n]);
         plane[n] = planeOf(mesh, mesh.triangles[Near[n]]);
       }
     });
@@ -332,9 +343,10 @@ std::vector<std::int64_t> CrossingIndex::partners(
               for (std::uint32_t e = Start[c]; e < Start[c + 1]; ++e)
               {
                 const std::uint32_t n = Entry[e];
-                const std::size_t t = Near[n];
-                const auto& u = box[n];
-                if (t == s || (t < s && suspectAt[n] >= 0 && indexed[q]))
+                const Candidate& candidateN = candidate[n];
+                const std::size_t t = candidateN.triangle;
+                const double* u = candidateN.box;
+                if (t == s || (t < s && candidateN.suspect >= 0 && indexed[q]))
                   continue; // (itself, or a suspect that looks at this pair)
                 if (u[3] < a.x() || u[4] < a.y() || u[5] < a.z() || u[0] > b.x() || u[1] > b.y() || u[2] > b.z())
                   continue;
@@ -348,8 +360,8 @@ std::vector<std::int64_t> CrossingIndex::partners(
                 if (cross(mesh, mesh.triangles[s], ps, mesh.triangles[t], plane[n]))
                 {
                   out[q].store(static_cast<std::int64_t>(t), std::memory_order_relaxed);
-                  if (suspectAt[n] >= 0)
-                    out[static_cast<std::size_t>(suspectAt[n])].store(static_cast<std::int64_t>(s), std::memory_order_relaxed);
+                  if (candidateN.suspect >= 0)
+                    out[static_cast<std::size_t>(candidateN.suspect)].store(static_cast<std::int64_t>(s), std::memory_order_relaxed);
                 }
               }
             }
