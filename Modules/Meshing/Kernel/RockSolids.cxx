@@ -1071,6 +1071,34 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.n[a] - 2);
           w[a] = std::clamp(u - c[a], 0.0, 1.0);
         }
+        // Mostly the voxel's nodes are all of the term's block: its samples
+        // straight from the block's array, trilinear in closed form.
+        const std::size_t p0 = nodeIndex(c[0], c[1], c[2]);
+        const std::size_t corners[8] = { p0, p0 + sx, p0 + sy, p0 + sx + sy, p0 + sz, p0 + sx + sz, p0 + sy + sz,
+          p0 + sx + sy + sz };
+        const double* own = t.kind == Term::Series ? seriesValue[static_cast<std::size_t>(t.index)].data()
+          : t.kind == Term::Fault                  ? faultValue[static_cast<std::size_t>(t.index)].data()
+                                                   : nullptr;
+        bool inBlock = own != nullptr;
+        for (int corner = 0; corner < 8 && inBlock; ++corner)
+          inBlock = blockOfNode[corners[corner]] == b;
+        if (inBlock)
+        {
+          double v[8];
+          for (int corner = 0; corner < 8; ++corner)
+            v[corner] = t.sign * (own[corners[corner]] - t.offset);
+          const double x00 = v[0] + w[0] * (v[1] - v[0]), x10 = v[2] + w[0] * (v[3] - v[2]);
+          const double x01 = v[4] + w[0] * (v[5] - v[4]), x11 = v[6] + w[0] * (v[7] - v[6]);
+          const double y0 = x00 + w[1] * (x10 - x00), y1 = x01 + w[1] * (x11 - x01);
+          if (g)
+          {
+            const double dx0 = (v[1] - v[0]) + w[1] * ((v[3] - v[2]) - (v[1] - v[0]));
+            const double dx1 = (v[5] - v[4]) + w[1] * ((v[7] - v[6]) - (v[5] - v[4]));
+            *g = Eigen::Vector3d((dx0 + w[2] * (dx1 - dx0)) / grid.spacing(0),
+              ((x10 - x00) + w[2] * ((x11 - x01) - (x10 - x00))) / grid.spacing(1), (y1 - y0) / grid.spacing(2));
+          }
+          return y0 + w[2] * (y1 - y0);
+        }
         double out = 0;
         Eigen::Vector3d d = Eigen::Vector3d::Zero();
         for (int corner = 0; corner < 8; ++corner)
@@ -1080,9 +1108,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           const double weight = f[0] * f[1] * f[2];
           if (weight == 0 && !g)
             continue;
-          const std::size_t p = nodeIndex(c[0] + e[0], c[1] + e[1], c[2] + e[2]);
           bool isExact;
-          const double v = termAt(b, t, p, Point3::Zero(), &isExact);
+          const double v = termAt(b, t, corners[corner], Point3::Zero(), &isExact);
           out += weight * v;
           if (g)
             d += v * Eigen::Vector3d((e[0] ? 1 : -1) * f[1] * f[2], (e[1] ? 1 : -1) * f[0] * f[2], (e[2] ? 1 : -1) * f[0] * f[1]);
