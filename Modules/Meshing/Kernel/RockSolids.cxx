@@ -797,45 +797,52 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     phi.resize(nearCount);
     fixedPhi.resize(nearCount);
     inexact.resize(nearCount); // the smallest term was interpolated
-    parallel(nearCount,
+    // (Row by row: the node's coordinates without divisions.)
+    parallel(rows,
       [&](std::size_t from, std::size_t to)
       {
-        for (std::size_t q = from; q < to; ++q)
+        for (std::size_t row = from; row < to; ++row)
         {
-          inexact[q] = 0;
-          if (!near1[q])
+          const int cj = rlo[1] + static_cast<int>(row % static_cast<std::size_t>(rdims[1]));
+          const int ck = rlo[2] + static_cast<int>(row / static_cast<std::size_t>(rdims[1]));
+          const std::size_t q0 = row * static_cast<std::size_t>(rdims[0]), p0 = nodeIndex(rlo[0], cj, ck);
+          for (int i = 0; i < rdims[0]; ++i)
           {
-            phi[q] = -hmin; // away from the rock: outside
-            continue;
-          }
-          if (inside[q])
-          {
-            phi[q] = hmin; // deep in the rock
-            continue;
-          }
-          const std::size_t p = fullIndex(q);
-          int c[3];
-          nodeCoordinates(p, c);
-          if (outsideBox(c))
-          {
-            phi[q] = -1e30; // a face's crossing is at the face node (within the snap)
-            continue;
-          }
-          const Point3 x = nodePoint(p);
-          const std::size_t b = blockOfNode[p];
-          double v = std::numeric_limits<double>::infinity();
-          bool interpolatedMinimum = false;
-          for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
-          {
-            if (onOwnFace(terms[k], c))
+            const std::size_t q = q0 + static_cast<std::size_t>(i);
+            inexact[q] = 0;
+            if (!near1[q])
+            {
+              phi[q] = -hmin; // away from the rock: outside
               continue;
-            bool isExact;
-            const double term = termAt(b, terms[k], p, x, &isExact);
-            if (term < v)
-              v = term, interpolatedMinimum = !isExact;
+            }
+            if (inside[q])
+            {
+              phi[q] = hmin; // deep in the rock
+              continue;
+            }
+            const int c[3] = { rlo[0] + i, cj, ck };
+            if (outsideBox(c))
+            {
+              phi[q] = -1e30; // a face's crossing is at the face node (within the snap)
+              continue;
+            }
+            const std::size_t p = p0 + static_cast<std::size_t>(i);
+            const Point3 x = grid.node(c[0], c[1], c[2]);
+            const std::size_t b = blockOfNode[p];
+            double v = std::numeric_limits<double>::infinity();
+            bool interpolatedMinimum = false;
+            for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
+            {
+              if (onOwnFace(terms[k], c))
+                continue;
+              bool isExact;
+              const double term = termAt(b, terms[k], p, x, &isExact);
+              if (term < v)
+                v = term, interpolatedMinimum = !isExact;
+            }
+            phi[q] = v;
+            inexact[q] = interpolatedMinimum;
           }
-          phi[q] = v;
-          inexact[q] = interpolatedMinimum;
         }
       });
     // Interpolated values have the right sides but not the exact size:
@@ -937,34 +944,38 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           }
           if (!direction[0] && !direction[1] && !direction[2])
             continue;
-          const std::size_t qa = static_cast<std::size_t>(lower[0]) +
-            rdims[0] * (static_cast<std::size_t>(lower[1]) + rdims[1] * static_cast<std::size_t>(lower[2]));
-          const std::size_t qb = static_cast<std::size_t>(std::min(lower[0] + direction[0], n[0] - 1)) +
-            rdims[0] * (static_cast<std::size_t>(std::min(lower[1] + direction[1], n[1] - 1)) +
-                         rdims[1] * static_cast<std::size_t>(std::min(lower[2] + direction[2], n[2] - 1)));
+          // The edge's ends, in the near grid and the full grid (by their
+          // coordinates: no divisions).
+          int ca[3], cb[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            ca[a] = lower[a];
+            cb[a] = std::min(lower[a] + direction[a], n[a] - 1);
+          }
+          auto local = [&](const int* l)
+          { return static_cast<std::size_t>(l[0]) + rdims[0] * (static_cast<std::size_t>(l[1]) + rdims[1] * static_cast<std::size_t>(l[2])); };
+          const std::size_t qa = local(ca), qb = local(cb);
           if ((phi[qa] >= 0) == (phi[qb] >= 0))
             continue;
           const bool aInside = phi[qa] >= 0;
           const std::size_t in = aInside ? qa : qb, out = aInside ? qb : qa;
-          const std::size_t pin = fullIndex(in), pout = fullIndex(out);
+          int cin[3], cout[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            cin[a] = rlo[a] + (aInside ? ca[a] : cb[a]);
+            cout[a] = rlo[a] + (aInside ? cb[a] : ca[a]);
+          }
+          const std::size_t pin = nodeIndex(cin[0], cin[1], cin[2]), pout = nodeIndex(cout[0], cout[1], cout[2]);
           const std::size_t b = blockOfNode[pin];
           vertexBlock[v] = static_cast<int>(b);
+          if (outsideBox(cout) && !outsideBox(cin))
           {
-            int ci[3], co[3];
-            nodeCoordinates(pin, ci);
-            nodeCoordinates(pout, co);
-            if (outsideBox(co) && !outsideBox(ci))
-            {
-              faceNode[v] = static_cast<std::int64_t>(pin);
-              continue;
-            }
+            faceNode[v] = static_cast<std::int64_t>(pin);
+            continue;
           }
           if (inside[in] || !near1[out])
             continue; // shortcut values: keep the crossing as it is
-          int cin[3], cout[3];
-          nodeCoordinates(pin, cin);
-          nodeCoordinates(pout, cout);
-          const Point3 xin = nodePoint(pin), xout = nodePoint(pout);
+          const Point3 xin = grid.node(cin[0], cin[1], cin[2]), xout = grid.node(cout[0], cout[1], cout[2]);
           double first = 1.0;
           bool found = false;
           int firstTerm = -1;
