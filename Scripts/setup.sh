@@ -45,14 +45,19 @@ case "$mode" in
     ;;
   test)
     echo "== kernel unit tests with AddressSanitizer and UndefinedBehaviorSanitizer"
+    # (Line tables only, -g1: enough for the sanitizers' reports, and a
+    # third less compile time for the CGAL units, RockVolumes.cxx alone
+    # 7 minutes of a core with -g.)
     cmake -S "$top" -B "$top/build-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
       -DGEOSKETCH_KERNEL_ONLY=ON -DGEOSKETCH_SANITIZE=address,undefined
     cmake --build "$top/build-sanitize" -j "$jobs"
     (cd "$top/build-sanitize" && ctest --output-on-failure -j "$jobs")
 
     echo "== document and interpretation fuzzers (libFuzzer, bounded time)"
     CC=clang CXX=clang++ cmake -S "$top" -B "$top/build-fuzz" -G Ninja \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+      -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined
     cmake --build "$top/build-fuzz" -j "$jobs"
     (cd "$top/build-fuzz" && ctest --output-on-failure -j "$jobs")
 

@@ -135,7 +135,7 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
         lo = lo.cwiseMin(sweep[u - sweepFrom]), hi = hi.cwiseMax(sweep[u - sweepFrom]);
     }
   };
-  // The grid over the suspects (with a cell of margin), at most 2^22 cells.
+  // The grid over the suspects (with a cell of margin), at most 2^24 cells.
   Low = Point3::Constant(std::numeric_limits<double>::infinity());
   Point3 high = -Low;
   for (const std::size_t t : suspects)
@@ -146,7 +146,7 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
   }
   Low.array() -= cell, high.array() += cell;
   Size = cell;
-  while (((high - Low) / Size).array().ceil().prod() > double(1 << 22))
+  while (((high - Low) / Size).array().ceil().prod() > double(1 << 24))
     Size *= 2;
   InverseSize = 1.0 / Size;
   for (int k = 0; k < 3; ++k)
