@@ -352,6 +352,27 @@ struct ContactGraph::Impl
     return hits;
   }
 
+  /// Calls visit(h) once for each edge listed in the grid cells that the
+  /// segment from p to far crosses, cell by cell from p; after each cell,
+  /// goOn(exitT) (exitT: where the segment leaves the cell, 0 to 1) says
+  /// whether to walk on.
+  template <typename Visit, typename GoOn>
+  void edgesAlong(const Point2& p, const Point2& far, Visit&& visit, GoOn&& goOn) const
+  {
+    const std::uint32_t stamp = Grid.nextStamp();
+    Grid.walk(p, far,
+      [&](const std::vector<Halfedge>& cell, double exitT)
+      {
+        for (Halfedge h : cell)
+          if (h->data().visit != stamp)
+          {
+            h->data().visit = stamp;
+            visit(h);
+          }
+        return goOn(exitT);
+      });
+  }
+
   /// Ray shooting: the nearest edge that the ray from p along dir meets.
   /// Returns false when the ray passes exactly through a vertex (the caller
   /// then tries another direction) or meets nothing.
@@ -366,40 +387,36 @@ struct ContactGraph::Impl
     bool found = false;
     double bestT = std::numeric_limits<double>::infinity();
     const double length = (far - p).norm();
-    const std::uint32_t stamp = Grid.nextStamp();
-    Grid.walk(p, far,
-      [&](const std::vector<Halfedge>& cell, double exitT)
+    edgesAlong(p, far,
+      [&](Halfedge h)
       {
-        for (Halfedge h : cell)
+        const ESegment e = segmentOf(h);
+        if (!CGAL::do_intersect(ray, e))
+          return;
+        const auto result = CGAL::intersection(ray, e);
+        if (!result)
+          return;
+        EPoint q;
+        if (const EPoint* x = boost::get<EPoint>(&*result))
+          q = *x;
+        else
         {
-          if (h->data().visit == stamp)
-            continue;
-          h->data().visit = stamp;
-          const ESegment e = segmentOf(h);
-          if (!CGAL::do_intersect(ray, e))
-            continue;
-          const auto result = CGAL::intersection(ray, e);
-          if (!result)
-            continue;
-          EPoint q;
-          if (const EPoint* x = boost::get<EPoint>(&*result))
-            q = *x;
-          else
-          {
-            degenerate = true; // the ray runs along an edge
-            continue;
-          }
-          const double t = (approx(q) - p).norm() / length;
-          if (!found || CGAL::has_smaller_distance_to_point(ep, q, hitPoint))
-          {
-            if (found && q == hitPoint)
-              continue;
-            found = true;
-            hitEdge = h;
-            hitPoint = q;
-            bestT = t;
-          }
+          degenerate = true; // the ray runs along an edge
+          return;
         }
+        const double t = (approx(q) - p).norm() / length;
+        if (!found || CGAL::has_smaller_distance_to_point(ep, q, hitPoint))
+        {
+          if (found && q == hitPoint)
+            return;
+          found = true;
+          hitEdge = h;
+          hitPoint = q;
+          bestT = t;
+        }
+      },
+      [&](double exitT)
+      {
         // A hit inside the cells walked so far cannot be beaten later.
         return !(found && bestT <= exitT + 1e-12);
       });
@@ -449,48 +466,44 @@ struct ContactGraph::Impl
     bool doubtful = false, found = false;
     double best = std::numeric_limits<double>::infinity(), second = best, bestSide = 0;
     Halfedge bestEdge;
-    const std::uint32_t stamp = Grid.nextStamp();
-    Grid.walk(p, far,
-      [&](const std::vector<Halfedge>& cell, double exitT)
+    edgesAlong(p, far,
+      [&](Halfedge h)
       {
-        for (Halfedge h : cell)
+        const Point2 a = approx(h->source()->point()), b = approx(h->target()->point());
+        // The ends' distances from the ray's line (signed).
+        const double da = cross(dir, a - p), db = cross(dir, b - p);
+        if ((da > tol && db > tol) || (da < -tol && db < -tol))
+          return; // both on one side
+        if (std::abs(da) <= tol || std::abs(db) <= tol)
         {
-          if (h->data().visit == stamp)
-            continue;
-          h->data().visit = stamp;
-          const Point2 a = approx(h->source()->point()), b = approx(h->target()->point());
-          // The ends' distances from the ray's line (signed).
-          const double da = cross(dir, a - p), db = cross(dir, b - p);
-          if ((da > tol && db > tol) || (da < -tol && db < -tol))
-            continue; // both on one side
-          if (std::abs(da) <= tol || std::abs(db) <= tol)
-          {
-            // An end near the line: doubtful if it is ahead of p.
-            const Point2& end = std::abs(da) <= tol ? a : b;
-            if ((end - p).dot(dir) >= -tol)
-              doubtful = true;
-            continue;
-          }
-          const double u = da / (da - db);
-          const double along = (a + u * (b - a) - p).dot(dir);
-          if (along < -tol)
-            continue; // behind p
-          if (along <= tol)
-          {
-            doubtful = true; // p on the edge, or about
-            continue;
-          }
-          if (along < best)
-          {
-            second = best;
-            best = along;
-            bestEdge = h;
-            bestSide = cross(b - a, p - a) / (b - a).norm(); // p's distance from the edge's line, signed
-            found = true;
-          }
-          else
-            second = std::min(second, along);
+          // An end near the line: doubtful if it is ahead of p.
+          const Point2& end = std::abs(da) <= tol ? a : b;
+          if ((end - p).dot(dir) >= -tol)
+            doubtful = true;
+          return;
         }
+        const double u = da / (da - db);
+        const double along = (a + u * (b - a) - p).dot(dir);
+        if (along < -tol)
+          return; // behind p
+        if (along <= tol)
+        {
+          doubtful = true; // p on the edge, or about
+          return;
+        }
+        if (along < best)
+        {
+          second = best;
+          best = along;
+          bestEdge = h;
+          bestSide = cross(b - a, p - a) / (b - a).norm(); // p's distance from the edge's line, signed
+          found = true;
+        }
+        else
+          second = std::min(second, along);
+      },
+      [&](double exitT)
+      {
         // (Stop once no later cell can hold a hit as near as the best.)
         return !doubtful && !(found && best + tol <= exitT * reach);
       });
