@@ -12,16 +12,26 @@
 using namespace geosketch;
 using namespace geosketch::testing;
 
+namespace
+{
+/// A grid of nx x ny x nz nodes over the model's box, its corners on the box's.
+GridGeometry boxGrid(const GeologicModel& model, int nx, int ny, int nz)
+{
+  GridGeometry grid;
+  grid.origin = model.box().min;
+  grid.nx = nx, grid.ny = ny, grid.nz = nz;
+  const Point3 d = model.box().max - model.box().min;
+  grid.spacing = Point3(d.x() / (nx - 1), d.y() / (ny - 1), d.z() / (nz - 1));
+  return grid;
+}
+}
+
 TEST(NarrowBandSampling, SameSidesAsExactSampling)
 {
   for (const char* file : { "fig09-dome.json", "fig10-normal-fault.json", "fig14-complex.json" })
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
-    GridGeometry grid;
-    grid.origin = m.model.box().min;
-    grid.nx = 61, grid.ny = 57, grid.nz = 23;
-    const Point3 d = m.model.box().max - m.model.box().min;
-    grid.spacing = Point3(d.x() / (grid.nx - 1), d.y() / (grid.ny - 1), d.z() / (grid.nz - 1));
+    const GridGeometry grid = boxGrid(m.model, 61, 57, 23);
     std::vector<double> iso;
     for (int a = 1; a < 4; ++a)
       iso.push_back(m.model.surfaceValue(0, a));
@@ -58,11 +68,7 @@ TEST(NarrowBandSampling, TheCurvatureBoundKeepsTheSidesWithAThinnerBand)
   for (const char* file : { "fig09-dome.json", "fig14-complex.json" })
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
-    GridGeometry grid;
-    grid.origin = m.model.box().min;
-    grid.nx = 97, grid.ny = 89, grid.nz = 33;
-    const Point3 d = m.model.box().max - m.model.box().min;
-    grid.spacing = Point3(d.x() / (grid.nx - 1), d.y() / (grid.ny - 1), d.z() / (grid.nz - 1));
+    const GridGeometry grid = boxGrid(m.model, 97, 89, 33);
     std::vector<double> iso;
     for (int a = 1; a < 4; ++a)
       iso.push_back(m.model.surfaceValue(0, a));
@@ -110,11 +116,7 @@ TEST(NarrowBandSampling, AGridWithinALargerOneNumbersItsNodesAsTheLargerOne)
   // side: `needed` and the sink then speak of the larger grid's nodes, and
   // the values are those of the box's grid sampled alone.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig09-dome.json"));
-  GridGeometry inner;
-  inner.origin = m.model.box().min;
-  inner.nx = 23, inner.ny = 19, inner.nz = 11;
-  const Point3 d = m.model.box().max - m.model.box().min;
-  inner.spacing = Point3(d.x() / (inner.nx - 1), d.y() / (inner.ny - 1), d.z() / (inner.nz - 1));
+  const GridGeometry inner = boxGrid(m.model, 23, 19, 11);
   const int nx = inner.nx + 2, ny = inner.ny + 2, nz = inner.nz + 2;
   auto outerIndex = [&](int i, int j, int k)
   { return static_cast<std::size_t>(i) + nx * (static_cast<std::size_t>(j) + ny * static_cast<std::size_t>(k)); };
