@@ -31,6 +31,53 @@ double enclosedVolume(const TriangleMesh& m)
 
 namespace
 {
+/// The places of sorted, distinct node indices, found in constant time (open
+/// addressing): a block's ghosts are looked up for every sample near a fault,
+/// where a binary search over them was a tenth of a small build.
+class NodeSlots
+{
+public:
+  NodeSlots() = default;
+  explicit NodeSlots(const std::vector<std::size_t>& nodes)
+  {
+    int bits = 4;
+    while ((std::size_t(1) << bits) < 2 * nodes.size())
+      ++bits;
+    Shift = 64 - bits;
+    Table.assign(std::size_t(1) << bits, Entry{});
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+    {
+      std::size_t h = home(nodes[k]);
+      while (Table[h].node != Empty)
+        h = (h + 1) & (Table.size() - 1);
+      Table[h] = { nodes[k], k };
+    }
+  }
+  /// Node p's place, or -1.
+  std::ptrdiff_t find(std::size_t p) const
+  {
+    if (Table.empty())
+      return -1;
+    for (std::size_t h = home(p);; h = (h + 1) & (Table.size() - 1))
+    {
+      if (Table[h].node == p)
+        return static_cast<std::ptrdiff_t>(Table[h].slot);
+      if (Table[h].node == Empty)
+        return -1;
+    }
+  }
+
+private:
+  static constexpr std::size_t Empty = ~std::size_t(0);
+  struct Entry
+  {
+    std::size_t node = Empty, slot = 0;
+  };
+  std::size_t home(std::size_t p) const { return static_cast<std::size_t>((std::uint64_t(p) * 0x9E3779B97F4A7C15ull) >> Shift); }
+  int Shift = 60;
+  std::vector<Entry> Table;
+};
+
 /// One term of a rock's CSG field: sign * (value - offset), where value is a
 /// series function, a fault function or a coordinate.
 struct Term
@@ -369,12 +416,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // Ghost values: per block, per function (faults first, then series).
   std::vector<std::vector<std::vector<double>>> ghostValue(blocks.size());
   std::vector<std::vector<std::vector<char>>> ghostExact(blocks.size());
-  // Where node p is among block b's ghosts (which are sorted), or -1.
-  auto ghostSlot = [&](std::size_t b, std::size_t p) -> std::ptrdiff_t
-  {
-    const auto it = std::lower_bound(ghosts[b].begin(), ghosts[b].end(), p);
-    return it != ghosts[b].end() && *it == p ? it - ghosts[b].begin() : -1;
-  };
+  // Where node p is among block b's ghosts, or -1.
+  std::vector<NodeSlots> ghostSlots(blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    ghostSlots[b] = NodeSlots(ghosts[b]);
+  auto ghostSlot = [&](std::size_t b, std::size_t p) { return ghostSlots[b].find(p); };
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     ghostValue[b].assign(faultCount + seriesCount, std::vector<double>(ghosts[b].size()));
