@@ -3,6 +3,7 @@
 // no degenerate triangles where grid values equal the iso-value. The fast
 // path gives exactly the slab path's points and triangles, on any threads.
 #include "MarchingTetrahedra.h"
+#include "ThreadedFor.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -14,9 +15,9 @@
 #include <map>
 #include <random>
 #include <string>
-#include <thread>
 
 using namespace geosketch;
+using geosketch::testing::threadedFor;
 
 namespace
 {
@@ -136,23 +137,6 @@ TEST(MarchingTetrahedra, ValuesEqualToTheIsoValueMakeNoDegenerateTriangles)
 
 namespace
 {
-/// body over [0, count) on four threads, in small interleaved chunks, so
-/// neighbouring rows run on different threads.
-void threadedFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-{
-  constexpr std::size_t chunk = 3, threads = 4;
-  std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < threads; ++t)
-    pool.emplace_back(
-      [&, t]
-      {
-        for (std::size_t b = t * chunk; b < count; b += threads * chunk)
-          body(b, std::min(count, b + chunk));
-      });
-  for (auto& thread : pool)
-    thread.join();
-}
-
 using Triple = std::array<std::array<double, 3>, 3>;
 
 /// The triangles as point-coordinate triples, each rotated to start at its

@@ -6,6 +6,7 @@
 #include "ModelProbes.h"
 #include "PolylineCut.h"
 #include "RockSolids.h"
+#include "ThreadedFor.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -260,4 +261,22 @@ TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
   }
   EXPECT_GT(steep, 1000u);
   EXPECT_GE(static_cast<double>(sharp), 0.6 * static_cast<double>(steep)) << sharp << " of " << steep;
+}
+
+TEST(RockSolids, ThreadsDoNotChangeTheSolids)
+{
+  // Crease splitting pulls back what a moved piece crosses; which of
+  // several crossed triangles that is must not depend on which thread finds
+  // it first, or two builds of one map differ.
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
+  RockSolidsOptions options;
+  options.nx = 100, options.ny = 100, options.nz = 36;
+  const auto one = rockSolids(m.model, options, sequentialFor);
+  const auto four = rockSolids(m.model, options, geosketch::testing::threadedFor);
+  ASSERT_EQ(one.size(), four.size());
+  for (std::size_t k = 0; k < one.size(); ++k)
+  {
+    EXPECT_EQ(one[k].mesh.triangles, four[k].mesh.triangles) << one[k].rock;
+    EXPECT_TRUE(one[k].mesh.points == four[k].mesh.points) << one[k].rock;
+  }
 }

@@ -317,9 +317,19 @@ std::vector<std::int64_t> CrossingIndex::partners(
         plane[n] = planeOf(mesh, mesh.triangles[Near[n]]);
       }
     });
+  // (Each suspect keeps the first in the mesh of the triangles it crosses,
+  // whichever thread finds which: the answer does not depend on timing.)
+  constexpr std::int64_t none = std::numeric_limits<std::int64_t>::max();
   std::vector<std::atomic<std::int64_t>> out(suspects.size());
   for (auto& o : out)
-    o.store(-1, std::memory_order_relaxed);
+    o.store(none, std::memory_order_relaxed);
+  auto keep = [&](std::size_t q, std::int64_t t)
+  {
+    std::int64_t seen = out[q].load(std::memory_order_relaxed);
+    while (t < seen && !out[q].compare_exchange_weak(seen, t, std::memory_order_relaxed))
+    {
+    }
+  };
   parallel(suspects.size(),
     [&](std::size_t from, std::size_t to)
     {
@@ -359,16 +369,19 @@ std::vector<std::int64_t> CrossingIndex::partners(
                   continue;
                 if (cross(mesh, mesh.triangles[s], ps, mesh.triangles[t], plane[n]))
                 {
-                  out[q].store(static_cast<std::int64_t>(t), std::memory_order_relaxed);
+                  keep(q, static_cast<std::int64_t>(t));
                   if (candidateN.suspect >= 0)
-                    out[static_cast<std::size_t>(candidateN.suspect)].store(static_cast<std::int64_t>(s), std::memory_order_relaxed);
+                    keep(static_cast<std::size_t>(candidateN.suspect), static_cast<std::int64_t>(s));
                 }
               }
             }
       }
     });
   for (std::size_t q = 0; q < suspects.size(); ++q)
-    result[q] = out[q].load(std::memory_order_relaxed);
+  {
+    const std::int64_t t = out[q].load(std::memory_order_relaxed);
+    result[q] = t == none ? -1 : t;
+  }
   return result;
 }
 

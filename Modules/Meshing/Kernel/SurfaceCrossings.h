@@ -30,7 +30,7 @@ public:
   /// As crossingTriangles, for suspects among those the index was made for,
   /// at the points' present places.
   std::vector<char> crossing(const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const;
-  /// The same, giving for each suspect a triangle it crosses, or -1. (A
+  /// The same, giving for each suspect the first triangle (in the mesh) it crosses, or -1. (A
   /// pair of suspects is looked at once, and both learn of their crossing.)
   std::vector<std::int64_t> partners(
     const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, const ParallelFor& parallel) const;
