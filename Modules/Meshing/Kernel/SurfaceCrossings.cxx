@@ -60,6 +60,147 @@ bool apart(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
   return lo > margin || hi < -margin;
 }
 
+/// A double-precision answer that is sure, or not (then CGAL's exact
+/// predicates decide).
+enum class Sure
+{
+  No,
+  Yes,
+  Unsure
+};
+
+/// Whether segment pq meets triangle abc (n its normal, (b - a) x (c - a)),
+/// sure only where every sign is far above its rounding: the segment's ends
+/// on opposite sides of the plane, and where it crosses the plane inside the
+/// triangle or outside one of its edges. (The point where it crosses is
+/// found to about 1e-6 of the segment, as its ends are at least 1e-9 of
+/// the scale off the plane; the margins allow for that.)
+Sure segmentMeetsTriangle(const Point3& p, const Point3& q, const Point3& a, const Point3& b, const Point3& c,
+  const Eigen::Vector3d& n)
+{
+  const double ab = (b - a).norm(), ac = (c - a).norm(), bc = (c - b).norm();
+  const double edge = std::max({ ab, ac, bc }), length = (q - p).norm();
+  const double dp = n.dot(p - a), dq = n.dot(q - a);
+  const double m = 1e-9 * ab * ac * std::max((p - a).norm(), (q - a).norm());
+  if ((dp > m && dq > m) || (dp < -m && dq < -m))
+    return Sure::No;
+  if (!((dp > m && dq < -m) || (dp < -m && dq > m)))
+    return Sure::Unsure;
+  const Point3 x = p + dp / (dp - dq) * (q - p);
+  const double moved = 2e-6 * length;
+  const double area = n.norm();
+  bool inside = true;
+  const Point3* corner[3] = { &a, &b, &c };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Point3& u = *corner[k];
+    const Point3& w = *corner[(k + 1) % 3];
+    const double side = n.dot((w - u).cross(x - u));
+    const double margin = (w - u).norm() * (area * moved + 1e-9 * edge * edge * ((x - u).norm() + edge));
+    if (side < -margin)
+      return Sure::No;
+    inside = inside && side > margin;
+  }
+  return inside ? Sure::Yes : Sure::Unsure;
+}
+
+/// Whether triangles s and t (corners, normals) that share no corner meet,
+/// sure only where every sign is far above its rounding: each with its
+/// corners plainly off the other's plane and across it, the planes not near
+/// parallel, and the two segments where each meets the other's plane, on
+/// the line where the planes meet, plainly overlapping or apart.
+Sure trianglesMeet(const Point3* s, const Eigen::Vector3d& ns, const Point3* t, const Eigen::Vector3d& nt)
+{
+  // Where triangle u (normal of its own nu) meets the plane through v[0]
+  // with normal nv: the interval along direction d; false when unsure.
+  auto interval = [](const Point3* u, const Point3* v, const Eigen::Vector3d& nv, const Eigen::Vector3d& d, double& lo,
+                    double& hi, double& reach)
+  {
+    const double e1 = (v[1] - v[0]).norm(), e2 = (v[2] - v[0]).norm();
+    double side[3], far = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      side[k] = nv.dot(u[k] - v[0]);
+      far = std::max(far, (u[k] - v[0]).norm());
+    }
+    const double m = 1e-9 * e1 * e2 * far;
+    int lone = -1;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::abs(side[k]) <= m)
+        return false;
+      if ((side[k] > 0) != (side[(k + 1) % 3] > 0) && (side[k] > 0) != (side[(k + 2) % 3] > 0))
+        lone = k;
+    }
+    if (lone < 0)
+      return false; // (all on one side: apart, which the caller has ruled out)
+    lo = std::numeric_limits<double>::infinity(), hi = -lo, reach = 0;
+    for (const int k : { (lone + 1) % 3, (lone + 2) % 3 })
+    {
+      const Point3 x = u[lone] + side[lone] / (side[lone] - side[k]) * (u[k] - u[lone]);
+      const double at = d.dot(x);
+      lo = std::min(lo, at), hi = std::max(hi, at);
+      reach = std::max(reach, (u[k] - u[lone]).norm());
+    }
+    return true;
+  };
+  const Eigen::Vector3d d = ns.cross(nt);
+  if (!(d.norm() > 1e-6 * ns.norm() * nt.norm()))
+    return Sure::Unsure; // (near parallel planes)
+  double slo, shi, sreach, tlo, thi, treach;
+  if (!interval(s, t, nt, d, slo, shi, sreach) || !interval(t, s, ns, d, tlo, thi, treach))
+    return Sure::Unsure;
+  double far = 0;
+  for (int k = 0; k < 3; ++k)
+    far = std::max({ far, s[k].norm(), t[k].norm() });
+  const double margin = d.norm() * (2e-6 * (sreach + treach) + 1e-12 * far);
+  const double overlap = std::min(shi, thi) - std::max(slo, tlo);
+  if (overlap > margin)
+    return Sure::Yes;
+  if (overlap < -margin)
+    return Sure::No;
+  return Sure::Unsure;
+}
+
+/// Whether triangles s and t (corners, vertex indices) plainly meet at most
+/// in shared corners, seen along axis `axis`: an edge of either, in the
+/// plane of the other two axes, has the other's corners that are not its own
+/// outside it, by far more than rounding (then their shadows meet at most in
+/// the shared corners, and so do they). Neighbours on a surface that is
+/// nearly flat, whose corners lie in each other's planes to rounding, are
+/// told apart so.
+bool apartSeenAlong(const Point3* s, const std::array<std::int64_t, 3>& si, const Point3* t,
+  const std::array<std::int64_t, 3>& ti, int axis)
+{
+  const int x = (axis + 1) % 3, y = (axis + 2) % 3;
+  auto orient = [&](const Point3& u, const Point3& w, const Point3& p)
+  { return (w(x) - u(x)) * (p(y) - u(y)) - (w(y) - u(y)) * (p(x) - u(x)); };
+  auto separates = [&](const Point3* a, const std::array<std::int64_t, 3>& ai, const Point3* b,
+                     const std::array<std::int64_t, 3>& bi)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      const double own = orient(a[k], a[k1], a[k2]);
+      if (!(std::abs(own) > 1e-6 * (a[k1] - a[k]).norm() * (a[k2] - a[k]).norm()))
+        return false; // (a shadow near a segment: no sure side)
+      bool all = true;
+      for (int j = 0; j < 3 && all; ++j)
+      {
+        const auto v = bi[static_cast<std::size_t>(j)];
+        if (v == ai[static_cast<std::size_t>(k)] || v == ai[static_cast<std::size_t>(k1)])
+          continue; // (a shared corner on this edge)
+        const double side = own > 0 ? orient(a[k], a[k1], b[j]) : -orient(a[k], a[k1], b[j]);
+        all = side < -1e-9 * (a[k1] - a[k]).norm() * (b[j] - a[k]).norm();
+      }
+      if (all)
+        return true;
+    }
+    return false;
+  };
+  return separates(s, si, t, ti) || separates(t, ti, s, si);
+}
+
 /// Whether triangles s and t (vertex indices) cross, as crossingTriangles says.
 bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const Plane& ps, const std::array<std::int64_t, 3>& t,
   const Plane& pt)
@@ -101,6 +242,45 @@ bool cross(const TriangleMesh& mesh, const std::array<std::int64_t, 3>& s, const
   }
   if (apart(mesh, s, ps, t) || apart(mesh, t, pt, s))
     return false;
+  // (Mostly decided in double precision; CGAL where that is not sure, and
+  // for slivers, whose normals rounding may turn.)
+  {
+    const Point3 sc[3] = { mesh.points[static_cast<std::size_t>(s[0])], mesh.points[static_cast<std::size_t>(s[1])],
+      mesh.points[static_cast<std::size_t>(s[2])] };
+    const Point3 tc[3] = { mesh.points[static_cast<std::size_t>(t[0])], mesh.points[static_cast<std::size_t>(t[1])],
+      mesh.points[static_cast<std::size_t>(t[2])] };
+    auto longest = [](const Point3* u)
+    { return std::max({ (u[1] - u[0]).squaredNorm(), (u[2] - u[1]).squaredNorm(), (u[0] - u[2]).squaredNorm() }); };
+    if (ps.length > 1e-6 * longest(sc) && pt.length > 1e-6 * longest(tc))
+    {
+      // Seen along the axis both face most.
+      int axis = 0;
+      double best = -1;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double facing = std::min(std::abs(ps.n(a)) / ps.length, std::abs(pt.n(a)) / pt.length);
+        if (facing > best)
+          best = facing, axis = a;
+      }
+      if (apartSeenAlong(sc, s, tc, t, axis))
+        return false;
+      Sure answer = Sure::Unsure;
+      if (shared == 0)
+        answer = trianglesMeet(sc, ps.n, tc, pt.n);
+      else
+      {
+        // (The edge opposite the shared corner in either meeting the other.)
+        const int sa = (si + 1) % 3, sb = (si + 2) % 3, ta = (ti + 1) % 3, tb = (ti + 2) % 3;
+        const Sure first = segmentMeetsTriangle(sc[sa], sc[sb], tc[0], tc[1], tc[2], pt.n);
+        const Sure second = first == Sure::Yes ? Sure::Yes : segmentMeetsTriangle(tc[ta], tc[tb], sc[0], sc[1], sc[2], ps.n);
+        answer = first == Sure::Yes || second == Sure::Yes ? Sure::Yes
+          : first == Sure::No && second == Sure::No        ? Sure::No
+                                                           : Sure::Unsure;
+      }
+      if (answer != Sure::Unsure)
+        return answer == Sure::Yes;
+    }
+  }
   auto corner = [&](const std::array<std::int64_t, 3>& u, int i)
   { return point(mesh.points[static_cast<std::size_t>(u[static_cast<std::size_t>(i)])]); };
   const Kernel::Triangle_3 a(corner(s, 0), corner(s, 1), corner(s, 2)), b(corner(t, 0), corner(t, 1), corner(t, 2));
