@@ -332,16 +332,54 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
   for (int k = 0; k < 3; ++k)
     Cells[static_cast<std::size_t>(k)] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((high(k) - Low(k)) / Size)));
   const std::size_t cellCount = static_cast<std::size_t>(Cells[0] * Cells[1] * Cells[2]);
+  // Each point's cells along each axis over all the places it may take
+  // (clamped to one cell beyond the grid): a triangle's cells are those of
+  // its corners together, as range() gives them for its extent (the same
+  // rounding, and floor and clamp keep the order).
+  std::vector<std::array<std::int32_t, 6>> pointCells(mesh.points.size());
+  parallel(mesh.points.size(),
+    [&](std::size_t from, std::size_t to)
+    {
+      for (std::size_t u = from; u < to; ++u)
+      {
+        Point3 lo = mesh.points[u], hi = lo;
+        if (u >= sweepFrom && u - sweepFrom < sweep.size())
+          lo = lo.cwiseMin(sweep[u - sweepFrom]), hi = hi.cwiseMax(sweep[u - sweepFrom]);
+        for (int k = 0; k < 3; ++k)
+        {
+          const double beyond = static_cast<double>(Cells[static_cast<std::size_t>(k)]);
+          const double a = std::floor((lo(k) - Low(k)) * InverseSize), b = std::floor((hi(k) - Low(k)) * InverseSize);
+          pointCells[u][static_cast<std::size_t>(k)] = static_cast<std::int32_t>(a < -1 ? -1 : a > beyond ? beyond : a);
+          pointCells[u][static_cast<std::size_t>(k + 3)] = static_cast<std::int32_t>(b < -1 ? -1 : b > beyond ? beyond : b);
+        }
+      }
+    });
+  // Triangle t's cells (clamped to the grid); false when it is beside the grid.
+  auto triangleRange = [&](std::size_t t, std::array<std::int64_t, 6>& r)
+  {
+    const auto& tri = mesh.triangles[t];
+    const auto& c0 = pointCells[static_cast<std::size_t>(tri[0])];
+    const auto& c1 = pointCells[static_cast<std::size_t>(tri[1])];
+    const auto& c2 = pointCells[static_cast<std::size_t>(tri[2])];
+    bool overlaps = true;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const std::int64_t last = Cells[k] - 1;
+      const std::int64_t lo = std::min({ c0[k], c1[k], c2[k] }), hi = std::max({ c0[k + 3], c1[k + 3], c2[k + 3] });
+      overlaps = overlaps && hi >= 0 && lo <= last;
+      r[k] = std::clamp<std::int64_t>(lo, 0, last);
+      r[k + 3] = std::clamp<std::int64_t>(hi, 0, last);
+    }
+    return overlaps;
+  };
   // The cells the suspects may touch.
   // (A bit per cell, and per word of bits the count of those before it:
   // the touched cells are numbered by rank, so only they take room.)
   Touched.assign((cellCount + 63) / 64, 0);
   for (const std::size_t t : suspects)
   {
-    Point3 a, b;
-    extent(t, a, b);
     std::array<std::int64_t, 6> r;
-    range(a, b, r);
+    triangleRange(t, r);
     for (std::int64_t k = r[2]; k <= r[5]; ++k)
       for (std::int64_t j = r[1]; j <= r[4]; ++j)
         for (std::int64_t i = r[0]; i <= r[3]; ++i)
@@ -351,10 +389,8 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
   // returns false.
   auto touchedCells = [&](std::size_t t, const auto& visit)
   {
-    Point3 a, b;
-    extent(t, a, b);
     std::array<std::int64_t, 6> r;
-    if (!range(a, b, r))
+    if (!triangleRange(t, r))
       return;
     for (std::int64_t k = r[2]; k <= r[5]; ++k)
       for (std::int64_t j = r[1]; j <= r[4]; ++j)
@@ -384,11 +420,7 @@ CrossingIndex::CrossingIndex(const TriangleMesh& mesh, const std::vector<std::si
     [&](std::size_t from, std::size_t to)
     {
       for (std::size_t n = from; n < to; ++n)
-      {
-        Point3 a, b;
-        extent(Near[n], a, b);
-        range(a, b, ranges[n]);
-      }
+        triangleRange(Near[n], ranges[n]);
     });
   auto forCells = [&](std::size_t n, const auto& visit)
   {
