@@ -291,6 +291,42 @@ TEST(SegmentPredicates, SweepAgreesWithBruteForce)
   EXPECT_GT(none, 50);
 }
 
+TEST(SegmentPredicates, ATallCurveIsSweptAlongItsHeight)
+{
+  // Curves taller than wide are swept along y (along x, a long vertical
+  // stroke kept every segment active at once): random walks drifting up, and
+  // a long straight vertical line, agree with the pairwise reference.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> step(-1, 1);
+  int found = 0, none = 0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    Polyline2 points;
+    Point2 p(0, 0);
+    for (int i = 0; i < 60; ++i)
+    {
+      points.push_back(p);
+      p += Point2(2.0 * step(rng), 1.0 + 0.5 * step(rng));
+    }
+    for (bool closed : { false, true })
+    {
+      SCOPED_TRACE("trial " + std::to_string(trial) + (closed ? " closed" : " open"));
+      const auto expected = bruteForceSelfIntersection(points, closed);
+      EXPECT_EQ(findSelfIntersection(points, closed), expected);
+      (expected ? found : none)++;
+    }
+  }
+  EXPECT_GT(found, 50);
+  EXPECT_GT(none, 50);
+  Polyline2 line;
+  for (int i = 0; i <= 2000; ++i)
+    line.emplace_back(600.0, 105.0 + 250.0 * i);
+  EXPECT_FALSE(findSelfIntersection(line));
+  line.emplace_back(600.0, 1000.0); // back down along itself: first over segment 3
+  EXPECT_EQ(findSelfIntersection(line), Pair(3, 2000));
+  EXPECT_EQ(findSelfIntersection(line), bruteForceSelfIntersection(line, false));
+}
+
 TEST(Geometry2, ClipSegmentToABox)
 {
   const Box2 box{ 0, 0, 10, 10 };

@@ -74,10 +74,16 @@ std::optional<std::pair<std::size_t, std::size_t>> findSelfIntersection(
     return orientation(p, shared, q) == 0 && (p - shared).dot(q - shared) > 0;
   };
 
+  // A sweep along the longer side of the curve's bounding box (along x, a
+  // long straight vertical stroke would keep every segment active at once).
+  Point2 lo = points.front(), hi = points.front();
+  for (const Point2& p : points)
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const int along = (hi.y() - lo.y()) > (hi.x() - lo.x()) ? 1 : 0, across = 1 - along;
   std::vector<std::size_t> order(segments);
   std::iota(order.begin(), order.end(), 0);
-  auto xmin = [&](std::size_t i) { return std::min(points[i].x(), end(i).x()); };
-  auto xmax = [&](std::size_t i) { return std::max(points[i].x(), end(i).x()); };
+  auto xmin = [&](std::size_t i) { return std::min(points[i](along), end(i)(along)); };
+  auto xmax = [&](std::size_t i) { return std::max(points[i](along), end(i)(along)); };
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return xmin(a) < xmin(b); });
   std::vector<std::size_t> active;
   std::optional<std::pair<std::size_t, std::size_t>> best;
@@ -87,12 +93,12 @@ std::optional<std::pair<std::size_t, std::size_t>> findSelfIntersection(
     active.erase(std::remove_if(active.begin(), active.end(),
                    [&](std::size_t a) { return xmax(a) < x0; }),
       active.end());
-    const double y0 = std::min(points[idx].y(), end(idx).y());
-    const double y1 = std::max(points[idx].y(), end(idx).y());
+    const double y0 = std::min(points[idx](across), end(idx)(across));
+    const double y1 = std::max(points[idx](across), end(idx)(across));
     for (std::size_t other : active)
     {
-      const double oy0 = std::min(points[other].y(), end(other).y());
-      const double oy1 = std::max(points[other].y(), end(other).y());
+      const double oy0 = std::min(points[other](across), end(other)(across));
+      const double oy1 = std::max(points[other](across), end(other)(across));
       if (oy1 < y0 || oy0 > y1)
         continue;
       std::size_t i = std::min(idx, other), j = std::max(idx, other);
