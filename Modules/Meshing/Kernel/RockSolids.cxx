@@ -32,8 +32,8 @@ double enclosedVolume(const TriangleMesh& m)
 namespace
 {
 /// The places of sorted, distinct node indices, found in constant time (open
-/// addressing): a block's ghosts are looked up for every sample near a fault,
-/// where a binary search over them was a tenth of a small build.
+/// addressing): a block's ghosts are looked up for every sample near a fault
+/// (a binary search over them cost 3-6% of a 50x50x18 build).
 class NodeSlots
 {
 public:
