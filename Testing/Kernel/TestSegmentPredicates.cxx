@@ -89,6 +89,19 @@ std::optional<Pair> bruteForceSelfIntersection(const Polyline2& points, bool clo
     }
   return std::nullopt;
 }
+
+/// findSelfIntersection of points, open and closed, against the reference;
+/// counts the curves found crossing themselves and those not.
+void expectSweepAgrees(const Polyline2& points, int trial, int& found, int& none)
+{
+  for (bool closed : { false, true })
+  {
+    SCOPED_TRACE("trial " + std::to_string(trial) + (closed ? " closed" : " open"));
+    const auto expected = bruteForceSelfIntersection(points, closed);
+    EXPECT_EQ(findSelfIntersection(points, closed), expected);
+    (expected ? found : none)++;
+  }
+}
 }
 
 // --- orientation -----------------------------------------------------------
@@ -278,13 +291,7 @@ TEST(SegmentPredicates, SweepAgreesWithBruteForce)
         p += Point2(1.0 + 0.5 * step(rng), 2.0 * step(rng));
       }
     }
-    for (bool closed : { false, true })
-    {
-      SCOPED_TRACE("trial " + std::to_string(trial) + (closed ? " closed" : " open"));
-      const auto expected = bruteForceSelfIntersection(points, closed);
-      EXPECT_EQ(findSelfIntersection(points, closed), expected);
-      (expected ? found : none)++;
-    }
+    expectSweepAgrees(points, trial, found, none);
   }
   // Both outcomes were exercised.
   EXPECT_GT(found, 50);
@@ -308,13 +315,7 @@ TEST(SegmentPredicates, ATallCurveIsSweptAlongItsHeight)
       points.push_back(p);
       p += Point2(2.0 * step(rng), 1.0 + 0.5 * step(rng));
     }
-    for (bool closed : { false, true })
-    {
-      SCOPED_TRACE("trial " + std::to_string(trial) + (closed ? " closed" : " open"));
-      const auto expected = bruteForceSelfIntersection(points, closed);
-      EXPECT_EQ(findSelfIntersection(points, closed), expected);
-      (expected ? found : none)++;
-    }
+    expectSweepAgrees(points, trial, found, none);
   }
   EXPECT_GT(found, 50);
   EXPECT_GT(none, 50);
