@@ -165,3 +165,50 @@ TEST(NarrowBandSampling, AGridWithinALargerOneNumbersItsNodesAsTheLargerOne)
       for (const int i : { 0, nx - 1 })
         EXPECT_TRUE(std::isnan(values[outerIndex(i, j, k)]));
 }
+
+TEST(NarrowBandSampling, NeededNodesHaveTheValuesOfTheWholeGridsSampling)
+{
+  // A fault block's nodes, bounded by an inclined plane across the coarse
+  // cells: the needed nodes get exactly the values (and exactness) they
+  // get when the whole grid is sampled, and the parts of the coarse cells
+  // without a needed node are not evaluated.
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
+  const GridGeometry grid = boxGrid(m.model, 50, 50, 18);
+  std::vector<double> iso;
+  for (int a = 1; a < 4; ++a)
+    iso.push_back(m.model.surfaceValue(0, a));
+  const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g) { return m.model.seriesInBlock(0, x, 0, g); };
+  NarrowBandOptions options;
+  options.curvature = true;
+  std::vector<double> all(grid.size(), std::nan("")), some(grid.size(), std::nan(""));
+  std::vector<char> allExact(grid.size(), 0), someExact(grid.size(), 0), needed(grid.size(), 0);
+  for (int k = 0; k < grid.nz; ++k)
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < grid.nx; ++i)
+        needed[static_cast<std::size_t>(i) + grid.nx * (static_cast<std::size_t>(j) + grid.ny * static_cast<std::size_t>(k))] =
+          2 * i + j + 3 * k < 60;
+  NarrowBandStatistics whole, part;
+  sampleNarrowBand(f, grid, iso, options, sequentialFor, &whole, nullptr,
+    [&](std::size_t p, double v, bool exact) { all[p] = v, allExact[p] = exact; });
+  sampleNarrowBand(f, grid, iso, options, sequentialFor, &part, needed.data(),
+    [&](std::size_t p, double v, bool exact)
+    {
+      ASSERT_TRUE(needed[p]) << "a node not needed was handed over";
+      some[p] = v, someExact[p] = exact;
+    });
+  int differ = 0, missing = 0, neededCount = 0;
+  for (std::size_t p = 0; p < grid.size(); ++p)
+    if (needed[p])
+    {
+      ++neededCount;
+      missing += std::isnan(some[p]);
+      differ += !(some[p] == all[p]) || someExact[p] != allExact[p];
+    }
+  EXPECT_EQ(missing, 0);
+  EXPECT_EQ(differ, 0);
+  // 15% of the nodes. The coarse cells the plane crosses are evaluated on
+  // its needed side only: 3.8 k evaluations of the whole grid's 24.3 k
+  // (6.9 k when such cells were refined whole).
+  EXPECT_LT(neededCount, static_cast<int>(grid.size()) / 5);
+  EXPECT_LT(part.evaluations, whole.evaluations / 5) << part.evaluations << " of " << whole.evaluations;
+}

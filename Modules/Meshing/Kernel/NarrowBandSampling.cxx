@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <mutex>
 
@@ -105,6 +106,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
       std::size_t myExact = 0, myInterpolated = 0, myOwnedExact = 0;
       std::vector<double> local;
       std::vector<char> state; // 0 unknown, 1 interpolated, 2 exact
+      std::vector<std::uint32_t> wanted; // needed nodes in the box from the cell's corner (a summed-volume table)
       std::vector<std::pair<std::size_t, double>> mine; // exact, on faces of the next cells
       for (std::size_t w = b; w < e; ++w)
       {
@@ -117,6 +119,34 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
         state.assign(local.size(), 0);
         auto at = [&](int i, int j, int k)
         { return static_cast<std::size_t>(i - i0) + ni * (static_cast<std::size_t>(j - j0) + nj * static_cast<std::size_t>(k - k0)); };
+        // With `needed`: the needed nodes of the cell counted in a table
+        // with a zero layer in front, so a piece of the cell without any
+        // needed node is skipped (its values would be thrown away).
+        const std::size_t wi = static_cast<std::size_t>(ni) + 1, wj = static_cast<std::size_t>(nj) + 1;
+        auto wantedAt = [&](int i, int j, int k) -> std::uint32_t&
+        {
+          return wanted[static_cast<std::size_t>(i - i0 + 1) +
+            wi * (static_cast<std::size_t>(j - j0 + 1) + wj * static_cast<std::size_t>(k - k0 + 1))];
+        };
+        if (needed)
+        {
+          wanted.assign(wi * wj * (static_cast<std::size_t>(nk) + 1), 0);
+          for (int k = k0; k <= k1; ++k)
+            for (int j = j0; j <= j1; ++j)
+              for (int i = i0; i <= i1; ++i)
+                wantedAt(i, j, k) = static_cast<std::uint32_t>((needed[fine(i, j, k)] ? 1 : 0) + wantedAt(i - 1, j, k) +
+                  wantedAt(i, j - 1, k) + wantedAt(i, j, k - 1) - wantedAt(i - 1, j - 1, k) - wantedAt(i - 1, j, k - 1) -
+                  wantedAt(i, j - 1, k - 1) + wantedAt(i - 1, j - 1, k - 1));
+        }
+        auto anyWanted = [&](int a0, int a1, int b0, int b1, int c0, int c1)
+        {
+          if (!needed)
+            return true;
+          const long total = static_cast<long>(wantedAt(a1, b1, c1)) - wantedAt(a0 - 1, b1, c1) - wantedAt(a1, b0 - 1, c1) -
+            wantedAt(a1, b1, c0 - 1) + wantedAt(a0 - 1, b0 - 1, c1) + wantedAt(a0 - 1, b1, c0 - 1) +
+            wantedAt(a1, b0 - 1, c0 - 1) - wantedAt(a0 - 1, b0 - 1, c0 - 1);
+          return total > 0;
+        };
         double grad = 0;
         for (int corner = 0; corner < 8; ++corner)
         {
@@ -162,6 +192,8 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
         // (interpolated) or a single voxel (its corners exact).
         std::function<void(int, int, int, int, int, int)> refine = [&](int a0, int a1, int b0, int b1, int c0, int c1)
         {
+          if (!anyWanted(a0, a1, b0, b1, c0, c1))
+            return;
           double v[8], lo = 1e300, hi = -1e300;
           for (int corner = 0; corner < 8; ++corner)
           {
@@ -232,6 +264,8 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
             for (int i = i0; i <= ie; ++i)
             {
               const std::size_t q = at(i, j, k);
+              if (needed && !needed[fine(i, j, k)])
+                continue;
               if (state[q] == 0) // a voxel edge's inner node cannot occur; evaluate to be safe
                 exactAt(i, j, k);
               sink(fine(i, j, k), local[q], state[q] == 2);
@@ -245,7 +279,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
         for (int k = k0; k <= k1; ++k)
           for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i)
-              if ((i > ie || j > je || k > ke) && state[at(i, j, k)] == 2)
+              if ((i > ie || j > je || k > ke) && state[at(i, j, k)] == 2 && (!needed || needed[fine(i, j, k)]))
                 mine.emplace_back(fine(i, j, k), local[at(i, j, k)]);
       }
       evaluations += myExact;

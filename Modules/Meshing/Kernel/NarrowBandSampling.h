@@ -31,7 +31,11 @@
 //
 // A caller that needs only some nodes (one fault block of a model and the
 // nodes next to it) passes them as `needed`: coarse cells without a needed
-// node are skipped, and the nodes that only they hold are NaN.
+// node are skipped, and so are the pieces of a cell being refined that hold
+// none (a fault block's boundary crossing the cell), and only the needed
+// nodes are handed to the sink. Their values are those the whole grid's
+// sampling gives them: a piece holding a needed node, on a face or a
+// corner, is refined as it would be without `needed`.
 #pragma once
 
 #include "MarchingTetrahedra.h"
@@ -84,7 +88,7 @@ using ScalarFunction = std::function<double(const Point3&, Eigen::Vector3d*)>;
 using SampleSink = std::function<void(std::size_t node, double value, bool exact)>;
 
 /// f on the nodes of `grid`, handed to `sink`: every node when `needed` is
-/// null, else at least every node flagged non-zero in `needed` (grid.size()
+/// null, else exactly the nodes flagged non-zero in `needed` (grid.size()
 /// flags, x fastest, or as NarrowBandOptions::numbering says).
 void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& grid, const std::vector<double>& isoValues,
   const NarrowBandOptions& options, const ParallelFor& parallel, NarrowBandStatistics* statistics,
