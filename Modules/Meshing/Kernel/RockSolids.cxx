@@ -428,60 +428,89 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   }
   // Series (and, off their own block, faults) sampled per block on its
   // nodes and its ghosts: each function is smooth within one block.
+  // (Every pair of a block and a series at once, each in parallel within:
+  // the pairs' serial steps overlap, and a small block's few coarse cells
+  // do not leave a thread idle. Each pair writes its own block's nodes and
+  // ghost slots only.)
+  std::vector<LargeVector<char>> neededBy(blocks.size()); // 1: the block's node, 2: its ghost
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     const std::uint64_t m = blocks[b].mask;
+    auto& flags = neededBy[b];
+    flags.resize(nodes);
     parallel(nodes,
       [&](std::size_t from, std::size_t to)
       {
         for (std::size_t p = from; p < to; ++p)
-          needed[p] = mask[p] == m;
+          flags[p] = mask[p] == m;
       });
     for (const std::size_t g : ghosts[b])
-      needed[g] = 2;
-    for (std::size_t s = 0; s < seriesCount; ++s)
+      flags[g] = 2;
+  }
+  std::vector<std::vector<double>> seriesIsoValues(seriesCount);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs; // (block, series)
+  for (std::size_t s = 0; s < seriesCount; ++s)
+  {
+    if (!model.seriesBuilt(static_cast<int>(s)))
+      continue;
+    for (int a = 0; a < static_cast<int>(model.rockNames().size()); ++a)
+      if (model.seriesOfRock(a) == static_cast<int>(s) &&
+        std::isfinite(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a))))
+        seriesIsoValues[s].push_back(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a)));
+    seriesValue[s].resize(nodes);
+    seriesExact[s].resize(nodes);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      pairs.emplace_back(b, s);
+  }
+  std::vector<NarrowBandStatistics> pairStatistics(pairs.size());
+  parallel(pairs.size(),
+    [&](std::size_t from, std::size_t to)
     {
-      if (!model.seriesBuilt(static_cast<int>(s)))
-        continue;
-      std::vector<double> isoValues;
-      for (int a = 0; a < static_cast<int>(model.rockNames().size()); ++a)
-        if (model.seriesOfRock(a) == static_cast<int>(s) &&
-          std::isfinite(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a))))
-          isoValues.push_back(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a)));
-      seriesValue[s].resize(nodes);
-      seriesExact[s].resize(nodes);
-      const int series = static_cast<int>(s);
-      auto& own = seriesValue[s];
-      auto& ownExact = seriesExact[s];
-      auto& ghost = ghostValue[b][faultCount + s];
-      auto& ghostIsExact = ghostExact[b][faultCount + s];
-      sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.seriesInBlock(series, inBox(x), m, g); },
-        boxGrid, isoValues, boxBand, parallel, &statistics, needed.data(),
-        [&](std::size_t p, double v, bool isExact)
-        {
-          if (needed[p] == 1)
-            own[p] = v, ownExact[p] = isExact;
-          else if (needed[p] == 2)
+      for (std::size_t w = from; w < to; ++w)
+      {
+        const auto [b, s] = pairs[w];
+        const std::uint64_t m = blocks[b].mask;
+        const char* flags = neededBy[b].data();
+        const int series = static_cast<int>(s);
+        auto& own = seriesValue[s];
+        auto& ownExact = seriesExact[s];
+        auto& ghost = ghostValue[b][faultCount + s];
+        auto& ghostIsExact = ghostExact[b][faultCount + s];
+        sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.seriesInBlock(series, inBox(x), m, g); },
+          boxGrid, seriesIsoValues[s], boxBand, parallel, &pairStatistics[w], flags,
+          [&](std::size_t p, double v, bool isExact)
           {
-            const auto slot = static_cast<std::size_t>(ghostSlot(b, p));
-            ghost[slot] = v, ghostIsExact[slot] = isExact;
-          }
-        });
-      for (const auto& [p, from] : outerLayer)
-        if (needed[p] == 1)
-          own[p] = own[from], ownExact[p] = ownExact[from];
-        else if (needed[p] == 2)
-        {
-          // (A node of the box next to the same block's nodes: a ghost too.)
-          const std::ptrdiff_t slot = ghostSlot(b, p), at = ghostSlot(b, from);
-          if (slot >= 0 && at >= 0)
+            if (flags[p] == 1)
+              own[p] = v, ownExact[p] = isExact;
+            else if (flags[p] == 2)
+            {
+              const auto slot = static_cast<std::size_t>(ghostSlot(b, p));
+              ghost[slot] = v, ghostIsExact[slot] = isExact;
+            }
+          });
+        for (const auto& [p, at] : outerLayer)
+          if (flags[p] == 1)
+            own[p] = own[at], ownExact[p] = ownExact[at];
+          else if (flags[p] == 2)
           {
-            ghost[static_cast<std::size_t>(slot)] = ghost[static_cast<std::size_t>(at)];
-            ghostIsExact[static_cast<std::size_t>(slot)] = ghostIsExact[static_cast<std::size_t>(at)];
+            // (A node of the box next to the same block's nodes: a ghost too.)
+            const std::ptrdiff_t slot = ghostSlot(b, p), copied = ghostSlot(b, at);
+            if (slot >= 0 && copied >= 0)
+            {
+              ghost[static_cast<std::size_t>(slot)] = ghost[static_cast<std::size_t>(copied)];
+              ghostIsExact[static_cast<std::size_t>(slot)] = ghostIsExact[static_cast<std::size_t>(copied)];
+            }
           }
-        }
-      count();
-    }
+      }
+    });
+  for (const NarrowBandStatistics& pairCount : pairStatistics)
+  {
+    evaluated.exact += pairCount.evaluations;
+    evaluated.interpolated += pairCount.interpolated;
+  }
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    const std::uint64_t m = blocks[b].mask;
     // The faults at the ghosts, as in this block (few nodes: exactly).
     parallel(ghosts[b].size(),
       [&](std::size_t from, std::size_t to)
