@@ -174,7 +174,13 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
       vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType b, vtkIdType e)
         { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
     };
-    const auto solids = geosketch::rockSolids(model, options, parallel);
+    // (Nested parallelism on: the rocks are built in parallel, and the loops
+    // within each rock too, so one large rock does not run on one thread
+    // while the others wait. The thread count and backend stay the caller's.)
+    std::vector<geosketch::RockSolid> solids;
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
+      [&]() { solids = geosketch::rockSolids(model, options, parallel); });
     this->UpdateProgress(0.9);
 
     // Every rock's place in the age order of the whole model (oldest 0):

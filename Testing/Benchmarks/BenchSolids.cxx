@@ -55,7 +55,11 @@ void BM_BuildFig14(benchmark::State& state)
     const GeologicModel model = GeologicModel::build(document, interpretation);
     solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     RockSolidsReport report;
-    const auto solids = rockSolids(model, options, smpFor, &report);
+    std::vector<RockSolid> solids;
+    // (As vtkSeriesCSG builds: with nested parallelism, ParallelFor.h.)
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
+      [&]() { solids = rockSolids(model, options, smpFor, &report); });
     sampling += report.sampling;
     extraction += report.extraction;
     creases += report.creases;

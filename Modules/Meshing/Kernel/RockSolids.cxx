@@ -1099,15 +1099,25 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // A point moved along its edge may fold a triangle where two creases
     // pass close together: such triangles take their interpolated points back.
     // (Each pass finds such triangles in parallel, then restores them.)
-    std::vector<char> folded(piece.triangles.size());
-    for (int pass = 0; pass < 4; ++pass)
+    // (Only a triangle with a point off its interpolated place can change:
+    // those are listed once, and points only go back.)
+    std::vector<std::size_t> movable;
+    for (std::size_t k = 0; k < piece.triangles.size(); ++k)
+      for (const auto id : piece.triangles[k])
+        if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
+        {
+          movable.push_back(k);
+          break;
+        }
+    std::vector<char> folded(movable.size());
+    for (int pass = 0; pass < 4 && !movable.empty(); ++pass)
     {
-      parallel(piece.triangles.size(),
+      parallel(movable.size(),
         [&](std::size_t from, std::size_t to)
         {
-          for (std::size_t k = from; k < to; ++k)
+          for (std::size_t m = from; m < to; ++m)
           {
-            const auto& t = piece.triangles[k];
+            const auto& t = piece.triangles[movable[m]];
             const auto& p0 = piece.points[static_cast<std::size_t>(t[0])];
             const auto& p1 = piece.points[static_cast<std::size_t>(t[1])];
             const auto& p2 = piece.points[static_cast<std::size_t>(t[2])];
@@ -1115,13 +1125,13 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             const auto& q1 = interpolated[static_cast<std::size_t>(t[1])];
             const auto& q2 = interpolated[static_cast<std::size_t>(t[2])];
             const Eigen::Vector3d now = (p1 - p0).cross(p2 - p0), before = (q1 - q0).cross(q2 - q0);
-            folded[k] = !(now.dot(before) > 0 && 0.5 * now.norm() >= 1e-6 * hmin * hmin);
+            folded[m] = !(now.dot(before) > 0 && 0.5 * now.norm() >= 1e-6 * hmin * hmin);
           }
         });
       bool changed = false;
-      for (std::size_t k = 0; k < piece.triangles.size(); ++k)
-        if (folded[k])
-          for (const auto id : piece.triangles[k])
+      for (std::size_t m = 0; m < movable.size(); ++m)
+        if (folded[m])
+          for (const auto id : piece.triangles[movable[m]])
             if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
             {
               piece.points[static_cast<std::size_t>(id)] = interpolated[static_cast<std::size_t>(id)];
