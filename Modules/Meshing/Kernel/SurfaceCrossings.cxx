@@ -496,7 +496,7 @@ std::vector<std::int64_t> CrossingIndex::partners(
   struct alignas(64) Candidate
   {
     double box[6];
-    std::uint32_t triangle;
+    std::int32_t cell[3]; // the cell of the box's low corner, as cellOf gives it
     std::int32_t suspect; // its place in `suspects`, or -1
   };
   std::vector<Candidate> candidate(Near.size());
@@ -523,8 +523,10 @@ std::vector<std::int64_t> CrossingIndex::partners(
         bounds(Near[n], lo, hi);
         Candidate& c = candidate[n];
         for (int k = 0; k < 3; ++k)
+        {
           c.box[k] = lo(k), c.box[k + 3] = hi(k);
-        c.triangle = Near[n];
+          c.cell[k] = static_cast<std::int32_t>(cellOf(k, lo(k)));
+        }
         c.suspect = static_cast<std::int32_t>(suspectAt[n]);
         plane[n] = planeOf(mesh, mesh.triangles[Near[n]]);
       }
@@ -566,7 +568,7 @@ std::vector<std::int64_t> CrossingIndex::partners(
               {
                 const std::uint32_t n = Entry[e];
                 const Candidate& candidateN = candidate[n];
-                const std::size_t t = candidateN.triangle;
+                const std::size_t t = Near[n];
                 const double* u = candidateN.box;
                 if (t == s || (t < s && candidateN.suspect >= 0 && indexed[q]))
                   continue; // (itself, or a suspect that looks at this pair)
@@ -575,9 +577,11 @@ std::vector<std::int64_t> CrossingIndex::partners(
                 // (A pair is looked at once: in the cell of the low corner
                 // of where the two boxes overlap, which both are listed in.)
                 // (The same rounding as range's: the corner lies in both
-                // boxes, so its cell is in both ranges.)
-                if (cellOf(0, std::max(a.x(), u[0])) != i || cellOf(1, std::max(a.y(), u[1])) != j ||
-                  cellOf(2, std::max(a.z(), u[2])) != k)
+                // boxes, so its cell is in both ranges. cellOf is monotone,
+                // so the corner's cell is the larger of the two boxes' low
+                // cells along each axis: range's r[0..2] and the candidate's.)
+                if (std::max<std::int64_t>(r[0], candidateN.cell[0]) != i || std::max<std::int64_t>(r[1], candidateN.cell[1]) != j ||
+                  std::max<std::int64_t>(r[2], candidateN.cell[2]) != k)
                   continue;
                 if (cross(mesh, mesh.triangles[s], ps, mesh.triangles[t], plane[n]))
                 {
