@@ -393,26 +393,41 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // Per block, the nodes of other blocks next to it (the far ends of the
   // grid edges its surfaces may cross), where its functions continued
   // across its faults are needed too.
+  // (Layer by layer in parallel, then joined in order: each block's list
+  // is sorted.)
   std::vector<std::vector<std::size_t>> ghosts(blocks.size());
-  for (std::size_t p = 0; p < nodes; ++p)
-    if (edgeOfBlock[p])
-    {
-      int c[3];
-      nodeCoordinates(p, c);
-      std::uint64_t seen[27];
-      int distinct = 0;
-      for (int k = std::max(0, c[2] - 1); k <= std::min(grid.n[2] - 1, c[2] + 1); ++k)
-        for (int j = std::max(0, c[1] - 1); j <= std::min(grid.n[1] - 1, c[1] + 1); ++j)
-          for (int i = std::max(0, c[0] - 1); i <= std::min(grid.n[0] - 1, c[0] + 1); ++i)
-          {
-            const std::uint64_t other = mask[nodeIndex(i, j, k)];
-            if (other != mask[p] && std::find(seen, seen + distinct, other) == seen + distinct)
+  if (blocks.size() > 1)
+  {
+    std::vector<std::vector<std::vector<std::size_t>>> ghostsOfLayer(static_cast<std::size_t>(grid.n[2]),
+      std::vector<std::vector<std::size_t>>(blocks.size()));
+    parallel(static_cast<std::size_t>(grid.n[2]),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t layer = from; layer < to; ++layer)
+          for (std::size_t p = layer * sz; p < (layer + 1) * sz; ++p)
+            if (edgeOfBlock[p])
             {
-              seen[distinct++] = other;
-              ghosts[blockIndex(other)].push_back(p);
+              int c[3];
+              nodeCoordinates(p, c);
+              std::uint64_t seen[27];
+              int distinct = 0;
+              for (int k = std::max(0, c[2] - 1); k <= std::min(grid.n[2] - 1, c[2] + 1); ++k)
+                for (int j = std::max(0, c[1] - 1); j <= std::min(grid.n[1] - 1, c[1] + 1); ++j)
+                  for (int i = std::max(0, c[0] - 1); i <= std::min(grid.n[0] - 1, c[0] + 1); ++i)
+                  {
+                    const std::uint64_t other = mask[nodeIndex(i, j, k)];
+                    if (other != mask[p] && std::find(seen, seen + distinct, other) == seen + distinct)
+                    {
+                      seen[distinct++] = other;
+                      ghostsOfLayer[layer][blockIndex(other)].push_back(p);
+                    }
+                  }
             }
-          }
-    }
+      });
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      for (const auto& layer : ghostsOfLayer)
+        ghosts[b].insert(ghosts[b].end(), layer[b].begin(), layer[b].end());
+  }
   // Ghost values: per block, per function (faults first, then series).
   std::vector<std::vector<std::vector<double>>> ghostValue(blocks.size());
   std::vector<std::vector<std::vector<char>>> ghostExact(blocks.size());
