@@ -47,6 +47,14 @@ using Face = Arrangement::Face_handle;
 
 Point2 approx(const EPoint& p)
 {
+  // (From the point's interval approximation when it is tight, as
+  // to_double of a lazy number is then, without making one for each
+  // coordinate; otherwise to_double refines it.)
+  const auto& interval = CGAL::approx(p);
+  auto tight = [](const CGAL::Interval_nt<false>& i)
+  { return i.inf() == i.sup() || i.sup() - i.inf() <= 1e-9 * std::max(std::abs(i.inf()), std::abs(i.sup())); };
+  if (tight(interval.x()) && tight(interval.y()))
+    return Point2(CGAL::to_double(interval.x()), CGAL::to_double(interval.y()));
   return Point2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
 }
 
