@@ -24,6 +24,16 @@ GridGeometry boxGrid(const GeologicModel& model, int nx, int ny, int nz)
   grid.spacing = Point3(d.x() / (nx - 1), d.y() / (ny - 1), d.z() / (nz - 1));
   return grid;
 }
+
+/// The bases of series 0's rocks 1 to 3 (above its oldest): the iso-values
+/// whose sides the sampling must keep.
+std::vector<double> firstSeriesSurfaces(const GeologicModel& model)
+{
+  std::vector<double> iso;
+  for (int a = 1; a < 4; ++a)
+    iso.push_back(model.surfaceValue(0, a));
+  return iso;
+}
 }
 
 TEST(NarrowBandSampling, SameSidesAsExactSampling)
@@ -32,9 +42,7 @@ TEST(NarrowBandSampling, SameSidesAsExactSampling)
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
     const GridGeometry grid = boxGrid(m.model, 61, 57, 23);
-    std::vector<double> iso;
-    for (int a = 1; a < 4; ++a)
-      iso.push_back(m.model.surfaceValue(0, a));
+    const std::vector<double> iso = firstSeriesSurfaces(m.model);
     const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g)
     {
       if (g)
@@ -69,9 +77,7 @@ TEST(NarrowBandSampling, TheCurvatureBoundKeepsTheSidesWithAThinnerBand)
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
     const GridGeometry grid = boxGrid(m.model, 97, 89, 33);
-    std::vector<double> iso;
-    for (int a = 1; a < 4; ++a)
-      iso.push_back(m.model.surfaceValue(0, a));
+    const std::vector<double> iso = firstSeriesSurfaces(m.model);
     const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g) { return m.model.seriesInBlock(0, x, 0, g); };
     NarrowBandOptions curved;
     curved.curvature = true;
@@ -174,9 +180,7 @@ TEST(NarrowBandSampling, NeededNodesHaveTheValuesOfTheWholeGridsSampling)
   // without a needed node are not evaluated.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
   const GridGeometry grid = boxGrid(m.model, 50, 50, 18);
-  std::vector<double> iso;
-  for (int a = 1; a < 4; ++a)
-    iso.push_back(m.model.surfaceValue(0, a));
+  const std::vector<double> iso = firstSeriesSurfaces(m.model);
   const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g) { return m.model.seriesInBlock(0, x, 0, g); };
   NarrowBandOptions options;
   options.curvature = true;
