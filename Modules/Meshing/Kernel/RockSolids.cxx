@@ -768,6 +768,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     auto rockPhase = Clock::now();
     // Work arrays over the rock's nodes.
     LargeVector<char> near1, inside, grown, shrunk, inexact;
+    LargeVector<std::uint32_t> negativeTerms;
     LargeVector<double> phi, fixedPhi;
     const auto& rockRange = range[static_cast<std::size_t>(r)];
     if (!rockBuilt[static_cast<std::size_t>(r)] || rockRange[3] < 0)
@@ -887,6 +888,12 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     phi.resize(nearCount);
     fixedPhi.resize(nearCount);
     inexact.resize(nearCount); // the smallest term was interpolated
+    // Which of the node's series, fault and cut terms (of its own block) are
+    // negative there, as a bit per term: placing the crossings term by term
+    // then reads only those at an edge's outside end in the same block.
+    // (With more than 32 terms per block every term is read.)
+    const bool maskTerms = termCount <= 32;
+    negativeTerms.resize(maskTerms ? nearCount : 0);
     // (Row by row: the node's coordinates without divisions.)
     parallel(rows,
       [&](std::size_t from, std::size_t to)
@@ -921,6 +928,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
             const std::size_t b = blockOfNode[p];
             double v = std::numeric_limits<double>::infinity();
             bool interpolatedMinimum = false;
+            std::uint32_t negative = 0;
             for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
             {
               if (onOwnFace(terms[k], c))
@@ -929,9 +937,13 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
               const double term = termAt(b, terms[k], p, x, &isExact);
               if (term < v)
                 v = term, interpolatedMinimum = !isExact;
+              if (maskTerms && term < 0 && terms[k].kind != Term::Coordinate)
+                negative |= std::uint32_t(1) << (k - b * termCount);
             }
             phi[q] = v;
             inexact[q] = interpolatedMinimum;
+            if (maskTerms)
+              negativeTerms[q] = negative;
           }
         }
       });
@@ -1069,9 +1081,15 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           double first = 1.0;
           bool found = false;
           int firstTerm = -1;
+          // (The outside end's negative terms known from its field, when it
+          // is of the same block and inside the box.)
+          const bool known = maskTerms && blockOfNode[pout] == b && !outsideBox(cout);
+          const std::uint32_t negativeOut = known ? negativeTerms[out] : 0;
           for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
           {
             const Term& term = terms[k];
+            if (known && term.kind != Term::Coordinate && !((negativeOut >> (k - b * termCount)) & 1))
+              continue; // (not negative at the outside end)
             if (onOwnFace(term, cin))
               continue;
             // Where the rock goes on across the fault (the outside end is the
