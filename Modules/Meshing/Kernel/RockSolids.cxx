@@ -483,7 +483,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     {
       for (std::size_t w = from; w < to; ++w)
       {
-        const auto [b, s] = pairs[w];
+        const std::size_t b = pairs[w].first, s = pairs[w].second; // (not a structured binding: the lambdas below capture them)
         const std::uint64_t m = blocks[b].mask;
         const char* flags = neededBy[b].data();
         const int series = static_cast<int>(s);
