@@ -354,18 +354,44 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   // points moved in the last one, until none moves (from the fourth round on
   // a crossing piece's points go all the way back, so this ends: with every
   // point on its edge the surface is that of marching tetrahedra).
-  std::vector<std::pair<std::size_t, std::size_t>> piecesOf; // split point, piece
+  // The pieces of each split point (in order), and the pieces to look at
+  // (in order): a flag per piece, read off the pieces with a split point.
+  std::vector<std::size_t> pieceStart(edges.size() + 1, 0), pieceOf;
   for (const std::size_t k : split)
     for (auto v : triangles[k])
       if (static_cast<std::size_t>(v) >= original)
-        piecesOf.emplace_back(static_cast<std::size_t>(v) - original, k);
-  std::sort(piecesOf.begin(), piecesOf.end());
+        ++pieceStart[static_cast<std::size_t>(v) - original + 1];
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    pieceStart[e + 1] += pieceStart[e];
+  pieceOf.resize(pieceStart.back());
+  {
+    std::vector<std::size_t> fill(pieceStart.begin(), pieceStart.end() - 1);
+    for (const std::size_t k : split)
+      for (auto v : triangles[k])
+        if (static_cast<std::size_t>(v) >= original)
+          pieceOf[fill[static_cast<std::size_t>(v) - original]++] = k;
+  }
+  std::vector<char> marked(triangles.size(), 0);
   std::vector<std::size_t> suspects;
-  for (const auto& [e, k] : piecesOf)
+  auto markPieces = [&](std::size_t e)
+  {
+    for (std::size_t i = pieceStart[e]; i < pieceStart[e + 1]; ++i)
+      marked[pieceOf[i]] = 1;
+  };
+  auto takeMarked = [&]()
+  {
+    suspects.clear();
+    for (const std::size_t k : split)
+      if (marked[k])
+      {
+        suspects.push_back(k);
+        marked[k] = 0;
+      }
+  };
+  for (std::size_t e = 0; e < edges.size(); ++e)
     if (projected[e] != fallback[e])
-      suspects.push_back(k);
-  std::sort(suspects.begin(), suspects.end());
-  suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
+      markPieces(e);
+  takeMarked();
   std::unique_ptr<CrossingIndex> index;
   std::vector<double> last(edges.size(), 1.0); // the weights the last check saw
   for (int round = 0; !suspects.empty() && round < 12; ++round)
@@ -425,17 +451,13 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         pullBack(triangles[static_cast<std::size_t>(crossing[q])], round >= 3);
       }
     // The next round looks at the pieces of the points that moved.
-    suspects.clear();
     for (std::size_t e = 0; e < edges.size(); ++e)
       if (weight[e] != last[e])
       {
         last[e] = weight[e];
-        for (auto it = std::lower_bound(piecesOf.begin(), piecesOf.end(), std::make_pair(e, std::size_t(0)));
-             it != piecesOf.end() && it->first == e; ++it)
-          suspects.push_back(it->second);
+        markPieces(e);
       }
-    std::sort(suspects.begin(), suspects.end());
-    suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
+    takeMarked();
   }
   piece.triangles = std::move(triangles);
   if (statistics)
