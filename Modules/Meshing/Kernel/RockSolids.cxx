@@ -271,43 +271,63 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   LargeVector<std::uint64_t> mask(nodes, 0);
   std::vector<LargeVector<double>> faultValue(faultCount, LargeVector<double>(nodes)), seriesValue(seriesCount);
   std::vector<LargeVector<char>> faultExact(faultCount, LargeVector<char>(nodes)), seriesExact(seriesCount);
-  LargeVector<char> needed(nodes, 0);
   std::vector<std::uint64_t> present{ 0 }; // the blocks of the younger faults found so far
   for (std::size_t f = 0; f < faultCount; ++f)
   {
     // Fault f is smooth within each block of the younger faults: sampled
-    // once per such block, in a narrow band around its zero.
+    // once per such block, in a narrow band around its zero. (The blocks
+    // at once, each in parallel within: each writes its own nodes only.)
     const std::uint64_t bit = std::uint64_t(1) << f;
-    std::vector<std::uint64_t> next;
-    for (const std::uint64_t partial : present)
+    const std::size_t partials = present.size();
+    std::vector<LargeVector<char>> needed(partials);
+    for (std::size_t w = 0; w < partials; ++w)
     {
+      needed[w].resize(nodes);
+      const std::uint64_t partial = present[w];
+      char* flags = needed[w].data();
       parallel(nodes,
         [&](std::size_t b, std::size_t e)
         {
           for (std::size_t p = b; p < e; ++p)
-            needed[p] = mask[p] == partial;
+            flags[p] = mask[p] == partial;
         });
-      const int fault = static_cast<int>(f);
-      auto& values = faultValue[f];
-      auto& exact = faultExact[f];
-      sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.faultInBlock(fault, inBox(x), partial, g); },
-        boxGrid, { 0.0 }, boxBand, parallel, &statistics, needed.data(),
-        [&](std::size_t p, double v, bool isExact)
+    }
+    std::vector<NarrowBandStatistics> partialStatistics(partials);
+    parallel(partials,
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t w = from; w < to; ++w)
         {
-          if (needed[p])
-            values[p] = v, exact[p] = isExact;
-        });
-      for (const auto& [p, from] : outerLayer)
-        if (needed[p])
-          values[p] = values[from], exact[p] = exact[from];
-      count();
+          const std::uint64_t partial = present[w];
+          const char* flags = needed[w].data();
+          const int fault = static_cast<int>(f);
+          auto& values = faultValue[f];
+          auto& exact = faultExact[f];
+          sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.faultInBlock(fault, inBox(x), partial, g); },
+            boxGrid, { 0.0 }, boxBand, parallel, &partialStatistics[w], flags,
+            [&](std::size_t p, double v, bool isExact)
+            {
+              if (flags[p])
+                values[p] = v, exact[p] = isExact;
+            });
+          for (const auto& [p, copied] : outerLayer)
+            if (flags[p])
+              values[p] = values[copied], exact[p] = exact[copied];
+        }
+      });
+    std::vector<std::uint64_t> next;
+    for (std::size_t w = 0; w < partials; ++w)
+    {
+      evaluated.exact += partialStatistics[w].evaluations;
+      evaluated.interpolated += partialStatistics[w].interpolated;
+      const char* flags = needed[w].data();
       std::atomic<bool> hanging{ false }, foot{ false };
       parallel(nodes,
         [&](std::size_t from, std::size_t to)
         {
-          bool h = false, w = false;
+          bool h = false, o = false;
           for (std::size_t p = from; p < to; ++p)
-            if (needed[p])
+            if (flags[p])
             {
               if (faultValue[f][p] > 0)
               {
@@ -315,17 +335,17 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
                 h = true;
               }
               else
-                w = true;
+                o = true;
             }
           if (h)
             hanging = true;
-          if (w)
+          if (o)
             foot = true;
         });
       if (foot)
-        next.push_back(partial);
+        next.push_back(present[w]);
       if (hanging)
-        next.push_back(partial | bit);
+        next.push_back(present[w] | bit);
     }
     present = std::move(next);
   }
