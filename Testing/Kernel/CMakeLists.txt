@@ -9,6 +9,7 @@ add_executable(GeoSketchKernelTests
   TestContactGraph.cxx
   TestDocuments.cxx
   TestFaultSurface.cxx
+  TestFoldMending.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
   TestHbrbf.cxx

@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <cmath>
 #include <map>
 
@@ -254,6 +256,17 @@ TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
       EXPECT_EQ(plain[b].mesh.points, measured[b].mesh.points) << file;
     }
     EXPECT_GT(report.creaseSplits, 100u) << file;
+    // The surface's vertices lie on the terms they are on (within 10% of
+    // the spacing), but for a few that a fold took back (FoldMending.h):
+    // where marching tetrahedra interpolated the minimum across a fault's
+    // two blocks, no term is near. (Fig. 14: 0.37% of the vertices; 0.75%
+    // when folds were only taken back and kept their terms.)
+    std::size_t points = 0;
+    for (const auto& s : measured)
+      points += s.mesh.points.size();
+    EXPECT_LT(static_cast<double>(report.verticesOffTheirTerm), 5e-3 * static_cast<double>(points))
+      << file << ": " << report.verticesOffTheirTerm << " of " << points;
+    std::cout << file << ": " << report.verticesOffTheirTerm << " of " << points << " vertices off their term, " << report.foldFlips << " folds flipped\n";
     EXPECT_GE(10 * (report.creaseProjected + report.creasePartly), 4 * report.creaseSplits) << file;
     EXPECT_LT(report.creaseResidual, 2e-3) << file;
     steep += report.steepCreaseSplits;

@@ -462,6 +462,14 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   piece.triangles = std::move(triangles);
   if (statistics)
   {
+    // The vertices farther from the term they are on than a tenth of the
+    // spacing (from the samples).
+    for (std::size_t v = 0; v < original; ++v)
+    {
+      Eigen::Vector3d g;
+      const double d = sampled(static_cast<std::size_t>(on[v]), piece.points[v], &g);
+      statistics->offTheirTerm += std::abs(d) > 0.1 * hmin * g.norm();
+    }
     // How far the projected points are from both their surfaces, exactly,
     // and how many stay on their edges or part way, by the angle between
     // the surfaces.

@@ -44,6 +44,10 @@ struct CreaseStatistics
   // of the spacing of both surfaces (projected, or part of the way).
   std::size_t steepSplits = 0, steepSharp = 0;
   double largestResidual = 0; // max over projected points of |term| / |grad term|, both terms, exactly
+  // The surface's vertices (before splitting) that lie farther than 10% of
+  // the spacing from the term they are on (from the samples): a vertex on
+  // the wrong term splits the wrong edges, and its pieces fold.
+  std::size_t offTheirTerm = 0;
 };
 
 /// Splits the edges of `piece` that cross a crease between its terms. The

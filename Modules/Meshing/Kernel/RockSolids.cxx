@@ -1,6 +1,7 @@
 #include "RockSolids.h"
 
 #include "CreaseSplitting.h"
+#include "FoldMending.h"
 #include "LargeBuffer.h"
 #include "NarrowBandSampling.h"
 
@@ -782,6 +783,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // is independent of the others'.
   std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
   std::vector<CreaseStatistics> creasesOf(static_cast<std::size_t>(rocks));
+  std::vector<FoldStatistics> foldsOf(static_cast<std::size_t>(rocks));
   std::vector<double> extractionTime(static_cast<std::size_t>(rocks), 0.0), creaseTime(static_cast<std::size_t>(rocks), 0.0);
   auto buildRock = [&](const int r)
   {
@@ -1150,49 +1152,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     weldFaceCrossings(piece, faceNode, [&](std::size_t p) { return nodePoint(p); },
       interpolated, vertexBlock, vertexTerm);
     // A point moved along its edge may fold a triangle where two creases
-    // pass close together: such triangles take their interpolated points back.
-    // (Each pass finds such triangles in parallel, then restores them.)
-    // (Only a triangle with a point off its interpolated place can change:
-    // those are listed once, and points only go back.)
-    std::vector<std::size_t> movable;
-    for (std::size_t k = 0; k < piece.triangles.size(); ++k)
-      for (const auto id : piece.triangles[k])
-        if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
-        {
-          movable.push_back(k);
-          break;
-        }
-    std::vector<char> folded(movable.size());
-    for (int pass = 0; pass < 4 && !movable.empty(); ++pass)
-    {
-      parallel(movable.size(),
-        [&](std::size_t from, std::size_t to)
-        {
-          for (std::size_t m = from; m < to; ++m)
-          {
-            const auto& t = piece.triangles[movable[m]];
-            const auto& p0 = piece.points[static_cast<std::size_t>(t[0])];
-            const auto& p1 = piece.points[static_cast<std::size_t>(t[1])];
-            const auto& p2 = piece.points[static_cast<std::size_t>(t[2])];
-            const auto& q0 = interpolated[static_cast<std::size_t>(t[0])];
-            const auto& q1 = interpolated[static_cast<std::size_t>(t[1])];
-            const auto& q2 = interpolated[static_cast<std::size_t>(t[2])];
-            const Eigen::Vector3d now = (p1 - p0).cross(p2 - p0), before = (q1 - q0).cross(q2 - q0);
-            folded[m] = !(now.dot(before) > 0 && 0.5 * now.norm() >= 1e-6 * hmin * hmin);
-          }
-        });
-      bool changed = false;
-      for (std::size_t m = 0; m < movable.size(); ++m)
-        if (folded[m])
-          for (const auto id : piece.triangles[movable[m]])
-            if (piece.points[static_cast<std::size_t>(id)] != interpolated[static_cast<std::size_t>(id)])
-            {
-              piece.points[static_cast<std::size_t>(id)] = interpolated[static_cast<std::size_t>(id)];
-              changed = true;
-            }
-      if (!changed)
-        break;
-    }
+    // pass close together (FoldMending.h).
+    mendFolds(piece, interpolated, vertexTerm, near, parallel, &foldsOf[static_cast<std::size_t>(r)]);
     extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
     rockPhase = Clock::now();
     if (piece.triangles.empty())
@@ -1269,7 +1230,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       };
       auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
       { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
-      // (A point that a fold put back keeps its term: it is still on it, near.)
+      // (A point that a fold took back has no term: the samples give it, FoldMending.h.)
       splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel,
         report && options.measureCreases ? &creasesOf[static_cast<std::size_t>(r)] : nullptr);
     }
@@ -1302,12 +1263,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     {
       extraction += extractionTime[static_cast<std::size_t>(r)];
       creases += creaseTime[static_cast<std::size_t>(r)];
+      const FoldStatistics& f = foldsOf[static_cast<std::size_t>(r)];
+      evaluated.foldFlips += f.flips;
+      evaluated.foldsRestored += f.restored;
       const CreaseStatistics& c = creasesOf[static_cast<std::size_t>(r)];
       evaluated.creaseSplits += c.splits;
       evaluated.creaseProjected += c.projected;
       evaluated.creasePartly += c.partly;
       evaluated.steepCreaseSplits += c.steepSplits;
       evaluated.steepCreaseSharp += c.steepSharp;
+      evaluated.verticesOffTheirTerm += c.offTheirTerm;
       evaluated.creaseResidual = std::max(evaluated.creaseResidual, c.largestResidual / hmin);
     }
     const double both = extraction + creases;

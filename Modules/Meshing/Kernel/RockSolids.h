@@ -18,9 +18,10 @@
 // per rock across its blocks. Each crossing is then placed where the first
 // term that is negative at the edge's outside end reaches 0 (each term
 // interpolated on its own, with the inside end's block), so rocks meeting at
-// a contact share its points. Sharp CSG edges: edges between vertices on
-// different terms are split at their crease (CreaseSplitting.h). Triangles
-// face outward.
+// a contact share its points; the folds that makes are mended
+// (FoldMending.h). Sharp CSG edges: edges between vertices on different
+// terms are split at their crease (CreaseSplitting.h). Triangles face
+// outward.
 //
 // Each function is sampled exactly only near its iso-values (the bases of
 // its rocks, the fault's zero) and interpolated elsewhere: the grid of a
@@ -80,6 +81,10 @@ struct RockSolidsReport
   // RockSolidsOptions::measureCreases (zero otherwise).
   std::size_t creaseSplits = 0, creaseProjected = 0, creasePartly = 0, steepCreaseSplits = 0, steepCreaseSharp = 0;
   double creaseResidual = 0.0;
+  std::size_t verticesOffTheirTerm = 0; // CreaseStatistics::offTheirTerm
+  // Folds that moving the crossings along their edges made (FoldMending.h):
+  // mended by flipping an edge, or by points taken back.
+  std::size_t foldFlips = 0, foldsRestored = 0;
 };
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling

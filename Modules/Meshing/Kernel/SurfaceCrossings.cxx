@@ -601,6 +601,25 @@ std::vector<std::int64_t> CrossingIndex::partners(
   return result;
 }
 
+bool trianglesCross(const TriangleMesh& mesh, std::size_t s, std::size_t t)
+{
+  if (s == t)
+    return false;
+  const auto& a = mesh.triangles[s];
+  const auto& b = mesh.triangles[t];
+  for (int k = 0; k < 3; ++k)
+  {
+    auto coordinate = [&](const std::array<std::int64_t, 3>& u, int i) { return mesh.points[static_cast<std::size_t>(u[static_cast<std::size_t>(i)])](k); };
+    const double alo = std::min({ coordinate(a, 0), coordinate(a, 1), coordinate(a, 2) }),
+                 ahi = std::max({ coordinate(a, 0), coordinate(a, 1), coordinate(a, 2) });
+    const double blo = std::min({ coordinate(b, 0), coordinate(b, 1), coordinate(b, 2) }),
+                 bhi = std::max({ coordinate(b, 0), coordinate(b, 1), coordinate(b, 2) });
+    if (ahi < blo || bhi < alo)
+      return false;
+  }
+  return cross(mesh, a, planeOf(mesh, a), b, planeOf(mesh, b));
+}
+
 std::vector<char> crossingTriangles(
   const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, double cell, const ParallelFor& parallel)
 {

@@ -75,4 +75,8 @@ private:
 /// bounding box; the predicates are CGAL's exact ones.
 std::vector<char> crossingTriangles(
   const TriangleMesh& mesh, const std::vector<std::size_t>& suspects, double cell, const ParallelFor& parallel);
+
+/// Whether triangles s and t of `mesh` (indices into mesh.triangles) cross,
+/// as crossingTriangles says, for callers that know the candidates.
+bool trianglesCross(const TriangleMesh& mesh, std::size_t s, std::size_t t);
 }
