@@ -21,8 +21,13 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   auto inBox = [&](const Point3& y)
   { return (y.array() >= box.min.array() - slack).all() && (y.array() <= box.max.array() + slack).all(); };
   // Every vertex takes the term that is smallest there (the surface it lies on).
+  // (One whose smallest term is farther than a tenth of the spacing from 0
+  // lies on no surface: marching tetrahedra interpolated the minimum of two
+  // blocks' fields across a fault there. Its edges are not split: no crease
+  // of two of its surfaces passes.)
   const std::size_t original = piece.points.size();
   std::vector<int> on(original, 0);
+  std::vector<char> onASurface(original, 1);
   parallel(original,
     [&](std::size_t b, std::size_t e)
     {
@@ -42,6 +47,9 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
           if (d < best)
             best = d, on[v] = static_cast<int>(q);
         }
+        Eigen::Vector3d g;
+        sampled(static_cast<std::size_t>(on[v]), piece.points[v], &g);
+        onASurface[v] = std::abs(best) <= 0.1 * hmin * g.norm();
       }
     });
   // The edges between vertices on different terms, once each.
@@ -55,7 +63,8 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
       for (int k = 0; k < 3; ++k)
       {
         const std::int64_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
-        if (on[static_cast<std::size_t>(a)] != on[static_cast<std::size_t>(b)])
+        if (on[static_cast<std::size_t>(a)] != on[static_cast<std::size_t>(b)] && onASurface[static_cast<std::size_t>(a)] &&
+          onASurface[static_cast<std::size_t>(b)])
           sides.push_back({ std::min(a, b), std::max(a, b), t[static_cast<std::size_t>((k + 2) % 3)] });
       }
     std::sort(sides.begin(), sides.end());

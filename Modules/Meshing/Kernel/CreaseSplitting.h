@@ -8,7 +8,9 @@
 // - Not split: an edge with an end already on the other end's surface (2%
 //   of the spacing), or whose crease point is a third vertex of its
 //   triangles (a contact meeting an edge of the box), or between parallel
-//   surfaces (a bed thinner than the grid: no crease).
+//   surfaces (a bed thinner than the grid: no crease), or with an end on no
+//   surface (a vertex without a known term whose smallest term is farther
+//   than a tenth of the spacing from 0).
 // - The crease point: minimum-norm Gauss-Newton steps from where the two
 //   terms' samples are equal along the edge, first on the trilinear
 //   interpolants of the samples (cheap, to within the sampling error), then
