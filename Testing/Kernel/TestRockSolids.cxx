@@ -259,7 +259,7 @@ TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
     // The surface's vertices lie on the terms they are on (within 10% of
     // the spacing), but for a few that a fold took back (FoldMending.h):
     // where marching tetrahedra interpolated the minimum across a fault's
-    // two blocks, no term is near. (Fig. 14: 0.37% of the vertices; 0.75%
+    // two blocks, no term is near. (Fig. 14: 0.32% of the vertices; 0.75%
     // when folds were only taken back and kept their terms.)
     std::size_t points = 0;
     for (const auto& s : measured)

@@ -212,6 +212,12 @@ void mendFolds(TriangleMesh& mesh, const LargeVector<Point3>& interpolated, std:
   };
   auto crossesNear = [&](std::size_t k)
   { return voxels->around(voxels->voxelOf(k), [&](std::size_t w) { return w != k && trianglesCross(mesh, k, w); }); };
+  auto isFolded = [&](std::size_t k)
+  {
+    const Triangle& t = mesh.triangles[k];
+    const Eigen::Vector3d now = normalOf(mesh.points, t[0], t[1], t[2]), before = normalOf(interpolated, t[0], t[1], t[2]);
+    return !(now.dot(before) > 0 && 0.5 * now.norm() >= smallestArea);
+  };
   std::vector<char> folded;
   std::vector<std::int64_t> undoneVoxels; // of the flips undone in the last pass
   for (int pass = 0; pass < 4 && !movable.empty(); ++pass)
@@ -221,11 +227,7 @@ void mendFolds(TriangleMesh& mesh, const LargeVector<Point3>& interpolated, std:
       [&](std::size_t from, std::size_t to)
       {
         for (std::size_t m = from; m < to; ++m)
-        {
-          const Triangle& t = mesh.triangles[movable[m]];
-          const Eigen::Vector3d now = normalOf(mesh.points, t[0], t[1], t[2]), before = normalOf(interpolated, t[0], t[1], t[2]);
-          folded[m] = !(now.dot(before) > 0 && 0.5 * now.norm() >= smallestArea);
-        }
+          folded[m] = isFolded(movable[m]);
       });
     const bool flipping = pass < 3;
     const std::size_t looked = folded.size(), flipsBefore = flips.size();
@@ -236,7 +238,9 @@ void mendFolds(TriangleMesh& mesh, const LargeVector<Point3>& interpolated, std:
     restoredVoxels.swap(undoneVoxels);
     for (std::size_t m = 0; m < looked; ++m)
     {
-      if (!folded[m])
+      // (Found folded at the start of the pass, and still: a flip of a
+      // neighbour, or points it shares taken back, may have mended it.)
+      if (!folded[m] || !isFolded(movable[m]))
         continue;
       ++counted.folded;
       // (Only a fold the points' moves made: not one of marching
