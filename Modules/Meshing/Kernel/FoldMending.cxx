@@ -59,8 +59,7 @@ public:
     Order.resize(mesh.triangles.size());
     for (std::size_t k = 0; k < Order.size(); ++k)
       Order[k] = static_cast<std::uint32_t>(k);
-    if (!std::is_sorted(VoxelOf.begin(), VoxelOf.end()))
-      std::stable_sort(Order.begin(), Order.end(), [&](std::uint32_t x, std::uint32_t y) { return VoxelOf[x] < VoxelOf[y]; });
+    std::stable_sort(Order.begin(), Order.end(), [&](std::uint32_t x, std::uint32_t y) { return VoxelOf[x] < VoxelOf[y]; });
   }
 
   std::int64_t voxelOf(std::size_t k) const { return VoxelOf[k]; }

@@ -19,8 +19,10 @@
 // Every triangle lies in one voxel of the grid (its points are on the
 // voxel's edges or at its corners; a flip joins two triangles of one voxel
 // and keeps that), so only triangles of touching voxels can share an edge
-// or cross: those are the only ones looked at. Marching tetrahedra list the
-// triangles voxel by voxel; in any other order they are sorted first.
+// or cross: those are the only ones looked at, the triangles sorted by
+// voxel once a flip is tried. (A triangle's voxel is that of its centre;
+// marching tetrahedra's order is not quite theirs, as a triangle on a voxel
+// face falls to the voxel beyond it.)
 //
 // Four passes at most, as before flips existed: the last only takes points
 // back. Marching tetrahedra's own slivers (every point where it was
