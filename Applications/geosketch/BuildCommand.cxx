@@ -1,8 +1,9 @@
 // `geosketch build MAP.json -o MODEL.vtm|MODEL.ts|MODEL.obj [--resolution NXxNYxNZ] [--volume]`
 // (cli.md): the rock solids of the map's geologic model, written to a
 // temporary name and renamed. --volume adds the tetrahedral solids
-// (vtkSeriesCSG::Volume) and needs .vtm: OBJ has no volumes, and GOCAD
-// TSolid is not written (exit 2 for both, before any work).
+// (vtkSeriesCSG::Volume): "ROCK (volume)" blocks in .vtm, GOCAD TSolid
+// objects after the TSurf ones in .ts; OBJ has no volumes (exit 2, before
+// any work).
 #include "CommandLine.h"
 #include "MapModel.h"
 
@@ -17,6 +18,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 
 #include <CLI/CLI.hpp>
@@ -62,6 +64,36 @@ std::vector<TriangleMesh> meshesOf(vtkMultiBlockDataSet* blocks, std::vector<std
     meshes.push_back(std::move(mesh));
   }
   return meshes;
+}
+
+/// The tetrahedral solids of a vtkSeriesCSG output (its vtkUnstructuredGrid
+/// blocks, all VTK_TETRA), named by their rock.
+std::vector<TetrahedralMesh> solidsOf(vtkMultiBlockDataSet* blocks, std::vector<std::string>& names)
+{
+  std::vector<TetrahedralMesh> solids;
+  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(blocks->GetBlock(b));
+    if (!grid)
+      continue;
+    std::string name = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+    const std::string suffix = " (volume)";
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      name.resize(name.size() - suffix.size());
+    names.push_back(name);
+    TetrahedralMesh mesh;
+    mesh.points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
+    for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+      grid->GetPoint(p, mesh.points[static_cast<std::size_t>(p)].data());
+    vtkCellArray* cells = grid->GetCells();
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (cells->InitTraversal(); cells->GetNextCell(n, ids);)
+      if (n == 4)
+        mesh.tetrahedra.push_back({ ids[0], ids[1], ids[2], ids[3] });
+    solids.push_back(std::move(mesh));
+  }
+  return solids;
 }
 
 /// A VTK XML multiblock (OUT.vtm and its folder OUT/) written into a
@@ -119,7 +151,7 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
   cmd->add_option("--resolution", o->resolution, "grid points across the model box, NXxNYxNZ (default 100x100x36)");
   cmd->add_flag("--volume", o->volume,
     "also write tetrahedral solids: a vtkUnstructuredGrid block \"ROCK (volume)\" per rock after the surfaces "
-    "(.vtm only)");
+    "(.vtm), or a GOCAD TSolid per rock after the TSurfs (.ts); not with .obj");
   cmd->callback(
     [o, &run]()
     {
@@ -128,9 +160,8 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
         const std::string ext = extensionOf(o->output);
         if (ext != ".vtm" && ext != ".ts" && ext != ".obj")
           throw DocumentError(o->output, "", "the output must end in .vtm, .ts or .obj");
-        if (o->volume && ext != ".vtm")
-          throw DocumentError(o->output, "",
-            std::string("--volume needs a .vtm output (") + (ext == ".obj" ? "OBJ has no volumes" : "GOCAD TSolid is not written") + ")");
+        if (o->volume && ext == ".obj")
+          throw DocumentError(o->output, "", "--volume needs a .vtm or .ts output (OBJ has no volumes)");
         const std::array<int, 3> resolution = parseResolution(o->resolution);
         MapModel m = loadMapModel(o->map);
         if (!m.anythingBuilt())
@@ -149,7 +180,17 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
           std::vector<NamedSurface> surfaces;
           for (std::size_t k = 0; k < meshes.size(); ++k)
             surfaces.push_back({ names[k], rockColor(m.document, names[k], m.model.rockIndex(names[k])), &meshes[k] });
-          writeTextFileAtomically(o->output, ext == ".obj" ? formatObj(surfaces) : formatTSurf(surfaces));
+          if (ext == ".obj")
+            writeTextFileAtomically(o->output, formatObj(surfaces));
+          else
+          {
+            std::vector<std::string> solidNames;
+            const std::vector<TetrahedralMesh> volumes = solidsOf(blocks, solidNames);
+            std::vector<NamedSolid> solids;
+            for (std::size_t k = 0; k < volumes.size(); ++k)
+              solids.push_back({ solidNames[k], rockColor(m.document, solidNames[k], m.model.rockIndex(solidNames[k])), &volumes[k] });
+            writeTextFileAtomically(o->output, formatGocad(surfaces, solids));
+          }
         }
         return Done;
       };

@@ -1,7 +1,7 @@
 // `geosketch build` as a user runs it: a multiblock, TSurf or OBJ file with
 // one solid per rock, written whole or not at all; bad outputs and
 // resolutions are input errors; a map with nothing to model exits 1;
-// --volume adds tetrahedral solids to a .vtm and refuses .obj and .ts.
+// --volume adds tetrahedral solids to a .vtm or a .ts and refuses .obj.
 #include "CliRun.h"
 
 #include "vtkCellData.h"
@@ -19,7 +19,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <sstream>
+#include <vector>
 
 using namespace geosketch::clitest;
 
@@ -82,18 +84,23 @@ TEST(BuildCommand, BadOutputsAndResolutionsAreInputErrors)
   EXPECT_FALSE(exists(out));
 }
 
+/// A planar dip: two rocks in a 1000 x 1000 x 400 box.
+std::string writePlanarDip()
+{
+  const std::string map = tempPath("planar.json");
+  std::ofstream out(map);
+  out << R"({"format": "geosketch-map/1",
+    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+    "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
+    "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})";
+  return map;
+}
+
 TEST(BuildCommand, VolumeAddsTetrahedralSolidsAfterTheSurfaces)
 {
-  // A planar dip: two rocks, each surface block followed (after all the
-  // surfaces) by "<rock> (volume)", VTK_TETRA cells with rock and series.
-  const std::string map = tempPath("planar.json"), vtm = tempPath("planar.vtm");
-  {
-    std::ofstream out(map);
-    out << R"({"format": "geosketch-map/1",
-      "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
-      "strokes": [{"pen": "contact", "rock": "B", "side": "right", "points": [[500, -50], [500, 1050]]}],
-      "structures": [{"type": "dip-strike", "at": [300, 500], "dip": 30, "dip_direction": 90}]})";
-  }
+  // Each surface block followed (after all the surfaces) by "<rock>
+  // (volume)", VTK_TETRA cells with rock and series.
+  const std::string map = writePlanarDip(), vtm = tempPath("planar.vtm");
   const Outcome r = run("build " + map + " -o " + vtm + " --resolution 21x11x9 --volume");
   ASSERT_EQ(r.code, 0) << r.err;
   vtkNew<vtkXMLMultiBlockDataReader> reader;
@@ -135,16 +142,83 @@ TEST(BuildCommand, VolumeAddsTetrahedralSolidsAfterTheSurfaces)
   EXPECT_NEAR(surfaces, 1000.0 * 1000 * 400, 0.005 * 1000.0 * 1000 * 400);
 }
 
-TEST(BuildCommand, VolumeNeedsAMultiBlock)
+TEST(BuildCommand, VolumeInGocadAddsOneTSolidPerRockAfterTheTSurfs)
 {
-  for (const std::string& name : { "never.obj", "never.ts" })
+  // Every TETRA refers to its own object's VRTX records, is positively
+  // oriented (Z up) and the tetrahedra fill the box.
+  const std::string map = writePlanarDip(), ts = tempPath("planar-volume.ts");
+  const Outcome r = run("build " + map + " -o " + ts + " --resolution 21x11x9 --volume");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(slurp(ts));
+  std::vector<std::string> objects;
+  std::vector<std::array<double, 3>> vertices;
+  double total = 0;
+  std::size_t tetrahedra = 0, inverted = 0, outOfRange = 0;
+  for (std::string line; std::getline(in, line);)
   {
-    const std::string out = tempPath(name);
-    std::remove(out.c_str());
-    const Outcome r = run("build " + Fig14 + " -o " + out + " --volume --resolution 21x21x9");
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_NE(r.err.find("--volume needs a .vtm"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(out), std::string::npos) << "the message names the file: " << r.err;
-    EXPECT_FALSE(exists(out));
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "GOCAD")
+    {
+      std::string type;
+      words >> type;
+      objects.push_back(type);
+      vertices.clear();
+    }
+    else if (key == "name:" || line.rfind("name:", 0) == 0)
+      objects.back() += " " + line.substr(5);
+    else if (key == "VRTX")
+    {
+      long id;
+      std::array<double, 3> p;
+      words >> id >> p[0] >> p[1] >> p[2];
+      EXPECT_EQ(id, static_cast<long>(vertices.size()) + 1) << line;
+      vertices.push_back(p);
+    }
+    else if (key == "TETRA")
+    {
+      ASSERT_EQ(objects.back().rfind("TSolid", 0), 0u) << line;
+      std::array<long, 4> v;
+      words >> v[0] >> v[1] >> v[2] >> v[3];
+      ++tetrahedra;
+      bool ok = true;
+      for (long id : v)
+        ok = ok && id >= 1 && id <= static_cast<long>(vertices.size());
+      if (!ok)
+      {
+        ++outOfRange;
+        continue;
+      }
+      const auto& a = vertices[v[0] - 1];
+      double e[3][3];
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c)
+          e[k][c] = vertices[v[k + 1] - 1][c] - a[c];
+      const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) + e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+      inverted += det <= 0;
+      total += det / 6;
+    }
   }
+  ASSERT_EQ(objects.size(), 4u);
+  EXPECT_EQ(objects[0].rfind("TSurf", 0), 0u) << objects[0];
+  EXPECT_EQ(objects[1].rfind("TSurf", 0), 0u) << objects[1];
+  EXPECT_EQ(objects[2].substr(0, 8), "TSolid A") << objects[2];
+  EXPECT_EQ(objects[3].substr(0, 8), "TSolid B") << objects[3];
+  EXPECT_GT(tetrahedra, 200u);
+  EXPECT_EQ(outOfRange, 0u);
+  EXPECT_EQ(inverted, 0u);
+  EXPECT_NEAR(total, 1000.0 * 1000 * 400, 0.01 * 1000.0 * 1000 * 400);
+}
+
+TEST(BuildCommand, VolumeRefusesObj)
+{
+  const std::string out = tempPath("never.obj");
+  std::remove(out.c_str());
+  const Outcome r = run("build " + Fig14 + " -o " + out + " --volume --resolution 21x21x9");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--volume needs a .vtm or .ts"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(out), std::string::npos) << "the message names the file: " << r.err;
+  EXPECT_FALSE(exists(out));
 }

@@ -3,11 +3,16 @@
 //   the file, triangles as "f a b c";
 // - GOCAD TSurf: one `GOCAD TSurf 1` object per rock (HEADER with name and
 //   solid colour, a coordinate system with Z up in the map's units, TFACE
-//   with VRTX and TRGL records), as Petrel, SKUA-GOCAD and GemPy users load.
+//   with VRTX and TRGL records), as Petrel, SKUA-GOCAD and GemPy users load;
+// - GOCAD TSolid (`build --volume` to .ts): after the TSurf objects, one
+//   `GOCAD TSolid 1` object per rock with the same header, TVOLUME with
+//   VRTX and TETRA records (positively oriented in a right-handed frame,
+//   Z up: ZPOSITIVE Elevation), as SKUA-GOCAD and LaGriT read.
 // Numbers are written with 17 significant digits (round-trip exact).
 #pragma once
 
 #include "MarchingTetrahedra.h"
+#include "RockVolumes.h"
 #include "RockColors.h"
 
 #include <string>
@@ -22,6 +27,14 @@ struct NamedSurface
   const TriangleMesh* mesh = nullptr;
 };
 
+struct NamedSolid
+{
+  std::string name;
+  Rgb color{ 0.7, 0.7, 0.7 };
+  const TetrahedralMesh* mesh = nullptr;
+};
+
 std::string formatObj(const std::vector<NamedSurface>& surfaces);
-std::string formatTSurf(const std::vector<NamedSurface>& surfaces);
+/// The surfaces as TSurf objects, then the solids (if any) as TSolid objects.
+std::string formatGocad(const std::vector<NamedSurface>& surfaces, const std::vector<NamedSolid>& solids = {});
 }
