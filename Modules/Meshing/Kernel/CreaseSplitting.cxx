@@ -360,7 +360,8 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
   // back the same way, and the folds checked again. The index of the
   // triangles near the moved pieces is made once, for all places between
   // their projections and their edges; each round checks the pieces whose
-  // points moved in the last one, until none moves (from the fourth round on
+  // points moved since they were last checked (by the round's fold passes
+  // or the last round's crossings), until none moves (from the fourth round on
   // a crossing piece's points go all the way back, so this ends: with every
   // point on its edge the surface is that of marching tetrahedra).
   // The pieces of each split point (in order), and the pieces to look at
@@ -397,13 +398,16 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         marked[k] = 0;
       }
   };
-  for (std::size_t e = 0; e < edges.size(); ++e)
-    if (projected[e] != fallback[e])
-      markPieces(e);
-  takeMarked();
+  // The weight each split point had when its pieces were last looked at
+  // (0: on its edge, where marching tetrahedra's surface is embedded): a
+  // round looks at the pieces of the points that moved since, after its
+  // fold passes, so no piece is looked at twice in the same place.
+  std::vector<double> checked(edges.size(), 0.0);
+  bool anyProjected = false;
+  for (std::size_t e = 0; e < edges.size() && !anyProjected; ++e)
+    anyProjected = projected[e] != fallback[e];
   std::unique_ptr<CrossingIndex> index;
-  std::vector<double> last(edges.size(), 1.0); // the weights the last check saw
-  for (int round = 0; !suspects.empty() && round < 12; ++round)
+  for (int round = 0; anyProjected && round < 12; ++round)
   {
     for (int pass = 0; pass < 5; ++pass)
     {
@@ -437,8 +441,17 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
       if (!changed)
         break;
     }
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (projected[e] != fallback[e] && weight[e] != checked[e])
+      {
+        checked[e] = weight[e];
+        markPieces(e);
+      }
+    takeMarked();
+    if (suspects.empty())
+      break;
     piece.triangles.swap(triangles);
-    if (!index)
+    if (!index) // (the first round's suspects: every piece that will move)
       index = std::make_unique<CrossingIndex>(piece, suspects, fallback, original, hmin, parallel);
     // (Pieces whose split points all went back onto their edges need no look.)
     std::vector<std::size_t> look;
@@ -459,14 +472,6 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
         pullBack(triangles[look[q]], round >= 3);
         pullBack(triangles[static_cast<std::size_t>(crossing[q])], round >= 3);
       }
-    // The next round looks at the pieces of the points that moved.
-    for (std::size_t e = 0; e < edges.size(); ++e)
-      if (weight[e] != last[e])
-      {
-        last[e] = weight[e];
-        markPieces(e);
-      }
-    takeMarked();
   }
   piece.triangles = std::move(triangles);
   if (statistics)
