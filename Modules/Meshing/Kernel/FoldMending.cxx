@@ -56,10 +56,17 @@ public:
           VoxelOf[k] = c[0] + Voxels[0] * (c[1] + Voxels[1] * c[2]);
         }
       });
+    // (By a counting sort: stable, in the triangles' order within a voxel.)
+    const std::size_t voxelCount = static_cast<std::size_t>(Voxels[0] * Voxels[1] * Voxels[2]);
+    Start.assign(voxelCount + 1, 0);
+    for (const std::int64_t v : VoxelOf)
+      ++Start[static_cast<std::size_t>(v) + 1];
+    for (std::size_t v = 0; v < voxelCount; ++v)
+      Start[v + 1] += Start[v];
     Order.resize(mesh.triangles.size());
-    for (std::size_t k = 0; k < Order.size(); ++k)
-      Order[k] = static_cast<std::uint32_t>(k);
-    std::stable_sort(Order.begin(), Order.end(), [&](std::uint32_t x, std::uint32_t y) { return VoxelOf[x] < VoxelOf[y]; });
+    std::vector<std::uint32_t> fill(Start.begin(), Start.end() - 1);
+    for (std::size_t k = 0; k < VoxelOf.size(); ++k)
+      Order[fill[static_cast<std::size_t>(VoxelOf[k])]++] = static_cast<std::uint32_t>(k);
   }
 
   std::int64_t voxelOf(std::size_t k) const { return VoxelOf[k]; }
@@ -92,9 +99,8 @@ private:
   template <class Visit>
   bool inRange(std::int64_t first, std::int64_t last, const Visit& visit) const
   {
-    auto it = std::lower_bound(Order.begin(), Order.end(), first, [&](std::uint32_t x, std::int64_t w) { return VoxelOf[x] < w; });
-    for (; it != Order.end() && VoxelOf[*it] <= last; ++it)
-      if (visit(static_cast<std::size_t>(*it)))
+    for (std::uint32_t i = Start[static_cast<std::size_t>(first)]; i < Start[static_cast<std::size_t>(last) + 1]; ++i)
+      if (visit(static_cast<std::size_t>(Order[i])))
         return true;
     return false;
   }
@@ -102,6 +108,7 @@ private:
   std::array<std::int64_t, 3> Voxels;
   std::vector<std::int64_t> VoxelOf;
   std::vector<std::uint32_t> Order; // the triangles by voxel
+  std::vector<std::uint32_t> Start; // per voxel, where its triangles begin in Order (and the end)
 };
 }
 
