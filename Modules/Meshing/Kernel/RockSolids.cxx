@@ -123,14 +123,15 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 }
 
 /// Welds the points v with the same faceNode[v] >= 0 into one, at that
-/// grid node (nodePoint), drops the triangles that collapse, and compacts
-/// the points, `interpolated`, `block` and `term` alike. The welded points
+/// grid node (nodePoint), on the term nodeTerm(node, block) gives, drops
+/// the triangles that collapse, and compacts the points, `interpolated`,
+/// `block` and `term` alike. The welded points
 /// are the crossings of the edges from one node to its neighbours beyond
 /// the box, all within a snap of the node, so this collapses edges a snap
 /// long: the surface stays closed and 2-manifold.
 void weldFaceCrossings(TriangleMesh& mesh, const std::vector<std::int64_t>& faceNode,
-  const std::function<Point3(std::size_t)>& nodePoint, LargeVector<Point3>& interpolated, std::vector<int>& block,
-  std::vector<int>& term)
+  const std::function<Point3(std::size_t)>& nodePoint, const std::function<int(std::size_t, int)>& nodeTerm,
+  LargeVector<Point3>& interpolated, std::vector<int>& block, std::vector<int>& term)
 {
   const std::size_t n = mesh.points.size();
   std::vector<std::pair<std::int64_t, std::size_t>> welded;
@@ -149,7 +150,7 @@ void weldFaceCrossings(TriangleMesh& mesh, const std::vector<std::int64_t>& face
     while (e < welded.size() && welded[e].first == welded[k].first)
       into[welded[e++].second] = first;
     mesh.points[first] = interpolated[first] = nodePoint(static_cast<std::size_t>(welded[k].first));
-    term[first] = -1; // on every face the node is on: from the samples
+    term[first] = nodeTerm(static_cast<std::size_t>(welded[k].first), block[first]);
     k = e;
   }
   std::vector<std::int64_t> index(n, -1);
@@ -1149,7 +1150,24 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // tiny ring of points around it (marching tetrahedra keep crossings a
     // snap away from the nodes): they become one point at the node, on the
     // face, and the slivers between them go.
-    weldFaceCrossings(piece, faceNode, [&](std::size_t p) { return nodePoint(p); },
+    // (The welded point lies on the smallest of its block's terms at the
+    // node: the face's, or another's that is 0 there too, as the samples
+    // say at the node.)
+    auto smallestTermAtNode = [&](std::size_t p, int b)
+    {
+      const Point3 x = nodePoint(p);
+      int smallest = -1;
+      double v = std::numeric_limits<double>::infinity();
+      for (std::size_t k = static_cast<std::size_t>(b) * termCount; k < static_cast<std::size_t>(b + 1) * termCount; ++k)
+      {
+        bool isExact;
+        const double t = termAt(static_cast<std::size_t>(b), terms[k], p, x, &isExact);
+        if (t < v)
+          v = t, smallest = static_cast<int>(k);
+      }
+      return smallest;
+    };
+    weldFaceCrossings(piece, faceNode, [&](std::size_t p) { return nodePoint(p); }, smallestTermAtNode,
       interpolated, vertexBlock, vertexTerm);
     // A point moved along its edge may fold a triangle where two creases
     // pass close together (FoldMending.h).
