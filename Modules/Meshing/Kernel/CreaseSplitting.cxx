@@ -67,7 +67,23 @@ void splitAtCreases(TriangleMesh& piece, std::size_t termCount, const std::vecto
           onASurface[static_cast<std::size_t>(b)])
           sides.push_back({ std::min(a, b), std::max(a, b), t[static_cast<std::size_t>((k + 2) % 3)] });
       }
-    std::sort(sides.begin(), sides.end());
+    // (Sorted: bucketed by the lower end, a counting sort, then each bucket
+    // of a few sorted in place.)
+    {
+      std::vector<std::uint32_t> start(original + 1, 0);
+      for (const auto& side : sides)
+        ++start[static_cast<std::size_t>(side[0]) + 1];
+      for (std::size_t v = 0; v < original; ++v)
+        start[v + 1] += start[v];
+      std::vector<std::array<std::int64_t, 3>> sorted(sides.size());
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (const auto& side : sides)
+        sorted[fill[static_cast<std::size_t>(side[0])]++] = side;
+      for (std::size_t v = 0; v < original; ++v)
+        if (start[v + 1] - start[v] > 1)
+          std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1]);
+      sides.swap(sorted);
+    }
     for (std::size_t k = 0; k < sides.size();)
     {
       edges.emplace_back(sides[k][0], sides[k][1]);
