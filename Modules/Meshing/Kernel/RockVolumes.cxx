@@ -319,7 +319,9 @@ std::vector<Polyline> featurePolylines(const TriangleMesh& surface, double angle
 /// such an edge, either every run of outside cells but the largest is
 /// added, or every run of inside cells but the largest removed, whichever
 /// changes less volume (never adding an infinite cell). A cell is changed
-/// once at most, so this ends.
+/// once at most in the first eight rounds; after that an edge no option
+/// leaves alone is repaired anyway (the cheaper way), and the rounds are
+/// bounded, so this ends.
 void repairNonManifoldEdges(Complex& complex, std::size_t& repaired)
 {
   using Vertex = Triangulation::Vertex_handle;
@@ -355,7 +357,7 @@ void repairNonManifoldEdges(Complex& complex, std::size_t& repaired)
                 ++use.first;
                 use.second = c;
               }
-    std::size_t fixed = 0;
+    std::size_t fixed = 0, blocked = 0;
     for (const auto& [edge, use] : uses)
     {
       if (use.first <= 2)
@@ -414,8 +416,20 @@ void repairNonManifoldEdges(Complex& complex, std::size_t& repaired)
         option = 0;
       else if (allowed[1])
         option = 1;
+      else if (round >= 8)
+      {
+        // (Late rounds: an edge whose every option changes a cell again is
+        // repaired anyway, the cheaper way without an infinite cell; the
+        // rounds are bounded, so this still ends.)
+        for (int o = 0; o < 2; ++o)
+          if (std::isfinite(cost[o]) && (option < 0 || cost[o] < cost[option]))
+            option = o;
+      }
       if (option < 0)
+      {
+        ++blocked;
         continue;
+      }
       for (std::size_t r = 0; r < runs.size(); ++r)
         if ((runs[r].first ? 0 : 1) == option && r != keep[option])
           for (const Cell& cell : runs[r].second)
@@ -429,7 +443,9 @@ void repairNonManifoldEdges(Complex& complex, std::size_t& repaired)
       ++fixed;
     }
     repaired += fixed;
-    if (fixed == 0)
+    if (fixed == 0 && blocked > 0 && round < 7)
+      round = 7; // (on to the rounds that may change a cell again)
+    else if (fixed == 0)
       break;
   }
 }
