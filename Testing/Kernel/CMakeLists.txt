@@ -14,6 +14,7 @@ add_executable(GeoSketchKernelTests
   TestGeologicModel.cxx
   TestHbrbf.cxx
   TestImportTables.cxx
+  TestLargeBuffer.cxx
   TestMapConstraints.cxx
   TestMapInterpretation.cxx
   TestMarchingTetrahedra.cxx

@@ -17,17 +17,20 @@
 namespace geosketch
 {
 /// Allocates `bytes` (huge-page backed when large, see above); release with
-/// releaseLarge.
+/// releaseLarge and the same size.
 void* allocateLarge(std::size_t bytes);
-void releaseLarge(void* p) noexcept;
+void releaseLarge(void* p, std::size_t bytes) noexcept;
 
 /// Keeps the memory a process frees for its next allocations instead of
 /// handing it back to the system (glibc: a trim threshold of 1 GiB and a
-/// fixed mmap threshold of 32 MiB; elsewhere nothing). A program that builds
-/// a model again and again (as the pen moves) otherwise takes every page of
-/// every build's buffers fresh from the kernel, a fault each: at 50 x 50 x 18
-/// that is a third of a build. A process-wide policy, so the applications
-/// call it, not the library; returns whether it took effect.
+/// fixed mmap threshold of 32 MiB; and the blocks of allocateLarge of 2 MiB
+/// or more, up to 4 GiB of them, kept by size for the next requests of
+/// nearly their size). A program that builds a model again and again (as the
+/// pen moves) otherwise takes every page of every build's buffers fresh from
+/// the kernel, a fault each: at 50 x 50 x 18 that is a third of a build, and
+/// at 200 x 200 x 72, where glibc maps the largest buffers afresh each time,
+/// the kernel clearing huge pages was a sixth. A process-wide policy, so the
+/// applications call it, not the library; returns whether it took effect.
 bool keepFreedMemory();
 
 /// A standard allocator over allocateLarge.
@@ -41,7 +44,7 @@ struct LargeAllocator
   {
   }
   T* allocate(std::size_t n) { return static_cast<T*>(allocateLarge(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t) noexcept { releaseLarge(p); }
+  void deallocate(T* p, std::size_t n) noexcept { releaseLarge(p, n * sizeof(T)); }
   template <class U>
   bool operator==(const LargeAllocator<U>&) const noexcept
   {
