@@ -64,7 +64,7 @@ public:
     for (std::size_t v = 0; v < voxelCount; ++v)
       Start[v + 1] += Start[v];
     Order.resize(mesh.triangles.size());
-    std::vector<std::uint32_t> fill(Start.begin(), Start.end() - 1);
+    LargeVector<std::uint32_t> fill(Start.begin(), Start.end() - 1);
     for (std::size_t k = 0; k < VoxelOf.size(); ++k)
       Order[fill[static_cast<std::size_t>(VoxelOf[k])]++] = static_cast<std::uint32_t>(k);
   }
@@ -108,7 +108,7 @@ private:
   std::array<std::int64_t, 3> Voxels;
   std::vector<std::int64_t> VoxelOf;
   std::vector<std::uint32_t> Order; // the triangles by voxel
-  std::vector<std::uint32_t> Start; // per voxel, where its triangles begin in Order (and the end)
+  LargeVector<std::uint32_t> Start; // per voxel, where its triangles begin in Order (and the end; as large as the grid)
 };
 }
 
