@@ -23,6 +23,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -41,6 +43,25 @@ std::string extensionOf(const std::string& path)
   return path.substr(dot);
 }
 
+/// The points of `set` into `points`, and its cells of N points (of
+/// `cells`) into `out`.
+template <std::size_t N, class Points, class Cells>
+void copyCells(vtkPointSet* set, vtkCellArray* cells, Points& points, Cells& out)
+{
+  points.resize(static_cast<std::size_t>(set->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < set->GetNumberOfPoints(); ++p)
+    set->GetPoint(p, points[static_cast<std::size_t>(p)].data());
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (cells->InitTraversal(); cells->GetNextCell(n, ids);)
+    if (n == static_cast<vtkIdType>(N))
+    {
+      std::array<std::int64_t, N> cell;
+      std::copy(ids, ids + N, cell.begin());
+      out.push_back(cell);
+    }
+}
+
 /// The solids of a vtkSeriesCSG output as kernel meshes with names.
 std::vector<TriangleMesh> meshesOf(vtkMultiBlockDataSet* blocks, std::vector<std::string>& names)
 {
@@ -52,15 +73,7 @@ std::vector<TriangleMesh> meshesOf(vtkMultiBlockDataSet* blocks, std::vector<std
       continue;
     names.push_back(blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
     TriangleMesh mesh;
-    mesh.points.resize(static_cast<std::size_t>(surface->GetNumberOfPoints()));
-    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-      surface->GetPoint(p, mesh.points[static_cast<std::size_t>(p)].data());
-    vtkCellArray* polys = surface->GetPolys();
-    vtkIdType n;
-    const vtkIdType* ids;
-    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-      if (n == 3)
-        mesh.triangles.push_back({ ids[0], ids[1], ids[2] });
+    copyCells<3>(surface, surface->GetPolys(), mesh.points, mesh.triangles);
     meshes.push_back(std::move(mesh));
   }
   return meshes;
@@ -82,15 +95,7 @@ std::vector<TetrahedralMesh> solidsOf(vtkMultiBlockDataSet* blocks, std::vector<
       name.resize(name.size() - suffix.size());
     names.push_back(name);
     TetrahedralMesh mesh;
-    mesh.points.resize(static_cast<std::size_t>(grid->GetNumberOfPoints()));
-    for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
-      grid->GetPoint(p, mesh.points[static_cast<std::size_t>(p)].data());
-    vtkCellArray* cells = grid->GetCells();
-    vtkIdType n;
-    const vtkIdType* ids;
-    for (cells->InitTraversal(); cells->GetNextCell(n, ids);)
-      if (n == 4)
-        mesh.tetrahedra.push_back({ ids[0], ids[1], ids[2], ids[3] });
+    copyCells<4>(grid, grid->GetCells(), mesh.points, mesh.tetrahedra);
     solids.push_back(std::move(mesh));
   }
   return solids;
