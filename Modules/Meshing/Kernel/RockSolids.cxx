@@ -125,10 +125,10 @@ Point3 clampToBox(const Point3& p, const Box3& box)
 /// Welds the points v with the same faceNode[v] >= 0 into one, at that
 /// grid node (nodePoint), on the term nodeTerm(node, block) gives, drops
 /// the triangles that collapse, and compacts the points, `interpolated`,
-/// `block` and `term` alike. The welded points
-/// are the crossings of the edges from one node to its neighbours beyond
-/// the box, all within a snap of the node, so this collapses edges a snap
-/// long: the surface stays closed and 2-manifold.
+/// `block` and `term` alike. The welded points are the crossings of the
+/// edges from one node to its neighbours beyond the box, all within a snap
+/// of the node, so this collapses edges a snap long: the surface stays
+/// closed and 2-manifold.
 void weldFaceCrossings(TriangleMesh& mesh, const std::vector<std::int64_t>& faceNode,
   const std::function<Point3(std::size_t)>& nodePoint, const std::function<int(std::size_t, int)>& nodeTerm,
   LargeVector<Point3>& interpolated, std::vector<int>& block, std::vector<int>& term)
