@@ -30,7 +30,9 @@ void releaseLarge(void* p, std::size_t bytes) noexcept;
 /// the kernel, a fault each: at 50 x 50 x 18 that is a third of a build, and
 /// at 200 x 200 x 72, where glibc maps the largest buffers afresh each time,
 /// the kernel clearing huge pages was a sixth. A process-wide policy, so the
-/// applications call it, not the library; returns whether it took effect.
+/// applications call it, not the library. Returns whether glibc's settings
+/// took effect (not under AddressSanitizer, whose allocator ignores them);
+/// the large blocks are kept either way (on Linux).
 bool keepFreedMemory();
 
 /// A standard allocator over allocateLarge.
