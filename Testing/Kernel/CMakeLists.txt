@@ -7,6 +7,7 @@ include(GoogleTest)
 add_executable(GeoSketchKernelTests
   TestAgeOrder.cxx
   TestContactGraph.cxx
+  TestCsgTetrahedra.cxx
   TestDocuments.cxx
   TestFaultSurface.cxx
   TestFoldMending.cxx

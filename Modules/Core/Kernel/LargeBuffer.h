@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace geosketch
@@ -61,4 +62,35 @@ struct LargeAllocator
 
 template <class T>
 using LargeVector = std::vector<T, LargeAllocator<T>>;
+
+/// LargeAllocator whose elements made by resize are left uninitialized
+/// (default-initialized: for arrays that are written whole before they are
+/// read, so no time goes to clearing them first).
+template <class T>
+struct UninitializedLargeAllocator : LargeAllocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = UninitializedLargeAllocator<U>;
+  };
+  UninitializedLargeAllocator() = default;
+  template <class U>
+  UninitializedLargeAllocator(const UninitializedLargeAllocator<U>&) noexcept
+  {
+  }
+  template <class U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+template <class T>
+using UninitializedLargeVector = std::vector<T, UninitializedLargeAllocator<T>>;
 }

@@ -1,0 +1,1302 @@
+#include "CsgTetrahedra.h"
+
+#include "LargeBuffer.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace geosketch
+{
+namespace
+{
+// Voxel corners by bits: x = 1, y = 2, z = 4; the six tetrahedra go from
+// corner 0 to corner 7 along the axes in every order (MarchingTetrahedra).
+constexpr int Tetrahedra[6][4] = {
+  { 0, 1, 3, 7 },
+  { 0, 1, 5, 7 },
+  { 0, 2, 3, 7 },
+  { 0, 2, 6, 7 },
+  { 0, 4, 5, 7 },
+  { 0, 4, 6, 7 },
+};
+// Their paths: corner i + 1 is corner i one step along axis Path[t][i].
+constexpr int Path[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+
+constexpr std::uint32_t None = CsgSurface::NoFunction;
+/// A value within this fraction of its node's largest difference to an
+/// axis neighbour is pushed out to it (keeping its side; 0 counts as
+/// positive): the interpolant's zero set then keeps that far from the node,
+/// and no two named points fall on one place.
+constexpr double Keep = 1e-3;
+constexpr std::uint64_t Pad = 0x1fffff; // an unused slot of a function code
+constexpr std::uint64_t CentreBit = std::uint64_t(1) << 63;
+
+using Int3 = std::array<int, 3>;
+
+/// A grid node: its index and coordinates.
+struct NodeRef
+{
+  std::size_t n = 0;
+  Int3 c{};
+};
+
+/// A point's name: the simplex of the grid's tetrahedra it lies in (its
+/// lowest node and which corners of the voxel there it spans) and the
+/// functions that are zero at it.
+struct Key
+{
+  std::uint64_t simplex = 0;
+  std::uint64_t functions = 0;
+  bool operator==(const Key& o) const { return simplex == o.simplex && functions == o.functions; }
+  bool operator<(const Key& o) const { return simplex < o.simplex || (simplex == o.simplex && functions < o.functions); }
+};
+
+struct KeyHash
+{
+  std::size_t operator()(const Key& k) const
+  {
+    // (A finalizer's mixing: the tables use the low bits.)
+    std::uint64_t x = k.simplex * 0x9E3779B97F4A7C15ull ^ (k.functions + 0x632BE59BD9B4E019ull);
+    x ^= x >> 33;
+    x *= 0xFF51AFD7ED558CCDull;
+    x ^= x >> 33;
+    x *= 0xC4CEB9FE1A85EC53ull;
+    x ^= x >> 33;
+    return static_cast<std::size_t>(x);
+  }
+};
+
+std::uint64_t functionCode(std::uint32_t a, std::uint32_t b = None, std::uint32_t c = None)
+{
+  std::uint64_t f[3] = { a == None ? Pad : a, b == None ? Pad : b, c == None ? Pad : c };
+  std::sort(f, f + 3);
+  return (f[0] << 42) | (f[1] << 21) | f[2];
+}
+
+bool codeHas(std::uint64_t code, std::uint32_t f)
+{
+  if (code & CentreBit)
+    return false;
+  return ((code >> 42) & Pad) == f || ((code >> 21) & Pad) == f || (code & Pad) == f;
+}
+
+std::array<std::uint32_t, 3> functionsOf(std::uint64_t code)
+{
+  if (code & CentreBit)
+    return { static_cast<std::uint32_t>((code >> 24) & Pad), None, None };
+  std::array<std::uint32_t, 3> f{};
+  const std::uint64_t s[3] = { (code >> 42) & Pad, (code >> 21) & Pad, code & Pad };
+  for (int i = 0; i < 3; ++i)
+    f[static_cast<std::size_t>(i)] = s[i] == Pad ? None : static_cast<std::uint32_t>(s[i]);
+  return f;
+}
+
+/// A point of the surface as one tetrahedron sees it: its name, place, and
+/// the nodes (ascending) with the weights that give any function there.
+struct Vertex
+{
+  Key key;
+  Point3 x = Point3::Zero();
+  int count = 0;
+  std::array<std::size_t, 4> node{};
+  std::array<double, 4> w{};
+};
+
+/// A convex piece of one function's plane in a tetrahedron: its points in
+/// order, what each edge (point i to i + 1) lies on (a face of the
+/// tetrahedron: -(k + 1) for the face opposite corner k; or a function),
+/// and its side of every other plane of the cutting set (bit r set: where
+/// cutting function r is positive).
+/// A short list in place (no allocation): a cell's points. A convex piece
+/// gains at most one point per cut, and a tetrahedron has few cutting
+/// functions; past the capacity, further points are dropped (never seen).
+template <class T, std::size_t N>
+class Small
+{
+public:
+  void push_back(const T& x)
+  {
+    if (Size < N)
+      Items[Size++] = x;
+  }
+  std::size_t size() const { return Size; }
+  bool empty() const { return Size == 0; }
+  void clear() { Size = 0; }
+  T& operator[](std::size_t i) { return Items[i]; }
+  const T& operator[](std::size_t i) const { return Items[i]; }
+  const T* begin() const { return Items.data(); }
+  const T* end() const { return Items.data() + Size; }
+  Small& operator=(std::initializer_list<T> list)
+  {
+    Size = 0;
+    for (const T& x : list)
+      push_back(x);
+    return *this;
+  }
+
+private:
+  std::array<T, N> Items; // (left uninitialized: only [0, Size) is read)
+  std::size_t Size = 0;
+};
+
+struct Cell
+{
+  Small<std::int16_t, 16> v;
+  Small<std::int32_t, 16> support;
+  std::uint64_t plus = 0;
+};
+
+/// What the set does in a tetrahedron: misses it (-1), fills it (+1), or
+/// passes through (0) with these functions mattering (ascending), and per
+/// clause that can hold there its literals that change sign (as indices
+/// into functions, with the literal's negation).
+struct Relevance
+{
+  int status = -1;
+  std::size_t count = 0;
+  std::array<std::uint32_t, 64> functions{};
+  /// Per clause that can hold: its literals that change sign, as bits over
+  /// functions, and which of them are negated.
+  std::vector<std::array<std::uint64_t, 2>> clauses;
+  std::vector<std::pair<std::size_t, std::uint64_t>> partial; // (work space)
+  /// Per clause, the negative literals at each corner (as relevance read them).
+  std::vector<std::array<std::uint64_t, 4>> corners;
+  const std::uint32_t* begin() const { return functions.data(); }
+  const std::uint32_t* end() const { return functions.data() + count; }
+  std::size_t size() const { return count; }
+  std::uint32_t operator[](std::size_t i) const { return functions[i]; }
+  bool has(std::uint32_t f) const { return std::binary_search(begin(), end(), f); }
+};
+
+class Extractor
+{
+public:
+  Extractor(const GridGeometry& grid, const std::vector<const double*>& values, const std::vector<CsgClause>& clauses)
+    : Grid(grid)
+    , Values(values)
+    , Clauses(clauses)
+  {
+    // Per kind of tetrahedron, the inverse of its edges from corner 0 (the
+    // gradient of an interpolant from its corner differences).
+    for (int t = 0; t < 6; ++t)
+    {
+      Eigen::Matrix3d edges;
+      for (int i = 0; i < 3; ++i)
+      {
+        const int corner = Tetrahedra[t][i + 1];
+        edges.row(i) = Eigen::Vector3d((corner & 1) * grid.spacing.x(), ((corner >> 1) & 1) * grid.spacing.y(),
+          ((corner >> 2) & 1) * grid.spacing.z()).transpose();
+      }
+      Inverse[static_cast<std::size_t>(t)] = edges.inverse();
+    }
+  }
+
+  std::size_t nodeIndex(const Int3& c) const
+  {
+    return static_cast<std::size_t>(c[0]) +
+      static_cast<std::size_t>(Grid.nx) * (static_cast<std::size_t>(c[1]) + static_cast<std::size_t>(Grid.ny) * c[2]);
+  }
+  Int3 coordsOf(std::size_t n) const
+  {
+    const std::size_t nx = static_cast<std::size_t>(Grid.nx), ny = static_cast<std::size_t>(Grid.ny);
+    return { static_cast<int>(n % nx), static_cast<int>((n / nx) % ny), static_cast<int>(n / (nx * ny)) };
+  }
+  bool inGrid(const Int3& c) const
+  {
+    return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < Grid.nx && c[1] < Grid.ny && c[2] < Grid.nz;
+  }
+  /// Function f at node n, kept off 0 (Keep).
+  double value(std::uint32_t f, std::size_t n) const
+  {
+    const double* a = Values[f];
+    const double v = a[n];
+    if (std::abs(v) >= Threshold[f])
+      return v;
+    const Int3 c = coordsOf(n);
+    const std::size_t step[3] = { 1, static_cast<std::size_t>(Grid.nx), static_cast<std::size_t>(Grid.nx) * static_cast<std::size_t>(Grid.ny) };
+    const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
+    double largest = 0;
+    for (std::size_t axis = 0; axis < 3; ++axis)
+    {
+      if (c[axis] > 0)
+        largest = std::max(largest, std::abs(a[n - step[axis]] - v));
+      if (c[axis] + 1 < size[axis])
+        largest = std::max(largest, std::abs(a[n + step[axis]] - v));
+    }
+    const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
+    return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
+  }
+
+  void computeMasks(const ParallelFor& parallel)
+  {
+    const std::size_t n = Grid.size();
+    // Per function, a bound on Keep times any node's largest difference to
+    // an axis neighbour (Keep times its range): values above it are kept
+    // as they are.
+    Threshold.assign(Values.size(), 0.0);
+    std::vector<char> used(Values.size(), 0);
+    for (const CsgClause& clause : Clauses)
+      for (const CsgLiteral& l : clause)
+        used[l.function] = 1;
+    parallel(Values.size(),
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (std::size_t f = begin; f < end; ++f)
+        {
+          if (!used[f])
+            continue;
+          const auto [low, high] = std::minmax_element(Values[f], Values[f] + n);
+          Threshold[f] = std::max(Keep * (*high - *low), std::numeric_limits<double>::min());
+        }
+      });
+    Masks.resize(Clauses.size() * n); // (every entry written below)
+    parallel(n,
+      [&](std::size_t begin, std::size_t end)
+      {
+        // (A literal at a time over the nodes: each function read in order.)
+        for (std::size_t c = 0; c < Clauses.size(); ++c)
+        {
+          std::uint64_t* out = Masks.data() + c * n;
+          std::fill(out + begin, out + end, std::uint64_t(0));
+          for (std::size_t l = 0; l < Clauses[c].size(); ++l)
+          {
+            const double* v = Values[Clauses[c][l].function];
+            const std::uint64_t bit = std::uint64_t(1) << l;
+            if (Clauses[c][l].negated)
+              for (std::size_t p = begin; p < end; ++p)
+                out[p] |= v[p] >= 0 ? bit : 0;
+            else
+              for (std::size_t p = begin; p < end; ++p)
+                out[p] |= v[p] >= 0 ? 0 : bit;
+          }
+        }
+      });
+  }
+  std::uint64_t mask(std::size_t clause, std::size_t node) const { return Masks[clause * Grid.size() + node]; }
+
+  /// The set in the tetrahedron with these nodes (into r, whose storage
+  /// is reused).
+  void relevance(const std::array<std::size_t, 4>& nodes, Relevance& r) const
+  {
+    r.status = -1;
+    r.count = 0;
+    r.clauses.clear();
+    std::vector<std::pair<std::size_t, std::uint64_t>>& partial = r.partial; // clause, literals changing sign
+    partial.clear();
+    r.corners.resize(Clauses.size());
+    for (std::size_t c = 0; c < Clauses.size(); ++c)
+    {
+      const std::uint64_t m0 = mask(c, nodes[0]), m1 = mask(c, nodes[1]), m2 = mask(c, nodes[2]), m3 = mask(c, nodes[3]);
+      r.corners[c] = { m0, m1, m2, m3 };
+      if ((m0 & m1 & m2 & m3) != 0)
+        continue; // a literal negative at every corner
+      const std::uint64_t any = m0 | m1 | m2 | m3;
+      if (any == 0)
+      {
+        r.status = 1;
+        return;
+      }
+      partial.emplace_back(c, any);
+      for (std::uint64_t m = any; m; m &= m - 1)
+      {
+        const std::uint32_t f = Clauses[c][static_cast<std::size_t>(__builtin_ctzll(m))].function;
+        std::uint32_t* at = std::lower_bound(r.functions.data(), r.functions.data() + r.count, f);
+        if (at != r.functions.data() + r.count && *at == f)
+          continue;
+        if (r.count == r.functions.size())
+          throw std::invalid_argument("csgTetrahedra: more than 64 functions change sign in one tetrahedron");
+        std::move_backward(at, r.functions.data() + r.count, r.functions.data() + r.count + 1);
+        *at = f;
+        ++r.count;
+      }
+    }
+    if (partial.empty())
+      return;
+    r.status = 0;
+    for (const auto& [c, any] : partial)
+    {
+      std::array<std::uint64_t, 2> bits{ 0, 0 };
+      for (std::uint64_t m = any; m; m &= m - 1)
+      {
+        const CsgLiteral& l = Clauses[c][static_cast<std::size_t>(__builtin_ctzll(m))];
+        const std::uint64_t bit = std::uint64_t(1)
+          << (std::lower_bound(r.functions.data(), r.functions.data() + r.count, l.function) - r.functions.data());
+        bits[0] |= bit;
+        if (l.negated)
+          bits[1] |= bit;
+      }
+      r.clauses.push_back(bits);
+    }
+  }
+
+  /// The simplex code of nodes of one voxel's closure.
+  std::uint64_t simplexCode(const NodeRef* nodes, int count) const
+  {
+    Int3 lo = nodes[0].c;
+    for (int i = 1; i < count; ++i)
+      for (std::size_t a = 0; a < 3; ++a)
+        lo[a] = std::min(lo[a], nodes[i].c[a]);
+    std::uint64_t bits = 0;
+    for (int i = 0; i < count; ++i)
+      bits |= std::uint64_t(1) << ((nodes[i].c[0] - lo[0]) + 2 * (nodes[i].c[1] - lo[1]) + 4 * (nodes[i].c[2] - lo[2]));
+    return (static_cast<std::uint64_t>(nodeIndex(lo)) << 8) | bits;
+  }
+  Point3 position(const NodeRef& r) const { return Grid.point(r.c[0], r.c[1], r.c[2]); }
+
+  /// The point of grid edge (a, b) where f is zero.
+  Vertex edgeVertex(NodeRef a, NodeRef b, std::uint32_t f) const
+  {
+    if (b.n < a.n)
+      std::swap(a, b);
+    Vertex v;
+    v.count = 2;
+    v.node = { a.n, b.n, 0, 0 };
+    const double fa = value(f, a.n), fb = value(f, b.n);
+    const double t = fa / (fa - fb);
+    v.w = { 1 - t, t, 0, 0 };
+    v.x = (1 - t) * position(a) + t * position(b);
+    const NodeRef both[2] = { a, b };
+    v.key = { simplexCode(both, 2), functionCode(f) };
+    return v;
+  }
+
+  /// The point of a face (three nodes) where f and g are both zero.
+  Vertex faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g) const
+  {
+    std::sort(nodes.begin(), nodes.end(), [](const NodeRef& a, const NodeRef& b) { return a.n < b.n; });
+    if (g < f)
+      std::swap(f, g);
+    Vertex v;
+    v.count = 3;
+    v.node = { nodes[0].n, nodes[1].n, nodes[2].n, 0 };
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+    {
+      m(0, i) = 1;
+      m(1, i) = value(f, nodes[static_cast<std::size_t>(i)].n);
+      m(2, i) = value(g, nodes[static_cast<std::size_t>(i)].n);
+    }
+    Eigen::Vector3d w = m.partialPivLu().solve(Eigen::Vector3d(1, 0, 0));
+    if (!w.allFinite())
+      w.setConstant(1.0 / 3);
+    v.w = { w[0], w[1], w[2], 0 };
+    v.x = w[0] * position(nodes[0]) + w[1] * position(nodes[1]) + w[2] * position(nodes[2]);
+    v.key = { simplexCode(nodes.data(), 3), functionCode(f, g) };
+    return v;
+  }
+
+  /// The point of a tetrahedron where f, g and h are all zero.
+  Vertex tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h) const
+  {
+    std::uint32_t fn[3] = { f, g, h };
+    std::sort(fn, fn + 3);
+    Vertex v;
+    v.count = 4;
+    for (std::size_t i = 0; i < 4; ++i)
+      v.node[i] = nodes[i].n;
+    Eigen::Matrix4d m;
+    for (int i = 0; i < 4; ++i)
+    {
+      m(0, i) = 1;
+      for (int k = 0; k < 3; ++k)
+        m(k + 1, i) = value(fn[k], nodes[static_cast<std::size_t>(i)].n);
+    }
+    Eigen::Vector4d w = m.partialPivLu().solve(Eigen::Vector4d(1, 0, 0, 0));
+    if (!w.allFinite())
+      w.setConstant(0.25);
+    v.x = Point3::Zero();
+    for (int i = 0; i < 4; ++i)
+    {
+      v.w[static_cast<std::size_t>(i)] = w[i];
+      v.x += w[i] * position(nodes[static_cast<std::size_t>(i)]);
+    }
+    v.key = { simplexCode(nodes.data(), 4), functionCode(fn[0], fn[1], fn[2]) };
+    return v;
+  }
+
+  /// The side of f at a point: 0 on its zero set (named so), else +-1.
+  int sideAt(const Vertex& v, std::uint32_t f) const
+  {
+    if (codeHas(v.key.functions, f))
+      return 0;
+    double s = 0;
+    for (int i = 0; i < v.count; ++i)
+      s += v.w[static_cast<std::size_t>(i)] * value(f, v.node[static_cast<std::size_t>(i)]);
+    return s >= 0 ? 1 : -1;
+  }
+
+  /// One layer's points (named, each once) and triangles.
+  struct Output
+  {
+    std::vector<Key> keys;
+    std::vector<Point3> points;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<std::uint32_t> function;
+    bool touching = false; // the set pinched along a crease somewhere
+    std::uint32_t add(const Vertex& v)
+    {
+      if (2 * (keys.size() + 1) > Table.size())
+        grow();
+      std::size_t h = KeyHash()(v.key) & (Table.size() - 1);
+      for (;; h = (h + 1) & (Table.size() - 1))
+      {
+        const std::uint32_t at = Table[h];
+        if (at == Empty)
+          break;
+        if (keys[at] == v.key)
+          return at;
+      }
+      Table[h] = static_cast<std::uint32_t>(keys.size());
+      keys.push_back(v.key);
+      points.push_back(v.x);
+      return Table[h];
+    }
+    /// The point named so, or Empty.
+    std::uint32_t find(const Key& key) const
+    {
+      if (Table.empty())
+        return Empty;
+      for (std::size_t h = KeyHash()(key) & (Table.size() - 1);; h = (h + 1) & (Table.size() - 1))
+      {
+        const std::uint32_t at = Table[h];
+        if (at == Empty || keys[at] == key)
+          return at;
+      }
+    }
+    static constexpr std::uint32_t Empty = 0xffffffffu;
+
+  private:
+    void grow()
+    {
+      Table.assign(std::max<std::size_t>(64, 2 * Table.size()), Empty);
+      for (std::uint32_t i = 0; i < keys.size(); ++i)
+      {
+        std::size_t h = KeyHash()(keys[i]) & (Table.size() - 1);
+        while (Table[h] != Empty)
+          h = (h + 1) & (Table.size() - 1);
+        Table[h] = i;
+      }
+    }
+    std::vector<std::uint32_t> Table;
+  };
+
+  void voxel(const Int3& base, Output& out) const
+  {
+    std::array<std::size_t, 8> corners{};
+    for (int c = 0; c < 8; ++c)
+      corners[static_cast<std::size_t>(c)] = nodeIndex({ base[0] + (c & 1), base[1] + ((c >> 1) & 1), base[2] + ((c >> 2) & 1) });
+    const bool onBoundary = base[0] == 0 || base[1] == 0 || base[2] == 0 || base[0] + 2 == Grid.nx ||
+      base[1] + 2 == Grid.ny || base[2] + 2 == Grid.nz;
+    bool any = false;
+    for (std::size_t c = 0; c < Clauses.size(); ++c)
+    {
+      std::uint64_t all = ~std::uint64_t(0), some = 0;
+      for (std::size_t n : corners)
+      {
+        all &= mask(c, n);
+        some |= mask(c, n);
+      }
+      if (some == 0 && !onBoundary)
+        return; // filled
+      any = any || all == 0;
+    }
+    if (!any)
+      return; // missed
+    for (int t = 0; t < 6; ++t)
+      tetrahedron(base, t, out);
+  }
+
+private:
+  // What an edge of a cell lies on: a face of its tetrahedron (the one
+  // opposite corner k), a grid edge (corners i < j), or a function.
+  static std::int32_t onFace(int k) { return -(k + 1); }
+  static std::int32_t onGridEdge(int i, int j) { return -(10 + 4 * i + j); }
+  static bool isFace(std::int64_t s) { return s < 0 && s >= -4; }
+  static bool isGridEdge(std::int64_t s) { return s <= -10; }
+
+  /// The plane a cell lies on: function `function`, or (a cap) face
+  /// `face` of the tetrahedron on the grid's boundary.
+  struct Plane
+  {
+    std::uint32_t function = None;
+    int face = -1;
+  };
+
+  struct Piece
+  {
+    Cell cell;
+    Plane plane;
+    Eigen::Vector3d outward;
+  };
+
+  /// What one tetrahedron works in, kept per thread (no allocation once
+  /// the buffers have grown).
+  struct Scratch
+  {
+    Relevance r, other;
+    std::vector<Vertex> pool;
+    std::vector<Cell> cells, next;
+    std::vector<Piece> pieces;
+    std::array<std::vector<std::uint32_t>, 4> acrossFace;
+    std::vector<std::uint32_t> onGrid, ids;
+    std::vector<int> polygon;
+    std::vector<std::pair<double, int>> along;
+    std::vector<std::array<int, 2>> creases;
+  };
+  static Scratch& scratch()
+  {
+    thread_local Scratch s;
+    return s;
+  }
+
+  /// The nodes of the tetrahedron of the grid's boundary triangle (a, b, c).
+  bool boundaryTetrahedron(std::array<std::size_t, 3> t, std::array<std::size_t, 4>& nodes) const
+  {
+    std::sort(t.begin(), t.end());
+    const Int3 lo = coordsOf(t[0]), hi = coordsOf(t[2]);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const std::size_t a = static_cast<std::size_t>(axis);
+      if (lo[a] != hi[a] || coordsOf(t[1])[a] != lo[a])
+        continue;
+      Int3 fourth;
+      if (lo[a] == 0)
+      {
+        fourth = hi;
+        ++fourth[a];
+      }
+      else if (lo[a] == (axis == 0 ? Grid.nx : axis == 1 ? Grid.ny : Grid.nz) - 1)
+      {
+        fourth = lo;
+        --fourth[a];
+      }
+      else
+        continue;
+      nodes = { t[0], t[1], t[2], nodeIndex(fourth) };
+      return true;
+    }
+    return false;
+  }
+
+  /// The grid's boundary triangles with edge (a, b), a < b, other than
+  /// `self` (sorted nodes), as the nodes of their tetrahedra.
+  std::vector<std::array<std::size_t, 4>> boundaryNeighbours(std::size_t a, std::size_t b, const std::array<std::size_t, 3>& self) const
+  {
+    std::vector<std::array<std::size_t, 4>> found;
+    const Int3 ca = coordsOf(a), cb = coordsOf(b);
+    const int n[3] = { Grid.nx, Grid.ny, Grid.nz };
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const std::size_t x = static_cast<std::size_t>(axis);
+      if (ca[x] != cb[x] || (ca[x] != 0 && ca[x] != n[axis] - 1))
+        continue;
+      const std::size_t u = (x + 1) % 3, v = (x + 2) % 3;
+      const int du = cb[u] - ca[u], dv = cb[v] - ca[v];
+      Int3 third[2] = { ca, ca };
+      if (du == 1 && dv == 0)
+      {
+        ++third[0][u], ++third[0][v];
+        --third[1][v];
+      }
+      else if (du == 0 && dv == 1)
+      {
+        ++third[0][u], ++third[0][v];
+        --third[1][u];
+      }
+      else
+      {
+        ++third[0][u];
+        ++third[1][v];
+      }
+      for (const Int3& c : third)
+      {
+        if (!inGrid(c))
+          continue;
+        std::array<std::size_t, 3> t = { a, b, nodeIndex(c) };
+        std::sort(t.begin(), t.end());
+        if (t == self)
+          continue;
+        std::array<std::size_t, 4> nodes{};
+        if (boundaryTetrahedron(t, nodes))
+          found.push_back(nodes);
+      }
+    }
+    return found;
+  }
+
+  void tetrahedron(const Int3& base, int type, Output& out) const
+  {
+    std::array<Int3, 4> c{};
+    std::array<std::size_t, 4> n{};
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      const int corner = Tetrahedra[type][i];
+      c[i] = { base[0] + (corner & 1), base[1] + ((corner >> 1) & 1), base[2] + ((corner >> 2) & 1) };
+      n[i] = nodeIndex(c[i]);
+    }
+    // The faces on the grid's boundary, with their outward normals.
+    std::array<Eigen::Vector3d, 4> capNormal{};
+    std::array<bool, 4> cap{};
+    bool anyCap = false;
+    for (int k = 0; k < 4; ++k)
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const std::size_t a = static_cast<std::size_t>(axis);
+        const int size = axis == 0 ? Grid.nx : axis == 1 ? Grid.ny : Grid.nz;
+        bool low = true, high = true;
+        for (int i = 0; i < 4; ++i)
+          if (i != k)
+          {
+            low = low && c[static_cast<std::size_t>(i)][a] == 0;
+            high = high && c[static_cast<std::size_t>(i)][a] == size - 1;
+          }
+        if (low || high)
+        {
+          cap[static_cast<std::size_t>(k)] = anyCap = true;
+          capNormal[static_cast<std::size_t>(k)] = Eigen::Vector3d::Unit(axis) * ((low ? -1.0 : 1.0) * (Grid.spacing[axis] < 0 ? -1 : 1));
+        }
+      }
+    Scratch& z = scratch();
+    Relevance& r = z.r;
+    Relevance& other = z.other;
+    relevance(n, r);
+    if (r.status < 0 || (r.status > 0 && !anyCap))
+      return;
+    const Relevance& R = r;
+    std::array<NodeRef, 4> tn{};
+    for (std::size_t i = 0; i < 4; ++i)
+      tn[i] = { n[i], c[i] };
+
+    std::vector<Vertex>& pool = z.pool;
+    pool.clear();
+    auto addVertex = [&](const Vertex& v)
+    {
+      for (std::size_t i = 0; i < pool.size(); ++i)
+        if (pool[i].key == v.key)
+          return static_cast<int>(i);
+      pool.push_back(v);
+      return static_cast<int>(pool.size() - 1);
+    };
+    auto faceNodes = [&](int opposite)
+    {
+      std::array<NodeRef, 3> f{};
+      int j = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != opposite)
+          f[static_cast<std::size_t>(j++)] = tn[static_cast<std::size_t>(i)];
+      return f;
+    };
+    // The point where function p crosses an edge of a cell.
+    auto crossing = [&](std::int64_t support, const Plane& plane, std::uint32_t p)
+    {
+      if (plane.function != None)
+      {
+        if (isFace(support))
+          return faceVertex(faceNodes(static_cast<int>(-support - 1)), plane.function, p);
+        return tetVertex(tn, plane.function, static_cast<std::uint32_t>(support), p);
+      }
+      if (isGridEdge(support))
+      {
+        const int code = static_cast<int>(-support - 10);
+        return edgeVertex(tn[static_cast<std::size_t>(code / 4)], tn[static_cast<std::size_t>(code % 4)], p);
+      }
+      return faceVertex(faceNodes(plane.face), static_cast<std::uint32_t>(support), p);
+    };
+    // (The cells in reused buffers: the result is valid until the next call.)
+    std::vector<Cell>& cells = z.cells;
+    std::vector<Cell>& next = z.next;
+    auto cutByAll = [&](const Cell& first, const Plane& plane, std::size_t skip) -> std::vector<Cell>&
+    {
+      cells.clear();
+      cells.push_back(first);
+      for (std::size_t rq = 0; rq < R.size(); ++rq)
+      {
+        if (rq == skip)
+          continue;
+        next.clear();
+        for (Cell& cell : cells)
+          split(cell, R[rq], rq, plane, pool, addVertex, crossing, next);
+        cells.swap(next);
+      }
+      return cells;
+    };
+    // Whether the set holds in a cell (on the given side of cutting
+    // function `own`, if any).
+    auto holds = [&](const Cell& cell, std::size_t own, bool positiveSide)
+    {
+      if (r.status > 0)
+        return true;
+      std::uint64_t sides = cell.plus;
+      if (own < 64)
+      {
+        const std::uint64_t bit = std::uint64_t(1) << own;
+        sides = positiveSide ? sides | bit : sides & ~bit;
+      }
+      for (const auto& [literals, negated] : r.clauses)
+        if (((sides ^ negated) & literals) == literals)
+          return true;
+      return false;
+    };
+
+    // The gradient of each function's interpolant in the tetrahedron.
+    const Point3 x0 = position(tn[0]);
+    const Eigen::Matrix3d& inverse = Inverse[static_cast<std::size_t>(type)];
+    auto gradient = [&](std::uint32_t f)
+    {
+      Eigen::Vector3d dv;
+      for (int i = 0; i < 3; ++i)
+        dv[i] = value(f, n[static_cast<std::size_t>(i + 1)]) - value(f, n[0]);
+      return Eigen::Vector3d(inverse * dv);
+    };
+
+    std::vector<Piece>& pieces = z.pieces;
+    pieces.clear();
+    for (std::size_t rp = 0; rp < R.size(); ++rp)
+    {
+      const std::uint32_t pi = R[rp];
+      // The plane's polygon in the tetrahedron.
+      int positive[4], negative[4], np = 0, nn = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (value(pi, n[static_cast<std::size_t>(i)]) >= 0)
+          positive[np++] = i;
+        else
+          negative[nn++] = i;
+      }
+      Cell first;
+      auto edgeAt = [&](int i, int j) { return static_cast<std::int16_t>(addVertex(edgeVertex(tn[static_cast<std::size_t>(i)], tn[static_cast<std::size_t>(j)], pi))); };
+      if (np == 1 || nn == 1)
+      {
+        const int a = np == 1 ? positive[0] : negative[0];
+        int o[3], k = 0;
+        for (int i = 0; i < 4; ++i)
+          if (i != a)
+            o[k++] = i;
+        first.v = { edgeAt(a, o[0]), edgeAt(a, o[1]), edgeAt(a, o[2]) };
+        first.support = { onFace(o[2]), onFace(o[0]), onFace(o[1]) };
+      }
+      else
+      {
+        const int a = positive[0], b = positive[1], c0 = negative[0], d = negative[1];
+        first.v = { edgeAt(a, c0), edgeAt(a, d), edgeAt(b, d), edgeAt(b, c0) };
+        first.support = { onFace(b), onFace(c0), onFace(a), onFace(d) };
+      }
+      const Plane plane{ pi, -1 };
+      const Eigen::Vector3d g = gradient(pi);
+      for (Cell& cell : cutByAll(first, plane, rp))
+      {
+        const bool below = holds(cell, rp, false), above = holds(cell, rp, true);
+        if (below != above)
+          pieces.push_back({ cell, plane, above ? Eigen::Vector3d(-g) : g });
+      }
+    }
+    // Caps: the set on the tetrahedron's faces on the grid's boundary.
+    for (int k = 0; k < 4; ++k)
+    {
+      if (!cap[static_cast<std::size_t>(k)])
+        continue;
+      int o[3], j = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != k)
+          o[j++] = i;
+      Cell first;
+      for (int i = 0; i < 3; ++i)
+      {
+        Vertex v;
+        v.count = 1;
+        const NodeRef& node = tn[static_cast<std::size_t>(o[i])];
+        v.node = { node.n, 0, 0, 0 };
+        v.w = { 1, 0, 0, 0 };
+        v.x = position(node);
+        v.key = { simplexCode(&node, 1), functionCode(None) };
+        first.v.push_back(static_cast<std::int16_t>(addVertex(v)));
+        first.support.push_back(onGridEdge(std::min(o[i], o[(i + 1) % 3]), std::max(o[i], o[(i + 1) % 3])));
+      }
+      const Plane plane{ None, k };
+      for (Cell& cell : cutByAll(first, plane, R.size()))
+        if (holds(cell, R.size(), false))
+          pieces.push_back({ cell, plane, capNormal[static_cast<std::size_t>(k)] });
+    }
+    if (pieces.empty())
+      return;
+    // An edge of more than two pieces: the set is two wedges touching
+    // along a crease there (four pieces around it).
+    if (R.size() >= 2)
+    {
+      std::vector<std::array<int, 2>>& creases = z.creases;
+      creases.clear();
+      for (const Piece& piece : pieces)
+        for (std::size_t i = 0; i < piece.cell.v.size(); ++i)
+          if (piece.cell.support[i] >= 0)
+          {
+            const int a = piece.cell.v[i], b = piece.cell.v[(i + 1) % piece.cell.v.size()];
+            creases.push_back({ std::min(a, b), std::max(a, b) });
+          }
+      std::sort(creases.begin(), creases.end());
+      for (std::size_t i = 0; i + 2 < creases.size(); ++i)
+        if (creases[i] == creases[i + 2])
+          out.touching = true;
+    }
+
+    // The cutting sets of the tetrahedra across each face (and, for caps,
+    // of the boundary triangles across each grid edge): their planes cross
+    // the pieces' edges there too.
+    auto others = [&](const std::array<std::size_t, 4>& m, std::vector<std::uint32_t>& more)
+    {
+      relevance(m, other);
+      if (other.status == 0)
+        for (std::uint32_t f : other)
+          if (!R.has(f) && std::find(more.begin(), more.end(), f) == more.end())
+            more.push_back(f);
+    };
+    std::array<std::vector<std::uint32_t>, 4>& acrossFace = z.acrossFace;
+    std::array<bool, 4> acrossFaceKnown{};
+    auto extraOnFace = [&](int k) -> const std::vector<std::uint32_t>&
+    {
+      const std::size_t kk = static_cast<std::size_t>(k);
+      if (!acrossFaceKnown[kk])
+      {
+        acrossFaceKnown[kk] = true;
+        acrossFace[kk].clear();
+        // Only a function that changes sign on the face can cross it: none
+        // but the cutting set's, and the tetrahedron across has nothing more.
+        bool more = false;
+        for (std::size_t q = 0; q < Clauses.size() && !more && r.status >= 0; ++q)
+        {
+          if (q >= r.corners.size())
+            break;
+          std::uint64_t all = ~std::uint64_t(0), any = 0;
+          for (std::size_t i = 0; i < 4; ++i)
+            if (i != kk)
+              all &= r.corners[q][i], any |= r.corners[q][i];
+          for (std::uint64_t m = any & ~all; m && !more; m &= m - 1)
+            more = !R.has(Clauses[q][static_cast<std::size_t>(__builtin_ctzll(m))].function);
+        }
+        if (!more)
+          return acrossFace[kk];
+        const int* path = Path[type];
+        Int3 fourth{};
+        switch (k)
+        {
+          case 0: fourth = c[3]; ++fourth[static_cast<std::size_t>(path[0])]; break;
+          case 1: fourth = c[0]; ++fourth[static_cast<std::size_t>(path[1])]; break;
+          case 2: fourth = c[1]; ++fourth[static_cast<std::size_t>(path[2])]; break;
+          default: fourth = c[0]; --fourth[static_cast<std::size_t>(path[2])]; break;
+        }
+        if (inGrid(fourth))
+        {
+          std::array<std::size_t, 4> m = n;
+          m[kk] = nodeIndex(fourth);
+          others(m, acrossFace[kk]);
+        }
+      }
+      return acrossFace[kk];
+    };
+    auto extraOnGridEdge = [&](int face, int i, int j, std::vector<std::uint32_t>& more)
+    {
+      more.clear();
+      std::array<std::size_t, 3> self{};
+      for (std::size_t q = 0; q < 3; ++q)
+        self[q] = faceNodes(face)[q].n;
+      std::sort(self.begin(), self.end());
+      for (const auto& m : boundaryNeighbours(n[static_cast<std::size_t>(i)], n[static_cast<std::size_t>(j)], self))
+        others(m, more);
+    };
+
+    for (std::size_t pieceIndex = 0; pieceIndex < pieces.size(); ++pieceIndex)
+    {
+      Piece& piece = pieces[pieceIndex];
+      std::vector<int>& polygon = z.polygon;
+      polygon.clear();
+      bool inserted = false;
+      const std::size_t m = piece.cell.v.size();
+      for (std::size_t i = 0; i < m; ++i)
+      {
+        const int a = piece.cell.v[i], b = piece.cell.v[(i + 1) % m];
+        polygon.push_back(a);
+        const std::int64_t support = piece.cell.support[i];
+        static const std::vector<std::uint32_t> none;
+        std::vector<std::uint32_t>& onGrid = z.onGrid;
+        const std::vector<std::uint32_t>* more = &none;
+        if (piece.plane.function != None && isFace(support))
+          more = &extraOnFace(static_cast<int>(-support - 1));
+        else if (piece.plane.function == None && isGridEdge(support))
+        {
+          const int code = static_cast<int>(-support - 10);
+          extraOnGridEdge(piece.plane.face, code / 4, code % 4, onGrid);
+          more = &onGrid;
+        }
+        std::vector<std::pair<double, int>>& along = z.along;
+        along.clear();
+        for (std::uint32_t p : *more)
+        {
+          const int sa = sideAt(pool[static_cast<std::size_t>(a)], p), sb = sideAt(pool[static_cast<std::size_t>(b)], p);
+          if (sa * sb < 0)
+          {
+            const int x = addVertex(crossing(support, piece.plane, p));
+            const Point3& pa = pool[static_cast<std::size_t>(a)].x;
+            along.emplace_back((pool[static_cast<std::size_t>(x)].x - pa).dot(pool[static_cast<std::size_t>(b)].x - pa), x);
+          }
+        }
+        std::sort(along.begin(), along.end());
+        for (const auto& [t, x] : along)
+        {
+          polygon.push_back(x);
+          inserted = true;
+        }
+      }
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      for (std::size_t i = 0; i < polygon.size(); ++i)
+      {
+        const Point3& p = pool[static_cast<std::size_t>(polygon[i])].x;
+        const Point3& q = pool[static_cast<std::size_t>(polygon[(i + 1) % polygon.size()])].x;
+        normal += (p - x0).cross(q - x0);
+      }
+      if (normal.dot(piece.outward) < 0)
+        std::reverse(polygon.begin(), polygon.end());
+      const std::uint32_t function = piece.plane.function;
+      std::vector<std::uint32_t>& ids = z.ids;
+      ids.clear();
+      ids.reserve(polygon.size());
+      for (int v : polygon)
+        ids.push_back(out.add(pool[static_cast<std::size_t>(v)]));
+      if (!inserted)
+      {
+        for (std::size_t i = 1; i + 1 < ids.size(); ++i)
+        {
+          out.triangles.push_back({ ids[0], ids[i], ids[i + 1] });
+          out.function.push_back(function);
+        }
+        continue;
+      }
+      // Fanned from its centre (its edges hold points in line).
+      Vertex centre;
+      std::uint64_t simplex = simplexCode(tn.data(), 4);
+      if (function == None)
+        simplex = simplexCode(faceNodes(piece.plane.face).data(), 3);
+      centre.key = { simplex,
+        CentreBit | (static_cast<std::uint64_t>(function == None ? Pad : function) << 24) | static_cast<std::uint64_t>(pieceIndex) };
+      for (int v : polygon)
+        centre.x += pool[static_cast<std::size_t>(v)].x;
+      centre.x /= static_cast<double>(polygon.size());
+      const std::uint32_t middle = out.add(centre);
+      for (std::size_t i = 0; i < ids.size(); ++i)
+      {
+        out.triangles.push_back({ middle, ids[i], ids[(i + 1) % ids.size()] });
+        out.function.push_back(function);
+      }
+    }
+  }
+
+  /// Cuts a cell by function p (cutting function rq) into the parts on
+  /// either side (one, when p does not cross it), appended to next.
+  template <class Add, class Crossing>
+  void split(Cell& cell, std::uint32_t p, std::size_t rq, const Plane& plane, std::vector<Vertex>& pool, Add& addVertex,
+    Crossing& crossing, std::vector<Cell>& next) const
+  {
+    const std::size_t m = cell.v.size();
+    std::vector<int> sides(m);
+    bool anyPositive = false, anyNegative = false;
+    double sum = 0;
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      const Vertex& v = pool[static_cast<std::size_t>(cell.v[i])];
+      sides[i] = sideAt(v, p);
+      anyPositive = anyPositive || sides[i] > 0;
+      anyNegative = anyNegative || sides[i] < 0;
+      if (!codeHas(v.key.functions, p))
+        for (int k = 0; k < v.count; ++k)
+          sum += v.w[static_cast<std::size_t>(k)] * value(p, v.node[static_cast<std::size_t>(k)]);
+    }
+    const std::uint64_t bit = std::uint64_t(1) << rq;
+    if (!anyNegative || !anyPositive)
+    {
+      if (anyPositive || (!anyNegative && sum >= 0))
+        cell.plus |= bit;
+      next.push_back(std::move(cell));
+      return;
+    }
+    // The places on the line (crossings and points on it): a convex piece
+    // has two; more means the signs are not those of a line (rounding), and
+    // the piece is kept whole on the side of most of it.
+    int onLine = 0;
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      const int s = sides[i], t = sides[(i + 1) % m];
+      if (s == 0 || s * t < 0)
+        ++onLine;
+    }
+    if (onLine != 2)
+    {
+      if (sum >= 0)
+        cell.plus |= bit;
+      next.push_back(std::move(cell));
+      return;
+    }
+    Cell parts[2]; // negative, positive
+    parts[1].plus = cell.plus | bit;
+    parts[0].plus = cell.plus;
+    for (int which = 0; which < 2; ++which)
+    {
+      const int want = which == 1 ? 1 : -1;
+      Cell& part = parts[which];
+      for (std::size_t i = 0; i < m; ++i)
+      {
+        const std::size_t j = (i + 1) % m;
+        const int s = sides[i] * want, t = sides[j] * want;
+        if (s >= 0)
+        {
+          part.v.push_back(cell.v[i]);
+          part.support.push_back(s > 0 || t >= 0 ? cell.support[i] : static_cast<std::int32_t>(p));
+        }
+        if (s * t < 0)
+        {
+          part.v.push_back(static_cast<std::int16_t>(addVertex(crossing(cell.support[i], plane, p))));
+          // Leaving the side: along p; entering it: along the edge.
+          part.support.push_back(s > 0 ? static_cast<std::int32_t>(p) : cell.support[i]);
+        }
+      }
+      if (part.v.size() >= 3)
+        next.push_back(std::move(part));
+    }
+  }
+
+  const GridGeometry& Grid;
+  const std::vector<const double*>& Values;
+  const std::vector<CsgClause>& Clauses;
+  UninitializedLargeVector<std::uint64_t> Masks;
+  std::array<Eigen::Matrix3d, 6> Inverse;
+  std::vector<double> Threshold;
+};
+}
+
+/// Where the set is two wedges touching along a crease, four triangles
+/// share each of its edges: each wedge's pair (the triangles with the
+/// wedge between them, around the edge) keeps the edge, and the points of
+/// the crease are copied so that each wedge has its own (its sheets touch
+/// but do not share points). Done for every point whose triangles fall
+/// into several fans joined through shared edges.
+namespace
+{
+void separateTouchingSheets(CsgSurface& surface)
+{
+  auto& mesh = surface.mesh;
+  const std::size_t n = mesh.triangles.size();
+  // The triangles of every edge, as (lower point, higher point, triangle).
+  std::vector<std::array<std::int64_t, 3>> edges;
+  edges.reserve(3 * n);
+  for (std::size_t t = 0; t < n; ++t)
+    for (int e = 0; e < 3; ++e)
+    {
+      const std::int64_t a = mesh.triangles[t][static_cast<std::size_t>(e)], b = mesh.triangles[t][static_cast<std::size_t>((e + 1) % 3)];
+      edges.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int64_t>(t) });
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::size_t> parent(3 * n);
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    parent[i] = i;
+  std::function<std::size_t(std::size_t)> find = [&](std::size_t x)
+  {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto corner = [&](std::size_t t, std::int64_t point)
+  {
+    for (std::size_t c = 0; c < 3; ++c)
+      if (mesh.triangles[t][c] == point)
+        return 3 * t + c;
+    return 3 * t;
+  };
+  auto join = [&](std::size_t s, std::size_t t, std::int64_t a, std::int64_t b)
+  {
+    parent[find(corner(s, a))] = find(corner(t, a));
+    parent[find(corner(s, b))] = find(corner(t, b));
+  };
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
+      ++j;
+    const std::int64_t a = edges[i][0], b = edges[i][1];
+    if (j - i == 2)
+      join(static_cast<std::size_t>(edges[i][2]), static_cast<std::size_t>(edges[i + 1][2]), a, b);
+    else if (j - i == 4)
+    {
+      // Around the edge in angle; each triangle's outward normal points
+      // away from its wedge, so the turn from the first triangle into the
+      // set tells which neighbours are paired.
+      const Point3 pa = mesh.points[static_cast<std::size_t>(a)];
+      const Eigen::Vector3d axis = (mesh.points[static_cast<std::size_t>(b)] - pa).normalized();
+      const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+      std::array<std::pair<double, std::size_t>, 4> around;
+      for (std::size_t k = 0; k < 4; ++k)
+      {
+        const std::size_t t = static_cast<std::size_t>(edges[i + k][2]);
+        Point3 third = pa;
+        for (std::int64_t v : mesh.triangles[t])
+          if (v != a && v != b)
+            third = mesh.points[static_cast<std::size_t>(v)];
+        const Eigen::Vector3d w = third - pa;
+        around[k] = { std::atan2(w.dot(e2), w.dot(e1)), t };
+      }
+      std::sort(around.begin(), around.end());
+      const auto& t0 = mesh.triangles[around[0].second];
+      const Eigen::Vector3d normal = (mesh.points[static_cast<std::size_t>(t0[1])] - mesh.points[static_cast<std::size_t>(t0[0])])
+                                       .cross(mesh.points[static_cast<std::size_t>(t0[2])] - mesh.points[static_cast<std::size_t>(t0[0])]);
+      Point3 third = pa;
+      for (std::int64_t v : t0)
+        if (v != a && v != b)
+          third = mesh.points[static_cast<std::size_t>(v)];
+      const Eigen::Vector3d w = third - pa;
+      const Eigen::Vector3d forward = axis.cross(w - axis * axis.dot(w));
+      const std::size_t first = forward.dot(normal) < 0 ? 0 : 1;
+      join(around[first].second, around[first + 1].second, a, b);
+      join(around[(first + 2) % 4].second, around[(first + 3) % 4].second, a, b);
+    }
+    i = j;
+  }
+  // A point whose corners fall into several fans: a copy per further fan.
+  std::vector<std::int64_t> copyOf(3 * n, -1);
+  std::vector<std::size_t> firstFan(mesh.points.size(), static_cast<std::size_t>(-1));
+  for (std::size_t t = 0; t < n; ++t)
+    for (std::size_t c = 0; c < 3; ++c)
+    {
+      const std::size_t point = static_cast<std::size_t>(mesh.triangles[t][c]);
+      const std::size_t fan = find(3 * t + c);
+      if (firstFan[point] == static_cast<std::size_t>(-1))
+        firstFan[point] = fan;
+      if (fan == firstFan[point])
+        continue;
+      if (copyOf[fan] < 0)
+      {
+        copyOf[fan] = static_cast<std::int64_t>(mesh.points.size());
+        mesh.points.push_back(mesh.points[point]);
+        surface.pointFunctions.push_back(surface.pointFunctions[point]);
+      }
+      mesh.triangles[t][c] = copyOf[fan];
+    }
+}
+}
+
+CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
+  const std::vector<CsgClause>& clauses, const ParallelFor& parallel)
+{
+  for (const CsgClause& clause : clauses)
+  {
+    if (clause.size() > 64)
+      throw std::invalid_argument("csgTetrahedra: a clause of more than 64 literals");
+    for (const CsgLiteral& l : clause)
+      if (l.function >= values.size() || values[l.function] == nullptr)
+        throw std::invalid_argument("csgTetrahedra: function " + std::to_string(l.function) + " has no values");
+  }
+  if (values.size() >= Pad)
+    throw std::invalid_argument("csgTetrahedra: too many functions");
+  CsgSurface surface;
+  if (grid.nx < 2 || grid.ny < 2 || grid.nz < 2 || clauses.empty())
+    return surface;
+
+  Extractor extractor(grid, values, clauses);
+  extractor.computeMasks(parallel);
+
+  // One layer of voxels per item: the order of the output does not depend
+  // on the threads.
+  const std::size_t layers = static_cast<std::size_t>(grid.nz - 1);
+  std::vector<Extractor::Output> outputs(layers);
+  parallel(layers,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+        for (int j = 0; j + 1 < grid.ny; ++j)
+          for (int i = 0; i + 1 < grid.nx; ++i)
+            extractor.voxel({ i, j, static_cast<int>(k) }, outputs[k]);
+    });
+
+  // Points named alike are one. A layer shares only the points on the
+  // plane of nodes below it with the layer below (every other point's
+  // simplex reaches into the layer), and its own points are numbered after
+  // the layers before it, in the order it made them.
+  const std::size_t planeSize = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny);
+  std::vector<std::vector<std::int64_t>> id(layers);
+  std::vector<std::size_t> fresh(layers + 1, 0);
+  parallel(layers,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const Extractor::Output& out = outputs[k];
+        id[k].assign(out.keys.size(), -1);
+        for (std::size_t i = 0; i < out.keys.size(); ++i)
+        {
+          const Key& key = out.keys[i];
+          const std::uint64_t corners = key.simplex & 0xff;
+          const bool onLowerPlane = (corners & 0xf0) == 0 && (key.simplex >> 8) / planeSize == k && (key.functions & CentreBit) == 0;
+          if (k > 0 && onLowerPlane)
+          {
+            const std::uint32_t below = outputs[k - 1].find(key);
+            if (below != Extractor::Output::Empty)
+            {
+              id[k][i] = -2 - static_cast<std::int64_t>(below); // the layer below's point
+              continue;
+            }
+          }
+          id[k][i] = static_cast<std::int64_t>(fresh[k + 1]++);
+        }
+      }
+    });
+  for (std::size_t k = 0; k < layers; ++k)
+    fresh[k + 1] += fresh[k];
+  surface.mesh.points.resize(fresh[layers]);
+  surface.pointFunctions.resize(fresh[layers]);
+  parallel(layers,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+        for (std::size_t i = 0; i < outputs[k].keys.size(); ++i)
+          if (id[k][i] >= 0)
+          {
+            const std::size_t at = fresh[k] + static_cast<std::size_t>(id[k][i]);
+            surface.mesh.points[at] = outputs[k].points[i];
+            surface.pointFunctions[at] = functionsOf(outputs[k].keys[i].functions);
+          }
+    });
+  // (A point shared with the layer below is that layer's own: not on its
+  // own lower plane.)
+  auto globalId = [&](std::size_t k, std::uint32_t i)
+  {
+    const std::int64_t v = id[k][i];
+    if (v >= 0)
+      return static_cast<std::int64_t>(fresh[k]) + v;
+    return static_cast<std::int64_t>(fresh[k - 1]) + id[k - 1][static_cast<std::size_t>(-2 - v)];
+  };
+  std::vector<std::size_t> firstTriangle(layers + 1, 0);
+  for (std::size_t k = 0; k < layers; ++k)
+    firstTriangle[k + 1] = firstTriangle[k] + outputs[k].triangles.size();
+  surface.mesh.triangles.resize(firstTriangle[layers]);
+  surface.function.resize(firstTriangle[layers]);
+  parallel(layers,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+        for (std::size_t t = 0; t < outputs[k].triangles.size(); ++t)
+        {
+          const auto& tri = outputs[k].triangles[t];
+          surface.mesh.triangles[firstTriangle[k] + t] = { globalId(k, tri[0]), globalId(k, tri[1]), globalId(k, tri[2]) };
+          surface.function[firstTriangle[k] + t] = outputs[k].function[t];
+        }
+    });
+  bool touching = false;
+  for (const auto& output : outputs)
+    touching = touching || output.touching;
+  if (touching)
+    separateTouchingSheets(surface);
+  return surface;
+}
+}

@@ -1,0 +1,96 @@
+// The boundary of a set made of several functions at once, exactly for
+// their interpolants: marching tetrahedra for a CSG set.
+//
+// The set is a union of clauses, each the intersection of half-spaces
+// f >= 0 (or f <= 0, a negated literal) of functions sampled on a regular
+// grid. Every voxel is split into the six Kuhn tetrahedra of
+// MarchingTetrahedra.h, and in each tetrahedron every function is taken
+// affine (interpolated from its four corners). There the set is a union of
+// convex polyhedra, and its boundary is found exactly: pieces of the
+// functions' planes, meeting at sharp creases where two of them are zero
+// together and at corners where three are. Sampling the minimum of the
+// functions instead (one field for marching tetrahedra) rounds every
+// crease off, and loses a wedge where it is thinner than the grid: there
+// all four corners of a tetrahedron may lie outside the set while the set
+// passes through it. Here the wedge keeps its edge, down to where the
+// interpolants cross.
+//
+// How it is found, per tetrahedron that the set neither fills nor misses:
+// - The functions that matter there (the cutting set): those that change
+//   sign on its corners in a clause with no literal negative at all four.
+// - On the plane of each of them, the polygon of the tetrahedron is cut by
+//   every other plane of the cutting set; a piece is on the boundary when
+//   the set lies on one side of the plane there and not on the other
+//   (decided from the sides of the other planes, exactly).
+// - Points are named by what they lie on: a grid edge and a function, a
+//   face of the grid's tetrahedra and two functions, a tetrahedron and
+//   three; every tetrahedron that meets a point computes it the same way
+//   (from the corners of its edge, face or tetrahedron, in one order), so
+//   the pieces of neighbouring tetrahedra share their points.
+// - Two tetrahedra sharing a face may have different cutting sets. A
+//   piece's edge on the face takes the points where the other one's planes
+//   cross it too, so the surface has no T-junctions; such a piece is fanned
+//   from its centre. (Only a function that changes sign on the face can
+//   cross it, so most faces need no look across.)
+// - The set is cut to the grid: where it reaches a face of the grid, the
+//   face's part inside the set is a cap, cut by the same planes and joined
+//   to its neighbours' caps in the same way.
+// - Where the set is two wedges touching along a crease (two blocks of two
+//   faults, diagonally opposite), each wedge keeps its own points there, so
+//   every edge borders two triangles and every point one fan of them.
+// - A value of exactly 0 counts as positive (the grid point lies in the
+//   half-space f >= 0), and a value within 1e-3 of its node's largest
+//   difference to an axis neighbour is pushed out to that (keeping its
+//   side): the interpolant's zero set keeps off the grid's points, and no
+//   two named points fall on one place.
+// - Points are numbered layer of voxels by layer, in the order each layer
+//   made them: the same surface on any threads.
+//
+// The surface is closed and 2-manifold where the functions are in general
+// position (no two zero sets along one face of the grid's tetrahedra, as
+// two axis-aligned planes through a diagonal of the grid would be), and
+// its triangles face out of the set.
+#pragma once
+
+#include "MarchingTetrahedra.h"
+#include "ParallelFor.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace geosketch
+{
+/// The half-space function >= 0, or <= 0 when negated.
+struct CsgLiteral
+{
+  std::uint32_t function = 0;
+  bool negated = false;
+};
+
+/// The intersection of its literals' half-spaces (at most 64).
+using CsgClause = std::vector<CsgLiteral>;
+
+struct CsgSurface
+{
+  TriangleMesh mesh;
+  /// Per triangle, the function whose zero set it lies on (NoFunction on a
+  /// cap: a face of the grid).
+  std::vector<std::uint32_t> function;
+  /// Per point, the functions that are zero there (one on a plane, two on
+  /// a crease, three at a corner; the rest NoFunction, all three at a node
+  /// of the grid on a cap, and the piece's own function at the centre of a
+  /// piece fanned from it).
+  std::vector<std::array<std::uint32_t, 3>> pointFunctions;
+  static constexpr std::uint32_t NoFunction = 0xffffffffu;
+};
+
+/// The boundary of the union of `clauses` within the grid, function f given
+/// on the grid's points by values[f] (grid.size() values, x fastest).
+/// Throws std::invalid_argument for a clause of more than 64 literals, a
+/// function without values, or more than 64 functions changing sign in one
+/// tetrahedron. The same surface (points and triangles in the same order)
+/// on any threads.
+CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
+  const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor);
+}
