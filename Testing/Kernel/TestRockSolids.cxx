@@ -293,3 +293,112 @@ TEST(RockSolids, ThreadsDoNotChangeTheSolids)
     EXPECT_TRUE(one[k].mesh.points == four[k].mesh.points) << one[k].rock;
   }
 }
+
+TEST(RockSolids, ExactCsgGivesClosedSolidsThatTileTheBoxToRounding)
+{
+  // The rocks' sets found exactly for the interpolants share their
+  // contacts exactly (one function each side) and meet the faults and the
+  // box exactly, so their volumes add up to the box's to rounding, not to
+  // the 0.1-0.5% of marching tetrahedra on the minimum; each is closed and
+  // 2-manifold, the same on any threads.
+  for (const char* file : { "fig10-normal-fault.json", "fig10-reverse-fault.json", "fig11-unconformity-step3.json", "fig14-complex.json" })
+  {
+    const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
+    RockSolidsOptions options;
+    options.nx = 50, options.ny = 50, options.nz = 18;
+    options.exactCsg = true;
+    const auto solids = rockSolids(m.model, options, threadedFor);
+    EXPECT_EQ(solids.size(), m.model.rockNames().size()) << file;
+    double total = 0;
+    for (const auto& s : solids)
+    {
+      expectClosedAndOriented(s.mesh, std::string(file) + " " + m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
+      total += s.volume;
+    }
+    EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model)) << file;
+    const auto again = rockSolids(m.model, options, sequentialFor);
+    ASSERT_EQ(again.size(), solids.size());
+    for (std::size_t k = 0; k < solids.size(); ++k)
+    {
+      EXPECT_EQ(again[k].mesh.triangles, solids[k].mesh.triangles) << file;
+      EXPECT_TRUE(again[k].mesh.points == solids[k].mesh.points) << file;
+    }
+  }
+}
+
+TEST(RockSolids, ExactCsgKeepsAWedgeToItsEdge)
+{
+  // Fig. 11 step 3: the limestone thins out against the unconformity at a
+  // low angle, thinner than the grid over several voxels. Marching
+  // tetrahedra on the minimum lose it node by node (a toothed edge, 0.12%
+  // of its volume at 50 x 50 x 18); found exactly for the interpolants it
+  // keeps its edge, and its volume at 50 x 50 x 18 is that at 100 x 100 x 36
+  // to 1e-5 (a second-order error). The points of its pinch-out lie on both
+  // surfaces: within 3% of the spacing of its base on average (0.1 of it
+  // without), the rest of the way being the interpolants' own error.
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig11-unconformity-step3.json"));
+  const int limestone = m.model.rockIndex("Limestone");
+  const int series = m.model.seriesOfRock(limestone);
+  const double base = m.model.surfaceValue(series, m.model.ageOfRock(limestone));
+  int younger = -1;
+  for (int t : m.model.seriesByAge())
+    if (t != series && !m.model.seriesIsOldest(t))
+      younger = t;
+  ASSERT_GE(younger, 0);
+  auto build = [&](int nx, int ny, int nz, bool exact, double* h)
+  {
+    RockSolidsOptions options;
+    options.nx = nx, options.ny = ny, options.nz = nz;
+    options.exactCsg = exact;
+    const Point3 e = m.model.box().max - m.model.box().min;
+    *h = std::min({ e.x() / (nx - 1), e.y() / (ny - 1), e.z() / (nz - 1) });
+    for (auto& s : rockSolids(m.model, options))
+      if (s.rock == limestone)
+        return s;
+    return RockSolid{};
+  };
+  // The mean distance (in spacings) from the limestone's base of the points
+  // where its face on the unconformity ends near that base: the pinch-out.
+  auto pinchOut = [&](const RockSolid& s, double h)
+  {
+    auto fromUnconformity = [&](const Point3& x)
+    { return std::abs(m.model.seriesValue(younger, x) - m.model.surfaceValue(younger, 0)) / m.model.seriesGradient(younger, x).norm() / h; };
+    auto fromBase = [&](const Point3& x)
+    { return std::abs(m.model.seriesValue(series, x) - base) / m.model.seriesGradient(series, x).norm() / h; };
+    std::vector<char> onUnconformity(s.mesh.triangles.size());
+    for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t)
+    {
+      bool all = true;
+      for (std::int64_t v : s.mesh.triangles[t])
+        all = all && fromUnconformity(s.mesh.points[static_cast<std::size_t>(v)]) < 1e-2;
+      onUnconformity[t] = all;
+    }
+    std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> edges;
+    for (std::size_t t = 0; t < s.mesh.triangles.size(); ++t)
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        const std::int64_t a = s.mesh.triangles[t][k], b = s.mesh.triangles[t][(k + 1) % 3];
+        edges[{ std::min(a, b), std::max(a, b) }].push_back(t);
+      }
+    double sum = 0;
+    std::size_t count = 0;
+    for (const auto& [edge, triangles] : edges)
+      if (triangles.size() == 2 && onUnconformity[triangles[0]] != onUnconformity[triangles[1]])
+      {
+        const double d = std::max(fromBase(s.mesh.points[static_cast<std::size_t>(edge.first)]),
+          fromBase(s.mesh.points[static_cast<std::size_t>(edge.second)]));
+        if (d < 0.5)
+          sum += d, ++count;
+      }
+    EXPECT_GT(count, 20u);
+    return sum / static_cast<double>(std::max<std::size_t>(count, 1));
+  };
+  double h50 = 0, h100 = 0;
+  const RockSolid exact50 = build(50, 50, 18, true, &h50), exact100 = build(100, 100, 36, true, &h100);
+  const RockSolid sampled50 = build(50, 50, 18, false, &h50);
+  ASSERT_FALSE(exact50.mesh.triangles.empty());
+  EXPECT_NEAR(exact50.volume, exact100.volume, 1e-5 * exact100.volume);
+  EXPECT_GT(std::abs(sampled50.volume - exact100.volume), 5e-4 * exact100.volume); // (what the exact sets mend)
+  EXPECT_LT(pinchOut(exact50, h50), 0.03);
+  EXPECT_GT(pinchOut(sampled50, h50), 0.06);
+}

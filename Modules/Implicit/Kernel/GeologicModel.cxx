@@ -496,6 +496,14 @@ double GeologicModel::faultInBlock(int f, const Point3& x, std::uint64_t mask, E
   return gradient ? surface.valueAndGradient(p, *gradient) : surface.value(p);
 }
 
+std::uint64_t GeologicModel::faultsDisplacingSeries(int s) const
+{
+  std::uint64_t mask = 0;
+  for (int f : Series.at(static_cast<std::size_t>(s)).faults)
+    mask |= std::uint64_t(1) << f;
+  return mask;
+}
+
 bool GeologicModel::seriesBuilt(int s) const
 {
   return Series.at(static_cast<std::size_t>(s)).built;

@@ -143,6 +143,9 @@ public:
   /// Whether series s has no parent (its oldest rock has no base).
   bool seriesIsOldest(int s) const { return Series.at(static_cast<std::size_t>(s)).root; }
   std::size_t numberOfSeries() const { return Series.size(); }
+  /// The faults that displace series s, as a mask over faults() (its
+  /// function in two blocks is the same where they agree on these).
+  std::uint64_t faultsDisplacingSeries(int s) const;
   const std::vector<int>& faultStructures() const { return FaultStructure; }
   /// The function of the fault given by its structure index (> 0 on the
   /// hanging wall), at x restored through the younger faults; NaN when that

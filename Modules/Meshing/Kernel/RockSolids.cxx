@@ -1,6 +1,7 @@
 #include "RockSolids.h"
 
 #include "CreaseSplitting.h"
+#include "CsgTetrahedra.h"
 #include "FoldMending.h"
 #include "LargeBuffer.h"
 #include "NarrowBandSampling.h"
@@ -17,6 +18,7 @@
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 namespace geosketch
 {
@@ -681,15 +683,47 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           if (blocks[last].mask != mask[p])
             last = blockIndex(mask[p]);
           blockOfNode[p] = static_cast<std::uint32_t>(last);
-          if (label[p] < 0)
-            continue;
-          auto& box6 = mine[static_cast<std::size_t>(label[p])];
           int c[3];
           nodeCoordinates(p, c);
-          for (int a = 0; a < 3; ++a)
+          auto include = [&](int rock)
           {
-            box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
-            box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
+            auto& box6 = mine[static_cast<std::size_t>(rock)];
+            for (int a = 0; a < 3; ++a)
+            {
+              box6[static_cast<std::size_t>(a)] = std::min(box6[static_cast<std::size_t>(a)], c[a]);
+              box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
+            }
+          };
+          if (!options.exactCsg)
+          {
+            if (label[p] >= 0)
+              include(label[p]);
+            continue;
+          }
+          // The exact set of a rock reaches beyond the nodes it holds: a
+          // wedge cut off by a younger series goes on between the nodes
+          // under it, within a voxel of those where its own series' value
+          // lies in its range (whatever the younger series).
+          for (std::size_t s = 0; s < seriesCount; ++s)
+          {
+            if (!model.seriesBuilt(static_cast<int>(s)))
+              continue;
+            const double f = seriesValue[s][p];
+            for (int q = 0, a = 0; q < rocks; ++q)
+              if (model.seriesOfRock(q) == static_cast<int>(s))
+              {
+                const bool above = a == 0 || f >= model.surfaceValue(static_cast<int>(s), a);
+                bool below = true;
+                for (int next = q + 1; next < rocks; ++next)
+                  if (model.seriesOfRock(next) == static_cast<int>(s))
+                  {
+                    below = f < model.surfaceValue(static_cast<int>(s), a + 1);
+                    break;
+                  }
+                if (above && below)
+                  include(q);
+                ++a;
+              }
           }
         }
         const std::lock_guard<std::mutex> lock(merging);
@@ -786,6 +820,172 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   std::vector<CreaseStatistics> creasesOf(static_cast<std::size_t>(rocks));
   std::vector<FoldStatistics> foldsOf(static_cast<std::size_t>(rocks));
   std::vector<double> extractionTime(static_cast<std::size_t>(rocks), 0.0), creaseTime(static_cast<std::size_t>(rocks), 0.0);
+  // The rock's set exactly for the functions' interpolants
+  // (RockSolidsOptions::exactCsg, CsgTetrahedra.h): a clause per fault
+  // block, the block's terms as its literals, on the box's nodes around the
+  // rock (the box's faces are the grid's, so the caps are exact). A term
+  // that is the same function in several blocks (a fault's, as far as the
+  // younger faults' sides agree; a series', as far as the sides of the
+  // faults that displace it agree) is one function, with a negated literal
+  // for a block on a fault's footwall: the blocks then meet exactly, and
+  // where the rock lies on both sides of a fault there is no face on it.
+  std::atomic<std::size_t> exactFixes{ 0 };
+  auto exactSurface = [&](const int r, const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3],
+                        TriangleMesh& mesh)
+  {
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::max(rlo[a], 1);
+      hi[a] = std::min(rlo[a] + rdims[a] - 1, grid.n[a] - 2);
+    }
+    GridGeometry sub;
+    sub.origin = grid.node(lo[0], lo[1], lo[2]);
+    sub.spacing = grid.spacing;
+    sub.nx = hi[0] - lo[0] + 1, sub.ny = hi[1] - lo[1] + 1, sub.nz = hi[2] - lo[2] + 1;
+    if (sub.nx < 2 || sub.ny < 2 || sub.nz < 2)
+      return;
+    std::vector<UninitializedLargeVector<double>> samples;
+    std::vector<CsgClause> clauses;
+    std::map<std::tuple<int, int, double, double, std::uint64_t>, std::uint32_t> functionOf;
+    const std::size_t subRows = static_cast<std::size_t>(sub.ny) * static_cast<std::size_t>(sub.nz);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      CsgClause clause;
+      for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
+      {
+        const Term& t = terms[k];
+        if (t.kind == Term::Coordinate)
+          continue; // the grid's faces
+        std::uint64_t depends = 0;
+        if (t.kind == Term::Fault)
+          depends = (std::uint64_t(1) << t.index) - 1; // the younger faults
+        else if (t.kind == Term::Series)
+          depends = model.faultsDisplacingSeries(t.index);
+        const double sign = t.kind == Term::Fault ? 1.0 : t.sign;
+        const std::uint64_t classMask = blocks[b].mask & depends;
+        const auto [it, fresh] =
+          functionOf.try_emplace(std::make_tuple(static_cast<int>(t.kind), t.index, sign, t.offset, classMask), static_cast<std::uint32_t>(samples.size()));
+        clause.push_back({ it->second, t.kind == Term::Fault && t.sign < 0 });
+        if (!fresh)
+          continue;
+        // At each node: its own value when its block has this function,
+        // else the continued one of a block with it that the node is a
+        // ghost of; elsewhere (no such block near) far outside.
+        std::vector<std::size_t> sameFunction;
+        for (std::size_t c = 0; c < blocks.size(); ++c)
+          if ((blocks[c].mask & depends) == classMask)
+            sameFunction.push_back(c);
+        const std::size_t fn = t.kind == Term::Fault ? static_cast<std::size_t>(t.index) : faultCount + static_cast<std::size_t>(t.index);
+        const double* own = t.kind == Term::Cut ? cutValue.data()
+          : t.kind == Term::Fault              ? faultValue[static_cast<std::size_t>(t.index)].data()
+                                               : seriesValue[static_cast<std::size_t>(t.index)].data();
+        const char* ownExact = t.kind == Term::Cut ? cutExact.data()
+          : t.kind == Term::Fault                  ? faultExact[static_cast<std::size_t>(t.index)].data()
+                                                   : seriesExact[static_cast<std::size_t>(t.index)].data();
+        UninitializedLargeVector<double> v(sub.size());
+        UninitializedLargeVector<char> exact(sub.size());
+        parallel(subRows,
+          [&](std::size_t from, std::size_t to)
+          {
+            for (std::size_t row = from; row < to; ++row)
+            {
+              const int cj = static_cast<int>(row % static_cast<std::size_t>(sub.ny)), ck = static_cast<int>(row / static_cast<std::size_t>(sub.ny));
+              const std::size_t p0 = nodeIndex(lo[0], lo[1] + cj, lo[2] + ck), q0 = row * static_cast<std::size_t>(sub.nx);
+              for (int ci = 0; ci < sub.nx; ++ci)
+              {
+                const std::size_t p = p0 + static_cast<std::size_t>(ci);
+                double raw = std::numeric_limits<double>::quiet_NaN();
+                char isExact = 0;
+                if (t.kind == Term::Cut || (blocks[blockOfNode[p]].mask & depends) == classMask)
+                  raw = own[p], isExact = ownExact[p];
+                else
+                  for (std::size_t c : sameFunction)
+                  {
+                    if (neededBy[c][p] != 2)
+                      continue;
+                    const std::ptrdiff_t at = ghostSlot(c, p);
+                    if (at >= 0)
+                    {
+                      raw = ghostValue[c][fn][static_cast<std::size_t>(at)];
+                      isExact = ghostExact[c][fn][static_cast<std::size_t>(at)];
+                      break;
+                    }
+                  }
+                v[q0 + static_cast<std::size_t>(ci)] = std::isnan(raw) ? raw : sign * (raw - t.offset);
+                exact[q0 + static_cast<std::size_t>(ci)] = isExact;
+              }
+            }
+          });
+        // Where the function changes sign the interpolants need its exact
+        // values: an interpolated value (far from the function's iso-values,
+        // its side right but not its size) or a node no block with this
+        // function knows, next to a node (of the 26 around) of the other
+        // side, is evaluated exactly (as in this block: the function is the
+        // same in the others). Found first, then written.
+        const Term exactAs{ t.kind, t.index, sign, t.offset };
+        std::vector<std::vector<std::pair<std::size_t, double>>> fixes(subRows);
+        parallel(subRows,
+          [&](std::size_t from, std::size_t to)
+          {
+            for (std::size_t row = from; row < to; ++row)
+            {
+              const int cj = static_cast<int>(row % static_cast<std::size_t>(sub.ny)), ck = static_cast<int>(row / static_cast<std::size_t>(sub.ny));
+              for (int ci = 0; ci < sub.nx; ++ci)
+              {
+                const std::size_t q = row * static_cast<std::size_t>(sub.nx) + static_cast<std::size_t>(ci);
+                if (exact[q])
+                  continue;
+                const double here = v[q];
+                bool needed = false;
+                for (int dk = -1; dk <= 1 && !needed; ++dk)
+                  for (int dj = -1; dj <= 1 && !needed; ++dj)
+                    for (int di = -1; di <= 1 && !needed; ++di)
+                    {
+                      const int i = ci + di, j = cj + dj, k = ck + dk;
+                      if ((di == 0 && dj == 0 && dk == 0) || i < 0 || j < 0 || k < 0 || i >= sub.nx || j >= sub.ny || k >= sub.nz)
+                        continue;
+                      const double there = v[static_cast<std::size_t>(i) + static_cast<std::size_t>(sub.nx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(sub.ny) * static_cast<std::size_t>(k))];
+                      needed = std::isnan(here) ? !std::isnan(there) : !std::isnan(there) && (there >= 0) != (here >= 0);
+                    }
+                if (needed)
+                  fixes[row].emplace_back(q, exactTerm(b, exactAs, grid.node(lo[0] + ci, lo[1] + cj, lo[2] + ck), nullptr));
+              }
+            }
+          });
+        for (const auto& row : fixes)
+        {
+          for (const auto& [q, value] : row)
+            v[q] = value;
+          exactFixes += row.size();
+        }
+        for (auto& x : v)
+          if (std::isnan(x))
+            x = -1e3 * hmin; // no block with this function near: far outside
+        samples.push_back(std::move(v));
+      }
+      clauses.push_back(std::move(clause));
+    }
+    std::vector<const double*> values;
+    for (const auto& v : samples)
+      values.push_back(v.data());
+    mesh = csgTetrahedra(sub, values, clauses, parallel).mesh;
+    // Points on a face of the box exactly on it (the grid's nodes there
+    // carry the rounding of origin + i * spacing).
+    parallel(mesh.points.size(),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t v = from; v < to; ++v)
+          for (int a = 0; a < 3; ++a)
+          {
+            double& x = mesh.points[v](a);
+            if (std::abs(x - box.min(a)) < 1e-9 * grid.spacing(a))
+              x = box.min(a);
+            else if (std::abs(x - box.max(a)) < 1e-9 * grid.spacing(a))
+              x = box.max(a);
+          }
+      });
+  };
   auto buildRock = [&](const int r)
   {
     auto rockPhase = Clock::now();
@@ -814,6 +1014,17 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     }
     if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
       return;
+    if (options.exactCsg)
+    {
+      RockSolid solid;
+      solid.rock = r;
+      solid.series = model.seriesOfRock(r);
+      exactSurface(r, terms, termCount, rlo, rdims, solid.mesh);
+      solid.volume = enclosedVolume(solid.mesh);
+      solids[static_cast<std::size_t>(r)] = std::move(solid);
+      extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
+      return;
+    }
     GridGeometry near;
     near.origin = grid.node(rlo[0], rlo[1], rlo[2]);
     near.spacing = grid.spacing;
@@ -1299,6 +1510,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     phase = Clock::now();
   }
   evaluated.extraction += since(phase);
+  evaluated.exact += exactFixes;
   if (report)
     *report = evaluated;
   std::vector<RockSolid> out;

@@ -52,6 +52,12 @@ struct RockSolidsOptions
 {
   int nx = 100, ny = 100, nz = 36; // grid points across the model box
   bool snap = true;                // split triangles at CSG edges (sharp creases)
+  /// Find each rock's set exactly for the functions' interpolants
+  /// (CsgTetrahedra.h) instead of marching tetrahedra on the minimum of its
+  /// terms: creases as sharp as the interpolants cross, a wedge thinner than
+  /// the grid kept to its edge, the rocks tiling the box to rounding. `snap`
+  /// and the crease statistics do not apply.
+  bool exactCsg = false;
   /// Functions are evaluated exactly every coarseStep nodes and near their
   /// iso-values, interpolated elsewhere (NarrowBandSampling.h); 1: exactly
   /// everywhere.
