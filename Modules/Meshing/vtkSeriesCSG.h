@@ -80,6 +80,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Find each rock exactly for the interpolated functions instead of by
+   * marching tetrahedra on the minimum of its terms (default off,
+   * RockSolidsOptions::exactCsg): creases as sharp as the interpolants
+   * cross, thin wedges kept to their edge, the rocks tiling the box.
+   */
+  vtkSetMacro(ExactCsg, bool);
+  vtkGetMacro(ExactCsg, bool);
+  vtkBooleanMacro(ExactCsg, bool);
+  ///@}
+
+  ///@{
   /** Add a tetrahedral solid block per rock (default off). */
   vtkSetMacro(Volume, bool);
   vtkGetMacro(Volume, bool);
@@ -125,6 +137,7 @@ protected:
   std::string FileName;
   int Resolution[3] = { 100, 100, 36 };
   bool Snap = true;
+  bool ExactCsg = false;
   bool Volume = false;
   double VolumeSizeFactor = 2.0;
   vtkImplicitFunction* CutFunction = nullptr;

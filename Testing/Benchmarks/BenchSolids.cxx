@@ -5,7 +5,8 @@
 // counters split the time: solve, sampling the functions on the grid,
 // extraction (labels, CSG fields, marching tetrahedra) and crease splitting,
 // in seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
-// last argument (0: vtkSMPTools' default).
+// last argument (0: vtkSMPTools' default). BM_BuildFig14Exact: the same
+// with the rocks found exactly for the interpolants (exactCsg).
 // BM_VolumesFig14: the tetrahedral solids of those rock surfaces (build
 // --volume; RockVolumes.h at its defaults), the rocks in parallel, largest
 // first, as vtkSeriesCSG does; the surfaces are meshed once, outside the
@@ -37,7 +38,7 @@ const ParallelFor smpFor = [](std::size_t count, const std::function<void(std::s
     { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
 };
 
-void BM_BuildFig14(benchmark::State& state)
+void buildFig14(benchmark::State& state, bool exactCsg)
 {
   if (state.range(3) > 0)
     vtkSMPTools::Initialize(static_cast<int>(state.range(3)));
@@ -45,6 +46,7 @@ void BM_BuildFig14(benchmark::State& state)
   options.nx = static_cast<int>(state.range(0));
   options.ny = static_cast<int>(state.range(1));
   options.nz = static_cast<int>(state.range(2));
+  options.exactCsg = exactCsg;
   double solve = 0, sampling = 0, extraction = 0, creases = 0;
   std::size_t triangles = 0, exact = 0;
   for (auto _ : state)
@@ -77,6 +79,18 @@ void BM_BuildFig14(benchmark::State& state)
   state.counters["exact_evaluations"] = static_cast<double>(exact);
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
+}
+
+void BM_BuildFig14(benchmark::State& state)
+{
+  buildFig14(state, false);
+}
+
+/// The same with RockSolidsOptions::exactCsg (extraction then covers all
+/// of the rock's meshing: there is no crease splitting).
+void BM_BuildFig14Exact(benchmark::State& state)
+{
+  buildFig14(state, true);
 }
 
 void BM_VolumesFig14(benchmark::State& state)
@@ -136,6 +150,13 @@ BENCHMARK(BM_VolumesFig14)
   ->Iterations(1);
 
 BENCHMARK(BM_BuildFig14)
+  ->Args({ 50, 50, 18, 0 })
+  ->Args({ 100, 100, 36, 0 })
+  ->Args({ 200, 200, 72, 0 })
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+
+BENCHMARK(BM_BuildFig14Exact)
   ->Args({ 50, 50, 18, 0 })
   ->Args({ 100, 100, 36, 0 })
   ->Args({ 200, 200, 72, 0 })
