@@ -829,7 +829,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // faults that displace it agree) is one function, with a negated literal
   // for a block on a fault's footwall: the blocks then meet exactly, and
   // where the rock lies on both sides of a fault there is no face on it.
-  std::atomic<std::size_t> exactFixes{ 0 };
   auto exactSurface = [&](const int r, const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3],
                         TriangleMesh& mesh)
   {
@@ -871,7 +870,10 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           continue;
         // At each node: its own value when its block has this function,
         // else the continued one of a block with it that the node is a
-        // ghost of; elsewhere (no such block near) far outside.
+        // ghost of; elsewhere (no such block near) far outside. (The narrow
+        // band samples each function exactly where it changes sign, so the
+        // interpolants take exact values there: on the maps no interpolated
+        // value lies next to a node of the other side.)
         std::vector<std::size_t> sameFunction;
         for (std::size_t c = 0; c < blocks.size(); ++c)
           if ((blocks[c].mask & depends) == classMask)
@@ -880,11 +882,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         const double* own = t.kind == Term::Cut ? cutValue.data()
           : t.kind == Term::Fault              ? faultValue[static_cast<std::size_t>(t.index)].data()
                                                : seriesValue[static_cast<std::size_t>(t.index)].data();
-        const char* ownExact = t.kind == Term::Cut ? cutExact.data()
-          : t.kind == Term::Fault                  ? faultExact[static_cast<std::size_t>(t.index)].data()
-                                                   : seriesExact[static_cast<std::size_t>(t.index)].data();
         UninitializedLargeVector<double> v(sub.size());
-        UninitializedLargeVector<char> exact(sub.size());
         parallel(subRows,
           [&](std::size_t from, std::size_t to)
           {
@@ -896,9 +894,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
               {
                 const std::size_t p = p0 + static_cast<std::size_t>(ci);
                 double raw = std::numeric_limits<double>::quiet_NaN();
-                char isExact = 0;
                 if (t.kind == Term::Cut || (blocks[blockOfNode[p]].mask & depends) == classMask)
-                  raw = own[p], isExact = ownExact[p];
+                  raw = own[p];
                 else
                   for (std::size_t c : sameFunction)
                   {
@@ -908,60 +905,14 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
                     if (at >= 0)
                     {
                       raw = ghostValue[c][fn][static_cast<std::size_t>(at)];
-                      isExact = ghostExact[c][fn][static_cast<std::size_t>(at)];
                       break;
                     }
                   }
-                v[q0 + static_cast<std::size_t>(ci)] = std::isnan(raw) ? raw : sign * (raw - t.offset);
-                exact[q0 + static_cast<std::size_t>(ci)] = isExact;
+                // (No block with this function near: far outside.)
+                v[q0 + static_cast<std::size_t>(ci)] = std::isnan(raw) ? -1e3 * hmin : sign * (raw - t.offset);
               }
             }
           });
-        // Where the function changes sign the interpolants need its exact
-        // values: an interpolated value (far from the function's iso-values,
-        // its side right but not its size) or a node no block with this
-        // function knows, next to a node (of the 26 around) of the other
-        // side, is evaluated exactly (as in this block: the function is the
-        // same in the others). Found first, then written.
-        const Term exactAs{ t.kind, t.index, sign, t.offset };
-        std::vector<std::vector<std::pair<std::size_t, double>>> fixes(subRows);
-        parallel(subRows,
-          [&](std::size_t from, std::size_t to)
-          {
-            for (std::size_t row = from; row < to; ++row)
-            {
-              const int cj = static_cast<int>(row % static_cast<std::size_t>(sub.ny)), ck = static_cast<int>(row / static_cast<std::size_t>(sub.ny));
-              for (int ci = 0; ci < sub.nx; ++ci)
-              {
-                const std::size_t q = row * static_cast<std::size_t>(sub.nx) + static_cast<std::size_t>(ci);
-                if (exact[q])
-                  continue;
-                const double here = v[q];
-                bool needed = false;
-                for (int dk = -1; dk <= 1 && !needed; ++dk)
-                  for (int dj = -1; dj <= 1 && !needed; ++dj)
-                    for (int di = -1; di <= 1 && !needed; ++di)
-                    {
-                      const int i = ci + di, j = cj + dj, k = ck + dk;
-                      if ((di == 0 && dj == 0 && dk == 0) || i < 0 || j < 0 || k < 0 || i >= sub.nx || j >= sub.ny || k >= sub.nz)
-                        continue;
-                      const double there = v[static_cast<std::size_t>(i) + static_cast<std::size_t>(sub.nx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(sub.ny) * static_cast<std::size_t>(k))];
-                      needed = std::isnan(here) ? !std::isnan(there) : !std::isnan(there) && (there >= 0) != (here >= 0);
-                    }
-                if (needed)
-                  fixes[row].emplace_back(q, exactTerm(b, exactAs, grid.node(lo[0] + ci, lo[1] + cj, lo[2] + ck), nullptr));
-              }
-            }
-          });
-        for (const auto& row : fixes)
-        {
-          for (const auto& [q, value] : row)
-            v[q] = value;
-          exactFixes += row.size();
-        }
-        for (auto& x : v)
-          if (std::isnan(x))
-            x = -1e3 * hmin; // no block with this function near: far outside
         samples.push_back(std::move(v));
       }
       clauses.push_back(std::move(clause));
@@ -1510,7 +1461,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     phase = Clock::now();
   }
   evaluated.extraction += since(phase);
-  evaluated.exact += exactFixes;
   if (report)
     *report = evaluated;
   std::vector<RockSolid> out;
