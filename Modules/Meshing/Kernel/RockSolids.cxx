@@ -119,6 +119,89 @@ struct FullGrid
   }
 };
 
+/// Fills the NaN values of a grid array with the nearest known value along
+/// x in their row; rows with none, from the nearest filled row along y in
+/// their layer; layers with none, from the nearest filled layer along z
+/// (0 when nothing is known).
+void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g)
+{
+  const std::size_t nx = static_cast<std::size_t>(g.nx), ny = static_cast<std::size_t>(g.ny), nz = static_cast<std::size_t>(g.nz);
+  auto fillLine = [](double* first, std::size_t count, std::size_t step)
+  {
+    // Returns whether anything on the line is known.
+    std::size_t known = count;
+    for (std::size_t i = 0; i < count; ++i)
+      if (!std::isnan(first[i * step]))
+      {
+        known = i;
+        break;
+      }
+    if (known == count)
+      return false;
+    for (std::size_t i = 0; i < known; ++i)
+      first[i * step] = first[known * step];
+    double last = first[known * step];
+    for (std::size_t i = known + 1; i < count; ++i)
+    {
+      double& x = first[i * step];
+      if (std::isnan(x))
+        x = last;
+      else
+        last = x;
+    }
+    return true;
+  };
+  std::vector<char> rowKnown(ny * nz), layerKnown(nz);
+  for (std::size_t row = 0; row < ny * nz; ++row)
+    rowKnown[row] = fillLine(v.data() + row * nx, nx, 1);
+  for (std::size_t k = 0; k < nz; ++k)
+  {
+    // Unknown rows take the nearest known row's values (rows as lines of
+    // rows: whole rows copied).
+    std::size_t known = ny;
+    for (std::size_t j = 0; j < ny; ++j)
+      if (rowKnown[k * ny + j])
+      {
+        known = j;
+        break;
+      }
+    layerKnown[k] = known < ny;
+    if (known == ny)
+      continue;
+    std::size_t last = known;
+    for (std::size_t j = 0; j < ny; ++j)
+    {
+      if (rowKnown[k * ny + j])
+      {
+        last = j;
+        continue;
+      }
+      const std::size_t from = j < known ? known : last;
+      std::copy_n(v.data() + (k * ny + from) * nx, nx, v.data() + (k * ny + j) * nx);
+    }
+  }
+  std::size_t known = nz;
+  for (std::size_t k = 0; k < nz; ++k)
+    if (layerKnown[k])
+    {
+      known = k;
+      break;
+    }
+  std::size_t last = known;
+  for (std::size_t k = 0; k < nz; ++k)
+  {
+    if (layerKnown[k])
+    {
+      last = k;
+      continue;
+    }
+    if (known == nz)
+      std::fill_n(v.data() + k * nx * ny, nx * ny, 0.0);
+    else
+      std::copy_n(v.data() + (k < known ? known : last) * nx * ny, nx * ny, v.data() + k * nx * ny);
+  }
+}
+
 Point3 clampToBox(const Point3& p, const Box3& box)
 {
   return p.cwiseMax(box.min).cwiseMin(box.max);
@@ -870,10 +953,9 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           continue;
         // At each node: its own value when its block has this function,
         // else the continued one of a block with it that the node is a
-        // ghost of; elsewhere (no such block near) far outside. (The narrow
-        // band samples each function exactly where it changes sign, so the
-        // interpolants take exact values there: on the maps no interpolated
-        // value lies next to a node of the other side.)
+        // ghost of. (The narrow band samples each function exactly where it
+        // changes sign, so the interpolants take exact values there: on the
+        // maps no interpolated value lies next to a node of the other side.)
         std::vector<std::size_t> sameFunction;
         for (std::size_t c = 0; c < blocks.size(); ++c)
           if ((blocks[c].mask & depends) == classMask)
@@ -908,11 +990,20 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
                       break;
                     }
                   }
-                // (No block with this function near: far outside.)
-                v[q0 + static_cast<std::size_t>(ci)] = std::isnan(raw) ? -1e3 * hmin : sign * (raw - t.offset);
+                v[q0 + static_cast<std::size_t>(ci)] = std::isnan(raw) ? raw : sign * (raw - t.offset);
               }
             }
           });
+        // Beyond every block with this function and its ghosts (two nodes
+        // or more from such a block: no tetrahedron there holds one of its
+        // nodes, so a fault's side of the block's clause is negative at all
+        // its corners), any value would do; the nearest known one along x,
+        // else along y, else along z is taken, so the function stays
+        // continuous in size there. (A constant far outside would push the
+        // values next to it off 0 by its size, CsgTetrahedra's Keep, and
+        // move their surfaces; another function's values would lie on its
+        // zero set.)
+        fillUnknown(v, sub);
         samples.push_back(std::move(v));
       }
       clauses.push_back(std::move(clause));
