@@ -300,6 +300,61 @@ TEST(CsgTetrahedra, RandomSetsAreClosedAndTheSameOnThreads)
   }
 }
 
+TEST(CsgTetrahedra, NoiseInAnyClausesIsClosed)
+{
+  // Random values on small grids, random clauses (each function once per
+  // clause, either side): cutting sets that differ wildly across faces, a
+  // filled tetrahedron next to cut ones on the grid's faces, corners of the
+  // set touching at a point.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int round = 0; round < 400; ++round)
+  {
+    GridGeometry g;
+    g.nx = 2 + round % 3, g.ny = 2 + (round / 3) % 3, g.nz = 2 + (round / 9) % 2;
+    const std::size_t functions = 2 + static_cast<std::size_t>(round % 4);
+    Sampled s;
+    for (std::size_t f = 0; f < functions; ++f)
+    {
+      std::vector<double> v(g.size());
+      for (double& x : v)
+        x = u(random);
+      s.samples.push_back(std::move(v));
+    }
+    for (const auto& v : s.samples)
+      s.values.push_back(v.data());
+    std::vector<CsgClause> clauses;
+    for (int c = 0, count = 1 + round % 3; c < count; ++c)
+    {
+      CsgClause clause;
+      for (std::uint32_t f = 0; f < functions; ++f)
+        if (u(random) > -0.3)
+          clause.push_back({ f, u(random) > 0 });
+      clauses.push_back(clause);
+    }
+    SCOPED_TRACE("round " + std::to_string(round));
+    expectClosedAndOriented(csgTetrahedra(g, s.values, clauses).mesh);
+  }
+}
+
+TEST(CsgTetrahedra, CornersTouchingAtAPointKeepTheirOwnPoints)
+{
+  // Three planes through one point inside the grid, and the set two
+  // opposite corners of the eight they make: the corners touch at that
+  // point only (every edge there borders two triangles), yet each is a
+  // solid of its own.
+  GridGeometry g;
+  g.spacing = Point3::Constant(0.25);
+  g.nx = g.ny = g.nz = 5;
+  const Point3 c(0.5137, 0.4871, 0.5093);
+  const Sampled s = sample(g, { [c](const Point3& p) { return p.x() - c.x() + 0.1 * (p.y() - c.y()); },
+                                [c](const Point3& p) { return p.y() - c.y() + 0.1 * (p.z() - c.z()); },
+                                [c](const Point3& p) { return p.z() - c.z() + 0.1 * (p.x() - c.x()); } });
+  const CsgSurface surface = csgTetrahedra(g, s.values, { { { 0, false }, { 1, true }, { 2, false } }, { { 0, true }, { 1, false }, { 2, true } } });
+  expectClosedAndOriented(surface.mesh);
+  EXPECT_GT(enclosed(surface.mesh), 0.0);
+}
+
 TEST(CsgTetrahedra, RefusesBadInput)
 {
   const GridGeometry g = unitGrid();
@@ -307,4 +362,9 @@ TEST(CsgTetrahedra, RefusesBadInput)
   EXPECT_THROW(csgTetrahedra(g, s.values, { { { 1, false } } }), std::invalid_argument);
   CsgClause wide(65, CsgLiteral{ 0, false });
   EXPECT_THROW(csgTetrahedra(g, s.values, { wide }), std::invalid_argument);
+  // A function and its negation in one clause: only their zero set, left out.
+  EXPECT_TRUE(csgTetrahedra(g, s.values, { { { 0, false }, { 0, true } } }).mesh.triangles.empty());
+  Sampled holed = sample(g, { [](const Point3& p) { return p.x() - 0.5037; } });
+  holed.samples[0][7] = std::nan("");
+  EXPECT_THROW(csgTetrahedra(g, holed.values, { { { 0, false } } }), std::invalid_argument);
 }

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -90,7 +91,10 @@ bool codeHas(std::uint64_t code, std::uint32_t f)
 std::array<std::uint32_t, 3> functionsOf(std::uint64_t code)
 {
   if (code & CentreBit)
-    return { static_cast<std::uint32_t>((code >> 24) & Pad), None, None };
+  {
+    const std::uint64_t f = (code >> 24) & Pad;
+    return { f == Pad ? None : static_cast<std::uint32_t>(f), None, None };
+  }
   std::array<std::uint32_t, 3> f{};
   const std::uint64_t s[3] = { (code >> 42) & Pad, (code >> 21) & Pad, code & Pad };
   for (int i = 0; i < 3; ++i)
@@ -254,6 +258,8 @@ public:
             continue;
           const auto [low, high] = std::minmax_element(Values[f], Values[f] + n);
           Threshold[f] = std::max(Keep * (*high - *low), std::numeric_limits<double>::min());
+          if (std::any_of(Values[f], Values[f] + n, [](double v) { return !std::isfinite(v); }))
+            NotFinite = true;
         }
       });
     Masks.resize(Clauses.size() * n); // (every entry written below)
@@ -300,7 +306,9 @@ public:
       const std::uint64_t any = m0 | m1 | m2 | m3;
       if (any == 0)
       {
+        // (Filled: nothing cuts it, whatever the clauses before said.)
         r.status = 1;
+        r.count = 0;
         return;
       }
       partial.emplace_back(c, any);
@@ -536,8 +544,8 @@ private:
     Eigen::Vector3d outward;
   };
 
-  /// What one tetrahedron works in, kept per thread (no allocation once
-  /// the buffers have grown).
+  /// What one tetrahedron works in, kept per thread (the buffers keep their
+  /// memory from one tetrahedron to the next).
   struct Scratch
   {
     Relevance r, other;
@@ -843,6 +851,14 @@ private:
       for (std::size_t i = 0; i + 2 < creases.size(); ++i)
         if (creases[i] == creases[i + 2])
           out.touching = true;
+      // Or two corners of the set touching at a point where three planes
+      // cross (all their edges shared by two pieces): the pass that
+      // separates them looks at every point's fans.
+      if (R.size() >= 3)
+        for (const Piece& piece : pieces)
+          for (const std::int16_t v : piece.cell.v)
+            if ((pool[static_cast<std::size_t>(v)].key.functions & Pad) != Pad && pool[static_cast<std::size_t>(v)].count == 4)
+              out.touching = true;
     }
 
     // The cutting sets of the tetrahedra across each face (and, for caps,
@@ -1072,6 +1088,11 @@ private:
   const std::vector<const double*>& Values;
   const std::vector<CsgClause>& Clauses;
   UninitializedLargeVector<std::uint64_t> Masks;
+
+public:
+  std::atomic<bool> NotFinite{ false }; // a value NaN or infinite
+
+private:
   std::array<Eigen::Matrix3d, 6> Inverse;
   std::vector<double> Threshold;
 };
@@ -1203,8 +1224,24 @@ CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const doubl
   if (grid.nx < 2 || grid.ny < 2 || grid.nz < 2 || clauses.empty())
     return surface;
 
-  Extractor extractor(grid, values, clauses);
+  // A clause with a function and its negation holds only on its zero set
+  // (no volume): left out.
+  std::vector<CsgClause> kept;
+  for (const CsgClause& clause : clauses)
+  {
+    bool contradicts = false;
+    for (const CsgLiteral& a : clause)
+      for (const CsgLiteral& b : clause)
+        contradicts = contradicts || (a.function == b.function && a.negated != b.negated);
+    if (!contradicts)
+      kept.push_back(clause);
+  }
+  if (kept.empty())
+    return surface;
+  Extractor extractor(grid, values, kept);
   extractor.computeMasks(parallel);
+  if (extractor.NotFinite)
+    throw std::invalid_argument("csgTetrahedra: a function has a value that is not finite");
 
   // One layer of voxels per item: the order of the output does not depend
   // on the threads.

@@ -36,8 +36,9 @@
 //   face's part inside the set is a cap, cut by the same planes and joined
 //   to its neighbours' caps in the same way.
 // - Where the set is two wedges touching along a crease (two blocks of two
-//   faults, diagonally opposite), each wedge keeps its own points there, so
-//   every edge borders two triangles and every point one fan of them.
+//   faults, diagonally opposite), or two corners touching at a point where
+//   three planes cross, each keeps its own points there, so every edge
+//   borders two triangles and every point one fan of them.
 // - A value of exactly 0 counts as positive (the grid point lies in the
 //   half-space f >= 0), and a value within 1e-3 of its node's largest
 //   difference to an axis neighbour is pushed out to that (keeping its
@@ -68,7 +69,9 @@ struct CsgLiteral
   bool negated = false;
 };
 
-/// The intersection of its literals' half-spaces (at most 64).
+/// The intersection of its literals' half-spaces (at most 64; one with a
+/// function and its negation holds only on that function's zero set, and is
+/// left out).
 using CsgClause = std::vector<CsgLiteral>;
 
 struct CsgSurface
@@ -88,8 +91,8 @@ struct CsgSurface
 /// The boundary of the union of `clauses` within the grid, function f given
 /// on the grid's points by values[f] (grid.size() values, x fastest).
 /// Throws std::invalid_argument for a clause of more than 64 literals, a
-/// function without values, or more than 64 functions changing sign in one
-/// tetrahedron. The same surface (points and triangles in the same order)
+/// function without values or with a value that is not finite, or more
+/// than 64 functions changing sign in one tetrahedron. The same surface (points and triangles in the same order)
 /// on any threads.
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
   const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor);

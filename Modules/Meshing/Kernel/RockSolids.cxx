@@ -18,6 +18,7 @@
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 namespace geosketch
@@ -119,11 +120,12 @@ struct FullGrid
   }
 };
 
-/// Fills the NaN values of a grid array with the nearest known value along
-/// x in their row; rows with none, from the nearest filled row along y in
-/// their layer; layers with none, from the nearest filled layer along z
-/// (0 when nothing is known).
-void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g)
+/// Fills the NaN values of a grid array with the last known value before
+/// them along x in their row (the first after them at the row's start);
+/// rows with none, from the last filled row before them along y in their
+/// layer (the first after it at the layer's start); layers with none, the
+/// same along z; `unknown` when nothing is known.
+void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, double unknown)
 {
   const std::size_t nx = static_cast<std::size_t>(g.nx), ny = static_cast<std::size_t>(g.ny), nz = static_cast<std::size_t>(g.nz);
   auto fillLine = [](double* first, std::size_t count, std::size_t step)
@@ -196,7 +198,7 @@ void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g)
       continue;
     }
     if (known == nz)
-      std::fill_n(v.data() + k * nx * ny, nx * ny, 0.0);
+      std::fill_n(v.data() + k * nx * ny, nx * ny, unknown);
     else
       std::copy_n(v.data() + (k < known ? known : last) * nx * ny, nx * ny, v.data() + k * nx * ny);
   }
@@ -698,6 +700,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     }
     if (options.cut)
       terms.push_back({ Term::Cut, 0, -1.0, 0.0 });
+    // (An exact clause holds the rock's terms but the box's, and a side of
+    // every fault: CsgTetrahedra takes 64 literals.)
+    if (options.exactCsg && terms.size() - 6 + faultCount > 64)
+      throw std::invalid_argument("rock solids: exact CSG takes at most 64 terms per fault block; rock " + model.rockNames()[static_cast<std::size_t>(r)] +
+        " has " + std::to_string(terms.size() - 6 + faultCount));
   }
 
   // The nodes on a face of the box (the second and the last but one of the
@@ -786,24 +793,35 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           // The exact set of a rock reaches beyond the nodes it holds: a
           // wedge cut off by a younger series goes on between the nodes
           // under it, within a voxel of those where its own series' value
-          // lies in its range (whatever the younger series).
+          // lies in its range (whatever the younger series), and a bed
+          // thinner than the grid lies between two nodes whose values
+          // straddle its range. So a rock's range takes in every node
+          // where the values of its series at the node and at its next
+          // nodes along x, y and z span part of the rock's range.
           for (std::size_t s = 0; s < seriesCount; ++s)
           {
             if (!model.seriesBuilt(static_cast<int>(s)))
               continue;
-            const double f = seriesValue[s][p];
+            double low = seriesValue[s][p], high = low;
+            for (int a = 0; a < 3; ++a)
+              if (c[a] + 1 < grid.n[a])
+              {
+                const double f = seriesValue[s][p + (a == 0 ? sx : a == 1 ? sy : sz)];
+                low = std::min(low, f), high = std::max(high, f);
+              }
             for (int q = 0, a = 0; q < rocks; ++q)
               if (model.seriesOfRock(q) == static_cast<int>(s))
               {
-                const bool above = a == 0 || f >= model.surfaceValue(static_cast<int>(s), a);
-                bool below = true;
+                // [base, top) of rock q against [low, high].
+                const bool aboveBase = a == 0 || high >= model.surfaceValue(static_cast<int>(s), a);
+                bool belowTop = true;
                 for (int next = q + 1; next < rocks; ++next)
                   if (model.seriesOfRock(next) == static_cast<int>(s))
                   {
-                    below = f < model.surfaceValue(static_cast<int>(s), a + 1);
+                    belowTop = low < model.surfaceValue(static_cast<int>(s), a + 1);
                     break;
                   }
-                if (above && below)
+                if (aboveBase && belowTop)
                   include(q);
                 ++a;
               }
@@ -996,14 +1014,15 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           });
         // Beyond every block with this function and its ghosts (two nodes
         // or more from such a block: no tetrahedron there holds one of its
-        // nodes, so a fault's side of the block's clause is negative at all
-        // its corners), any value would do; the nearest known one along x,
-        // else along y, else along z is taken, so the function stays
-        // continuous in size there. (A constant far outside would push the
-        // values next to it off 0 by its size, CsgTetrahedra's Keep, and
-        // move their surfaces; another function's values would lie on its
-        // zero set.)
-        fillUnknown(v, sub);
+        // nodes, so with one fault the block's side of it is negative at
+        // all the corners and the clause holds nowhere; where the corners
+        // lie in blocks across different faults it may hold in a sliver
+        // between them, with these values), the last known value along x,
+        // else y, else z stands in, so the function stays continuous in
+        // size there. (A constant far outside would push the values next to
+        // it off 0 by its size, CsgTetrahedra's Keep, and move their
+        // surfaces; another function's values would lie on its zero set.)
+        fillUnknown(v, sub, -hmin);
         samples.push_back(std::move(v));
       }
       clauses.push_back(std::move(clause));

@@ -95,7 +95,8 @@ struct RockSolidsReport
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling
 /// everywhere may have none). Throws std::invalid_argument for a resolution
-/// below 2 along an axis, or a model of more than 64 faults.
+/// below 2 along an axis, a model of more than 64 faults, or (exactCsg) a
+/// rock with more than 64 terms in a fault block.
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options,
   const ParallelFor& parallel = sequentialFor, RockSolidsReport* report = nullptr);
 
