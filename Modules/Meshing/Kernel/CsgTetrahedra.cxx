@@ -447,7 +447,7 @@ public:
     std::vector<Point3> points;
     std::vector<std::array<std::uint32_t, 3>> triangles;
     std::vector<std::uint32_t> function;
-    bool touching = false; // the set pinched along a crease somewhere
+    std::vector<std::uint32_t> suspects; // points where the set may pinch (touching wedges or corners)
     std::uint32_t add(const Vertex& v)
     {
       if (2 * (keys.size() + 1) > Table.size())
@@ -850,15 +850,16 @@ private:
       std::sort(creases.begin(), creases.end());
       for (std::size_t i = 0; i + 2 < creases.size(); ++i)
         if (creases[i] == creases[i + 2])
-          out.touching = true;
+          for (const int v : creases[i])
+            out.suspects.push_back(out.add(pool[static_cast<std::size_t>(v)]));
       // Or two corners of the set touching at a point where three planes
-      // cross (all their edges shared by two pieces): the pass that
-      // separates them looks at every point's fans.
+      // cross (all their edges shared by two pieces): such points are
+      // looked at too.
       if (R.size() >= 3)
         for (const Piece& piece : pieces)
           for (const std::int16_t v : piece.cell.v)
             if ((pool[static_cast<std::size_t>(v)].key.functions & Pad) != Pad && pool[static_cast<std::size_t>(v)].count == 4)
-              out.touching = true;
+              out.suspects.push_back(out.add(pool[static_cast<std::size_t>(v)]));
     }
 
     // The cutting sets of the tetrahedra across each face (and, for caps,
@@ -1098,113 +1099,117 @@ private:
 };
 }
 
-/// Where the set is two wedges touching along a crease, four triangles
-/// share each of its edges: each wedge's pair (the triangles with the
-/// wedge between them, around the edge) keeps the edge, and the points of
-/// the crease are copied so that each wedge has its own (its sheets touch
-/// but do not share points). Done for every point whose triangles fall
-/// into several fans joined through shared edges.
 namespace
 {
-void separateTouchingSheets(CsgSurface& surface)
+/// Where the set is two wedges touching along a crease, four triangles
+/// share each of its edges; where two corners touch at a point, its
+/// triangles make two fans. At each suspect point its triangles are joined
+/// into fans through the edges they share (of four around an edge, each
+/// wedge's pair: the two with the wedge between them, around the edge),
+/// and every fan but the first gets a copy of the point: each wedge or
+/// corner has its own points there. (Each end of a crease decides alike,
+/// so the crease's points part consistently.)
+void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspects)
 {
   auto& mesh = surface.mesh;
-  const std::size_t n = mesh.triangles.size();
-  // The triangles of every edge, as (lower point, higher point, triangle).
-  std::vector<std::array<std::int64_t, 3>> edges;
-  edges.reserve(3 * n);
-  for (std::size_t t = 0; t < n; ++t)
-    for (int e = 0; e < 3; ++e)
+  std::sort(suspects.begin(), suspects.end());
+  suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
+  // The triangles around each suspect.
+  std::vector<std::vector<std::size_t>> around(suspects.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (std::int64_t v : mesh.triangles[t])
     {
-      const std::int64_t a = mesh.triangles[t][static_cast<std::size_t>(e)], b = mesh.triangles[t][static_cast<std::size_t>((e + 1) % 3)];
-      edges.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int64_t>(t) });
+      const auto at = std::lower_bound(suspects.begin(), suspects.end(), v);
+      if (at != suspects.end() && *at == v)
+        around[static_cast<std::size_t>(at - suspects.begin())].push_back(t);
     }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::size_t> parent(3 * n);
-  for (std::size_t i = 0; i < parent.size(); ++i)
-    parent[i] = i;
-  std::function<std::size_t(std::size_t)> find = [&](std::size_t x)
+  auto third = [&](std::size_t t, std::int64_t a, std::int64_t b)
   {
-    while (parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
+    for (std::int64_t v : mesh.triangles[t])
+      if (v != a && v != b)
+        return mesh.points[static_cast<std::size_t>(v)];
+    return mesh.points[static_cast<std::size_t>(a)];
   };
-  auto corner = [&](std::size_t t, std::int64_t point)
+  for (std::size_t s = 0; s < suspects.size(); ++s)
   {
-    for (std::size_t c = 0; c < 3; ++c)
-      if (mesh.triangles[t][c] == point)
-        return 3 * t + c;
-    return 3 * t;
-  };
-  auto join = [&](std::size_t s, std::size_t t, std::int64_t a, std::int64_t b)
-  {
-    parent[find(corner(s, a))] = find(corner(t, a));
-    parent[find(corner(s, b))] = find(corner(t, b));
-  };
-  for (std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
-      ++j;
-    const std::int64_t a = edges[i][0], b = edges[i][1];
-    if (j - i == 2)
-      join(static_cast<std::size_t>(edges[i][2]), static_cast<std::size_t>(edges[i + 1][2]), a, b);
-    else if (j - i == 4)
+    const std::int64_t p = suspects[s];
+    const std::vector<std::size_t>& ts = around[s];
+    std::vector<std::size_t> parent(ts.size());
+    for (std::size_t i = 0; i < parent.size(); ++i)
+      parent[i] = i;
+    auto find = [&](std::size_t x)
     {
-      // Around the edge in angle; each triangle's outward normal points
-      // away from its wedge, so the turn from the first triangle into the
-      // set tells which neighbours are paired.
-      const Point3 pa = mesh.points[static_cast<std::size_t>(a)];
-      const Eigen::Vector3d axis = (mesh.points[static_cast<std::size_t>(b)] - pa).normalized();
-      const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
-      std::array<std::pair<double, std::size_t>, 4> around;
-      for (std::size_t k = 0; k < 4; ++k)
+      while (parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    auto join = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
+    // The triangles by the other end of each of their edges at p (now: a
+    // copy made at another suspect already shows).
+    std::vector<std::pair<std::int64_t, std::size_t>> ends;
+    for (std::size_t i = 0; i < ts.size(); ++i)
+      for (std::int64_t v : mesh.triangles[ts[i]])
+        if (v != p)
+          ends.emplace_back(v, i);
+    std::sort(ends.begin(), ends.end());
+    for (std::size_t i = 0; i < ends.size();)
+    {
+      std::size_t j = i;
+      while (j < ends.size() && ends[j].first == ends[i].first)
+        ++j;
+      const std::int64_t q = ends[i].first;
+      if (j - i == 2)
+        join(ends[i].second, ends[i + 1].second);
+      else if (j - i == 4)
       {
-        const std::size_t t = static_cast<std::size_t>(edges[i + k][2]);
-        Point3 third = pa;
-        for (std::int64_t v : mesh.triangles[t])
-          if (v != a && v != b)
-            third = mesh.points[static_cast<std::size_t>(v)];
-        const Eigen::Vector3d w = third - pa;
-        around[k] = { std::atan2(w.dot(e2), w.dot(e1)), t };
+        // Around the edge in angle; each triangle's outward normal points
+        // away from its wedge, so the turn from the first into the set
+        // tells which neighbours are paired.
+        const std::int64_t a = std::min(p, q), b = std::max(p, q);
+        const Point3 pa = mesh.points[static_cast<std::size_t>(a)];
+        const Eigen::Vector3d axis = (mesh.points[static_cast<std::size_t>(b)] - pa).normalized();
+        const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+        std::array<std::pair<double, std::size_t>, 4> order;
+        for (std::size_t k = 0; k < 4; ++k)
+        {
+          const Eigen::Vector3d w = third(ts[ends[i + k].second], a, b) - pa;
+          order[k] = { std::atan2(w.dot(e2), w.dot(e1)), ends[i + k].second };
+        }
+        std::sort(order.begin(), order.end());
+        const auto& t0 = mesh.triangles[ts[order[0].second]];
+        const Eigen::Vector3d normal = (mesh.points[static_cast<std::size_t>(t0[1])] - mesh.points[static_cast<std::size_t>(t0[0])])
+                                         .cross(mesh.points[static_cast<std::size_t>(t0[2])] - mesh.points[static_cast<std::size_t>(t0[0])]);
+        const Eigen::Vector3d w = third(ts[order[0].second], a, b) - pa;
+        const Eigen::Vector3d forward = axis.cross(w - axis * axis.dot(w));
+        const std::size_t first = forward.dot(normal) < 0 ? 0 : 1;
+        join(order[first].second, order[first + 1].second);
+        join(order[(first + 2) % 4].second, order[(first + 3) % 4].second);
       }
-      std::sort(around.begin(), around.end());
-      const auto& t0 = mesh.triangles[around[0].second];
-      const Eigen::Vector3d normal = (mesh.points[static_cast<std::size_t>(t0[1])] - mesh.points[static_cast<std::size_t>(t0[0])])
-                                       .cross(mesh.points[static_cast<std::size_t>(t0[2])] - mesh.points[static_cast<std::size_t>(t0[0])]);
-      Point3 third = pa;
-      for (std::int64_t v : t0)
-        if (v != a && v != b)
-          third = mesh.points[static_cast<std::size_t>(v)];
-      const Eigen::Vector3d w = third - pa;
-      const Eigen::Vector3d forward = axis.cross(w - axis * axis.dot(w));
-      const std::size_t first = forward.dot(normal) < 0 ? 0 : 1;
-      join(around[first].second, around[first + 1].second, a, b);
-      join(around[(first + 2) % 4].second, around[(first + 3) % 4].second, a, b);
+      i = j;
     }
-    i = j;
-  }
-  // A point whose corners fall into several fans: a copy per further fan.
-  std::vector<std::int64_t> copyOf(3 * n, -1);
-  std::vector<std::size_t> firstFan(mesh.points.size(), static_cast<std::size_t>(-1));
-  for (std::size_t t = 0; t < n; ++t)
-    for (std::size_t c = 0; c < 3; ++c)
+    // A copy of p for every fan but the first.
+    std::vector<std::int64_t> copyOf(ts.size(), -1);
+    const std::size_t firstFan = ts.empty() ? 0 : find(0);
+    for (std::size_t i = 0; i < ts.size(); ++i)
     {
-      const std::size_t point = static_cast<std::size_t>(mesh.triangles[t][c]);
-      const std::size_t fan = find(3 * t + c);
-      if (firstFan[point] == static_cast<std::size_t>(-1))
-        firstFan[point] = fan;
-      if (fan == firstFan[point])
+      const std::size_t fan = find(i);
+      if (fan == firstFan)
         continue;
       if (copyOf[fan] < 0)
       {
         copyOf[fan] = static_cast<std::int64_t>(mesh.points.size());
-        mesh.points.push_back(mesh.points[point]);
-        surface.pointFunctions.push_back(surface.pointFunctions[point]);
+        const Point3 x = mesh.points[static_cast<std::size_t>(p)];
+        mesh.points.push_back(x);
+        const auto f = surface.pointFunctions[static_cast<std::size_t>(p)];
+        surface.pointFunctions.push_back(f);
       }
-      mesh.triangles[t][c] = copyOf[fan];
+      for (std::int64_t& v : mesh.triangles[ts[i]])
+        if (v == p)
+          v = copyOf[fan];
     }
+  }
 }
+
 }
 
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
@@ -1329,11 +1334,12 @@ CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const doubl
           surface.function[firstTriangle[k] + t] = outputs[k].function[t];
         }
     });
-  bool touching = false;
-  for (const auto& output : outputs)
-    touching = touching || output.touching;
-  if (touching)
-    separateTouchingSheets(surface);
+  std::vector<std::int64_t> suspects;
+  for (std::size_t k = 0; k < layers; ++k)
+    for (std::uint32_t i : outputs[k].suspects)
+      suspects.push_back(globalId(k, i));
+  if (!suspects.empty())
+    separateTouchingSheets(surface, suspects);
   return surface;
 }
 }

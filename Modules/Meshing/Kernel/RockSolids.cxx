@@ -125,7 +125,7 @@ struct FullGrid
 /// rows with none, from the last filled row before them along y in their
 /// layer (the first after it at the layer's start); layers with none, the
 /// same along z; `unknown` when nothing is known.
-void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, double unknown)
+void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, double unknown, const ParallelFor& parallel)
 {
   const std::size_t nx = static_cast<std::size_t>(g.nx), ny = static_cast<std::size_t>(g.ny), nz = static_cast<std::size_t>(g.nz);
   auto fillLine = [](double* first, std::size_t count, std::size_t step)
@@ -154,9 +154,17 @@ void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, dou
     return true;
   };
   std::vector<char> rowKnown(ny * nz), layerKnown(nz);
-  for (std::size_t row = 0; row < ny * nz; ++row)
-    rowKnown[row] = fillLine(v.data() + row * nx, nx, 1);
-  for (std::size_t k = 0; k < nz; ++k)
+  parallel(ny * nz,
+    [&](std::size_t from, std::size_t to)
+    {
+      for (std::size_t row = from; row < to; ++row)
+        rowKnown[row] = fillLine(v.data() + row * nx, nx, 1);
+    });
+  // (The layers apart from each other.)
+  parallel(nz,
+    [&](std::size_t from, std::size_t to)
+    {
+  for (std::size_t k = from; k < to; ++k)
   {
     // Unknown rows take the nearest known row's values (rows as lines of
     // rows: whole rows copied).
@@ -178,10 +186,11 @@ void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, dou
         last = j;
         continue;
       }
-      const std::size_t from = j < known ? known : last;
-      std::copy_n(v.data() + (k * ny + from) * nx, nx, v.data() + (k * ny + j) * nx);
+      const std::size_t source = j < known ? known : last;
+      std::copy_n(v.data() + (k * ny + source) * nx, nx, v.data() + (k * ny + j) * nx);
     }
   }
+    });
   std::size_t known = nz;
   for (std::size_t k = 0; k < nz; ++k)
     if (layerKnown[k])
@@ -1022,7 +1031,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         // size there. (A constant far outside would push the values next to
         // it off 0 by its size, CsgTetrahedra's Keep, and move their
         // surfaces; another function's values would lie on its zero set.)
-        fillUnknown(v, sub, -hmin);
+        fillUnknown(v, sub, -hmin, parallel);
         samples.push_back(std::move(v));
       }
       clauses.push_back(std::move(clause));
