@@ -5,6 +5,7 @@
 // where the bed continues across the fault; curved sets; the same surface
 // on any threads; bad input refused.
 #include "CsgTetrahedra.h"
+#include "RockSolids.h" // enclosedVolume
 #include "ThreadedFor.h"
 
 #include <Eigen/Geometry>
@@ -89,15 +90,6 @@ void expectClosedAndOriented(const TriangleMesh& m)
   }
 }
 
-double enclosed(const TriangleMesh& m)
-{
-  double v = 0;
-  for (const auto& t : m.triangles)
-    v += m.points[static_cast<std::size_t>(t[0])].dot(
-           m.points[static_cast<std::size_t>(t[1])].cross(m.points[static_cast<std::size_t>(t[2])])) /
-      6.0;
-  return v;
-}
 
 bool on(const CsgSurface& s, std::size_t point, std::uint32_t f)
 {
@@ -114,7 +106,7 @@ TEST(CsgTetrahedra, ABoxFilledIsCapped)
   const Sampled s = sample(g, { [](const Point3&) { return 1.0; } });
   const CsgSurface surface = csgTetrahedra(g, s.values, { { { 0, false } } });
   expectClosedAndOriented(surface.mesh);
-  EXPECT_NEAR(enclosed(surface.mesh), 1, 1e-12);
+  EXPECT_NEAR(enclosedVolume(surface.mesh), 1, 1e-12);
   EXPECT_EQ(surface.mesh.triangles.size(), 6u * 2 * 10 * 10);
   EXPECT_TRUE(csgTetrahedra(g, s.values, { { { 0, true } } }).mesh.triangles.empty());
 }
@@ -127,7 +119,7 @@ TEST(CsgTetrahedra, BoxUnderAPlaneIsExact)
   const Sampled s = sample(g, functions);
   const CsgSurface surface = csgTetrahedra(g, s.values, { { { 0, false } } });
   expectClosedAndOriented(surface.mesh);
-  EXPECT_NEAR(enclosed(surface.mesh), 0.6137 - 0.15 - 0.1, 1e-12);
+  EXPECT_NEAR(enclosedVolume(surface.mesh), 0.6137 - 0.15 - 0.1, 1e-12);
   // Every point on its functions, every triangle on its own (or the box).
   for (std::size_t i = 0; i < surface.mesh.points.size(); ++i)
     for (std::uint32_t f : surface.pointFunctions[i])
@@ -157,7 +149,7 @@ TEST(CsgTetrahedra, WedgeThinnerThanTheGridKeepsItsEdge)
   const Sampled s = sample(g, functions);
   const CsgSurface surface = csgTetrahedra(g, s.values, { { { 0, false }, { 1, false } } });
   expectClosedAndOriented(surface.mesh);
-  EXPECT_NEAR(enclosed(surface.mesh), 0.0125, 1e-12);
+  EXPECT_NEAR(enclosedVolume(surface.mesh), 0.0125, 1e-12);
   // The pinch-out: points on both surfaces lie on the line x = 0.5,
   // z = 0.4537, and reach across the box.
   double low = 1, high = 0;
@@ -196,7 +188,7 @@ TEST(CsgTetrahedra, FaultBlocksJoinWhereTheBedContinues)
   expectClosedAndOriented(surface.mesh);
   // The hanging wall's length in x is 1 - c + 0.2 z, the footwall's c - 0.2 z.
   auto integral = [](double a, double b, double k, double slope) { return k * (b - a) + slope * (b * b - a * a) / 2; };
-  EXPECT_NEAR(enclosed(surface.mesh), integral(0.3037, 0.5037, 1 - c, 0.2) + integral(0.4037, 0.6037, c, -0.2), 1e-12);
+  EXPECT_NEAR(enclosedVolume(surface.mesh), integral(0.3037, 0.5037, 1 - c, 0.2) + integral(0.4037, 0.6037, c, -0.2), 1e-12);
   double faultArea = 0;
   for (std::size_t t = 0; t < surface.mesh.triangles.size(); ++t)
   {
@@ -227,13 +219,13 @@ TEST(CsgTetrahedra, CurvedSetsAreClosed)
   const double lens = M_PI * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12;
   const CsgSurface both = csgTetrahedra(g, s.values, { { { 0, false }, { 1, false } } });
   expectClosedAndOriented(both.mesh);
-  EXPECT_NEAR(enclosed(both.mesh), lens, 0.02 * lens);
+  EXPECT_NEAR(enclosedVolume(both.mesh), lens, 0.02 * lens);
   const CsgSurface either = csgTetrahedra(g, s.values, { { { 0, false } }, { { 1, false } } });
   expectClosedAndOriented(either.mesh);
-  EXPECT_NEAR(enclosed(either.mesh), 2 * ball - lens, 0.02 * (2 * ball - lens));
+  EXPECT_NEAR(enclosedVolume(either.mesh), 2 * ball - lens, 0.02 * (2 * ball - lens));
   const CsgSurface difference = csgTetrahedra(g, s.values, { { { 0, false }, { 1, true } } });
   expectClosedAndOriented(difference.mesh);
-  EXPECT_NEAR(enclosed(difference.mesh), ball - lens, 0.02 * (ball - lens));
+  EXPECT_NEAR(enclosedVolume(difference.mesh), ball - lens, 0.02 * (ball - lens));
 }
 
 TEST(CsgTetrahedra, RandomSetsAreClosedAndTheSameOnThreads)
@@ -288,8 +280,8 @@ TEST(CsgTetrahedra, RandomSetsAreClosedAndTheSameOnThreads)
     const CsgSurface one = csgTetrahedra(g, s.values, clauses);
     SCOPED_TRACE("round " + std::to_string(round));
     expectClosedAndOriented(one.mesh);
-    EXPECT_GE(enclosed(one.mesh), -1e-12);
-    EXPECT_LE(enclosed(one.mesh), 1 + 1e-12);
+    EXPECT_GE(enclosedVolume(one.mesh), -1e-12);
+    EXPECT_LE(enclosedVolume(one.mesh), 1 + 1e-12);
     const CsgSurface four = csgTetrahedra(g, s.values, clauses, threadedFor);
     ASSERT_EQ(one.mesh.points.size(), four.mesh.points.size());
     ASSERT_EQ(one.mesh.triangles.size(), four.mesh.triangles.size());
@@ -352,7 +344,7 @@ TEST(CsgTetrahedra, CornersTouchingAtAPointKeepTheirOwnPoints)
                                 [c](const Point3& p) { return p.z() - c.z() + 0.1 * (p.x() - c.x()); } });
   const CsgSurface surface = csgTetrahedra(g, s.values, { { { 0, false }, { 1, true }, { 2, false } }, { { 0, true }, { 1, false }, { 2, true } } });
   expectClosedAndOriented(surface.mesh);
-  EXPECT_GT(enclosed(surface.mesh), 0.0);
+  EXPECT_GT(enclosedVolume(surface.mesh), 0.0);
 }
 
 TEST(CsgTetrahedra, RefusesBadInput)

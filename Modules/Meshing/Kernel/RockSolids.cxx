@@ -213,6 +213,25 @@ void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, dou
   }
 }
 
+/// Points within 1e-9 of a spacing of a face of the box exactly on it (the
+/// grid's nodes there carry the rounding of origin + i * spacing).
+void snapToBox(LargeVector<Point3>& points, const Box3& box, const Point3& spacing, const ParallelFor& parallel)
+{
+  parallel(points.size(),
+    [&](std::size_t from, std::size_t to)
+    {
+      for (std::size_t v = from; v < to; ++v)
+        for (int a = 0; a < 3; ++a)
+        {
+          double& x = points[v](a);
+          if (std::abs(x - box.min(a)) < 1e-9 * spacing(a))
+            x = box.min(a);
+          else if (std::abs(x - box.max(a)) < 1e-9 * spacing(a))
+            x = box.max(a);
+        }
+    });
+}
+
 Point3 clampToBox(const Point3& p, const Box3& box)
 {
   return p.cwiseMax(box.min).cwiseMin(box.max);
@@ -1040,21 +1059,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     for (const auto& v : samples)
       values.push_back(v.data());
     mesh = csgTetrahedra(sub, values, clauses, parallel).mesh;
-    // Points on a face of the box exactly on it (the grid's nodes there
-    // carry the rounding of origin + i * spacing).
-    parallel(mesh.points.size(),
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t v = from; v < to; ++v)
-          for (int a = 0; a < 3; ++a)
-          {
-            double& x = mesh.points[v](a);
-            if (std::abs(x - box.min(a)) < 1e-9 * grid.spacing(a))
-              x = box.min(a);
-            else if (std::abs(x - box.max(a)) < 1e-9 * grid.spacing(a))
-              x = box.max(a);
-          }
-      });
+    snapToBox(mesh.points, box, grid.spacing, parallel);
   };
   auto buildRock = [&](const int r)
   {
@@ -1312,19 +1317,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     // neighbouring rocks then share the points of their common contact.
     // (Points on a face of the box exactly on it: the grid's nodes there
     // carry the rounding of origin + i * spacing.)
-    parallel(piece.points.size(),
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t v = from; v < to; ++v)
-          for (int a = 0; a < 3; ++a)
-          {
-            double& x = piece.points[v](a);
-            if (std::abs(x - box.min(a)) < 1e-9 * grid.spacing(a))
-              x = box.min(a);
-            else if (std::abs(x - box.max(a)) < 1e-9 * grid.spacing(a))
-              x = box.max(a);
-          }
-      });
+    snapToBox(piece.points, box, grid.spacing, parallel);
     LargeVector<Point3> interpolated = piece.points;
     std::vector<int> vertexBlock(piece.points.size(), 0), vertexTerm(piece.points.size(), -1);
     // The face node of each crossing from a node on a face of the box to a
