@@ -160,36 +160,35 @@ void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, dou
       for (std::size_t row = from; row < to; ++row)
         rowKnown[row] = fillLine(v.data() + row * nx, nx, 1);
     });
-  // (The layers apart from each other.)
+  // Unknown rows take a known row's values, whole rows copied (the layers
+  // apart from each other).
   parallel(nz,
     [&](std::size_t from, std::size_t to)
     {
-  for (std::size_t k = from; k < to; ++k)
-  {
-    // Unknown rows take the nearest known row's values (rows as lines of
-    // rows: whole rows copied).
-    std::size_t known = ny;
-    for (std::size_t j = 0; j < ny; ++j)
-      if (rowKnown[k * ny + j])
+      for (std::size_t k = from; k < to; ++k)
       {
-        known = j;
-        break;
+        std::size_t known = ny;
+        for (std::size_t j = 0; j < ny; ++j)
+          if (rowKnown[k * ny + j])
+          {
+            known = j;
+            break;
+          }
+        layerKnown[k] = known < ny;
+        if (known == ny)
+          continue;
+        std::size_t last = known;
+        for (std::size_t j = 0; j < ny; ++j)
+        {
+          if (rowKnown[k * ny + j])
+          {
+            last = j;
+            continue;
+          }
+          const std::size_t source = j < known ? known : last;
+          std::copy_n(v.data() + (k * ny + source) * nx, nx, v.data() + (k * ny + j) * nx);
+        }
       }
-    layerKnown[k] = known < ny;
-    if (known == ny)
-      continue;
-    std::size_t last = known;
-    for (std::size_t j = 0; j < ny; ++j)
-    {
-      if (rowKnown[k * ny + j])
-      {
-        last = j;
-        continue;
-      }
-      const std::size_t source = j < known ? known : last;
-      std::copy_n(v.data() + (k * ny + source) * nx, nx, v.data() + (k * ny + j) * nx);
-    }
-  }
     });
   std::size_t known = nz;
   for (std::size_t k = 0; k < nz; ++k)
@@ -786,6 +785,19 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           break;
         }
     });
+  // Each series' rocks, oldest first, and their bases (-inf below the
+  // oldest, +inf above the youngest): for the exact sets' ranges.
+  std::vector<std::vector<int>> seriesRocks(seriesCount);
+  std::vector<std::vector<double>> seriesBases(seriesCount);
+  for (int q = 0; q < rocks; ++q)
+  {
+    const std::size_t s = static_cast<std::size_t>(model.seriesOfRock(q));
+    const int a = static_cast<int>(seriesRocks[s].size());
+    seriesRocks[s].push_back(q);
+    seriesBases[s].push_back(a == 0 ? -std::numeric_limits<double>::infinity() : model.surfaceValue(static_cast<int>(s), a));
+  }
+  for (auto& bases : seriesBases)
+    bases.push_back(std::numeric_limits<double>::infinity());
   // Each rock's range of nodes, and each node's block (by index).
   std::vector<std::array<int, 6>> range(static_cast<std::size_t>(rocks), { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 });
   LargeVector<std::uint32_t> blockOfNode(nodes, 0);
@@ -837,22 +849,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
                 const double f = seriesValue[s][p + (a == 0 ? sx : a == 1 ? sy : sz)];
                 low = std::min(low, f), high = std::max(high, f);
               }
-            for (int q = 0, a = 0; q < rocks; ++q)
-              if (model.seriesOfRock(q) == static_cast<int>(s))
-              {
-                // [base, top) of rock q against [low, high].
-                const bool aboveBase = a == 0 || high >= model.surfaceValue(static_cast<int>(s), a);
-                bool belowTop = true;
-                for (int next = q + 1; next < rocks; ++next)
-                  if (model.seriesOfRock(next) == static_cast<int>(s))
-                  {
-                    belowTop = low < model.surfaceValue(static_cast<int>(s), a + 1);
-                    break;
-                  }
-                if (aboveBase && belowTop)
-                  include(q);
-                ++a;
-              }
+            // Rock a of the series spans [bases[a], bases[a + 1]).
+            const std::vector<double>& bases = seriesBases[s];
+            for (std::size_t a = 0; a + 1 < bases.size(); ++a)
+              if (high >= bases[a] && low < bases[a + 1])
+                include(seriesRocks[s][a]);
           }
         }
         const std::lock_guard<std::mutex> lock(merging);
@@ -958,8 +959,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // faults that displace it agree) is one function, with a negated literal
   // for a block on a fault's footwall: the blocks then meet exactly, and
   // where the rock lies on both sides of a fault there is no face on it.
-  auto exactSurface = [&](const int r, const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3],
-                        TriangleMesh& mesh)
+  auto exactSurface = [&](const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3], TriangleMesh& mesh)
   {
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
@@ -1094,7 +1094,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       RockSolid solid;
       solid.rock = r;
       solid.series = model.seriesOfRock(r);
-      exactSurface(r, terms, termCount, rlo, rdims, solid.mesh);
+      exactSurface(terms, termCount, rlo, rdims, solid.mesh);
       solid.volume = enclosedVolume(solid.mesh);
       solids[static_cast<std::size_t>(r)] = std::move(solid);
       extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
