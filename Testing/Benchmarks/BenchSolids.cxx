@@ -11,7 +11,8 @@
 // --volume; RockVolumes.h at its defaults), the rocks in parallel, largest
 // first, as vtkSeriesCSG does; the surfaces are meshed once, outside the
 // timing. Counters: the per-rock phases summed over the rocks (seconds),
-// feature curves, repaired and remaining non-manifold boundary edges.
+// feature curves, repaired and remaining non-manifold boundary edges; the
+// last argument 1: of the surfaces found exactly (exactCsg).
 #include "GeologicModel.h"
 #include "LargeBuffer.h"
 #include "MapDocumentIO.h"
@@ -99,6 +100,7 @@ void BM_VolumesFig14(benchmark::State& state)
   options.nx = static_cast<int>(state.range(0));
   options.ny = static_cast<int>(state.range(1));
   options.nz = static_cast<int>(state.range(2));
+  options.exactCsg = state.range(3) != 0; // (the surfaces found exactly for the interpolants)
   const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
   const GeologicModel model = GeologicModel::build(document, interpretMap(document));
   const auto solids = rockSolids(model, options, smpFor);
@@ -143,8 +145,10 @@ void BM_VolumesFig14(benchmark::State& state)
 }
 
 BENCHMARK(BM_VolumesFig14)
-  ->Args({ 50, 50, 18 })
-  ->Args({ 100, 100, 36 })
+  ->Args({ 50, 50, 18, 0 })
+  ->Args({ 100, 100, 36, 0 })
+  ->Args({ 50, 50, 18, 1 })
+  ->Args({ 100, 100, 36, 1 })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(1);
