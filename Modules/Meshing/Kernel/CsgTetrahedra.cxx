@@ -1019,7 +1019,7 @@ private:
     Crossing& crossing, std::vector<Cell>& next) const
   {
     const std::size_t m = cell.v.size();
-    std::vector<int> sides(m);
+    std::array<int, 16> sides{}; // (a cell has at most 16 points)
     bool anyPositive = false, anyNegative = false;
     double sum = 0;
     for (std::size_t i = 0; i < m; ++i)
