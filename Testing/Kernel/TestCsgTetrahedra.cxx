@@ -100,6 +100,23 @@ bool on(const CsgSurface& s, std::size_t point, std::uint32_t f)
 }
 }
 
+/// The same surface: points, triangles and functions in the same order.
+void expectSame(const CsgSurface& a, const CsgSurface& b)
+{
+  ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  ASSERT_EQ(a.mesh.triangles.size(), b.mesh.triangles.size());
+  for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+  {
+    ASSERT_EQ(a.mesh.points[i], b.mesh.points[i]);
+    ASSERT_EQ(a.pointFunctions[i], b.pointFunctions[i]);
+  }
+  for (std::size_t i = 0; i < a.mesh.triangles.size(); ++i)
+  {
+    ASSERT_EQ(a.mesh.triangles[i], b.mesh.triangles[i]);
+    ASSERT_EQ(a.function[i], b.function[i]);
+  }
+}
+
 TEST(CsgTetrahedra, ABoxFilledIsCapped)
 {
   const GridGeometry g = unitGrid();
@@ -282,13 +299,10 @@ TEST(CsgTetrahedra, RandomSetsAreClosedAndTheSameOnThreads)
     expectClosedAndOriented(one.mesh);
     EXPECT_GE(enclosedVolume(one.mesh), -1e-12);
     EXPECT_LE(enclosedVolume(one.mesh), 1 + 1e-12);
-    const CsgSurface four = csgTetrahedra(g, s.values, clauses, threadedFor);
-    ASSERT_EQ(one.mesh.points.size(), four.mesh.points.size());
-    ASSERT_EQ(one.mesh.triangles.size(), four.mesh.triangles.size());
-    for (std::size_t i = 0; i < one.mesh.points.size(); ++i)
-      ASSERT_EQ(one.mesh.points[i], four.mesh.points[i]);
-    for (std::size_t i = 0; i < one.mesh.triangles.size(); ++i)
-      ASSERT_EQ(one.mesh.triangles[i], four.mesh.triangles[i]);
+    expectSame(one, csgTetrahedra(g, s.values, clauses, threadedFor));
+    // The short path for voxels of one function gives what the general
+    // one does, point for point.
+    expectSame(one, csgTetrahedra(g, s.values, clauses, sequentialFor, CsgPath::GeneralOnly));
   }
 }
 
@@ -325,7 +339,9 @@ TEST(CsgTetrahedra, NoiseInAnyClausesIsClosed)
       clauses.push_back(clause);
     }
     SCOPED_TRACE("round " + std::to_string(round));
-    expectClosedAndOriented(csgTetrahedra(g, s.values, clauses).mesh);
+    const CsgSurface surface = csgTetrahedra(g, s.values, clauses);
+    expectClosedAndOriented(surface.mesh);
+    expectSame(surface, csgTetrahedra(g, s.values, clauses, sequentialFor, CsgPath::GeneralOnly));
   }
 }
 

@@ -358,6 +358,45 @@ public:
   }
   Point3 position(const NodeRef& r) const { return Grid.point(r.c[0], r.c[1], r.c[2]); }
 
+  /// A grid node as a point of a cap.
+  Vertex nodeVertex(const NodeRef& node) const
+  {
+    Vertex v;
+    v.count = 1;
+    v.node = { node.n, 0, 0, 0 };
+    v.w = { 1, 0, 0, 0 };
+    v.x = position(node);
+    v.key = { simplexCode(&node, 1), functionCode(None) };
+    return v;
+  }
+
+  /// Which faces of the tetrahedron with corners c lie on the grid's
+  /// boundary (face k: the one opposite corner k), with their outward
+  /// normals; whether any does.
+  bool caps(const std::array<Int3, 4>& c, std::array<bool, 4>& cap, std::array<Eigen::Vector3d, 4>& normal) const
+  {
+    bool any = false;
+    for (int k = 0; k < 4; ++k)
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const std::size_t a = static_cast<std::size_t>(axis);
+        const int size = axis == 0 ? Grid.nx : axis == 1 ? Grid.ny : Grid.nz;
+        bool low = true, high = true;
+        for (int i = 0; i < 4; ++i)
+          if (i != k)
+          {
+            low = low && c[static_cast<std::size_t>(i)][a] == 0;
+            high = high && c[static_cast<std::size_t>(i)][a] == size - 1;
+          }
+        if (low || high)
+        {
+          cap[static_cast<std::size_t>(k)] = any = true;
+          normal[static_cast<std::size_t>(k)] = Eigen::Vector3d::Unit(axis) * ((low ? -1.0 : 1.0) * (Grid.spacing[axis] < 0 ? -1 : 1));
+        }
+      }
+    return any;
+  }
+
   /// The point of grid edge (a, b) where f is zero.
   Vertex edgeVertex(NodeRef a, NodeRef b, std::uint32_t f) const
   {
@@ -503,22 +542,264 @@ public:
     const bool onBoundary = base[0] == 0 || base[1] == 0 || base[2] == 0 || base[0] + 2 == Grid.nx ||
       base[1] + 2 == Grid.ny || base[2] + 2 == Grid.nz;
     bool any = false;
+    // The one function changing sign here, if only one does (None: none
+    // yet; `single` false: more than one, or a voxel on the grid's
+    // boundary, where caps are made).
+    std::uint32_t only = None;
+    bool single = !onBoundary && !GeneralOnly;
+    // (On the boundary: whether a clause fills the voxel, and whether any
+    // literal changes sign between its corners on the grid's faces.)
+    bool filled = false, changingOnFaces = false;
+    int onFaces = 0; // those corners, as bits
+    if (onBoundary)
+      for (int i = 0; i < 8; ++i)
+        for (int a = 0; a < 3; ++a)
+        {
+          const int at = base[static_cast<std::size_t>(a)] + ((i >> a) & 1);
+          if (at == 0 || at + 1 == (a == 0 ? Grid.nx : a == 1 ? Grid.ny : Grid.nz))
+            onFaces |= 1 << i;
+        }
     for (std::size_t c = 0; c < Clauses.size(); ++c)
     {
-      std::uint64_t all = ~std::uint64_t(0), some = 0;
-      for (std::size_t n : corners)
+      std::uint64_t all = ~std::uint64_t(0), some = 0, allOnFaces = ~std::uint64_t(0), someOnFaces = 0;
+      for (std::size_t i = 0; i < 8; ++i)
       {
-        all &= mask(c, n);
-        some |= mask(c, n);
+        const std::uint64_t m = mask(c, corners[i]);
+        all &= m;
+        some |= m;
+        if ((onFaces >> i) & 1)
+        {
+          allOnFaces &= m;
+          someOnFaces |= m;
+        }
       }
       if (some == 0 && !onBoundary)
         return; // filled
+      filled = filled || some == 0;
+      changingOnFaces = changingOnFaces || (someOnFaces & ~allOnFaces) != 0;
       any = any || all == 0;
+      // (A clause that holds neither here nor in the voxels across this
+      // one's faces cuts no tetrahedron here, nor puts points on their
+      // faces from across.)
+      if (!single || (some & ~all) == 0 || (all != 0 && deadAround(corners, c)))
+        continue;
+      for (std::uint64_t m = some & ~all; m && single; m &= m - 1)
+      {
+        const std::uint32_t f = Clauses[c][static_cast<std::size_t>(__builtin_ctzll(m))].function;
+        single = only == None || f == only;
+        only = f;
+      }
     }
     if (!any)
       return; // missed
+    if (single && only != None)
+    {
+      singleFunctionVoxel(base, corners, only, out);
+      return;
+    }
+    if (filled && !changingOnFaces && !GeneralOnly)
+    {
+      filledVoxelCaps(base, corners, out);
+      return;
+    }
     for (int t = 0; t < 6; ++t)
       tetrahedron(base, t, out);
+  }
+
+  /// A voxel on the grid's boundary that the set fills, with no function
+  /// changing sign between its corners on the grid's faces (so none on the
+  /// caps' edges, and no point from across them): its faces on the
+  /// boundary are caps, two triangles each. The same points and triangles
+  /// as tetrahedron() gives.
+  void filledVoxelCaps(const Int3& base, const std::array<std::size_t, 8>& corners, Output& out) const
+  {
+    for (int type = 0; type < 6; ++type)
+    {
+      std::array<NodeRef, 4> tn{};
+      std::array<Int3, 4> c{};
+      for (std::size_t i = 0; i < 4; ++i)
+      {
+        const int corner = Tetrahedra[type][i];
+        c[i] = { base[0] + (corner & 1), base[1] + ((corner >> 1) & 1), base[2] + ((corner >> 2) & 1) };
+        tn[i] = { corners[static_cast<std::size_t>(corner)], c[i] };
+      }
+      std::array<Eigen::Vector3d, 4> capNormal{};
+      std::array<bool, 4> cap{};
+      if (!caps(c, cap, capNormal))
+        continue;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (!cap[static_cast<std::size_t>(k)])
+          continue;
+        std::array<const NodeRef*, 3> o{};
+        for (int i = 0, j = 0; i < 4; ++i)
+          if (i != k && j < 3)
+            o[static_cast<std::size_t>(j++)] = &tn[static_cast<std::size_t>(i)];
+        const Point3 x0 = position(tn[0]);
+        const Point3 a = position(*o[0]), b = position(*o[1]), d = position(*o[2]);
+        const Eigen::Vector3d normal = (a - x0).cross(b - x0) + (b - x0).cross(d - x0) + (d - x0).cross(a - x0);
+        if (normal.dot(capNormal[static_cast<std::size_t>(k)]) < 0)
+          std::swap(o[0], o[2]);
+        std::array<std::uint32_t, 3> ids{};
+        for (std::size_t i = 0; i < 3; ++i)
+          ids[i] = out.add(nodeVertex(*o[i]));
+        out.triangles.push_back(ids);
+        out.function.push_back(None);
+      }
+    }
+  }
+
+  /// Whether clause c has a literal negative at all the corners of each of
+  /// the six voxels across the faces of the voxel with these corners (one
+  /// inside the grid).
+  bool deadAround(const std::array<std::size_t, 8>& corners, std::size_t c) const
+  {
+    const std::size_t step[3] = { 1, static_cast<std::size_t>(Grid.nx), static_cast<std::size_t>(Grid.nx) * static_cast<std::size_t>(Grid.ny) };
+    for (int axis = 0; axis < 3; ++axis)
+      for (int high = 0; high < 2; ++high)
+      {
+        std::uint64_t all = ~std::uint64_t(0);
+        for (std::size_t i = 0; i < 8; ++i)
+          if (((i >> axis) & 1) == static_cast<std::size_t>(high))
+          {
+            const std::size_t n = corners[i];
+            all &= mask(c, n) & mask(c, high ? n + step[axis] : n - step[axis]);
+          }
+        if (all == 0)
+          return false;
+      }
+    return true;
+  }
+
+  /// A voxel inside the grid where one function changes sign and no other
+  /// (the most common): every other literal keeps its sign over the voxel,
+  /// so the set there is one side of f or not, and the pieces are f's
+  /// polygons in the six tetrahedra, with no other plane to cut them and
+  /// no point of another function on their edges. The same points and
+  /// triangles, in the same order, as tetrahedron() gives (GeneralOnly
+  /// tests this); each crossing of the voxel's edges is computed once.
+  void singleFunctionVoxel(const Int3& base, const std::array<std::size_t, 8>& corners, std::uint32_t f, Output& out) const
+  {
+    bool positive = false, negative = false; // the set's sides of f
+    for (std::size_t c = 0; c < Clauses.size(); ++c)
+    {
+      std::uint64_t all = ~std::uint64_t(0);
+      for (std::size_t n : corners)
+        all &= mask(c, n);
+      bool dead = false, wantsPositive = false, wantsNegative = false;
+      for (std::size_t l = 0; l < Clauses[c].size(); ++l)
+      {
+        const CsgLiteral& literal = Clauses[c][l];
+        if (literal.function == f)
+          (literal.negated ? wantsNegative : wantsPositive) = true;
+        else
+          dead = dead || ((all >> l) & 1) != 0; // negative over the voxel
+      }
+      if (dead)
+        continue;
+      if (!wantsPositive && !wantsNegative)
+        return; // the clause fills the voxel
+      positive = positive || wantsPositive;
+      negative = negative || wantsNegative;
+    }
+    if (positive == negative)
+      return; // the set fills the voxel, or misses it
+    std::array<NodeRef, 8> node{};
+    std::array<double, 8> fv{};
+    for (std::size_t i = 0; i < 8; ++i)
+    {
+      node[i] = { corners[i], { base[0] + static_cast<int>(i & 1), base[1] + static_cast<int>((i >> 1) & 1), base[2] + static_cast<int>((i >> 2) & 1) } };
+      fv[i] = value(f, corners[i]);
+    }
+    // The crossings of the voxel's edges (corner pairs i < j, as i * 8 + j),
+    // each computed and numbered once.
+    struct Crossing
+    {
+      Vertex v;
+      std::uint32_t id;
+    };
+    std::array<Crossing, 64> crossings;
+    std::uint64_t made = 0, numbered = 0;
+    auto crossingOf = [&](int i, int j) -> Crossing&
+    {
+      if (j < i)
+        std::swap(i, j);
+      const int e = i * 8 + j;
+      Crossing& x = crossings[static_cast<std::size_t>(e)];
+      if (!((made >> e) & 1))
+      {
+        made |= std::uint64_t(1) << e;
+        x.v = edgeVertex(node[static_cast<std::size_t>(i)], node[static_cast<std::size_t>(j)], f);
+      }
+      return x;
+    };
+    for (int type = 0; type < 6; ++type)
+    {
+      const int* t = Tetrahedra[type];
+      int positiveCorners[4], negativeCorners[4], np = 0, nn = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (fv[static_cast<std::size_t>(t[i])] >= 0)
+          positiveCorners[np++] = i;
+        else
+          negativeCorners[nn++] = i;
+      }
+      if (np == 0 || nn == 0)
+        continue;
+      // The polygon's corners as tetrahedron() orders them.
+      std::array<std::array<int, 2>, 4> polygon{};
+      int size = 0;
+      if (np == 1 || nn == 1)
+      {
+        const int a = np == 1 ? positiveCorners[0] : negativeCorners[0];
+        for (int i = 0; i < 4; ++i)
+          if (i != a)
+            polygon[static_cast<std::size_t>(size++)] = { t[a], t[i] };
+      }
+      else
+      {
+        const int a = t[positiveCorners[0]], b = t[positiveCorners[1]], c0 = t[negativeCorners[0]], d = t[negativeCorners[1]];
+        polygon = { { { a, c0 }, { a, d }, { b, d }, { b, c0 } } };
+        size = 4;
+      }
+      // Facing out of the set: against f's gradient where the set is f's
+      // positive side.
+      Eigen::Vector3d dv;
+      for (int i = 0; i < 3; ++i)
+        dv[i] = fv[static_cast<std::size_t>(t[i + 1])] - fv[static_cast<std::size_t>(t[0])];
+      const Eigen::Vector3d g = Inverse[static_cast<std::size_t>(type)] * dv;
+      const Eigen::Vector3d outward = positive ? Eigen::Vector3d(-g) : g;
+      const Point3 x0 = position(node[static_cast<std::size_t>(t[0])]);
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      for (int i = 0; i < size; ++i)
+      {
+        const auto& [pa, pb] = polygon[static_cast<std::size_t>(i)];
+        const auto& [qa, qb] = polygon[static_cast<std::size_t>((i + 1) % size)];
+        normal += (crossingOf(pa, pb).v.x - x0).cross(crossingOf(qa, qb).v.x - x0);
+      }
+      if (normal.dot(outward) < 0)
+        std::reverse(polygon.begin(), polygon.begin() + size);
+      std::array<std::uint32_t, 4> ids{};
+      for (int i = 0; i < size; ++i)
+      {
+        int a = polygon[static_cast<std::size_t>(i)][0], b = polygon[static_cast<std::size_t>(i)][1];
+        if (b < a)
+          std::swap(a, b);
+        Crossing& x = crossingOf(a, b);
+        const int e = a * 8 + b;
+        if (!((numbered >> e) & 1))
+        {
+          numbered |= std::uint64_t(1) << e;
+          x.id = out.add(x.v);
+        }
+        ids[static_cast<std::size_t>(i)] = x.id;
+      }
+      for (int i = 1; i + 1 < size; ++i)
+      {
+        out.triangles.push_back({ ids[0], ids[static_cast<std::size_t>(i)], ids[static_cast<std::size_t>(i + 1)] });
+        out.function.push_back(f);
+      }
+    }
   }
 
 private:
@@ -649,28 +930,9 @@ private:
       c[i] = { base[0] + (corner & 1), base[1] + ((corner >> 1) & 1), base[2] + ((corner >> 2) & 1) };
       n[i] = nodeIndex(c[i]);
     }
-    // The faces on the grid's boundary, with their outward normals.
     std::array<Eigen::Vector3d, 4> capNormal{};
     std::array<bool, 4> cap{};
-    bool anyCap = false;
-    for (int k = 0; k < 4; ++k)
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const std::size_t a = static_cast<std::size_t>(axis);
-        const int size = axis == 0 ? Grid.nx : axis == 1 ? Grid.ny : Grid.nz;
-        bool low = true, high = true;
-        for (int i = 0; i < 4; ++i)
-          if (i != k)
-          {
-            low = low && c[static_cast<std::size_t>(i)][a] == 0;
-            high = high && c[static_cast<std::size_t>(i)][a] == size - 1;
-          }
-        if (low || high)
-        {
-          cap[static_cast<std::size_t>(k)] = anyCap = true;
-          capNormal[static_cast<std::size_t>(k)] = Eigen::Vector3d::Unit(axis) * ((low ? -1.0 : 1.0) * (Grid.spacing[axis] < 0 ? -1 : 1));
-        }
-      }
+    const bool anyCap = caps(c, cap, capNormal);
     Scratch& z = scratch();
     Relevance& r = z.r;
     Relevance& other = z.other;
@@ -697,7 +959,7 @@ private:
       std::array<NodeRef, 3> f{};
       int j = 0;
       for (int i = 0; i < 4; ++i)
-        if (i != opposite)
+        if (i != opposite && j < 3)
           f[static_cast<std::size_t>(j++)] = tn[static_cast<std::size_t>(i)];
       return f;
     };
@@ -817,14 +1079,7 @@ private:
       Cell first;
       for (int i = 0; i < 3; ++i)
       {
-        Vertex v;
-        v.count = 1;
-        const NodeRef& node = tn[static_cast<std::size_t>(o[i])];
-        v.node = { node.n, 0, 0, 0 };
-        v.w = { 1, 0, 0, 0 };
-        v.x = position(node);
-        v.key = { simplexCode(&node, 1), functionCode(None) };
-        first.v.push_back(static_cast<std::int16_t>(addVertex(v)));
+        first.v.push_back(static_cast<std::int16_t>(addVertex(nodeVertex(tn[static_cast<std::size_t>(o[i])]))));
         first.support.push_back(onGridEdge(std::min(o[i], o[(i + 1) % 3]), std::max(o[i], o[(i + 1) % 3])));
       }
       const Plane plane{ None, k };
@@ -1092,6 +1347,7 @@ private:
 
 public:
   std::atomic<bool> NotFinite{ false }; // a value NaN or infinite
+  bool GeneralOnly = false; // every voxel through tetrahedron() (for tests)
 
 private:
   std::array<Eigen::Matrix3d, 6> Inverse;
@@ -1213,7 +1469,7 @@ void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspe
 }
 
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
-  const std::vector<CsgClause>& clauses, const ParallelFor& parallel)
+  const std::vector<CsgClause>& clauses, const ParallelFor& parallel, CsgPath path)
 {
   for (const CsgClause& clause : clauses)
   {
@@ -1244,6 +1500,7 @@ CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const doubl
   if (kept.empty())
     return surface;
   Extractor extractor(grid, values, kept);
+  extractor.GeneralOnly = path == CsgPath::GeneralOnly;
   extractor.computeMasks(parallel);
   if (extractor.NotFinite)
     throw std::invalid_argument("csgTetrahedra: a function has a value that is not finite");

@@ -94,6 +94,15 @@ struct CsgSurface
 /// function without values or with a value that is not finite, or more
 /// than 64 functions changing sign in one tetrahedron. The same surface (points and triangles in the same order)
 /// on any threads.
+///
+/// Voxels where only one function changes sign take a short path; `path`
+/// GeneralOnly sends every voxel through the general one, which gives the
+/// same surface (for tests).
+enum class CsgPath
+{
+  Fastest,
+  GeneralOnly
+};
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
-  const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor);
+  const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor, CsgPath path = CsgPath::Fastest);
 }
