@@ -27,6 +27,18 @@ constexpr int Tetrahedra[6][4] = {
   { 0, 4, 5, 7 },
   { 0, 4, 6, 7 },
 };
+// The edges of the six tetrahedra, corner pairs i < j with i's bits within
+// j's, numbered 0 to 18 by i * 8 + j (-1: not an edge).
+constexpr std::array<int, 64> kuhnEdges()
+{
+  std::array<int, 64> e{};
+  int next = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      e[static_cast<std::size_t>(i * 8 + j)] = i < j && (i & j) == i ? next++ : -1;
+  return e;
+}
+constexpr std::array<int, 64> KuhnEdge = kuhnEdges();
 // Their paths: corner i + 1 is corner i one step along axis Path[t][i].
 constexpr int Path[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
 
@@ -182,11 +194,17 @@ struct Relevance
 class Extractor
 {
 public:
-  Extractor(const GridGeometry& grid, const std::vector<const double*>& values, const std::vector<CsgClause>& clauses)
+  Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& values, const std::vector<CsgClause>& clauses,
+    const CsgLayout& layout)
     : Grid(grid)
     , Values(values)
     , Clauses(clauses)
   {
+    Origin = layout.origin;
+    Step[0] = 1;
+    Step[1] = layout.rowStride != 0 ? layout.rowStride : static_cast<std::size_t>(grid.nx);
+    Step[2] = layout.layerStride != 0 ? layout.layerStride : Step[1] * static_cast<std::size_t>(grid.ny);
+    Span = nodeIndex({ grid.nx - 1, grid.ny - 1, grid.nz - 1 }) + 1 - Origin;
     // Per kind of tetrahedron, the inverse of its edges from corner 0 (the
     // gradient of an interpolant from its corner differences).
     for (int t = 0; t < 6; ++t)
@@ -202,37 +220,42 @@ public:
     }
   }
 
+  /// A node's index in the functions' values (CsgLayout).
   std::size_t nodeIndex(const Int3& c) const
   {
-    return static_cast<std::size_t>(c[0]) +
-      static_cast<std::size_t>(Grid.nx) * (static_cast<std::size_t>(c[1]) + static_cast<std::size_t>(Grid.ny) * c[2]);
+    return Origin + static_cast<std::size_t>(c[0]) + Step[1] * static_cast<std::size_t>(c[1]) + Step[2] * static_cast<std::size_t>(c[2]);
   }
   Int3 coordsOf(std::size_t n) const
   {
-    const std::size_t nx = static_cast<std::size_t>(Grid.nx), ny = static_cast<std::size_t>(Grid.ny);
-    return { static_cast<int>(n % nx), static_cast<int>((n / nx) % ny), static_cast<int>(n / (nx * ny)) };
+    const std::size_t m = n - Origin, inLayer = m % Step[2];
+    return { static_cast<int>(inLayer % Step[1]), static_cast<int>(inLayer / Step[1]), static_cast<int>(m / Step[2]) };
   }
   bool inGrid(const Int3& c) const
   {
     return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < Grid.nx && c[1] < Grid.ny && c[2] < Grid.nz;
   }
+  /// Function f at node n, as sampled.
+  double sampled(std::uint32_t f, std::size_t n) const
+  {
+    const CsgFunction& function = Values[f];
+    return function.scale * (function.values[n] - function.shift);
+  }
   /// Function f at node n, kept off 0 (Keep).
   double value(std::uint32_t f, std::size_t n) const
   {
-    const double* a = Values[f];
-    const double v = a[n];
+    const double v = sampled(f, n);
     if (std::abs(v) >= Threshold[f])
       return v;
     const Int3 c = coordsOf(n);
-    const std::size_t step[3] = { 1, static_cast<std::size_t>(Grid.nx), static_cast<std::size_t>(Grid.nx) * static_cast<std::size_t>(Grid.ny) };
+    const std::size_t* step = Step;
     const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
     double largest = 0;
     for (std::size_t axis = 0; axis < 3; ++axis)
     {
       if (c[axis] > 0)
-        largest = std::max(largest, std::abs(a[n - step[axis]] - v));
+        largest = std::max(largest, std::abs(sampled(f, n - step[axis]) - v));
       if (c[axis] + 1 < size[axis])
-        largest = std::max(largest, std::abs(a[n + step[axis]] - v));
+        largest = std::max(largest, std::abs(sampled(f, n + step[axis]) - v));
     }
     const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
     return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
@@ -240,7 +263,10 @@ public:
 
   void computeMasks(const ParallelFor& parallel)
   {
-    const std::size_t n = Grid.size();
+    const std::size_t rows = static_cast<std::size_t>(Grid.ny) * static_cast<std::size_t>(Grid.nz);
+    const std::size_t nx = static_cast<std::size_t>(Grid.nx);
+    auto rowStart = [&](std::size_t row)
+    { return nodeIndex({ 0, static_cast<int>(row % static_cast<std::size_t>(Grid.ny)), static_cast<int>(row / static_cast<std::size_t>(Grid.ny)) }); };
     // Per function, a bound on Keep times any node's largest difference to
     // an axis neighbour (Keep times its range): values above it are kept
     // as they are.
@@ -256,36 +282,55 @@ public:
         {
           if (!used[f])
             continue;
-          const auto [low, high] = std::minmax_element(Values[f], Values[f] + n);
-          Threshold[f] = std::max(Keep * (*high - *low), std::numeric_limits<double>::min());
-          if (std::any_of(Values[f], Values[f] + n, [](double v) { return !std::isfinite(v); }))
+          if (Values[f].spread >= 0)
+          {
+            Threshold[f] = std::max(Keep * std::abs(Values[f].scale) * Values[f].spread, std::numeric_limits<double>::min());
+            continue;
+          }
+          double low = std::numeric_limits<double>::infinity(), high = -low;
+          bool finite = true;
+          for (std::size_t row = 0; row < rows; ++row)
+            for (std::size_t p = rowStart(row), end = p + nx; p < end; ++p)
+            {
+              const double v = sampled(static_cast<std::uint32_t>(f), p);
+              low = std::min(low, v), high = std::max(high, v);
+              finite = finite && std::isfinite(v);
+            }
+          Threshold[f] = std::max(Keep * (high - low), std::numeric_limits<double>::min());
+          if (!finite)
             NotFinite = true;
         }
       });
-    Masks.resize(Clauses.size() * n); // (every entry written below)
-    parallel(n,
-      [&](std::size_t begin, std::size_t end)
+    Masks.resize(Clauses.size() * Span); // (every node's entry written below)
+    parallel(rows,
+      [&](std::size_t firstRow, std::size_t lastRow)
       {
-        // (A literal at a time over the nodes: each function read in order.)
-        for (std::size_t c = 0; c < Clauses.size(); ++c)
+        for (std::size_t row = firstRow; row < lastRow; ++row)
         {
-          std::uint64_t* out = Masks.data() + c * n;
-          std::fill(out + begin, out + end, std::uint64_t(0));
-          for (std::size_t l = 0; l < Clauses[c].size(); ++l)
+          const std::size_t begin = rowStart(row), end = begin + nx;
+          // (A literal at a time along the row: each function read in order.)
+          for (std::size_t c = 0; c < Clauses.size(); ++c)
           {
-            const double* v = Values[Clauses[c][l].function];
-            const std::uint64_t bit = std::uint64_t(1) << l;
-            if (Clauses[c][l].negated)
-              for (std::size_t p = begin; p < end; ++p)
-                out[p] |= v[p] >= 0 ? bit : 0;
-            else
-              for (std::size_t p = begin; p < end; ++p)
-                out[p] |= v[p] >= 0 ? 0 : bit;
+            std::uint64_t* out = Masks.data() + c * Span - Origin;
+            std::fill(out + begin, out + end, std::uint64_t(0));
+            for (std::size_t l = 0; l < Clauses[c].size(); ++l)
+            {
+              const CsgFunction& f = Values[Clauses[c][l].function];
+              const double* v = f.values;
+              const double scale = f.scale, shift = f.shift;
+              const std::uint64_t bit = std::uint64_t(1) << l;
+              if (Clauses[c][l].negated)
+                for (std::size_t p = begin; p < end; ++p)
+                  out[p] |= scale * (v[p] - shift) >= 0 ? bit : 0;
+              else
+                for (std::size_t p = begin; p < end; ++p)
+                  out[p] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
+            }
           }
         }
       });
   }
-  std::uint64_t mask(std::size_t clause, std::size_t node) const { return Masks[clause * Grid.size() + node]; }
+  std::uint64_t mask(std::size_t clause, std::size_t node) const { return Masks[clause * Span + node - Origin]; }
 
   /// The set in the tetrahedron with these nodes (into r, whose storage
   /// is reused).
@@ -487,22 +532,23 @@ public:
     std::vector<std::array<std::uint32_t, 3>> triangles;
     std::vector<std::uint32_t> function;
     std::vector<std::uint32_t> suspects; // points where the set may pinch (touching wedges or corners)
-    std::uint32_t add(const Vertex& v)
+    std::uint32_t add(const Vertex& v) { return add(v.key, v.x); }
+    std::uint32_t add(const Key& key, const Point3& x)
     {
       if (2 * (keys.size() + 1) > Table.size())
         grow();
-      std::size_t h = KeyHash()(v.key) & (Table.size() - 1);
+      std::size_t h = KeyHash()(key) & (Table.size() - 1);
       for (;; h = (h + 1) & (Table.size() - 1))
       {
         const std::uint32_t at = Table[h];
         if (at == Empty)
           break;
-        if (keys[at] == v.key)
+        if (keys[at] == key)
           return at;
       }
       Table[h] = static_cast<std::uint32_t>(keys.size());
-      keys.push_back(v.key);
-      points.push_back(v.x);
+      keys.push_back(key);
+      points.push_back(x);
       return Table[h];
     }
     /// The point named so, or Empty.
@@ -533,6 +579,45 @@ public:
     }
     std::vector<std::uint32_t> Table;
   };
+
+  /// The voxels of row (j, k) of voxels, along x. Most are filled or
+  /// missed: that is read from the masks of their corners a column (four
+  /// nodes across the row) at a time, each column once for both voxels it
+  /// bounds.
+  void row(int j, int k, Output& out, std::vector<std::uint64_t>& columns) const
+  {
+    const std::size_t clauses = Clauses.size();
+    columns.resize(4 * clauses);
+    std::uint64_t* all[2] = { columns.data(), columns.data() + clauses };
+    std::uint64_t* some[2] = { columns.data() + 2 * clauses, columns.data() + 3 * clauses };
+    auto column = [&](int i, int slot)
+    {
+      const std::size_t n0 = nodeIndex({ i, j, k }) - Origin, n1 = n0 + Step[1], n2 = n0 + Step[2], n3 = n2 + Step[1];
+      for (std::size_t c = 0; c < clauses; ++c)
+      {
+        const std::uint64_t* m = Masks.data() + c * Span;
+        all[slot][c] = m[n0] & m[n1] & m[n2] & m[n3];
+        some[slot][c] = m[n0] | m[n1] | m[n2] | m[n3];
+      }
+    };
+    const bool rowOnBoundary = j == 0 || k == 0 || j + 2 == Grid.ny || k + 2 == Grid.nz;
+    column(0, 0);
+    for (int i = 0; i + 1 < Grid.nx; ++i)
+    {
+      const int here = i & 1, next = here ^ 1;
+      column(i + 1, next);
+      bool filled = false, missed = true;
+      for (std::size_t c = 0; c < clauses && !filled; ++c)
+      {
+        filled = (some[here][c] | some[next][c]) == 0;
+        missed = missed && (all[here][c] & all[next][c]) != 0;
+      }
+      const bool onBoundary = rowOnBoundary || i == 0 || i + 2 == Grid.nx;
+      if ((filled && !onBoundary) || (missed && !filled))
+        continue;
+      voxel({ i, j, k }, out);
+    }
+  }
 
   void voxel(const Int3& base, Output& out) const
   {
@@ -654,7 +739,7 @@ public:
   /// inside the grid).
   bool deadAround(const std::array<std::size_t, 8>& corners, std::size_t c) const
   {
-    const std::size_t step[3] = { 1, static_cast<std::size_t>(Grid.nx), static_cast<std::size_t>(Grid.nx) * static_cast<std::size_t>(Grid.ny) };
+    const std::size_t* step = Step;
     for (int axis = 0; axis < 3; ++axis)
       for (int high = 0; high < 2; ++high)
       {
@@ -711,25 +796,34 @@ public:
       node[i] = { corners[i], { base[0] + static_cast<int>(i & 1), base[1] + static_cast<int>((i >> 1) & 1), base[2] + static_cast<int>((i >> 2) & 1) } };
       fv[i] = value(f, corners[i]);
     }
-    // The crossings of the voxel's edges (corner pairs i < j, as i * 8 + j),
-    // each computed and numbered once.
+    // The crossings of the voxel's edges (corner pairs i < j, bit i * 8 + j
+    // of `made`), each computed and numbered once. (Left uninitialized: only
+    // those made are read.)
     struct Crossing
     {
-      Vertex v;
+      Key key;
+      Point3 x;
       std::uint32_t id;
     };
-    std::array<Crossing, 64> crossings;
+    union Slot
+    {
+      Slot() {}
+      Crossing c;
+    };
+    std::array<Slot, 19> crossings;
     std::uint64_t made = 0, numbered = 0;
     auto crossingOf = [&](int i, int j) -> Crossing&
     {
       if (j < i)
         std::swap(i, j);
       const int e = i * 8 + j;
-      Crossing& x = crossings[static_cast<std::size_t>(e)];
+      Crossing& x = crossings[static_cast<std::size_t>(KuhnEdge[e])].c;
       if (!((made >> e) & 1))
       {
         made |= std::uint64_t(1) << e;
-        x.v = edgeVertex(node[static_cast<std::size_t>(i)], node[static_cast<std::size_t>(j)], f);
+        const Vertex v = edgeVertex(node[static_cast<std::size_t>(i)], node[static_cast<std::size_t>(j)], f);
+        x.key = v.key;
+        x.x = v.x;
       }
       return x;
     };
@@ -775,7 +869,7 @@ public:
       {
         const auto& [pa, pb] = polygon[static_cast<std::size_t>(i)];
         const auto& [qa, qb] = polygon[static_cast<std::size_t>((i + 1) % size)];
-        normal += (crossingOf(pa, pb).v.x - x0).cross(crossingOf(qa, qb).v.x - x0);
+        normal += (crossingOf(pa, pb).x - x0).cross(crossingOf(qa, qb).x - x0);
       }
       if (normal.dot(outward) < 0)
         std::reverse(polygon.begin(), polygon.begin() + size);
@@ -790,7 +884,7 @@ public:
         if (!((numbered >> e) & 1))
         {
           numbered |= std::uint64_t(1) << e;
-          x.id = out.add(x.v);
+          x.id = out.add(x.key, x.x);
         }
         ids[static_cast<std::size_t>(i)] = x.id;
       }
@@ -1341,9 +1435,11 @@ private:
   }
 
   const GridGeometry& Grid;
-  const std::vector<const double*>& Values;
+  const std::vector<CsgFunction>& Values;
   const std::vector<CsgClause>& Clauses;
-  UninitializedLargeVector<std::uint64_t> Masks;
+  UninitializedLargeVector<std::uint64_t> Masks; // per clause, Span entries from Origin
+  std::size_t Origin = 0, Span = 0;
+  std::size_t Step[3] = { 1, 0, 0 }; // from a node to the next along x, y, z
 
 public:
   std::atomic<bool> NotFinite{ false }; // a value NaN or infinite
@@ -1471,12 +1567,25 @@ void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspe
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
   const std::vector<CsgClause>& clauses, const ParallelFor& parallel, CsgPath path)
 {
+  std::vector<CsgFunction> functions;
+  for (const double* v : values)
+    functions.push_back({ v, 1.0, 0.0 });
+  return csgTetrahedra(grid, functions, clauses, parallel, path);
+}
+
+CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<CsgFunction>& values,
+  const std::vector<CsgClause>& clauses, const ParallelFor& parallel, CsgPath path, const CsgLayout& layout)
+{
+  if (grid.nx >= 1 && grid.ny >= 1 && ((layout.rowStride != 0 && layout.rowStride < static_cast<std::size_t>(grid.nx)) ||
+        (layout.layerStride != 0 &&
+          layout.layerStride < (layout.rowStride != 0 ? layout.rowStride : static_cast<std::size_t>(grid.nx)) * static_cast<std::size_t>(grid.ny))))
+    throw std::invalid_argument("csgTetrahedra: a layout whose rows or layers overlap");
   for (const CsgClause& clause : clauses)
   {
     if (clause.size() > 64)
       throw std::invalid_argument("csgTetrahedra: a clause of more than 64 literals");
     for (const CsgLiteral& l : clause)
-      if (l.function >= values.size() || values[l.function] == nullptr)
+      if (l.function >= values.size() || values[l.function].values == nullptr)
         throw std::invalid_argument("csgTetrahedra: function " + std::to_string(l.function) + " has no values");
   }
   if (values.size() >= Pad)
@@ -1499,7 +1608,7 @@ CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const doubl
   }
   if (kept.empty())
     return surface;
-  Extractor extractor(grid, values, kept);
+  Extractor extractor(grid, values, kept, layout);
   extractor.GeneralOnly = path == CsgPath::GeneralOnly;
   extractor.computeMasks(parallel);
   if (extractor.NotFinite)
@@ -1512,17 +1621,16 @@ CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const doubl
   parallel(layers,
     [&](std::size_t begin, std::size_t end)
     {
+      std::vector<std::uint64_t> columns;
       for (std::size_t k = begin; k < end; ++k)
         for (int j = 0; j + 1 < grid.ny; ++j)
-          for (int i = 0; i + 1 < grid.nx; ++i)
-            extractor.voxel({ i, j, static_cast<int>(k) }, outputs[k]);
+          extractor.row(j, static_cast<int>(k), outputs[k], columns);
     });
 
   // Points named alike are one. A layer shares only the points on the
   // plane of nodes below it with the layer below (every other point's
   // simplex reaches into the layer), and its own points are numbered after
   // the layers before it, in the order it made them.
-  const std::size_t planeSize = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny);
   std::vector<std::vector<std::int64_t>> id(layers);
   std::vector<std::size_t> fresh(layers + 1, 0);
   parallel(layers,
@@ -1536,7 +1644,8 @@ CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const doubl
         {
           const Key& key = out.keys[i];
           const std::uint64_t corners = key.simplex & 0xff;
-          const bool onLowerPlane = (corners & 0xf0) == 0 && (key.simplex >> 8) / planeSize == k && (key.functions & CentreBit) == 0;
+          const bool onLowerPlane = (corners & 0xf0) == 0 && (key.functions & CentreBit) == 0 &&
+            static_cast<std::size_t>(extractor.coordsOf(key.simplex >> 8)[2]) == k;
           if (k > 0 && onLowerPlane)
           {
             const std::uint32_t below = outputs[k - 1].find(key);

@@ -105,4 +105,32 @@ enum class CsgPath
 };
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
   const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor, CsgPath path = CsgPath::Fastest);
+
+/// A function as scale * (values[n] - shift) at node n: many functions
+/// may share one array of samples (a series' values, with each rock's
+/// iso-value as its shift).
+struct CsgFunction
+{
+  const double* values = nullptr;
+  double scale = 1;
+  double shift = 0;
+  /// The largest of the values less the smallest, over the grid or more
+  /// (values near 0 are pushed off it by a thousandth of this), when the
+  /// caller knows it and that every value is finite; below 0: measured
+  /// (and the values checked) by csgTetrahedra.
+  double spread = -1;
+};
+/// Where node (i, j, k) of the grid is in every function's values:
+/// origin + i + rowStride * j + layerStride * k (a stride of 0: the
+/// grid's own, nx and nx * ny), so that the grid may be a box of the one
+/// the values were sampled on.
+struct CsgLayout
+{
+  std::size_t origin = 0;
+  std::size_t rowStride = 0;
+  std::size_t layerStride = 0;
+};
+CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<CsgFunction>& functions,
+  const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor, CsgPath path = CsgPath::Fastest,
+  const CsgLayout& layout = CsgLayout());
 }

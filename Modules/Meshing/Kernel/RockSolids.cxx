@@ -952,15 +952,126 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   std::vector<double> extractionTime(static_cast<std::size_t>(rocks), 0.0), creaseTime(static_cast<std::size_t>(rocks), 0.0);
   // The rock's set exactly for the functions' interpolants
   // (RockSolidsOptions::exactCsg, CsgTetrahedra.h): a clause per fault
-  // block, the block's terms as its literals, on the box's nodes around the
-  // rock (the box's faces are the grid's, so the caps are exact). A term
-  // that is the same function in several blocks (a fault's, as far as the
-  // younger faults' sides agree; a series', as far as the sides of the
-  // faults that displace it agree) is one function, with a negated literal
-  // for a block on a fault's footwall: the blocks then meet exactly, and
-  // where the rock lies on both sides of a fault there is no face on it.
+  // block, the block's terms as its literals, on the box's nodes (the
+  // box's faces are the grid's, so the caps are exact). A term that is the
+  // same function in several blocks (a fault's, as far as the younger
+  // faults' sides agree; a series', as far as the sides of the faults that
+  // displace it agree) is one function, with a negated literal for a block
+  // on a fault's footwall: the blocks then meet exactly, and where the rock
+  // lies on both sides of a fault there is no face on it.
+  // Such a function's samples, before its sign and iso-value (its class:
+  // kind, index and the blocks' sides of the faults it depends on), are
+  // made once for all the rocks, on the box's nodes.
+  GridGeometry inner; // the box's nodes
+  inner.origin = grid.node(1, 1, 1);
+  inner.spacing = grid.spacing;
+  inner.nx = grid.n[0] - 2, inner.ny = grid.n[1] - 2, inner.nz = grid.n[2] - 2;
+  using FunctionClass = std::tuple<int, int, std::uint64_t>;
+  auto dependsOn = [&](const Term& t) -> std::uint64_t
+  {
+    if (t.kind == Term::Fault)
+      return (std::uint64_t(1) << t.index) - 1; // the younger faults
+    if (t.kind == Term::Series)
+      return model.faultsDisplacingSeries(t.index);
+    return 0;
+  };
+  auto classOf = [&](const Term& t, std::size_t b) { return FunctionClass(static_cast<int>(t.kind), t.index, blocks[b].mask & dependsOn(t)); };
+  // Samples of each class (empty: known nowhere on the box, so no block of
+  // the class is there).
+  std::map<FunctionClass, UninitializedLargeVector<double>> classSamples;
+  std::map<FunctionClass, double> classSpread; // the largest value less the smallest
+  auto classValues = [&](const Term& t, std::size_t b) -> const UninitializedLargeVector<double>&
+  {
+    const FunctionClass key = classOf(t, b);
+    const auto found = classSamples.find(key);
+    if (found != classSamples.end())
+      return found->second;
+    const std::uint64_t depends = dependsOn(t), classMask = std::get<2>(key);
+    // At each node: its own value when its block is of the class, else
+    // the continued one of a block of the class that the node is a ghost
+    // of. (The narrow band samples each function exactly where it changes
+    // sign, so the interpolants take exact values there: on the maps no
+    // interpolated value lies next to a node of the other side.)
+    std::vector<std::size_t> sameFunction;
+    for (std::size_t c = 0; c < blocks.size(); ++c)
+      if ((blocks[c].mask & depends) == classMask)
+        sameFunction.push_back(c);
+    const std::size_t fn = t.kind == Term::Fault ? static_cast<std::size_t>(t.index) : faultCount + static_cast<std::size_t>(t.index);
+    const double* own = t.kind == Term::Cut ? cutValue.data()
+      : t.kind == Term::Fault              ? faultValue[static_cast<std::size_t>(t.index)].data()
+                                           : seriesValue[static_cast<std::size_t>(t.index)].data();
+    UninitializedLargeVector<double> v(inner.size());
+    std::atomic<bool> known{ false };
+    const std::size_t innerRows = static_cast<std::size_t>(inner.ny) * static_cast<std::size_t>(inner.nz);
+    parallel(innerRows,
+      [&](std::size_t from, std::size_t to)
+      {
+        bool any = false;
+        for (std::size_t row = from; row < to; ++row)
+        {
+          const int cj = static_cast<int>(row % static_cast<std::size_t>(inner.ny)), ck = static_cast<int>(row / static_cast<std::size_t>(inner.ny));
+          const std::size_t p0 = nodeIndex(1, 1 + cj, 1 + ck), q0 = row * static_cast<std::size_t>(inner.nx);
+          for (int ci = 0; ci < inner.nx; ++ci)
+          {
+            const std::size_t p = p0 + static_cast<std::size_t>(ci);
+            double raw = std::numeric_limits<double>::quiet_NaN();
+            if (t.kind == Term::Cut || (blocks[blockOfNode[p]].mask & depends) == classMask)
+              raw = own[p];
+            else
+              for (std::size_t c : sameFunction)
+              {
+                if (neededBy[c][p] != 2)
+                  continue;
+                const std::ptrdiff_t at = ghostSlot(c, p);
+                if (at >= 0)
+                {
+                  raw = ghostValue[c][fn][static_cast<std::size_t>(at)];
+                  break;
+                }
+              }
+            any = any || !std::isnan(raw);
+            v[q0 + static_cast<std::size_t>(ci)] = raw;
+          }
+        }
+        if (any)
+          known = true;
+      });
+    // Beyond every block of the class and its ghosts (two nodes or more
+    // from such a block: no tetrahedron there holds one of its nodes, so
+    // with one fault the block's side of it is negative at all the corners
+    // and the clause holds nowhere; where the corners lie in blocks across
+    // different faults it may hold in a sliver between them, with these
+    // values), the last known value along x, else y, else z stands in, so
+    // the function stays continuous in size there. (A constant far
+    // outside would push the values next to it off 0 by its size,
+    // CsgTetrahedra's Keep, and move their surfaces; another function's
+    // values would lie on its zero set.)
+    if (known)
+    {
+      fillUnknown(v, inner, 0.0, parallel);
+      const auto [low, high] = std::minmax_element(v.begin(), v.end());
+      if (!std::isfinite(*low) || !std::isfinite(*high))
+        throw std::runtime_error("the model has values that are not finite");
+      classSpread[key] = *high - *low;
+    }
+    else
+      v = UninitializedLargeVector<double>();
+    return classSamples.emplace(key, std::move(v)).first->second;
+  };
+  if (options.exactCsg)
+    for (int r = 0; r < rocks; ++r)
+      if (rockBuilt[static_cast<std::size_t>(r)])
+        for (std::size_t b = 0; b < blocks.size(); ++b)
+          for (const Term& t : rockTerms[static_cast<std::size_t>(r)])
+            if (t.kind != Term::Coordinate)
+              classValues(t, b);
+  if (options.exactCsg)
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      for (std::size_t f = 0; f < faultCount; ++f)
+        classValues({ Term::Fault, static_cast<int>(f), 1.0, 0.0 }, b);
   auto exactSurface = [&](const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3], TriangleMesh& mesh)
   {
+    // The rock's box of nodes, within the box's.
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
@@ -973,92 +1084,37 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     sub.nx = hi[0] - lo[0] + 1, sub.ny = hi[1] - lo[1] + 1, sub.nz = hi[2] - lo[2] + 1;
     if (sub.nx < 2 || sub.ny < 2 || sub.nz < 2)
       return;
-    std::vector<UninitializedLargeVector<double>> samples;
+    CsgLayout layout;
+    layout.rowStride = static_cast<std::size_t>(inner.nx);
+    layout.layerStride = static_cast<std::size_t>(inner.nx) * static_cast<std::size_t>(inner.ny);
+    layout.origin = static_cast<std::size_t>(lo[0] - 1) + layout.rowStride * static_cast<std::size_t>(lo[1] - 1) +
+      layout.layerStride * static_cast<std::size_t>(lo[2] - 1);
+    std::vector<CsgFunction> functions;
     std::vector<CsgClause> clauses;
     std::map<std::tuple<int, int, double, double, std::uint64_t>, std::uint32_t> functionOf;
-    const std::size_t subRows = static_cast<std::size_t>(sub.ny) * static_cast<std::size_t>(sub.nz);
     for (std::size_t b = 0; b < blocks.size(); ++b)
     {
       CsgClause clause;
-      for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
+      bool absent = false;
+      for (std::size_t k = b * termCount; k < (b + 1) * termCount && !absent; ++k)
       {
         const Term& t = terms[k];
         if (t.kind == Term::Coordinate)
           continue; // the grid's faces
-        std::uint64_t depends = 0;
-        if (t.kind == Term::Fault)
-          depends = (std::uint64_t(1) << t.index) - 1; // the younger faults
-        else if (t.kind == Term::Series)
-          depends = model.faultsDisplacingSeries(t.index);
+        const UninitializedLargeVector<double>& samples = classSamples.at(classOf(t, b));
+        absent = samples.empty(); // the block is nowhere on the box
         const double sign = t.kind == Term::Fault ? 1.0 : t.sign;
-        const std::uint64_t classMask = blocks[b].mask & depends;
-        const auto [it, fresh] =
-          functionOf.try_emplace(std::make_tuple(static_cast<int>(t.kind), t.index, sign, t.offset, classMask), static_cast<std::uint32_t>(samples.size()));
+        const auto [it, fresh] = functionOf.try_emplace(std::make_tuple(static_cast<int>(t.kind), t.index, sign, t.offset,
+                                                          std::get<2>(classOf(t, b))),
+          static_cast<std::uint32_t>(functions.size()));
         clause.push_back({ it->second, t.kind == Term::Fault && t.sign < 0 });
-        if (!fresh)
-          continue;
-        // At each node: its own value when its block has this function,
-        // else the continued one of a block with it that the node is a
-        // ghost of. (The narrow band samples each function exactly where it
-        // changes sign, so the interpolants take exact values there: on the
-        // maps no interpolated value lies next to a node of the other side.)
-        std::vector<std::size_t> sameFunction;
-        for (std::size_t c = 0; c < blocks.size(); ++c)
-          if ((blocks[c].mask & depends) == classMask)
-            sameFunction.push_back(c);
-        const std::size_t fn = t.kind == Term::Fault ? static_cast<std::size_t>(t.index) : faultCount + static_cast<std::size_t>(t.index);
-        const double* own = t.kind == Term::Cut ? cutValue.data()
-          : t.kind == Term::Fault              ? faultValue[static_cast<std::size_t>(t.index)].data()
-                                               : seriesValue[static_cast<std::size_t>(t.index)].data();
-        UninitializedLargeVector<double> v(sub.size());
-        parallel(subRows,
-          [&](std::size_t from, std::size_t to)
-          {
-            for (std::size_t row = from; row < to; ++row)
-            {
-              const int cj = static_cast<int>(row % static_cast<std::size_t>(sub.ny)), ck = static_cast<int>(row / static_cast<std::size_t>(sub.ny));
-              const std::size_t p0 = nodeIndex(lo[0], lo[1] + cj, lo[2] + ck), q0 = row * static_cast<std::size_t>(sub.nx);
-              for (int ci = 0; ci < sub.nx; ++ci)
-              {
-                const std::size_t p = p0 + static_cast<std::size_t>(ci);
-                double raw = std::numeric_limits<double>::quiet_NaN();
-                if (t.kind == Term::Cut || (blocks[blockOfNode[p]].mask & depends) == classMask)
-                  raw = own[p];
-                else
-                  for (std::size_t c : sameFunction)
-                  {
-                    if (neededBy[c][p] != 2)
-                      continue;
-                    const std::ptrdiff_t at = ghostSlot(c, p);
-                    if (at >= 0)
-                    {
-                      raw = ghostValue[c][fn][static_cast<std::size_t>(at)];
-                      break;
-                    }
-                  }
-                v[q0 + static_cast<std::size_t>(ci)] = std::isnan(raw) ? raw : sign * (raw - t.offset);
-              }
-            }
-          });
-        // Beyond every block with this function and its ghosts (two nodes
-        // or more from such a block: no tetrahedron there holds one of its
-        // nodes, so with one fault the block's side of it is negative at
-        // all the corners and the clause holds nowhere; where the corners
-        // lie in blocks across different faults it may hold in a sliver
-        // between them, with these values), the last known value along x,
-        // else y, else z stands in, so the function stays continuous in
-        // size there. (A constant far outside would push the values next to
-        // it off 0 by its size, CsgTetrahedra's Keep, and move their
-        // surfaces; another function's values would lie on its zero set.)
-        fillUnknown(v, sub, -hmin, parallel);
-        samples.push_back(std::move(v));
+        if (fresh)
+          functions.push_back({ samples.data(), sign, t.offset, absent ? -1.0 : classSpread.at(classOf(t, b)) });
       }
-      clauses.push_back(std::move(clause));
+      if (!absent)
+        clauses.push_back(std::move(clause));
     }
-    std::vector<const double*> values;
-    for (const auto& v : samples)
-      values.push_back(v.data());
-    mesh = csgTetrahedra(sub, values, clauses, parallel).mesh;
+    mesh = csgTetrahedra(sub, functions, clauses, parallel, CsgPath::Fastest, layout).mesh;
     snapToBox(mesh.points, box, grid.spacing, parallel);
   };
   auto buildRock = [&](const int r)
