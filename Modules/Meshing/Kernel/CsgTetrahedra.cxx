@@ -601,6 +601,7 @@ public:
       }
     };
     const bool rowOnBoundary = j == 0 || k == 0 || j + 2 == Grid.ny || k + 2 == Grid.nz;
+    Scratch& z = scratch();
     column(0, 0);
     for (int i = 0; i + 1 < Grid.nx; ++i)
     {
@@ -615,11 +616,15 @@ public:
       const bool onBoundary = rowOnBoundary || i == 0 || i + 2 == Grid.nx;
       if ((filled && !onBoundary) || (missed && !filled))
         continue;
-      voxel({ i, j, k }, out);
+      voxel({ i, j, k }, out, z);
     }
   }
 
-  void voxel(const Int3& base, Output& out) const
+private:
+  struct Scratch;
+
+public:
+  void voxel(const Int3& base, Output& out, Scratch& z) const
   {
     std::array<std::size_t, 8> corners{};
     for (int c = 0; c < 8; ++c)
@@ -688,7 +693,7 @@ public:
       return;
     }
     for (int t = 0; t < 6; ++t)
-      tetrahedron(base, t, out);
+      tetrahedron(base, t, onBoundary, out, z);
   }
 
   /// A voxel on the grid's boundary that the set fills, with no function
@@ -1014,7 +1019,7 @@ private:
     return found;
   }
 
-  void tetrahedron(const Int3& base, int type, Output& out) const
+  void tetrahedron(const Int3& base, int type, bool onBoundary, Output& out, Scratch& z) const
   {
     std::array<Int3, 4> c{};
     std::array<std::size_t, 4> n{};
@@ -1026,8 +1031,7 @@ private:
     }
     std::array<Eigen::Vector3d, 4> capNormal{};
     std::array<bool, 4> cap{};
-    const bool anyCap = caps(c, cap, capNormal);
-    Scratch& z = scratch();
+    const bool anyCap = onBoundary && caps(c, cap, capNormal);
     Relevance& r = z.r;
     Relevance& other = z.other;
     relevance(n, r);
