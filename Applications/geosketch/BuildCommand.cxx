@@ -145,7 +145,6 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
   {
     std::string map, output, resolution = "100x100x36";
     bool volume = false;
-    bool exact = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("build",
@@ -155,7 +154,6 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
   cmd->add_option("MAP.json", o->map, "a geosketch-map/1 document")->required();
   cmd->add_option("-o,--output", o->output, "MODEL.vtm, MODEL.ts or MODEL.obj")->required();
   cmd->add_option("--resolution", o->resolution, "grid points across the model box, NXxNYxNZ (default 100x100x36)");
-  cmd->add_flag("--exact", o->exact, "find each rock exactly for the interpolated functions: sharp creases, thin wedges kept to their edge (slower)");
   cmd->add_flag("--volume", o->volume,
     "also write tetrahedral solids: a vtkUnstructuredGrid block \"ROCK (volume)\" per rock after the surfaces "
     "(.vtm), or a GOCAD TSolid per rock after the TSurfs (.ts); not with .obj");
@@ -176,7 +174,7 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
           std::cerr << "error: " << o->map << ": no series of the map could be modelled\n";
           return NothingBuilt;
         }
-        const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map, nullptr, o->volume, o->exact);
+        const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map, nullptr, o->volume);
         vtkMultiBlockDataSet* blocks = solids;
         if (ext == ".vtm")
           writeMultiBlock(blocks, o->output);

@@ -83,7 +83,7 @@ std::array<int, 3> parseResolution(const std::string& text)
 }
 
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const std::array<int, 3>& resolution,
-  const std::string& label, vtkImplicitFunction* cut, bool volume, bool exact)
+  const std::string& label, vtkImplicitFunction* cut, bool volume)
 {
   std::vector<int> ids;
   for (const auto& s : m.interpretation.series)
@@ -93,7 +93,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const st
   csg->SetResolution(resolution[0], resolution[1], resolution[2]);
   csg->SetCutFunction(cut);
   csg->SetVolume(volume);
-  csg->SetExactCsg(exact);
   Progress progress("meshing " + label);
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&progress);
@@ -108,7 +107,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const st
 }
 
 vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
-  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap, bool exact)
+  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap)
 {
   const bool vtm = input.size() >= 4 && input.compare(input.size() - 4, 4, ".vtm") == 0;
   if (vtm)
@@ -131,6 +130,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
   }
   if (colorsFromMap)
     *colorsFromMap = input;
-  return meshRockSolids(m, resolution, input, nullptr, false, exact);
+  return meshRockSolids(m, resolution, input);
 }
 }

@@ -35,10 +35,10 @@ std::array<int, 3> parseResolution(const std::string& text);
 
 /// The rock solids of a model (vtkSeriesCSG), cut when `cut` is not null,
 /// with their tetrahedral solids after them when `volume` is set, with a
-/// progress bar on a terminal; `exact`: vtkSeriesCSG::ExactCsg. Throws
+/// progress bar on a terminal. Throws
 /// std::runtime_error when meshing fails.
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& model, const std::array<int, 3>& resolution,
-  const std::string& label, vtkImplicitFunction* cut = nullptr, bool volume = false, bool exact = false);
+  const std::string& label, vtkImplicitFunction* cut = nullptr, bool volume = false);
 
 /// The rock solids of MAP.json (modelled and meshed at `resolution`) or of a
 /// MODEL.vtm written by build: what `view` shows. For a map, `colorsFromMap`
@@ -46,7 +46,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& model, cons
 /// an input that cannot be used; returns null (after saying so on stderr)
 /// when no series of the map can be modelled.
 vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
-  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap, bool exact = false);
+  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap);
 
 /// rockAt for many points, in parallel (vtkSMPTools).
 void classifyPoints(const GeologicModel& model, const std::vector<Point3>& points, std::vector<int>& rocks);

@@ -96,7 +96,6 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
     std::string input, png, size = "1200x900", view = "iso", resolution = "100x100x36", cut;
     double zscale = 1.0;
     double exploded = 0.0;
-    bool exact = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("render",
@@ -114,7 +113,6 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
     "cut the model along the vertical surface through the polyline x0,y0,x1,y1[,...] (map coordinates) and "
     "remove the part on its right (of the drawing direction); without it, the map's last cut stroke cuts");
   cmd->add_option("--resolution", o->resolution, "grid points across the model box for a map (default 100x100x36)");
-  cmd->add_flag("--exact", o->exact, "find each rock exactly for the interpolated functions: sharp creases, thin wedges kept to their edge (slower)");
   cmd->callback(
     [o, &run]()
     {
@@ -167,7 +165,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
               points->InsertNextPoint(p.x(), p.y(), 0.0);
             cut->SetPoints(points);
           }
-          solids = meshRockSolids(m, grid, o->input, cutLine ? cut.Get() : nullptr, false, o->exact);
+          solids = meshRockSolids(m, grid, o->input, cutLine ? cut.Get() : nullptr);
           colors = o->input;
         }
         vtkNew<vtkGeologicBlockScene> scene;

@@ -107,7 +107,6 @@ void addViewCommand(CLI::App& app, std::function<int()>& run)
   {
     std::string input, resolution = "100x100x36";
     double zscale = 1.0;
-    bool exact = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("view",
@@ -118,7 +117,6 @@ void addViewCommand(CLI::App& app, std::function<int()>& run)
   cmd->add_option("INPUT", o->input, "MAP.json or MODEL.vtm")->required();
   cmd->add_option("--zscale", o->zscale, "initial vertical exaggeration (default 1)")->check(CLI::Range(0.01, 100.0));
   cmd->add_option("--resolution", o->resolution, "grid points across the model box for a map (default 100x100x36)");
-  cmd->add_flag("--exact", o->exact, "find each rock exactly for the interpolated functions: sharp creases, thin wedges kept to their edge (slower)");
   cmd->callback(
     [o, &run]()
     {
@@ -141,7 +139,7 @@ void addViewCommand(CLI::App& app, std::function<int()>& run)
           return NothingBuilt;
         }
         std::string colors;
-        vtkSmartPointer<vtkMultiBlockDataSet> solids = loadRockSolids(o->input, grid, &colors, o->exact);
+        vtkSmartPointer<vtkMultiBlockDataSet> solids = loadRockSolids(o->input, grid, &colors);
         if (!solids)
           return NothingBuilt;
 

@@ -159,8 +159,6 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     options.nx = this->Resolution[0];
     options.ny = this->Resolution[1];
     options.nz = this->Resolution[2];
-    options.snap = this->Snap;
-    options.exactCsg = this->ExactCsg;
     if (vtkImplicitFunction* cut = this->CutFunction)
       options.cut = [cut](const geosketch::Point3& x, Eigen::Vector3d* g)
       {
@@ -273,8 +271,6 @@ void vtkSeriesCSG::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "Resolution: " << this->Resolution[0] << " " << this->Resolution[1] << " " << this->Resolution[2]
      << "\n";
-  os << indent << "Snap: " << (this->Snap ? "On" : "Off") << "\n";
-  os << indent << "ExactCsg: " << (this->ExactCsg ? "On" : "Off") << "\n";
   os << indent << "Volume: " << (this->Volume ? "On" : "Off") << "\n";
   os << indent << "VolumeSizeFactor: " << this->VolumeSizeFactor << "\n";
   os << indent << "CutFunction: " << this->CutFunction << "\n";

@@ -73,25 +73,6 @@ public:
   ///@}
 
   ///@{
-  /** Project vertices onto CSG edges (default on). */
-  vtkSetMacro(Snap, bool);
-  vtkGetMacro(Snap, bool);
-  vtkBooleanMacro(Snap, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Find each rock exactly for the interpolated functions instead of by
-   * marching tetrahedra on the minimum of its terms (default off,
-   * RockSolidsOptions::exactCsg): creases as sharp as the interpolants
-   * cross, thin wedges kept to their edge, the rocks tiling the box.
-   */
-  vtkSetMacro(ExactCsg, bool);
-  vtkGetMacro(ExactCsg, bool);
-  vtkBooleanMacro(ExactCsg, bool);
-  ///@}
-
-  ///@{
   /** Add a tetrahedral solid block per rock (default off). */
   vtkSetMacro(Volume, bool);
   vtkGetMacro(Volume, bool);
@@ -136,8 +117,6 @@ protected:
 
   std::string FileName;
   int Resolution[3] = { 100, 100, 36 };
-  bool Snap = true;
-  bool ExactCsg = false;
   bool Volume = false;
   double VolumeSizeFactor = 2.0;
   vtkImplicitFunction* CutFunction = nullptr;

@@ -65,23 +65,6 @@ TEST(BuildCommand, WritesOneSolidPerRockInEachFormat)
   EXPECT_NE(m.find("name=\"Conglomerate\""), std::string::npos);
 }
 
-TEST(BuildCommand, ExactFindsTheSameRocks)
-{
-  // --exact (vtkSeriesCSG ExactCsg): the same rocks, in the same files; the
-  // surfaces differ where creases and thin wedges are (fewer or more
-  // triangles), so only the objects are compared.
-  const std::string ts = tempPath("fig14-exact.ts"), sampled = tempPath("fig14-sampled.ts");
-  const Outcome r = run("build " + Fig14 + " -o " + ts + " --resolution 40x40x15 --exact");
-  ASSERT_EQ(r.code, 0) << r.err;
-  ASSERT_EQ(run("build " + Fig14 + " -o " + sampled + " --resolution 40x40x15").code, 0);
-  const std::string exact = slurp(ts), plain = slurp(sampled);
-  EXPECT_EQ(count(exact, "GOCAD TSurf 1\n"), 8);
-  for (const char* rock : { "name:Dolomite", "name:Limestone", "name:Chalk" })
-    EXPECT_NE(exact.find(rock), std::string::npos) << rock;
-  EXPECT_GT(count(exact, "\nTRGL "), 1000);
-  EXPECT_NE(exact, plain);
-}
-
 TEST(BuildCommand, BadOutputsAndResolutionsAreInputErrors)
 {
   const std::string out = tempPath("never.obj");

@@ -2,17 +2,15 @@
 // rocks, six dip-strikes, two faults): the document read, interpreted and
 // modelled (solve), then the rock solids meshed, at the resolutions the
 // issue names (50x50x18 to follow the pen, 200x200x72) and the default. The
-// counters split the time: solve, sampling the functions on the grid,
-// extraction (labels, CSG fields, marching tetrahedra) and crease splitting,
-// in seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
-// last argument (0: vtkSMPTools' default). BM_BuildFig14Exact: the same
-// with the rocks found exactly for the interpolants (exactCsg).
+// counters split the time: solve, sampling the functions on the grid, and
+// extraction (the rocks' sets and their surfaces, CsgTetrahedra.h), in
+// seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
+// last argument (0: vtkSMPTools' default).
 // BM_VolumesFig14: the tetrahedral solids of those rock surfaces (build
 // --volume; RockVolumes.h at its defaults), the rocks in parallel, largest
 // first, as vtkSeriesCSG does; the surfaces are meshed once, outside the
 // timing. Counters: the per-rock phases summed over the rocks (seconds),
-// feature curves, repaired and remaining non-manifold boundary edges; the
-// last argument 1: of the surfaces found exactly (exactCsg).
+// feature curves, repaired and remaining non-manifold boundary edges.
 #include "GeologicModel.h"
 #include "LargeBuffer.h"
 #include "MapDocumentIO.h"
@@ -39,7 +37,7 @@ const ParallelFor smpFor = [](std::size_t count, const std::function<void(std::s
     { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
 };
 
-void buildFig14(benchmark::State& state, bool exactCsg)
+void BM_BuildFig14(benchmark::State& state)
 {
   if (state.range(3) > 0)
     vtkSMPTools::Initialize(static_cast<int>(state.range(3)));
@@ -47,8 +45,7 @@ void buildFig14(benchmark::State& state, bool exactCsg)
   options.nx = static_cast<int>(state.range(0));
   options.ny = static_cast<int>(state.range(1));
   options.nz = static_cast<int>(state.range(2));
-  options.exactCsg = exactCsg;
-  double solve = 0, sampling = 0, extraction = 0, creases = 0;
+  double solve = 0, sampling = 0, extraction = 0;
   std::size_t triangles = 0, exact = 0;
   for (auto _ : state)
   {
@@ -65,7 +62,6 @@ void buildFig14(benchmark::State& state, bool exactCsg)
       [&]() { solids = rockSolids(model, options, smpFor, &report); });
     sampling += report.sampling;
     extraction += report.extraction;
-    creases += report.creases;
     exact = report.exact;
     triangles = 0;
     for (const auto& s : solids)
@@ -76,22 +72,9 @@ void buildFig14(benchmark::State& state, bool exactCsg)
   state.counters["solve_s"] = solve / n;
   state.counters["sampling_s"] = sampling / n;
   state.counters["extraction_s"] = extraction / n;
-  state.counters["creases_s"] = creases / n;
   state.counters["exact_evaluations"] = static_cast<double>(exact);
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
-}
-
-void BM_BuildFig14(benchmark::State& state)
-{
-  buildFig14(state, false);
-}
-
-/// The same with RockSolidsOptions::exactCsg (extraction then covers all
-/// of the rock's meshing: there is no crease splitting).
-void BM_BuildFig14Exact(benchmark::State& state)
-{
-  buildFig14(state, true);
 }
 
 void BM_VolumesFig14(benchmark::State& state)
@@ -100,7 +83,6 @@ void BM_VolumesFig14(benchmark::State& state)
   options.nx = static_cast<int>(state.range(0));
   options.ny = static_cast<int>(state.range(1));
   options.nz = static_cast<int>(state.range(2));
-  options.exactCsg = state.range(3) != 0; // (the surfaces found exactly for the interpolants)
   const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
   const GeologicModel model = GeologicModel::build(document, interpretMap(document));
   const auto solids = rockSolids(model, options, smpFor);
@@ -145,22 +127,13 @@ void BM_VolumesFig14(benchmark::State& state)
 }
 
 BENCHMARK(BM_VolumesFig14)
-  ->Args({ 50, 50, 18, 0 })
-  ->Args({ 100, 100, 36, 0 })
-  ->Args({ 50, 50, 18, 1 })
-  ->Args({ 100, 100, 36, 1 })
+  ->Args({ 50, 50, 18 })
+  ->Args({ 100, 100, 36 })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime()
   ->Iterations(1);
 
 BENCHMARK(BM_BuildFig14)
-  ->Args({ 50, 50, 18, 0 })
-  ->Args({ 100, 100, 36, 0 })
-  ->Args({ 200, 200, 72, 0 })
-  ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
-
-BENCHMARK(BM_BuildFig14Exact)
   ->Args({ 50, 50, 18, 0 })
   ->Args({ 100, 100, 36, 0 })
   ->Args({ 200, 200, 72, 0 })

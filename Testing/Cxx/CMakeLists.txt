@@ -13,7 +13,7 @@ set(geosketch_image_tests
   TestCutRender.cxx
   TestPolylineCutRender.cxx
   TestExplodedRender.cxx
-  TestExplodedExactRender.cxx
+  TestExplodedPinchOutRender.cxx
   TestContactGraphRender.cxx)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
   ${geosketch_cxx_tests} ${geosketch_image_tests})

@@ -62,23 +62,9 @@ int TestSeriesCSG(int argc, char* argv[])
       name + ": field data Volume " + std::to_string(volume) + " against vtkMassProperties " + std::to_string(mass->GetVolume()));
     total += volume;
   }
-  // At this coarse sampling (23 m vertically) the 25 m beds lose their thin
-  // wedges: 97% of the box (TestRockSolids checks 99.5% at the default).
-  failures += check(std::abs(total - 4e8) < 0.04 * 4e8 && total < 4e8 * 1.001, "the volumes tile the box: " + std::to_string(total));
-
-  // Found exactly for the interpolants, the rocks tile the box to rounding.
-  csg->ExactCsgOn();
-  csg->Update();
-  failures += check(std::string(csg->GetLastError()).empty(), csg->GetLastError());
-  failures += check(csg->GetOutput()->GetNumberOfBlocks() == 8, "eight exact rocks");
-  double exactTotal = 0;
-  for (unsigned int b = 0; b < csg->GetOutput()->GetNumberOfBlocks(); ++b)
-    if (auto* surface = vtkPolyData::SafeDownCast(csg->GetOutput()->GetBlock(b)))
-    {
-      failures += check(openEdges(surface) == 0, "exact: closed and 2-manifold");
-      exactTotal += surface->GetFieldData()->GetArray("Volume")->GetTuple1(0);
-    }
-  failures += check(std::abs(exactTotal - 4e8) < 1e-9 * 4e8, "the exact volumes tile the box: " + std::to_string(exactTotal));
+  // Even at this coarse sampling (23 m vertically, the beds 25 m thick)
+  // the rocks tile the box to rounding.
+  failures += check(std::abs(total - 4e8) < 1e-9 * 4e8, "the volumes tile the box: " + std::to_string(total));
 
   vtkNew<vtkSeriesCSG> missing;
   missing->SetFileName((args.temporary + "/no-such-map.json").c_str());

@@ -10,7 +10,6 @@ add_executable(GeoSketchKernelTests
   TestCsgTetrahedra.cxx
   TestDocuments.cxx
   TestFaultSurface.cxx
-  TestFoldMending.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
   TestHbrbf.cxx
@@ -27,7 +26,6 @@ add_executable(GeoSketchKernelTests
   TestRockVolumes.cxx
   TestSectionCaps.cxx
   TestSegmentPredicates.cxx
-  TestSurfaceCrossings.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel CGAL::CGAL GTest::gtest GTest::gtest_main)

@@ -1,7 +1,8 @@
 // Rock solids: every rock a closed, 2-manifold, outward surface; the volumes
-// tile the model box; a planar dip gives the analytic volumes; CSG edges are
-// sharp (vertices on the crease of the contact and the map surface); faults
-// give closed blocks.
+// tile the model box to rounding; a planar dip gives the analytic volumes;
+// CSG edges are sharp (vertices on the crease of the contact and the map
+// surface); every vertex lies on the model's surfaces; faults give closed
+// blocks; a wedge thinner than the grid keeps its edge.
 #include "MapDocumentIO.h"
 #include "ModelProbes.h"
 #include "PolylineCut.h"
@@ -31,10 +32,20 @@ void expectClosedAndOriented(const TriangleMesh& m, const std::string& what)
   for (const auto& [edge, count] : directed)
     bad += count != 1 || directed.count({ edge.second, edge.first }) != 1;
   EXPECT_EQ(bad, 0) << what << ": edges not shared by exactly two oppositely oriented triangles";
+  // No triangle collapsed to a line or a point: its area against the square
+  // of its longest edge. (Where several planes meet within a voxel the
+  // triangles may be tiny, a few 1e-5 m across, but not flat.)
   int degenerate = 0;
+  double flattest = 1;
   for (const auto& t : m.triangles)
-    degenerate += (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).norm() < 1e-9;
-  EXPECT_EQ(degenerate, 0) << what << ": degenerate triangles";
+  {
+    const Point3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    const double longest = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+    const double shape = (b - a).cross(c - a).norm() / longest;
+    flattest = std::min(flattest, shape);
+    degenerate += !(shape > 1e-6);
+  }
+  EXPECT_EQ(degenerate, 0) << what << ": degenerate triangles (the flattest: " << flattest << ")";
 }
 
 double boxVolume(const GeologicModel& model)
@@ -58,18 +69,19 @@ TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
     EXPECT_GT(s.volume, 0);
     total += s.volume;
   }
-  EXPECT_NEAR(total, boxVolume(m.model), 0.005 * boxVolume(m.model));
+  EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model));
   // B: above the plane z = -(x - 500) tan 30 inside the box.
   const double b = std::tan(M_PI / 6) * 500 * 500 / 2 * 1000;
   const auto& B = solids[1].rock == m.model.rockIndex("B") ? solids[1] : solids[0];
-  EXPECT_NEAR(B.volume, b, 0.002 * boxVolume(m.model));
-  // The crease where the contact meets the map surface is sharp: some
-  // vertices lie on both (x = 500, z = 0), within the marching-tetrahedra
-  // snap of an edge (1e-3 of the 25 m spacing: the contact passes through
-  // grid nodes there).
+  EXPECT_NEAR(B.volume, b, 2e-4 * b);
+  // The crease where the contact meets the map surface is sharp: vertices
+  // lie on both (x = 500, z = 0), but for the push that keeps the contact
+  // off the grid's nodes (it passes through them there): 1e-3 of the
+  // values' largest difference to a neighbour, 1.7e-3 of the 25 m spacing
+  // along x here.
   int onCrease = 0;
   for (const auto& p : B.mesh.points)
-    onCrease += std::abs(p.z()) < 1e-6 && std::abs(p.x() - 500) <= 25 * MarchingTetrahedraSnap + 1e-9;
+    onCrease += std::abs(p.z()) < 1e-9 && std::abs(p.x() - 500) <= 25 * 4e-3;
   EXPECT_GE(onCrease, 5);
 }
 
@@ -77,10 +89,7 @@ TEST(RockSolids, AVerticalCutKeepsTheLeftWithAFlatSection)
 {
   // The planar dip cut along x = 710, drawn northward: the east (its right)
   // is removed; both rocks stay closed with a face on x = 710 and keep their
-  // analytic volumes (within 0.2% of the box, as uncut: the thin wedge where
-  // the contact meets the map surface is what the sampling loses). (Not on a
-  // grid plane: a node exactly on the cut gives its CSG field 0 there, and
-  // the section then stops at that node layer; see solids.md.)
+  // analytic volumes.
   const auto m = planarDipModel();
   const PolylineCut cut({ Point2(710, 0), Point2(710, 1000) });
   RockSolidsOptions options;
@@ -94,70 +103,53 @@ TEST(RockSolids, AVerticalCutKeepsTheLeftWithAFlatSection)
   for (const auto& s : solids)
   {
     expectClosedAndOriented(s.mesh, m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
-    // (Within the marching-tetrahedra snap of an edge: 1e-3 of the 25 m spacing.)
     for (const auto& p : s.mesh.points)
-      ASSERT_LE(p.x(), 710 + 25 * MarchingTetrahedraSnap + 1e-9);
+      ASSERT_LE(p.x(), 710 + 1e-9);
     total += s.volume;
   }
-  EXPECT_NEAR(total, kept, 0.002 * boxVolume(m.model));
+  EXPECT_NEAR(total, kept, 1e-9 * kept);
   const auto& B = solids[1].rock == m.model.rockIndex("B") ? solids[1] : solids[0];
-  EXPECT_NEAR(B.volume, b, 0.002 * boxVolume(m.model));
-  // The section is flat: every vertex within the snap of x = 710 or away from it.
+  EXPECT_NEAR(B.volume, b, 2e-4 * b);
+  // The section is flat: on x = 710.
   int onSection = 0;
   for (const auto& p : B.mesh.points)
-    onSection += std::abs(p.x() - 710) < 25 * MarchingTetrahedraSnap + 1e-9;
+    onSection += std::abs(p.x() - 710) < 1e-9;
   EXPECT_GT(onSection, 20);
 }
 
 TEST(RockSolids, NarrowBandSamplingChangesNothing)
 {
-  // Without crease splitting the surfaces are exactly those of exact
-  // sampling: same sides everywhere, exact values at both ends of every
-  // crossed edge. Crease splitting takes each vertex's surface from the
-  // samples, so at vertices that lie on two surfaces at once (a contact
-  // crossing a face of the box along the face) it may split other edges,
-  // and a few split points may stay on their edges instead of projecting:
-  // the volumes agree to 5e-4, the numbers of points to 1%.
+  // The narrow band samples every function exactly where it changes sign
+  // and next to that, so the surfaces are those of exact sampling: the same
+  // points and triangles, the volumes to rounding.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
-  for (const bool snap : { false, true })
+  RockSolidsOptions options;
+  options.nx = 50, options.ny = 50, options.nz = 18;
+  RockSolidsReport band, all;
+  const auto a = rockSolids(m.model, options, sequentialFor, &band);
+  options.coarseStep = 1;
+  const auto b = rockSolids(m.model, options, sequentialFor, &all);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
   {
-    RockSolidsOptions options;
-    options.nx = 50, options.ny = 50, options.nz = 18;
-    options.snap = snap;
-    RockSolidsReport band, all;
-    const auto a = rockSolids(m.model, options, sequentialFor, &band);
-    options.coarseStep = 1;
-    const auto b = rockSolids(m.model, options, sequentialFor, &all);
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t k = 0; k < a.size(); ++k)
-    {
-      if (snap)
-      {
-        const double n = static_cast<double>(b[k].mesh.points.size());
-        EXPECT_NEAR(static_cast<double>(a[k].mesh.points.size()), n, 1e-2 * n);
-      }
-      else
-      {
-        ASSERT_EQ(a[k].mesh.points.size(), b[k].mesh.points.size());
-        EXPECT_EQ(a[k].mesh.triangles, b[k].mesh.triangles);
-        for (std::size_t p = 0; p < a[k].mesh.points.size(); ++p)
-          ASSERT_LE((a[k].mesh.points[p] - b[k].mesh.points[p]).norm(), 1e-9 * a[k].volume) << p;
-      }
-      EXPECT_NEAR(a[k].volume, b[k].volume, (snap ? 5e-4 : 1e-12) * a[k].volume);
-    }
-    EXPECT_EQ(all.interpolated, 0u);
-    EXPECT_LT(band.exact, all.exact);
+    ASSERT_EQ(a[k].mesh.points.size(), b[k].mesh.points.size());
+    EXPECT_EQ(a[k].mesh.triangles, b[k].mesh.triangles);
+    double moved = 0;
+    for (std::size_t p = 0; p < a[k].mesh.points.size(); ++p)
+      moved = std::max(moved, (a[k].mesh.points[p] - b[k].mesh.points[p]).norm());
+    EXPECT_LT(moved, 1e-6) << m.model.rockNames()[static_cast<std::size_t>(a[k].rock)];
+    EXPECT_NEAR(a[k].volume, b[k].volume, 1e-9 * a[k].volume);
   }
+  EXPECT_EQ(all.interpolated, 0u);
+  EXPECT_LT(band.exact, all.exact);
 }
 
 TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
 {
-  // The issue asks for the box within 0.5%. Wedges thinner than the grid
-  // spacing (a 25 m bed meeting the unconformity at a low angle) are lost to
-  // the sampling: at the default resolution Fig. 14 fills 99.81% of the
-  // box, Fig. 10 99.97% and Fig. 11 99.98%.
-  for (const auto& [file, tolerance] : std::vector<std::pair<const char*, double>>{
-         { "fig10-normal-fault.json", 0.001 }, { "fig11-unconformity-step3.json", 0.001 }, { "fig14-complex.json", 0.005 } })
+  // The issue asks for the box within 0.5%; the rocks share their
+  // contacts exactly (one function each side) and meet the faults and the
+  // box exactly, so they tile it to rounding.
+  for (const char* file : { "fig10-normal-fault.json", "fig10-reverse-fault.json", "fig11-unconformity-step3.json", "fig14-complex.json" })
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
     const RockSolidsOptions options; // the default resolution of `build`, 100 x 100 x 36
@@ -169,8 +161,7 @@ TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
       expectClosedAndOriented(s.mesh, std::string(file) + " " + m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
       total += s.volume;
     }
-    EXPECT_NEAR(total, boxVolume(m.model), tolerance * boxVolume(m.model)) << file;
-    EXPECT_LT(total, boxVolume(m.model) * 1.001) << file; // no overlaps beyond the snapping
+    EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model)) << file;
     // Each rock's volume against a count of rockAt at cell centres.
     std::vector<double> count(m.model.rockNames().size(), 0.0);
     const int n = 40;
@@ -219,68 +210,74 @@ TEST(RockSolids, TheBoxFacesAndEdgesAreExact)
   EXPECT_GE(onEdges, 2 * (options.nx + options.ny + options.nz));
 }
 
-TEST(RockSolids, CreasePointsLieOnBothExactSurfaces)
+TEST(RockSolids, EveryVertexLiesOnTheModelsSurfaces)
 {
-  // Where a contact meets another surface (the map surface, an
-  // unconformity, a fault) the solids have a sharp edge: the edges across
-  // it are split at points on both exact surfaces, not rounded off by the
-  // sampling. A split point goes part of the way, or stays on its edge,
-  // where the whole way would fold a triangle (a crease passing close to a
-  // vertex); shallow creases (a bed thinning out against the map surface)
-  // need long moves and fold more often. Each projected point is on both
-  // its exact surfaces to 2e-3 of the spacing (the projection stops when a
-  // step moves less than 2e-3), and most points of the creases steeper
-  // than 45 degrees end within 5% of the spacing of both surfaces: at
-  // 50 x 50 x 18, 932 of 1356 in Fig. 14, 1230 of 1999 in Fig. 10 (Fig. 11
-  // has two such: its unconformity is flat, its beds dip gently). The
-  // others were pulled back because the whole way would fold a triangle or
-  // push the surface through itself (SurfaceCrossings.h).
-  std::size_t steep = 0, sharp = 0;
+  // Every vertex lies on a contact, an unconformity, a fault or a face of
+  // the box, exactly for the functions' interpolants: so within their
+  // interpolation error of the model's own surfaces, the creases (where a
+  // contact meets another surface) included. The distance is |f - v| / |grad f|
+  // to the nearest of them, in the vertex's fault block or (on a fault)
+  // the one across it; in spacings.
   for (const char* file : { "fig14-complex.json", "fig11-unconformity-step3.json", "fig10-normal-fault.json" })
   {
     const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
+    const GeologicModel& model = m.model;
     RockSolidsOptions options;
     options.nx = 50, options.ny = 50, options.nz = 18;
-    options.measureCreases = true;
-    RockSolidsReport report;
-    const auto measured = rockSolids(m.model, options, sequentialFor, &report);
-    // (Measuring changes nothing of the solids; unasked, it is not done.)
-    options.measureCreases = false;
-    RockSolidsReport unmeasured;
-    const auto plain = rockSolids(m.model, options, sequentialFor, &unmeasured);
-    EXPECT_EQ(unmeasured.creaseSplits, 0u) << file;
-    ASSERT_EQ(plain.size(), measured.size()) << file;
-    for (std::size_t b = 0; b < plain.size(); ++b)
+    const auto solids = rockSolids(model, options, threadedFor);
+    const Point3 e = model.box().max - model.box().min;
+    const double h = std::min({ e.x() / (options.nx - 1), e.y() / (options.ny - 1), e.z() / (options.nz - 1) });
+    auto distance = [&](const Point3& x)
     {
-      EXPECT_EQ(plain[b].mesh.triangles, measured[b].mesh.triangles) << file;
-      EXPECT_EQ(plain[b].mesh.points, measured[b].mesh.points) << file;
-    }
-    EXPECT_GT(report.creaseSplits, 100u) << file;
-    // The surface's vertices lie on the terms they are on (within 10% of
-    // the spacing), but for a few that a fold took back (FoldMending.h):
-    // where marching tetrahedra interpolated the minimum across a fault's
-    // two blocks, no term is near. (Fig. 14: 0.32% of the vertices; 0.75%
-    // when folds were only taken back and kept their terms.)
-    std::size_t points = 0;
-    for (const auto& s : measured)
-      points += s.mesh.points.size();
-    EXPECT_LT(static_cast<double>(report.verticesOffTheirTerm), 5e-3 * static_cast<double>(points))
-      << file << ": " << report.verticesOffTheirTerm << " of " << points;
-    std::cout << file << ": " << report.verticesOffTheirTerm << " of " << points << " vertices off their term, " << report.foldFlips << " folds flipped\n";
-    EXPECT_GE(10 * (report.creaseProjected + report.creasePartly), 4 * report.creaseSplits) << file;
-    EXPECT_LT(report.creaseResidual, 2e-3) << file;
-    steep += report.steepCreaseSplits;
-    sharp += report.steepCreaseSharp;
+      double d = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a)
+        d = std::min({ d, std::abs(x(a) - model.box().min(a)), std::abs(x(a) - model.box().max(a)) });
+      std::vector<std::uint64_t> masks{ model.blockOf(x) };
+      for (std::size_t f = 0; f < model.faults().size(); ++f)
+        masks.push_back(masks[0] ^ (std::uint64_t(1) << f));
+      for (const std::uint64_t mask : masks)
+      {
+        for (std::size_t f = 0; f < model.faults().size(); ++f)
+        {
+          Eigen::Vector3d g;
+          const double v = model.faultInBlock(static_cast<int>(f), x, mask, &g);
+          d = std::min(d, std::abs(v) / g.norm());
+        }
+        for (int r = 0; r < static_cast<int>(model.rockNames().size()); ++r)
+        {
+          const int s = model.seriesOfRock(r);
+          const double iso = model.surfaceValue(s, model.ageOfRock(r));
+          if (!model.seriesBuilt(s) || !std::isfinite(iso))
+            continue;
+          Eigen::Vector3d g;
+          const double v = model.seriesInBlock(s, x, mask, &g);
+          d = std::min(d, std::abs(v - iso) / g.norm());
+        }
+      }
+      return d / h;
+    };
+    double largest = 0, sum = 0;
+    std::size_t count = 0, far = 0;
+    for (const auto& solid : solids)
+      for (const Point3& x : solid.mesh.points)
+      {
+        const double d = distance(x);
+        largest = std::max(largest, d);
+        sum += d;
+        far += d > 0.05;
+        ++count;
+      }
+    std::cout << file << ": vertices' distance from the surfaces, mean " << sum / static_cast<double>(count) << ", largest " << largest
+              << " spacings; " << far << " of " << count << " beyond 0.05\n";
+    EXPECT_LT(sum / static_cast<double>(count), 0.01) << file;
+    EXPECT_LT(largest, 0.25) << file;
   }
-  EXPECT_GT(steep, 1000u);
-  EXPECT_GE(static_cast<double>(sharp), 0.6 * static_cast<double>(steep)) << sharp << " of " << steep;
 }
 
 TEST(RockSolids, ThreadsDoNotChangeTheSolids)
 {
-  // Crease splitting pulls back what a moved piece crosses; which of
-  // several crossed triangles that is must not depend on which thread finds
-  // it first, or two builds of one map differ.
+  // The points are numbered layer of voxels by layer, whatever thread made
+  // them: two builds of one map are the same.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
   RockSolidsOptions options;
   options.nx = 100, options.ny = 100, options.nz = 36;
@@ -294,48 +291,17 @@ TEST(RockSolids, ThreadsDoNotChangeTheSolids)
   }
 }
 
-TEST(RockSolids, ExactCsgGivesClosedSolidsThatTileTheBoxToRounding)
-{
-  // The rocks' sets found exactly for the interpolants share their
-  // contacts exactly (one function each side) and meet the faults and the
-  // box exactly, so their volumes add up to the box's to rounding, not to
-  // the 0.1-0.5% of marching tetrahedra on the minimum; each is closed and
-  // 2-manifold, the same on any threads.
-  for (const char* file : { "fig10-normal-fault.json", "fig10-reverse-fault.json", "fig11-unconformity-step3.json", "fig14-complex.json" })
-  {
-    const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/" + file));
-    RockSolidsOptions options;
-    options.nx = 50, options.ny = 50, options.nz = 18;
-    options.exactCsg = true;
-    const auto solids = rockSolids(m.model, options, threadedFor);
-    EXPECT_EQ(solids.size(), m.model.rockNames().size()) << file;
-    double total = 0;
-    for (const auto& s : solids)
-    {
-      expectClosedAndOriented(s.mesh, std::string(file) + " " + m.model.rockNames()[static_cast<std::size_t>(s.rock)]);
-      total += s.volume;
-    }
-    EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model)) << file;
-    const auto again = rockSolids(m.model, options, sequentialFor);
-    ASSERT_EQ(again.size(), solids.size());
-    for (std::size_t k = 0; k < solids.size(); ++k)
-    {
-      EXPECT_EQ(again[k].mesh.triangles, solids[k].mesh.triangles) << file;
-      EXPECT_TRUE(again[k].mesh.points == solids[k].mesh.points) << file;
-    }
-  }
-}
-
-TEST(RockSolids, ExactCsgKeepsAWedgeToItsEdge)
+TEST(RockSolids, AWedgeThinnerThanTheGridKeepsItsEdge)
 {
   // Fig. 11 step 3: the limestone thins out against the unconformity at a
   // low angle, thinner than the grid over several voxels. Marching
-  // tetrahedra on the minimum lose it node by node (a toothed edge, 0.12%
-  // of its volume at 50 x 50 x 18); found exactly for the interpolants it
-  // keeps its edge, and its volume at 50 x 50 x 18 is that at 100 x 100 x 36
-  // to 1e-5 (a second-order error). The points of its pinch-out lie on both
-  // surfaces: within 3% of the spacing of its base on average (0.1 of it
-  // without), the rest of the way being the interpolants' own error.
+  // tetrahedra on the minimum of its terms lost it node by node (a toothed
+  // edge, 0.12% of its volume at 50 x 50 x 18); found exactly for the
+  // interpolants it keeps its edge, and its volume at 50 x 50 x 18 is that
+  // at 100 x 100 x 36 to 1e-5 (a second-order error). The points of its
+  // pinch-out lie on both surfaces: within 3% of the spacing of its base on
+  // average (0.1 of it with the minimum), the rest of the way being the
+  // interpolants' own error.
   const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig11-unconformity-step3.json"));
   const int limestone = m.model.rockIndex("Limestone");
   const int series = m.model.seriesOfRock(limestone);
@@ -345,11 +311,10 @@ TEST(RockSolids, ExactCsgKeepsAWedgeToItsEdge)
     if (t != series && !m.model.seriesIsOldest(t))
       younger = t;
   ASSERT_GE(younger, 0);
-  auto build = [&](int nx, int ny, int nz, bool exact, double* h)
+  auto build = [&](int nx, int ny, int nz, double* h)
   {
     RockSolidsOptions options;
     options.nx = nx, options.ny = ny, options.nz = nz;
-    options.exactCsg = exact;
     const Point3 e = m.model.box().max - m.model.box().min;
     *h = std::min({ e.x() / (nx - 1), e.y() / (ny - 1), e.z() / (nz - 1) });
     for (auto& s : rockSolids(m.model, options))
@@ -394,11 +359,8 @@ TEST(RockSolids, ExactCsgKeepsAWedgeToItsEdge)
     return sum / static_cast<double>(std::max<std::size_t>(count, 1));
   };
   double h50 = 0, h100 = 0;
-  const RockSolid exact50 = build(50, 50, 18, true, &h50), exact100 = build(100, 100, 36, true, &h100);
-  const RockSolid sampled50 = build(50, 50, 18, false, &h50);
+  const RockSolid exact50 = build(50, 50, 18, &h50), exact100 = build(100, 100, 36, &h100);
   ASSERT_FALSE(exact50.mesh.triangles.empty());
   EXPECT_NEAR(exact50.volume, exact100.volume, 1e-5 * exact100.volume);
-  EXPECT_GT(std::abs(sampled50.volume - exact100.volume), 5e-4 * exact100.volume); // (what the exact sets mend)
   EXPECT_LT(pinchOut(exact50, h50), 0.03);
-  EXPECT_GT(pinchOut(sampled50, h50), 0.06);
 }

@@ -1,8 +1,8 @@
 # GeoSketch meshing kernel: marching tetrahedra, rock solids by CSG, the
 # vertical cut along a polyline, tetrahedral solids of the rocks (CGAL Mesh_3).
 geosketch_add_kernel(Meshing
-  SOURCES CreaseSplitting.cxx CsgTetrahedra.cxx FoldMending.cxx MarchingTetrahedra.cxx NarrowBandSampling.cxx ParallelFor.cxx PolylineCut.cxx RockSolids.cxx
-    RockVolumes.cxx SectionCaps.cxx SurfaceCrossings.cxx
-  HEADERS CreaseSplitting.h CsgTetrahedra.h FoldMending.h MarchingTetrahedra.h NarrowBandSampling.h ParallelFor.h PolylineCut.h RockSolids.h RockVolumes.h SectionCaps.h SurfaceCrossings.h
+  SOURCES CsgTetrahedra.cxx MarchingTetrahedra.cxx NarrowBandSampling.cxx ParallelFor.cxx PolylineCut.cxx RockSolids.cxx
+    RockVolumes.cxx SectionCaps.cxx
+  HEADERS CsgTetrahedra.h MarchingTetrahedra.h NarrowBandSampling.h ParallelFor.h PolylineCut.h RockSolids.h RockVolumes.h SectionCaps.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchImplicitKernel
   PRIVATE_LINK CGAL::CGAL)

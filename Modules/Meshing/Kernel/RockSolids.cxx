@@ -1,8 +1,6 @@
 #include "RockSolids.h"
 
-#include "CreaseSplitting.h"
 #include "CsgTetrahedra.h"
-#include "FoldMending.h"
 #include "LargeBuffer.h"
 #include "NarrowBandSampling.h"
 
@@ -236,64 +234,6 @@ Point3 clampToBox(const Point3& p, const Box3& box)
   return p.cwiseMax(box.min).cwiseMin(box.max);
 }
 
-/// Welds the points v with the same faceNode[v] >= 0 into one, at that
-/// grid node (nodePoint), on the term nodeTerm(node, block) gives, drops
-/// the triangles that collapse, and compacts the points, `interpolated`,
-/// `block` and `term` alike. The welded points are the crossings of the
-/// edges from one node to its neighbours beyond the box, all within a snap
-/// of the node, so this collapses edges a snap long: the surface stays
-/// closed and 2-manifold.
-void weldFaceCrossings(TriangleMesh& mesh, const std::vector<std::int64_t>& faceNode,
-  const std::function<Point3(std::size_t)>& nodePoint, const std::function<int(std::size_t, int)>& nodeTerm,
-  LargeVector<Point3>& interpolated, std::vector<int>& block, std::vector<int>& term)
-{
-  const std::size_t n = mesh.points.size();
-  std::vector<std::pair<std::int64_t, std::size_t>> welded;
-  for (std::size_t v = 0; v < n; ++v)
-    if (faceNode[v] >= 0)
-      welded.emplace_back(faceNode[v], v);
-  if (welded.empty())
-    return;
-  std::sort(welded.begin(), welded.end());
-  std::vector<std::size_t> into(n);
-  std::iota(into.begin(), into.end(), std::size_t(0));
-  for (std::size_t k = 0; k < welded.size();)
-  {
-    std::size_t e = k;
-    const std::size_t first = welded[k].second;
-    while (e < welded.size() && welded[e].first == welded[k].first)
-      into[welded[e++].second] = first;
-    mesh.points[first] = interpolated[first] = nodePoint(static_cast<std::size_t>(welded[k].first));
-    term[first] = nodeTerm(static_cast<std::size_t>(welded[k].first), block[first]);
-    k = e;
-  }
-  std::vector<std::int64_t> index(n, -1);
-  std::size_t kept = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (into[v] == v)
-    {
-      index[v] = static_cast<std::int64_t>(kept);
-      mesh.points[kept] = mesh.points[v];
-      interpolated[kept] = interpolated[v];
-      block[kept] = block[v];
-      term[kept] = term[v];
-      ++kept;
-    }
-  mesh.points.resize(kept);
-  interpolated.resize(kept);
-  block.resize(kept);
-  term.resize(kept);
-  std::size_t triangles = 0;
-  for (const auto& t : mesh.triangles)
-  {
-    const std::int64_t a = index[into[static_cast<std::size_t>(t[0])]], b = index[into[static_cast<std::size_t>(t[1])]],
-                       c = index[into[static_cast<std::size_t>(t[2])]];
-    if (a != b && b != c && c != a)
-      mesh.triangles[triangles++] = { a, b, c };
-  }
-  mesh.triangles.resize(triangles);
-}
-
 }
 
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
@@ -337,7 +277,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   full.origin = grid.origin;
   full.spacing = grid.spacing;
   full.nx = grid.n[0], full.ny = grid.n[1], full.nz = grid.n[2];
-  const double hmin = grid.spacing.minCoeff();
   const std::size_t faultCount = model.faults().size(), seriesCount = model.numberOfSeries();
   NarrowBandOptions band;
   band.step = options.coarseStep;
@@ -386,7 +325,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // (which with the younger faults' sides gives the block) and every series'.
   LargeVector<std::uint64_t> mask(nodes, 0);
   std::vector<LargeVector<double>> faultValue(faultCount, LargeVector<double>(nodes)), seriesValue(seriesCount);
-  std::vector<LargeVector<char>> faultExact(faultCount, LargeVector<char>(nodes)), seriesExact(seriesCount);
   std::vector<std::uint64_t> present{ 0 }; // the blocks of the younger faults found so far
   for (std::size_t f = 0; f < faultCount; ++f)
   {
@@ -418,17 +356,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           const char* flags = needed[w].data();
           const int fault = static_cast<int>(f);
           auto& values = faultValue[f];
-          auto& exact = faultExact[f];
           sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.faultInBlock(fault, inBox(x), partial, g); },
             boxGrid, { 0.0 }, boxBand, parallel, &partialStatistics[w], flags,
-            [&](std::size_t p, double v, bool isExact)
+            [&](std::size_t p, double v, bool)
             {
               if (flags[p])
-                values[p] = v, exact[p] = isExact;
+                values[p] = v;
             });
           for (const auto& [p, copied] : outerLayer)
             if (flags[p])
-              values[p] = values[copied], exact[p] = exact[copied];
+              values[p] = values[copied];
         }
       });
     std::vector<std::uint64_t> next;
@@ -566,7 +503,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   }
   // Ghost values: per block, per function (faults first, then series).
   std::vector<std::vector<std::vector<double>>> ghostValue(blocks.size());
-  std::vector<std::vector<std::vector<char>>> ghostExact(blocks.size());
   // Where node p is among block b's ghosts, or -1.
   std::vector<NodeSlots> ghostSlots(blocks.size());
   for (std::size_t b = 0; b < blocks.size(); ++b)
@@ -575,7 +511,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   for (std::size_t b = 0; b < blocks.size(); ++b)
   {
     ghostValue[b].assign(faultCount + seriesCount, std::vector<double>(ghosts[b].size()));
-    ghostExact[b].assign(faultCount + seriesCount, std::vector<char>(ghosts[b].size()));
   }
   // Series (and, off their own block, faults) sampled per block on its
   // nodes and its ghosts: each function is smooth within one block.
@@ -609,7 +544,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         std::isfinite(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a))))
         seriesIsoValues[s].push_back(model.surfaceValue(static_cast<int>(s), model.ageOfRock(a)));
     seriesValue[s].resize(nodes);
-    seriesExact[s].resize(nodes);
     for (std::size_t b = 0; b < blocks.size(); ++b)
       pairs.emplace_back(b, s);
   }
@@ -624,33 +558,25 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
         const char* flags = neededBy[b].data();
         const int series = static_cast<int>(s);
         auto& own = seriesValue[s];
-        auto& ownExact = seriesExact[s];
         auto& ghost = ghostValue[b][faultCount + s];
-        auto& ghostIsExact = ghostExact[b][faultCount + s];
         sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return model.seriesInBlock(series, inBox(x), m, g); },
           boxGrid, seriesIsoValues[s], boxBand, parallel, &pairStatistics[w], flags,
-          [&](std::size_t p, double v, bool isExact)
+          [&](std::size_t p, double v, bool)
           {
             if (flags[p] == 1)
-              own[p] = v, ownExact[p] = isExact;
+              own[p] = v;
             else if (flags[p] == 2)
-            {
-              const auto slot = static_cast<std::size_t>(ghostSlot(b, p));
-              ghost[slot] = v, ghostIsExact[slot] = isExact;
-            }
+              ghost[static_cast<std::size_t>(ghostSlot(b, p))] = v;
           });
         for (const auto& [p, at] : outerLayer)
           if (flags[p] == 1)
-            own[p] = own[at], ownExact[p] = ownExact[at];
+            own[p] = own[at];
           else if (flags[p] == 2)
           {
             // (A node of the box next to the same block's nodes: a ghost too.)
             const std::ptrdiff_t slot = ghostSlot(b, p), copied = ghostSlot(b, at);
             if (slot >= 0 && copied >= 0)
-            {
               ghost[static_cast<std::size_t>(slot)] = ghost[static_cast<std::size_t>(copied)];
-              ghostIsExact[static_cast<std::size_t>(slot)] = ghostIsExact[static_cast<std::size_t>(copied)];
-            }
           }
       }
     });
@@ -668,27 +594,17 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       {
         for (std::size_t g = from; g < to; ++g)
           for (std::size_t f = 0; f < faultCount; ++f)
-          {
             ghostValue[b][f][g] = model.faultInBlock(static_cast<int>(f), inBox(nodePoint(ghosts[b][g])), m, nullptr);
-            ghostExact[b][f][g] = 1;
-          }
       });
     evaluated.exact += ghosts[b].size() * faultCount;
   }
   // The cut, exactly near its zero.
   LargeVector<double> cutValue;
-  LargeVector<char> cutExact;
   if (options.cut)
   {
     cutValue.resize(nodes);
-    cutExact.resize(nodes);
     sampleNarrowBand([&](const Point3& x, Eigen::Vector3d* g) { return options.cut(x, g); }, full, { 0.0 }, band, parallel,
-      &statistics, nullptr,
-      [&](std::size_t p, double v, bool isExact)
-      {
-        cutValue[p] = v;
-        cutExact[p] = isExact;
-      });
+      &statistics, nullptr, [&](std::size_t p, double v, bool) { cutValue[p] = v; });
     count();
   }
   evaluated.sampling += since(phase);
@@ -729,62 +645,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       terms.push_back({ Term::Cut, 0, -1.0, 0.0 });
     // (An exact clause holds the rock's terms but the box's, and a side of
     // every fault: CsgTetrahedra takes 64 literals.)
-    if (options.exactCsg && terms.size() - 6 + faultCount > 64)
-      throw std::invalid_argument("rock solids: exact CSG takes at most 64 terms per fault block; rock " + model.rockNames()[static_cast<std::size_t>(r)] +
+    if (terms.size() - 6 + faultCount > 64)
+      throw std::invalid_argument("rock solids: at most 64 terms per fault block; rock " + model.rockNames()[static_cast<std::size_t>(r)] +
         " has " + std::to_string(terms.size() - 6 + faultCount));
   }
 
-  // The nodes on a face of the box (the second and the last but one of the
-  // grid along an axis) leave that face's plane out of their CSG fields: it
-  // is 0 there, and a field of 0 on the face would hide where the rocks'
-  // contacts cross the face (two rocks meeting there would each stop an
-  // edge short of the contact, leaving a seam). The nodes beyond the box
-  // take a field so low that the face is crossed at the face nodes (within
-  // the marching-tetrahedra snap of an edge).
-  auto onOwnFace = [&](const Term& t, const int c[3])
-  {
-    return t.kind == Term::Coordinate && (t.sign > 0 ? c[t.index] == 1 : c[t.index] == grid.n[t.index] - 2);
-  };
-  auto outsideBox = [&](const int c[3])
-  {
-    for (int a = 0; a < 3; ++a)
-      if (c[a] == 0 || c[a] == grid.n[a] - 1)
-        return true;
-    return false;
-  };
-
-  // The rock at every node (as rockAt decides, from its own block's
-  // series), and so the range of nodes each rock occupies in each block.
-  LargeVector<std::int16_t> label(nodes, -1);
-  parallel(nodes,
-    [&](std::size_t b, std::size_t e)
-    {
-      for (std::size_t p = b; p < e; ++p)
-        for (auto it = order.rbegin(); it != order.rend(); ++it)
-        {
-          const int s = *it;
-          if (!model.seriesBuilt(s))
-          {
-            if (model.seriesIsOldest(s))
-              break;
-            continue;
-          }
-          const double f = seriesValue[static_cast<std::size_t>(s)][p];
-          if (!model.seriesIsOldest(s) && f < model.surfaceValue(s, 0))
-            continue;
-          // The series' rock whose base is the highest at or below f.
-          int chosen = -1;
-          for (int q = 0, a = 0; q < rocks; ++q)
-            if (model.seriesOfRock(q) == s)
-            {
-              if (a == 0 || f >= model.surfaceValue(s, a))
-                chosen = q;
-              ++a;
-            }
-          label[p] = static_cast<std::int16_t>(chosen);
-          break;
-        }
-    });
   // Each series' rocks, oldest first, and their bases (-inf below the
   // oldest, +inf above the youngest): for the exact sets' ranges.
   std::vector<std::vector<int>> seriesRocks(seriesCount);
@@ -824,12 +689,6 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
               box6[static_cast<std::size_t>(a + 3)] = std::max(box6[static_cast<std::size_t>(a + 3)], c[a]);
             }
           };
-          if (!options.exactCsg)
-          {
-            if (label[p] >= 0)
-              include(label[p]);
-            continue;
-          }
           // The exact set of a rock reaches beyond the nodes it holds: a
           // wedge cut off by a younger series goes on between the nodes
           // under it, within a voxel of those where its own series' value
@@ -867,91 +726,8 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       });
   }
 
-  // Function `fn` (faults first, then series) as in block b at node p: its
-  // own value in the block, the continued one at a ghost of the block
-  // (ghosts are sorted), NaN elsewhere.
-  auto valueAt = [&](std::size_t b, std::size_t fn, std::size_t p, bool* isExact) -> double
-  {
-    if (blockOfNode[p] == b)
-    {
-      if (fn < faultCount)
-      {
-        *isExact = faultExact[fn][p];
-        return faultValue[fn][p];
-      }
-      *isExact = seriesExact[fn - faultCount][p];
-      return seriesValue[fn - faultCount][p];
-    }
-    const std::ptrdiff_t at = ghostSlot(b, p);
-    if (at < 0)
-    {
-      *isExact = false;
-      return std::numeric_limits<double>::quiet_NaN();
-    }
-    const std::size_t slot = static_cast<std::size_t>(at);
-    *isExact = ghostExact[b][fn][slot];
-    return ghostValue[b][fn][slot];
-  };
-  auto termAt = [&](std::size_t b, const Term& t, std::size_t p, const Point3& x, bool* isExact) -> double
-  {
-    *isExact = true;
-    double value;
-    switch (t.kind)
-    {
-      case Term::Series:
-        value = valueAt(b, faultCount + static_cast<std::size_t>(t.index), p, isExact);
-        break;
-      case Term::Fault:
-        value = valueAt(b, static_cast<std::size_t>(t.index), p, isExact);
-        break;
-      case Term::Cut:
-        value = cutValue[p];
-        *isExact = cutExact[p];
-        break;
-      default:
-        value = x(t.index);
-    }
-    return t.sign * (value - t.offset);
-  };
-  auto exactTerm = [&](std::size_t b, const Term& t, const Point3& x, Eigen::Vector3d* g) -> double
-  {
-    const std::uint64_t m = blocks[b].mask;
-    double value;
-    switch (t.kind)
-    {
-      case Term::Series:
-        value = model.seriesInBlock(t.index, x, m, g);
-        break;
-      case Term::Fault:
-        value = model.faultInBlock(t.index, x, m, g);
-        break;
-      case Term::Cut:
-        value = options.cut(x, g);
-        break;
-      default:
-        value = x(t.index);
-        if (g)
-          *g = Eigen::Vector3d::Unit(t.index);
-    }
-    if (g)
-      *g *= t.sign;
-    return t.sign * (value - t.offset);
-  };
-
-  // One surface per rock around all its fault blocks at once: a node's
-  // field is the rock's CSG field of the node's own block, so where the rock
-  // lies on both sides of a fault there is no surface on the fault (the
-  // rock is one solid there, not two touching ones), and where it meets
-  // another rock across a fault the crossing is placed with the functions of
-  // the block of the edge's inside end.
-  // The rocks in parallel (and the loops within each too): a rock's work
-  // is independent of the others'.
-  std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
-  std::vector<CreaseStatistics> creasesOf(static_cast<std::size_t>(rocks));
-  std::vector<FoldStatistics> foldsOf(static_cast<std::size_t>(rocks));
-  std::vector<double> extractionTime(static_cast<std::size_t>(rocks), 0.0), creaseTime(static_cast<std::size_t>(rocks), 0.0);
-  // The rock's set exactly for the functions' interpolants
-  // (RockSolidsOptions::exactCsg, CsgTetrahedra.h): a clause per fault
+  // One surface per rock around all its fault blocks at once, the rock's
+  // set exactly for the functions' interpolants (CsgTetrahedra.h): a clause per fault
   // block, the block's terms as its literals, on the box's nodes (the
   // box's faces are the grid's, so the caps are exact). A term that is the
   // same function in several blocks (a fault's, as far as the younger
@@ -1058,16 +834,14 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       v = UninitializedLargeVector<double>();
     return classSamples.emplace(key, std::move(v)).first->second;
   };
-  if (options.exactCsg)
-    for (int r = 0; r < rocks; ++r)
+  for (int r = 0; r < rocks; ++r)
       if (rockBuilt[static_cast<std::size_t>(r)])
         for (std::size_t b = 0; b < blocks.size(); ++b)
           for (const Term& t : rockTerms[static_cast<std::size_t>(r)])
             if (t.kind != Term::Coordinate)
               classValues(t, b);
-  if (options.exactCsg)
-    for (std::size_t b = 0; b < blocks.size(); ++b)
-      for (std::size_t f = 0; f < faultCount; ++f)
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (std::size_t f = 0; f < faultCount; ++f)
         classValues({ Term::Fault, static_cast<int>(f), 1.0, 0.0 }, b);
   auto exactSurface = [&](const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3], TriangleMesh& mesh)
   {
@@ -1117,13 +891,11 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     mesh = csgTetrahedra(sub, functions, clauses, parallel, CsgPath::Fastest, layout).mesh;
     snapToBox(mesh.points, box, grid.spacing, parallel);
   };
+  // The rocks in parallel (and the loops within each too): a rock's work
+  // is independent of the others'.
+  std::vector<RockSolid> solids(static_cast<std::size_t>(rocks));
   auto buildRock = [&](const int r)
   {
-    auto rockPhase = Clock::now();
-    // Work arrays over the rock's nodes.
-    LargeVector<char> near1, inside, grown, shrunk, inexact;
-    LargeVector<std::uint32_t> negativeTerms;
-    LargeVector<double> phi, fixedPhi;
     const auto& rockRange = range[static_cast<std::size_t>(r)];
     if (!rockBuilt[static_cast<std::size_t>(r)] || rockRange[3] < 0)
       return; // not built, or nowhere on the grid
@@ -1145,489 +917,19 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     }
     if (rdims[0] < 2 || rdims[1] < 2 || rdims[2] < 2)
       return;
-    if (options.exactCsg)
-    {
-      RockSolid solid;
-      solid.rock = r;
-      solid.series = model.seriesOfRock(r);
-      exactSurface(terms, termCount, rlo, rdims, solid.mesh);
-      solid.volume = enclosedVolume(solid.mesh);
-      solids[static_cast<std::size_t>(r)] = std::move(solid);
-      extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
-      return;
-    }
-    GridGeometry near;
-    near.origin = grid.node(rlo[0], rlo[1], rlo[2]);
-    near.spacing = grid.spacing;
-    near.nx = rdims[0], near.ny = rdims[1], near.nz = rdims[2];
-    const std::size_t nearCount = near.size();
-    auto fullIndex = [&](std::size_t q)
-    {
-      return nodeIndex(rlo[0] + static_cast<int>(q % rdims[0]), rlo[1] + static_cast<int>((q / rdims[0]) % rdims[1]),
-        rlo[2] + static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])));
-    };
-    // Where the field is needed: the CSG field is positive exactly on the
-    // nodes labelled with the rock, so it is computed only within one node
-    // of them, and nodes whose whole neighbourhood is the rock (inside the
-    // box, on the kept side of a cut) are inside.
-    near1.resize(nearCount);
-    inside.resize(nearCount);
-    // (Row by row: x fastest, the row's y and z tested once.)
-    const std::size_t rows = static_cast<std::size_t>(rdims[1]) * static_cast<std::size_t>(rdims[2]);
-    parallel(rows,
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t row = from; row < to; ++row)
-        {
-          const int cj = rlo[1] + static_cast<int>(row % static_cast<std::size_t>(rdims[1]));
-          const int ck = rlo[2] + static_cast<int>(row / static_cast<std::size_t>(rdims[1]));
-          const bool rowInBox = cj >= 1 && ck >= 1 && cj <= grid.n[1] - 2 && ck <= grid.n[2] - 2;
-          const std::size_t q0 = row * static_cast<std::size_t>(rdims[0]), p0 = nodeIndex(rlo[0], cj, ck);
-          for (int i = 0; i < rdims[0]; ++i)
-          {
-            const std::size_t q = q0 + static_cast<std::size_t>(i), p = p0 + static_cast<std::size_t>(i);
-            const int ci = rlo[0] + i;
-            const bool rock = label[p] == r;
-            near1[q] = rock;
-            inside[q] = rock && rowInBox && ci >= 1 && ci <= grid.n[0] - 2 && (!options.cut || cutValue[p] < 0);
-          }
-        }
-      });
-    // Dilate near1 and erode inside by one node along each axis in turn
-    // (together: the 26-neighbourhood).
-    {
-      grown.resize(nearCount);
-      shrunk.resize(nearCount);
-      const std::size_t stride[3] = { 1, static_cast<std::size_t>(rdims[0]),
-        static_cast<std::size_t>(rdims[0]) * static_cast<std::size_t>(rdims[1]) };
-      for (int a = 0; a < 3; ++a)
-      {
-        parallel(rows,
-          [&](std::size_t from, std::size_t to)
-          {
-            for (std::size_t row = from; row < to; ++row)
-            {
-              const std::size_t q0 = row * static_cast<std::size_t>(rdims[0]);
-              const int n = rdims[0];
-              if (a == 0)
-              {
-                for (int i = 0; i < n; ++i)
-                {
-                  const std::size_t q = q0 + static_cast<std::size_t>(i);
-                  char any = near1[q], all = inside[q];
-                  if (i > 0)
-                    any |= near1[q - 1], all &= inside[q - 1];
-                  else
-                    all = 0;
-                  if (i + 1 < n)
-                    any |= near1[q + 1], all &= inside[q + 1];
-                  else
-                    all = 0;
-                  grown[q] = any;
-                  shrunk[q] = all;
-                }
-                continue;
-              }
-              // Along y or z the whole row has the same neighbours' rows.
-              const int c = a == 1 ? static_cast<int>(row % static_cast<std::size_t>(rdims[1]))
-                                   : static_cast<int>(row / static_cast<std::size_t>(rdims[1]));
-              const bool before = c > 0, after = c + 1 < rdims[a];
-              const std::size_t d = stride[a];
-              for (int i = 0; i < n; ++i)
-              {
-                const std::size_t q = q0 + static_cast<std::size_t>(i);
-                char any = near1[q], all = static_cast<char>(inside[q] && before && after);
-                if (before)
-                  any |= near1[q - d], all &= inside[q - d];
-                if (after)
-                  any |= near1[q + d], all &= inside[q + d];
-                grown[q] = any;
-                shrunk[q] = all;
-              }
-            }
-          });
-        near1.swap(grown);
-        inside.swap(shrunk);
-      }
-    }
-    phi.resize(nearCount);
-    fixedPhi.resize(nearCount);
-    inexact.resize(nearCount); // the smallest term was interpolated
-    // Which of the node's series, fault and cut terms (of its own block) are
-    // negative there, as a bit per term: placing the crossings term by term
-    // then reads only those at an edge's outside end in the same block.
-    // (With more than 32 terms per block every term is read.)
-    const bool maskTerms = termCount <= 32;
-    negativeTerms.resize(maskTerms ? nearCount : 0);
-    // (Row by row: the node's coordinates without divisions.)
-    parallel(rows,
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t row = from; row < to; ++row)
-        {
-          const int cj = rlo[1] + static_cast<int>(row % static_cast<std::size_t>(rdims[1]));
-          const int ck = rlo[2] + static_cast<int>(row / static_cast<std::size_t>(rdims[1]));
-          const std::size_t q0 = row * static_cast<std::size_t>(rdims[0]), p0 = nodeIndex(rlo[0], cj, ck);
-          for (int i = 0; i < rdims[0]; ++i)
-          {
-            const std::size_t q = q0 + static_cast<std::size_t>(i);
-            inexact[q] = 0;
-            if (!near1[q])
-            {
-              phi[q] = -hmin; // away from the rock: outside
-              continue;
-            }
-            if (inside[q])
-            {
-              phi[q] = hmin; // deep in the rock
-              continue;
-            }
-            const int c[3] = { rlo[0] + i, cj, ck };
-            if (outsideBox(c))
-            {
-              phi[q] = -1e30; // a face's crossing is at the face node (within the snap)
-              continue;
-            }
-            const std::size_t p = p0 + static_cast<std::size_t>(i);
-            const Point3 x = grid.node(c[0], c[1], c[2]);
-            const std::size_t b = blockOfNode[p];
-            double v = std::numeric_limits<double>::infinity();
-            bool interpolatedMinimum = false;
-            std::uint32_t negative = 0;
-            for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
-            {
-              if (onOwnFace(terms[k], c))
-                continue;
-              bool isExact;
-              const double term = termAt(b, terms[k], p, x, &isExact);
-              if (term < v)
-                v = term, interpolatedMinimum = !isExact;
-              if (maskTerms && term < 0 && terms[k].kind != Term::Coordinate)
-                negative |= std::uint32_t(1) << (k - b * termCount);
-            }
-            phi[q] = v;
-            inexact[q] = interpolatedMinimum;
-            if (maskTerms)
-              negativeTerms[q] = negative;
-          }
-        }
-      });
-    // Interpolated values have the right sides but not the exact size:
-    // where one is the smallest term at a node next to one on the other
-    // side, marching tetrahedra would place a crossing with it (where the
-    // crossing keeps that place: a fold takes it back there), so such nodes
-    // take exact values (found first, then written: the neighbours' signs
-    // are read meanwhile).
-    parallel(nearCount,
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t q = from; q < to; ++q)
-        {
-          grown[q] = 0;
-          if (!inexact[q])
-            continue;
-          const bool in = phi[q] >= 0;
-          const int c[3] = { static_cast<int>(q % rdims[0]), static_cast<int>((q / rdims[0]) % rdims[1]),
-            static_cast<int>(q / (static_cast<std::size_t>(rdims[0]) * rdims[1])) };
-          bool boundary = false;
-          for (int dk = -1; dk <= 1 && !boundary; ++dk)
-            for (int dj = -1; dj <= 1 && !boundary; ++dj)
-              for (int di = -1; di <= 1 && !boundary; ++di)
-              {
-                const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
-                if (i < 0 || j < 0 || k < 0 || i >= rdims[0] || j >= rdims[1] || k >= rdims[2])
-                  continue;
-                boundary = (phi[static_cast<std::size_t>(i) + rdims[0] * (static_cast<std::size_t>(j) + rdims[1] * static_cast<std::size_t>(k))] >= 0) != in;
-              }
-          if (!boundary)
-            continue;
-          const std::size_t p = fullIndex(q);
-          const Point3 node = nodePoint(p), x = inBox(node);
-          const std::size_t b = blockOfNode[p];
-          int n3[3];
-          nodeCoordinates(p, n3);
-          double v = std::numeric_limits<double>::infinity();
-          for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
-            if (!onOwnFace(terms[k], n3))
-              v = std::min(v, terms[k].kind == Term::Coordinate ? terms[k].sign * (node(terms[k].index) - terms[k].offset)
-                                                                : exactTerm(b, terms[k], x, nullptr));
-          fixedPhi[q] = v;
-          grown[q] = 1;
-        }
-      });
-    parallel(nearCount,
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t q = from; q < to; ++q)
-          if (grown[q])
-            phi[q] = fixedPhi[q];
-      });
-    TriangleMesh piece = marchingTetrahedra(near, phi.data(), 0.0, parallel);
-    // Each crossing again, term by term: marching tetrahedra interpolate
-    // the minimum of the terms, which near a crease (two terms small at
-    // once) puts the crossing where neither term is 0, differently for the
-    // two rocks that meet there. On its edge, from the inside end (every
-    // term >= 0) to the outside end, the field first reaches 0 where the
-    // earliest of the terms that are negative at the outside end does, each
-    // interpolated linearly, with the functions of the inside end's block:
-    // neighbouring rocks then share the points of their common contact.
-    // (Points on a face of the box exactly on it: the grid's nodes there
-    // carry the rounding of origin + i * spacing.)
-    snapToBox(piece.points, box, grid.spacing, parallel);
-    LargeVector<Point3> interpolated = piece.points;
-    std::vector<int> vertexBlock(piece.points.size(), 0), vertexTerm(piece.points.size(), -1);
-    // The face node of each crossing from a node on a face of the box to a
-    // node beyond it (or -1).
-    std::vector<std::int64_t> faceNode(piece.points.size(), -1);
-    parallel(piece.points.size(),
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t v = from; v < to; ++v)
-        {
-          Point3& point = piece.points[v];
-          int lower[3], direction[3];
-          const int n[3] = { near.nx, near.ny, near.nz };
-          double t = 0;
-          for (int a = 0; a < 3; ++a)
-          {
-            const double u = (point(a) - near.origin(a)) / near.spacing(a);
-            const int i = std::clamp(static_cast<int>(std::floor(u + 1e-9)), 0, n[a] - 1);
-            const double f = u - i;
-            direction[a] = f > 1e-6;
-            lower[a] = i;
-            t = std::max(t, f);
-          }
-          if (!direction[0] && !direction[1] && !direction[2])
-            continue;
-          // The edge's ends, in the near grid and the full grid (by their
-          // coordinates: no divisions).
-          int ca[3], cb[3];
-          for (int a = 0; a < 3; ++a)
-          {
-            ca[a] = lower[a];
-            cb[a] = std::min(lower[a] + direction[a], n[a] - 1);
-          }
-          auto local = [&](const int* l)
-          { return static_cast<std::size_t>(l[0]) + rdims[0] * (static_cast<std::size_t>(l[1]) + rdims[1] * static_cast<std::size_t>(l[2])); };
-          const std::size_t qa = local(ca), qb = local(cb);
-          if ((phi[qa] >= 0) == (phi[qb] >= 0))
-            continue;
-          const bool aInside = phi[qa] >= 0;
-          const std::size_t in = aInside ? qa : qb, out = aInside ? qb : qa;
-          int cin[3], cout[3];
-          for (int a = 0; a < 3; ++a)
-          {
-            cin[a] = rlo[a] + (aInside ? ca[a] : cb[a]);
-            cout[a] = rlo[a] + (aInside ? cb[a] : ca[a]);
-          }
-          const std::size_t pin = nodeIndex(cin[0], cin[1], cin[2]), pout = nodeIndex(cout[0], cout[1], cout[2]);
-          const std::size_t b = blockOfNode[pin];
-          vertexBlock[v] = static_cast<int>(b);
-          if (outsideBox(cout) && !outsideBox(cin))
-          {
-            faceNode[v] = static_cast<std::int64_t>(pin);
-            continue;
-          }
-          if (inside[in] || !near1[out])
-            continue; // shortcut values: keep the crossing as it is
-          const Point3 xin = grid.node(cin[0], cin[1], cin[2]), xout = grid.node(cout[0], cout[1], cout[2]);
-          double first = 1.0;
-          bool found = false;
-          int firstTerm = -1;
-          // (The outside end's negative terms known from its field, when it
-          // is of the same block and inside the box.)
-          const bool known = maskTerms && blockOfNode[pout] == b && !outsideBox(cout);
-          const std::uint32_t negativeOut = known ? negativeTerms[out] : 0;
-          for (std::size_t k = b * termCount; k < (b + 1) * termCount; ++k)
-          {
-            const Term& term = terms[k];
-            if (known && term.kind != Term::Coordinate && !((negativeOut >> (k - b * termCount)) & 1))
-              continue; // (not negative at the outside end)
-            if (onOwnFace(term, cin))
-              continue;
-            // Where the rock goes on across the fault (the outside end is the
-            // same rock in its own block, outside by another term, a cut),
-            // the fault bounds nothing here.
-            if (term.kind == Term::Fault && label[pout] == r)
-              continue;
-            bool exactIn, exactOut;
-            const double bv = outsideBox(cout) && term.kind != Term::Coordinate ? 1.0 : termAt(b, term, pout, xout, &exactOut);
-            if (!(bv < 0))
-              continue;
-            const double av = std::max(0.0, termAt(b, term, pin, xin, &exactIn));
-            const double at = av / (av - bv);
-            if (at < first || !found)
-              first = at, firstTerm = static_cast<int>(k);
-            found = true;
-          }
-          if (!found || !std::isfinite(first))
-            continue;
-          vertexTerm[v] = firstTerm; // the surface the point lies on
-          first = std::clamp(first, MarchingTetrahedraSnap, 1.0 - MarchingTetrahedraSnap);
-          point = xin + first * (xout - xin);
-          // A cut is a distance (|grad| = 1) but not linear along an edge
-          // where its line bends: the point goes onto it.
-          if (terms[static_cast<std::size_t>(firstTerm)].kind == Term::Cut)
-          {
-            Eigen::Vector3d g;
-            const double c = options.cut(point, &g);
-            if (std::isfinite(c) && g.allFinite() && g.squaredNorm() > 0 && std::abs(c) < (xout - xin).norm())
-              point -= c / g.squaredNorm() * g;
-          }
-        }
-      });
-    // The crossings of a face node toward the nodes beyond the box are a
-    // tiny ring of points around it (marching tetrahedra keep crossings a
-    // snap away from the nodes): they become one point at the node, on the
-    // face, and the slivers between them go.
-    // (The welded point lies on the smallest of its block's terms at the
-    // node: the face's, or another's that is 0 there too, as the samples
-    // say at the node.)
-    auto smallestTermAtNode = [&](std::size_t p, int b)
-    {
-      const Point3 x = nodePoint(p);
-      int smallest = -1;
-      double v = std::numeric_limits<double>::infinity();
-      for (std::size_t k = static_cast<std::size_t>(b) * termCount; k < static_cast<std::size_t>(b + 1) * termCount; ++k)
-      {
-        bool isExact;
-        const double t = termAt(static_cast<std::size_t>(b), terms[k], p, x, &isExact);
-        if (t < v)
-          v = t, smallest = static_cast<int>(k);
-      }
-      return smallest;
-    };
-    weldFaceCrossings(piece, faceNode, [&](std::size_t p) { return nodePoint(p); }, smallestTermAtNode,
-      interpolated, vertexBlock, vertexTerm);
-    // A point moved along its edge may fold a triangle where two creases
-    // pass close together (FoldMending.h).
-    mendFolds(piece, interpolated, vertexTerm, near, parallel, &foldsOf[static_cast<std::size_t>(r)]);
-    extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
-    rockPhase = Clock::now();
-    if (piece.triangles.empty())
-      return;
-
-    if (options.snap)
-    {
-      // Term q (of block q / termCount) at x from the samples: trilinear in
-      // the voxel holding x, with its gradient when g is not null.
-      auto sampled = [&](std::size_t q, const Point3& x, Eigen::Vector3d* g)
-      {
-        const Term& t = terms[q];
-        if (t.kind == Term::Coordinate)
-        {
-          if (g)
-            *g = t.sign * Eigen::Vector3d::Unit(t.index);
-          return t.sign * (x(t.index) - t.offset);
-        }
-        const std::size_t b = q / termCount;
-        int c[3];
-        double w[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          const double u = (x(a) - grid.origin(a)) / grid.spacing(a);
-          c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.n[a] - 2);
-          w[a] = std::clamp(u - c[a], 0.0, 1.0);
-        }
-        // Mostly the voxel's nodes are all of the term's block: its samples
-        // straight from the block's array, trilinear in closed form.
-        const std::size_t p0 = nodeIndex(c[0], c[1], c[2]);
-        const std::size_t corners[8] = { p0, p0 + sx, p0 + sy, p0 + sx + sy, p0 + sz, p0 + sx + sz, p0 + sy + sz,
-          p0 + sx + sy + sz };
-        const double* own = t.kind == Term::Series ? seriesValue[static_cast<std::size_t>(t.index)].data()
-          : t.kind == Term::Fault                  ? faultValue[static_cast<std::size_t>(t.index)].data()
-                                                   : nullptr;
-        bool inBlock = own != nullptr;
-        for (int corner = 0; corner < 8 && inBlock; ++corner)
-          inBlock = blockOfNode[corners[corner]] == b;
-        if (inBlock)
-        {
-          double v[8];
-          for (int corner = 0; corner < 8; ++corner)
-            v[corner] = t.sign * (own[corners[corner]] - t.offset);
-          const double x00 = v[0] + w[0] * (v[1] - v[0]), x10 = v[2] + w[0] * (v[3] - v[2]);
-          const double x01 = v[4] + w[0] * (v[5] - v[4]), x11 = v[6] + w[0] * (v[7] - v[6]);
-          const double y0 = x00 + w[1] * (x10 - x00), y1 = x01 + w[1] * (x11 - x01);
-          if (g)
-          {
-            const double dx0 = (v[1] - v[0]) + w[1] * ((v[3] - v[2]) - (v[1] - v[0]));
-            const double dx1 = (v[5] - v[4]) + w[1] * ((v[7] - v[6]) - (v[5] - v[4]));
-            *g = Eigen::Vector3d((dx0 + w[2] * (dx1 - dx0)) / grid.spacing(0),
-              ((x10 - x00) + w[2] * ((x11 - x01) - (x10 - x00))) / grid.spacing(1), (y1 - y0) / grid.spacing(2));
-          }
-          return y0 + w[2] * (y1 - y0);
-        }
-        double out = 0;
-        Eigen::Vector3d d = Eigen::Vector3d::Zero();
-        for (int corner = 0; corner < 8; ++corner)
-        {
-          const int e[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-          const double f[3] = { e[0] ? w[0] : 1 - w[0], e[1] ? w[1] : 1 - w[1], e[2] ? w[2] : 1 - w[2] };
-          const double weight = f[0] * f[1] * f[2];
-          if (weight == 0 && !g)
-            continue;
-          bool isExact;
-          const double v = termAt(b, t, corners[corner], Point3::Zero(), &isExact);
-          out += weight * v;
-          if (g)
-            d += v * Eigen::Vector3d((e[0] ? 1 : -1) * f[1] * f[2], (e[1] ? 1 : -1) * f[0] * f[2], (e[2] ? 1 : -1) * f[0] * f[1]);
-        }
-        if (g)
-          *g = d.cwiseQuotient(grid.spacing);
-        return std::isnan(out) ? std::numeric_limits<double>::infinity() : out;
-      };
-      auto exact = [&](std::size_t q, const Point3& x, Eigen::Vector3d& g)
-      { return exactTerm(q / termCount, terms[q], terms[q].kind == Term::Coordinate ? x : inBox(x), &g); };
-      // (A point that a fold took back has no term: the samples give it, FoldMending.h.)
-      splitAtCreases(piece, termCount, vertexBlock, vertexTerm, sampled, exact, hmin, box, parallel,
-        report && options.measureCreases ? &creasesOf[static_cast<std::size_t>(r)] : nullptr);
-    }
-    creaseTime[static_cast<std::size_t>(r)] += since(rockPhase);
-    rockPhase = Clock::now();
-    // Marching tetrahedra orient toward higher values, into the rock: turn
-    // the triangles outward.
-    for (auto& t : piece.triangles)
-      std::swap(t[1], t[2]);
     RockSolid solid;
     solid.rock = r;
     solid.series = model.seriesOfRock(r);
-    solid.mesh = std::move(piece);
+    exactSurface(terms, termCount, rlo, rdims, solid.mesh);
     solid.volume = enclosedVolume(solid.mesh);
     solids[static_cast<std::size_t>(r)] = std::move(solid);
-    extractionTime[static_cast<std::size_t>(r)] += since(rockPhase);
   };
-  {
-    const auto loop = Clock::now();
-    parallel(static_cast<std::size_t>(rocks),
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t r = from; r < to; ++r)
-          buildRock(static_cast<int>(r));
-      });
-    // The wall time of the rocks, split as their own times add up.
-    const double wall = since(loop);
-    double extraction = 0, creases = 0;
-    for (int r = 0; r < rocks; ++r)
+  parallel(static_cast<std::size_t>(rocks),
+    [&](std::size_t from, std::size_t to)
     {
-      extraction += extractionTime[static_cast<std::size_t>(r)];
-      creases += creaseTime[static_cast<std::size_t>(r)];
-      const FoldStatistics& f = foldsOf[static_cast<std::size_t>(r)];
-      evaluated.foldFlips += f.flips;
-      evaluated.foldsRestored += f.restored;
-      const CreaseStatistics& c = creasesOf[static_cast<std::size_t>(r)];
-      evaluated.creaseSplits += c.splits;
-      evaluated.creaseProjected += c.projected;
-      evaluated.creasePartly += c.partly;
-      evaluated.steepCreaseSplits += c.steepSplits;
-      evaluated.steepCreaseSharp += c.steepSharp;
-      evaluated.verticesOffTheirTerm += c.offTheirTerm;
-      evaluated.creaseResidual = std::max(evaluated.creaseResidual, c.largestResidual / hmin);
-    }
-    const double both = extraction + creases;
-    evaluated.extraction += both > 0 ? wall * extraction / both : wall;
-    evaluated.creases += both > 0 ? wall * creases / both : 0.0;
-    phase = Clock::now();
-  }
+      for (std::size_t r = from; r < to; ++r)
+        buildRock(static_cast<int>(r));
+    });
   evaluated.extraction += since(phase);
   if (report)
     *report = evaluated;

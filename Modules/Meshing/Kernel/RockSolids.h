@@ -3,32 +3,30 @@
 // next rock, inside its series' region of the series tree, after the faults'
 // displacement), capped at the model box.
 //
-// For every rock a CSG field is sampled on a grid one node larger than the
-// box on each side. At a node it is the rock's field in the node's own fault
-// block (faults' sides, see GeologicModel::blockOf): the minimum of
-//   f_s - v_a            (above the rock's base; not for the oldest rock),
-//   v_{a+1} - f_s        (below the next rock's base; not for the youngest),
-//   v_0(t) - f_t         (outside every younger series t),
-//   +-g_f                (on the block's side of every fault),
-//   the six box planes   (left out on the nodes of their own face),
-//   -c                   (the kept side of a cut c, when one is given),
-// with every function evaluated as in that block; a block's functions are
-// also known at the nodes next to it (continued across its faults).
-// Marching tetrahedra extract its zero set: one closed, 2-manifold surface
-// per rock across its blocks. Each crossing is then placed where the first
-// term that is negative at the edge's outside end reaches 0 (each term
-// interpolated on its own, with the inside end's block), so rocks meeting at
-// a contact share its points; the folds that makes are mended
-// (FoldMending.h). Sharp CSG edges: edges between vertices on different
-// terms are split at their crease (CreaseSplitting.h). Triangles face
-// outward.
+// In each fault block (faults' sides, see GeologicModel::blockOf) a rock is
+// the intersection of half-spaces of its terms:
+//   f_s - v_a >= 0       (above the rock's base; not for the oldest rock),
+//   v_{a+1} - f_s >= 0   (below the next rock's base; not for the youngest),
+//   v_0(t) - f_t >= 0    (outside every younger series t),
+//   +-g_f >= 0           (on the block's side of every fault),
+//   -c >= 0              (the kept side of a cut c, when one is given),
+// every function evaluated as in that block, and inside the box. The rock is
+// the union of these sets over the blocks, and its surface is found exactly
+// for the functions' interpolants on a grid (CsgTetrahedra.h): sharp creases
+// where two of them cross (a layer against an unconformity or a fault), a
+// wedge thinner than the grid kept to its edge, the caps on the box's faces,
+// and the rocks tiling the box to rounding. A term that is the same function
+// in several blocks (a fault's, as far as the younger faults' sides agree; a
+// series', as far as the sides of the faults that displace it agree) is one
+// function there: the blocks meet exactly, and where a rock lies on both
+// sides of a fault it has no face on it. Triangles face outward.
 //
 // Each function is sampled exactly only near its iso-values (the bases of
 // its rocks, the fault's zero) and interpolated elsewhere: the grid of a
 // geologic model is mostly far from any surface (NarrowBandSampling.h).
-// It is sampled on the box's nodes only: beyond the box the functions are
-// taken at the nearest point of the box, so the layer of nodes outside it
-// copies the nearest node of the box.
+// A block's functions are also sampled at the nodes next to it (continued
+// across its faults), and beyond the nodes of its blocks a function takes
+// the last known value along x, then y, then z.
 #pragma once
 
 #include "GeologicModel.h"
@@ -51,13 +49,6 @@ struct RockSolid
 struct RockSolidsOptions
 {
   int nx = 100, ny = 100, nz = 36; // grid points across the model box
-  bool snap = true;                // split triangles at CSG edges (sharp creases)
-  /// Find each rock's set exactly for the functions' interpolants
-  /// (CsgTetrahedra.h) instead of marching tetrahedra on the minimum of its
-  /// terms: creases as sharp as the interpolants cross, a wedge thinner than
-  /// the grid kept to its edge, the rocks tiling the box to rounding. `snap`
-  /// and the crease statistics do not apply.
-  bool exactCsg = false;
   /// Functions are evaluated exactly every coarseStep nodes and near their
   /// iso-values, interpolated elsewhere (NarrowBandSampling.h); 1: exactly
   /// everywhere.
@@ -68,10 +59,6 @@ struct RockSolidsOptions
   /// is not null, sets *g to the gradient. It must be continuous with a
   /// bounded gradient (a signed distance, a plane).
   std::function<double(const Point3&, Eigen::Vector3d*)> cut;
-  /// Measure the creases for the report (how many split points reached
-  /// both surfaces, and how near): two more exact evaluations per split
-  /// point, so off unless asked for.
-  bool measureCreases = false;
 };
 
 struct RockSolidsReport
@@ -80,23 +67,13 @@ struct RockSolidsReport
   std::size_t interpolated = 0; // function values interpolated far from their surfaces
   // Wall-clock seconds of the phases.
   double sampling = 0.0;   // the functions on the grid (blocks, series, faults)
-  double extraction = 0.0; // labels, CSG fields and marching tetrahedra
-  double creases = 0.0;    // splitting at CSG edges
-  // Crease splitting (CreaseSplitting.h), over all rocks; the residual in
-  // units of the smallest grid spacing. Only with
-  // RockSolidsOptions::measureCreases (zero otherwise).
-  std::size_t creaseSplits = 0, creaseProjected = 0, creasePartly = 0, steepCreaseSplits = 0, steepCreaseSharp = 0;
-  double creaseResidual = 0.0;
-  std::size_t verticesOffTheirTerm = 0; // CreaseStatistics::offTheirTerm
-  // Folds that moving the crossings along their edges made (FoldMending.h):
-  // mended by flipping an edge, or by points taken back.
-  std::size_t foldFlips = 0, foldsRestored = 0;
+  double extraction = 0.0; // the rocks' sets and their surfaces
 };
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling
 /// everywhere may have none). Throws std::invalid_argument for a resolution
-/// below 2 along an axis, a model of more than 64 faults, or (exactCsg) a
-/// rock with more than 64 terms in a fault block.
+/// below 2 along an axis, a model of more than 64 faults, or a rock with
+/// more than 64 terms in a fault block.
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options,
   const ParallelFor& parallel = sequentialFor, RockSolidsReport* report = nullptr);
 

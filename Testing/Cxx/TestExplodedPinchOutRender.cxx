@@ -1,8 +1,7 @@
-// Image regression test: the exploded view of the Fig. 11 step 3 model
-// with the rocks found exactly for the interpolants (vtkSeriesCSG
-// ExactCsg): the limestone thins out against the unconformity at a low
-// angle, and its edge there is a smooth line, not the teeth that sampling
-// the minimum of its terms leaves where the bed is thinner than the grid.
+// Image regression test: the exploded view of the Fig. 11 step 3 model:
+// the limestone thins out against the unconformity at a low angle, and its
+// edge there is a smooth line, not the teeth that sampling the minimum of
+// its terms left where the bed is thinner than the grid.
 #include "TestArguments.h"
 #include "vtkExplodeRocks.h"
 #include "vtkGeologicBlockScene.h"
@@ -18,14 +17,13 @@
 #include <iostream>
 #include <string>
 
-int TestExplodedExactRender(int argc, char* argv[])
+int TestExplodedPinchOutRender(int argc, char* argv[])
 {
   const TestArguments args(argc, argv);
   const std::string map = args.data + "/maps/fig11-unconformity-step3.json";
   vtkNew<vtkSeriesCSG> csg;
   csg->SetFileName(map.c_str());
   csg->SetResolution(60, 60, 22);
-  csg->ExactCsgOn();
   vtkNew<vtkExplodeRocks> explode;
   explode->SetInputConnection(csg->GetOutputPort());
   explode->SetGap(80);
