@@ -363,6 +363,41 @@ TEST(CsgTetrahedra, CornersTouchingAtAPointKeepTheirOwnPoints)
   EXPECT_GT(enclosedVolume(surface.mesh), 0.0);
 }
 
+TEST(CsgTetrahedra, ManyClausesAreExact)
+{
+  // 27 boxes apart from each other, a clause of six planes each: 162
+  // literals, more than one word of signs a node holds (the clauses are
+  // packed, each within one word). Their union's volume is their sum, exactly.
+  const GridGeometry g = unitGrid(0.0625);
+  std::vector<Function> functions;
+  std::vector<CsgClause> clauses;
+  double expected = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+      {
+        // (Clear of the grid's planes and of its tetrahedra's diagonal
+        // faces: their corners are not in general position there.)
+        const Point3 lo(0.0513 + 0.31 * i + 0.0071 * k, 0.0617 + 0.31 * j, 0.0429 + 0.31 * k + 0.0031 * i);
+        const Point3 hi = lo + Point3(0.2113 + 0.0101 * j, 0.1709, 0.2291 - 0.0097 * i);
+        expected += (hi - lo).prod();
+        CsgClause clause;
+        for (int a = 0; a < 3; ++a)
+        {
+          clause.push_back({ static_cast<std::uint32_t>(functions.size()), false });
+          functions.push_back([a, x = lo(a)](const Point3& p) { return p(a) - x; });
+          clause.push_back({ static_cast<std::uint32_t>(functions.size()), false });
+          functions.push_back([a, x = hi(a)](const Point3& p) { return x - p(a); });
+        }
+        clauses.push_back(clause);
+      }
+  const Sampled s = sample(g, functions);
+  const CsgSurface surface = csgTetrahedra(g, s.values, clauses, threadedFor);
+  expectClosedAndOriented(surface.mesh);
+  EXPECT_NEAR(enclosedVolume(surface.mesh), expected, 1e-12);
+  expectSame(surface, csgTetrahedra(g, s.values, clauses, sequentialFor, CsgPath::GeneralOnly));
+}
+
 TEST(CsgTetrahedra, RefusesBadInput)
 {
   const GridGeometry g = unitGrid();

@@ -301,36 +301,56 @@ public:
             NotFinite = true;
         }
       });
-    Masks.resize(Clauses.size() * Span); // (every node's entry written below)
+    // The clauses' bits packed into words, a clause within one word (most
+    // sets fit one word a node: Fig. 14's rocks have 4 clauses of 5).
+    Word.resize(Clauses.size());
+    Shift.resize(Clauses.size());
+    Bits.resize(Clauses.size());
+    Words = 0;
+    for (std::size_t c = 0, used = 0; c < Clauses.size(); ++c)
+    {
+      const std::size_t size = Clauses[c].size();
+      if (Words == 0 || used + size > 64)
+        ++Words, used = 0;
+      Word[c] = Words - 1;
+      Shift[c] = static_cast<unsigned>(used);
+      Bits[c] = size == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << size) - 1;
+      used += size;
+    }
+    Masks.resize(Words * Span); // (every node's words written below)
     parallel(rows,
       [&](std::size_t firstRow, std::size_t lastRow)
       {
         for (std::size_t row = firstRow; row < lastRow; ++row)
         {
           const std::size_t begin = rowStart(row), end = begin + nx;
+          for (std::size_t w = 0; w < Words; ++w)
+            for (std::size_t p = begin; p < end; ++p)
+              Masks[(p - Origin) * Words + w] = 0;
           // (A literal at a time along the row: each function read in order.)
           for (std::size_t c = 0; c < Clauses.size(); ++c)
           {
-            std::uint64_t* out = Masks.data() + c * Span - Origin;
-            std::fill(out + begin, out + end, std::uint64_t(0));
+            std::uint64_t* out = Masks.data() + Word[c] - Origin * Words;
+            const std::size_t stride = Words;
             for (std::size_t l = 0; l < Clauses[c].size(); ++l)
             {
               const CsgFunction& f = Values[Clauses[c][l].function];
               const double* v = f.values;
               const double scale = f.scale, shift = f.shift;
-              const std::uint64_t bit = std::uint64_t(1) << l;
+              const std::uint64_t bit = std::uint64_t(1) << (Shift[c] + l);
               if (Clauses[c][l].negated)
                 for (std::size_t p = begin; p < end; ++p)
-                  out[p] |= scale * (v[p] - shift) >= 0 ? bit : 0;
+                  out[p * stride] |= scale * (v[p] - shift) >= 0 ? bit : 0;
               else
                 for (std::size_t p = begin; p < end; ++p)
-                  out[p] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
+                  out[p * stride] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
             }
           }
         }
       });
   }
-  std::uint64_t mask(std::size_t clause, std::size_t node) const { return Masks[clause * Span + node - Origin]; }
+  /// Clause c's negative literals at a node, as bits by literal.
+  std::uint64_t mask(std::size_t c, std::size_t node) const { return (Masks[(node - Origin) * Words + Word[c]] >> Shift[c]) & Bits[c]; }
 
   /// The set in the tetrahedron with these nodes (into r, whose storage
   /// is reused).
@@ -587,17 +607,18 @@ public:
   void row(int j, int k, Output& out, std::vector<std::uint64_t>& columns) const
   {
     const std::size_t clauses = Clauses.size();
-    columns.resize(4 * clauses);
-    std::uint64_t* all[2] = { columns.data(), columns.data() + clauses };
-    std::uint64_t* some[2] = { columns.data() + 2 * clauses, columns.data() + 3 * clauses };
+    columns.resize(4 * Words);
+    std::uint64_t* all[2] = { columns.data(), columns.data() + Words };
+    std::uint64_t* some[2] = { columns.data() + 2 * Words, columns.data() + 3 * Words };
     auto column = [&](int i, int slot)
     {
-      const std::size_t n0 = nodeIndex({ i, j, k }) - Origin, n1 = n0 + Step[1], n2 = n0 + Step[2], n3 = n2 + Step[1];
-      for (std::size_t c = 0; c < clauses; ++c)
+      const std::size_t n0 = (nodeIndex({ i, j, k }) - Origin) * Words, n1 = n0 + Step[1] * Words, n2 = n0 + Step[2] * Words,
+                        n3 = n2 + Step[1] * Words;
+      for (std::size_t w = 0; w < Words; ++w)
       {
-        const std::uint64_t* m = Masks.data() + c * Span;
-        all[slot][c] = m[n0] & m[n1] & m[n2] & m[n3];
-        some[slot][c] = m[n0] | m[n1] | m[n2] | m[n3];
+        const std::uint64_t* m = Masks.data() + w;
+        all[slot][w] = m[n0] & m[n1] & m[n2] & m[n3];
+        some[slot][w] = m[n0] | m[n1] | m[n2] | m[n3];
       }
     };
     const bool rowOnBoundary = j == 0 || k == 0 || j + 2 == Grid.ny || k + 2 == Grid.nz;
@@ -610,8 +631,9 @@ public:
       bool filled = false, missed = true;
       for (std::size_t c = 0; c < clauses && !filled; ++c)
       {
-        filled = (some[here][c] | some[next][c]) == 0;
-        missed = missed && (all[here][c] & all[next][c]) != 0;
+        const std::size_t w = Word[c];
+        filled = (((some[here][w] | some[next][w]) >> Shift[c]) & Bits[c]) == 0;
+        missed = missed && (((all[here][w] & all[next][w]) >> Shift[c]) & Bits[c]) != 0;
       }
       const bool onBoundary = rowOnBoundary || i == 0 || i + 2 == Grid.nx;
       if ((filled && !onBoundary) || (missed && !filled))
@@ -1441,7 +1463,13 @@ private:
   const GridGeometry& Grid;
   const std::vector<CsgFunction>& Values;
   const std::vector<CsgClause>& Clauses;
-  UninitializedLargeVector<std::uint64_t> Masks; // per clause, Span entries from Origin
+  /// Per node from Origin (Span of them), Words words: clause c's negative
+  /// literals at bits Shift[c] on of word Word[c], Bits[c] its literals.
+  UninitializedLargeVector<std::uint64_t> Masks;
+  std::size_t Words = 0;
+  std::vector<std::size_t> Word;
+  std::vector<unsigned> Shift;
+  std::vector<std::uint64_t> Bits;
   std::size_t Origin = 0, Span = 0;
   std::size_t Step[3] = { 1, 0, 0 }; // from a node to the next along x, y, z
 
