@@ -658,7 +658,7 @@ public:
     // yet; `single` false: more than one, or a voxel on the grid's
     // boundary, where caps are made).
     std::uint32_t only = None;
-    bool single = !onBoundary && !GeneralOnly;
+    bool single = !GeneralOnly;
     // (On the boundary: whether a clause fills the voxel, and whether any
     // literal changes sign between its corners on the grid's faces.)
     bool filled = false, changingOnFaces = false;
@@ -692,8 +692,10 @@ public:
       any = any || all == 0;
       // (A clause that holds neither here nor in the voxels across this
       // one's faces cuts no tetrahedron here, nor puts points on their
-      // faces from across.)
-      if (!single || (some & ~all) == 0 || (all != 0 && deadAround(corners, c)))
+      // faces from across. On the boundary, where the caps' edges take
+      // points from the boundary's triangles across them, every clause
+      // counts.)
+      if (!single || (some & ~all) == 0 || (!onBoundary && all != 0 && deadAround(corners, c)))
         continue;
       for (std::uint64_t m = some & ~all; m && single; m &= m - 1)
       {
@@ -704,11 +706,8 @@ public:
     }
     if (!any)
       return; // missed
-    if (single && only != None)
-    {
-      singleFunctionVoxel(base, corners, only, out);
+    if (single && only != None && singleFunctionVoxel(base, corners, only, onBoundary, out))
       return;
-    }
     if (filled && !changingOnFaces && !GeneralOnly)
     {
       filledVoxelCaps(base, corners, out);
@@ -783,14 +782,17 @@ public:
     return true;
   }
 
-  /// A voxel inside the grid where one function changes sign and no other
-  /// (the most common): every other literal keeps its sign over the voxel,
-  /// so the set there is one side of f or not, and the pieces are f's
-  /// polygons in the six tetrahedra, with no other plane to cut them and
-  /// no point of another function on their edges. The same points and
-  /// triangles, in the same order, as tetrahedron() gives (GeneralOnly
-  /// tests this); each crossing of the voxel's edges is computed once.
-  void singleFunctionVoxel(const Int3& base, const std::array<std::size_t, 8>& corners, std::uint32_t f, Output& out) const
+  /// A voxel where one function changes sign and no other (the most
+  /// common): every other literal keeps its sign over the voxel, so the set
+  /// there is one side of f or not, and the pieces are f's polygons in the
+  /// six tetrahedra, with no other plane to cut them and no point of
+  /// another function on their edges, and on the grid's boundary the caps
+  /// cut by f alone. The same points and triangles, in the same order, as
+  /// tetrahedron() gives (GeneralOnly tests this); each crossing of the
+  /// voxel's edges is computed once. Returns false, doing nothing, for a
+  /// voxel on the boundary that the set fills (its caps may take points
+  /// from across their edges): the general path's.
+  bool singleFunctionVoxel(const Int3& base, const std::array<std::size_t, 8>& corners, std::uint32_t f, bool onBoundary, Output& out) const
   {
     bool positive = false, negative = false; // the set's sides of f
     for (std::size_t c = 0; c < Clauses.size(); ++c)
@@ -810,12 +812,12 @@ public:
       if (dead)
         continue;
       if (!wantsPositive && !wantsNegative)
-        return; // the clause fills the voxel
+        return !onBoundary; // the clause fills the voxel
       positive = positive || wantsPositive;
       negative = negative || wantsNegative;
     }
     if (positive == negative)
-      return; // the set fills the voxel, or misses it
+      return !onBoundary; // the set fills the voxel, or misses it
     std::array<NodeRef, 8> node{};
     std::array<double, 8> fv{};
     for (std::size_t i = 0; i < 8; ++i)
@@ -854,9 +856,57 @@ public:
       }
       return x;
     };
+    // A polygon's points: {i, j} the crossing of edge (i, j), {i, i} node i.
+    using Polygon = std::array<std::array<int, 2>, 4>;
+    std::uint8_t nodeNumbered = 0;
+    std::array<std::uint32_t, 8> nodeIds{};
+    auto place = [&](const std::array<int, 2>& e) -> Point3
+    { return e[0] == e[1] ? position(node[static_cast<std::size_t>(e[0])]) : crossingOf(e[0], e[1]).x; };
+    auto number = [&](std::array<int, 2> e) -> std::uint32_t
+    {
+      if (e[0] == e[1])
+      {
+        const std::size_t i = static_cast<std::size_t>(e[0]);
+        if (!((nodeNumbered >> i) & 1))
+        {
+          nodeNumbered = static_cast<std::uint8_t>(nodeNumbered | (1u << i));
+          nodeIds[i] = out.add(nodeVertex(node[i]));
+        }
+        return nodeIds[i];
+      }
+      if (e[1] < e[0])
+        std::swap(e[0], e[1]);
+      Crossing& x = crossingOf(e[0], e[1]);
+      const int bit = e[0] * 8 + e[1];
+      if (!((numbered >> bit) & 1))
+      {
+        numbered |= std::uint64_t(1) << bit;
+        x.id = out.add(x.key, x.x);
+      }
+      return x.id;
+    };
+    // Turned to face `outward` (as seen from the tetrahedron's corner x0),
+    // numbered, and fanned from its first point, as tetrahedron() does.
+    auto emit = [&](Polygon& polygon, int size, const Eigen::Vector3d& outward, const Point3& x0, std::uint32_t function)
+    {
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      for (int i = 0; i < size; ++i)
+        normal += (place(polygon[static_cast<std::size_t>(i)]) - x0).cross(place(polygon[static_cast<std::size_t>((i + 1) % size)]) - x0);
+      if (normal.dot(outward) < 0)
+        std::reverse(polygon.begin(), polygon.begin() + size);
+      std::array<std::uint32_t, 4> ids{};
+      for (int i = 0; i < size; ++i)
+        ids[static_cast<std::size_t>(i)] = number(polygon[static_cast<std::size_t>(i)]);
+      for (int i = 1; i + 1 < size; ++i)
+      {
+        out.triangles.push_back({ ids[0], ids[static_cast<std::size_t>(i)], ids[static_cast<std::size_t>(i + 1)] });
+        out.function.push_back(function);
+      }
+    };
     for (int type = 0; type < 6; ++type)
     {
       const int* t = Tetrahedra[type];
+      const Point3 x0 = position(node[static_cast<std::size_t>(t[0])]);
       int positiveCorners[4], negativeCorners[4], np = 0, nn = 0;
       for (int i = 0; i < 4; ++i)
       {
@@ -865,62 +915,70 @@ public:
         else
           negativeCorners[nn++] = i;
       }
-      if (np == 0 || nn == 0)
-        continue;
-      // The polygon's corners as tetrahedron() orders them.
-      std::array<std::array<int, 2>, 4> polygon{};
-      int size = 0;
-      if (np == 1 || nn == 1)
+      if (np > 0 && nn > 0)
       {
-        const int a = np == 1 ? positiveCorners[0] : negativeCorners[0];
-        for (int i = 0; i < 4; ++i)
-          if (i != a)
-            polygon[static_cast<std::size_t>(size++)] = { t[a], t[i] };
-      }
-      else
-      {
-        const int a = t[positiveCorners[0]], b = t[positiveCorners[1]], c0 = t[negativeCorners[0]], d = t[negativeCorners[1]];
-        polygon = { { { a, c0 }, { a, d }, { b, d }, { b, c0 } } };
-        size = 4;
-      }
-      // Facing out of the set: against f's gradient where the set is f's
-      // positive side.
-      Eigen::Vector3d dv;
-      for (int i = 0; i < 3; ++i)
-        dv[i] = fv[static_cast<std::size_t>(t[i + 1])] - fv[static_cast<std::size_t>(t[0])];
-      const Eigen::Vector3d g = Inverse[static_cast<std::size_t>(type)] * dv;
-      const Eigen::Vector3d outward = positive ? Eigen::Vector3d(-g) : g;
-      const Point3 x0 = position(node[static_cast<std::size_t>(t[0])]);
-      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-      for (int i = 0; i < size; ++i)
-      {
-        const auto& [pa, pb] = polygon[static_cast<std::size_t>(i)];
-        const auto& [qa, qb] = polygon[static_cast<std::size_t>((i + 1) % size)];
-        normal += (crossingOf(pa, pb).x - x0).cross(crossingOf(qa, qb).x - x0);
-      }
-      if (normal.dot(outward) < 0)
-        std::reverse(polygon.begin(), polygon.begin() + size);
-      std::array<std::uint32_t, 4> ids{};
-      for (int i = 0; i < size; ++i)
-      {
-        int a = polygon[static_cast<std::size_t>(i)][0], b = polygon[static_cast<std::size_t>(i)][1];
-        if (b < a)
-          std::swap(a, b);
-        Crossing& x = crossingOf(a, b);
-        const int e = a * 8 + b;
-        if (!((numbered >> e) & 1))
+        // The polygon's corners as tetrahedron() orders them.
+        Polygon polygon{};
+        int size = 0;
+        if (np == 1 || nn == 1)
         {
-          numbered |= std::uint64_t(1) << e;
-          x.id = out.add(x.key, x.x);
+          const int a = np == 1 ? positiveCorners[0] : negativeCorners[0];
+          for (int i = 0; i < 4; ++i)
+            if (i != a)
+              polygon[static_cast<std::size_t>(size++)] = { t[a], t[i] };
         }
-        ids[static_cast<std::size_t>(i)] = x.id;
+        else
+        {
+          const int a = t[positiveCorners[0]], b = t[positiveCorners[1]], c0 = t[negativeCorners[0]], d = t[negativeCorners[1]];
+          polygon = { { { a, c0 }, { a, d }, { b, d }, { b, c0 } } };
+          size = 4;
+        }
+        // Facing out of the set: against f's gradient where the set is f's
+        // positive side.
+        Eigen::Vector3d dv;
+        for (int i = 0; i < 3; ++i)
+          dv[i] = fv[static_cast<std::size_t>(t[i + 1])] - fv[static_cast<std::size_t>(t[0])];
+        const Eigen::Vector3d g = Inverse[static_cast<std::size_t>(type)] * dv;
+        emit(polygon, size, positive ? Eigen::Vector3d(-g) : g, x0, f);
       }
-      for (int i = 1; i + 1 < size; ++i)
+      if (!onBoundary)
+        continue;
+      // Caps: the tetrahedron's faces on the grid's boundary, their part on
+      // the set's side of f (split as split() does: from the face's first
+      // corner, a crossing after each corner whose edge changes side).
+      std::array<Int3, 4> c{};
+      for (std::size_t i = 0; i < 4; ++i)
+        c[i] = node[static_cast<std::size_t>(t[i])].c;
+      std::array<Eigen::Vector3d, 4> capNormal{};
+      std::array<bool, 4> cap{};
+      if (!caps(c, cap, capNormal))
+        continue;
+      const int want = positive ? 1 : -1;
+      for (int k = 0; k < 4; ++k)
       {
-        out.triangles.push_back({ ids[0], ids[static_cast<std::size_t>(i)], ids[static_cast<std::size_t>(i + 1)] });
-        out.function.push_back(f);
+        if (!cap[static_cast<std::size_t>(k)])
+          continue;
+        int o[3], side[3];
+        for (int i = 0, j = 0; i < 4; ++i)
+          if (i != k && j < 3)
+            o[j++] = t[i];
+        for (int i = 0; i < 3; ++i)
+          side[i] = (fv[static_cast<std::size_t>(o[i])] >= 0 ? 1 : -1) * want;
+        Polygon polygon{};
+        int size = 0;
+        for (int i = 0; i < 3; ++i)
+        {
+          const int j = (i + 1) % 3;
+          if (side[i] > 0)
+            polygon[static_cast<std::size_t>(size++)] = { o[i], o[i] };
+          if (side[i] * side[j] < 0)
+            polygon[static_cast<std::size_t>(size++)] = { o[i], o[j] };
+        }
+        if (size >= 3)
+          emit(polygon, size, capNormal[static_cast<std::size_t>(k)], x0, None);
       }
     }
+    return true;
   }
 
 private:
