@@ -827,7 +827,7 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       fillUnknown(v, inner, 0.0, parallel);
       const auto [low, high] = std::minmax_element(v.begin(), v.end());
       if (!std::isfinite(*low) || !std::isfinite(*high))
-        throw std::runtime_error("the model has values that are not finite");
+        throw std::runtime_error("rock solids: the model has values that are not finite");
       classSpread[key] = *high - *low;
     }
     else
@@ -835,14 +835,14 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     return classSamples.emplace(key, std::move(v)).first->second;
   };
   for (int r = 0; r < rocks; ++r)
-      if (rockBuilt[static_cast<std::size_t>(r)])
-        for (std::size_t b = 0; b < blocks.size(); ++b)
-          for (const Term& t : rockTerms[static_cast<std::size_t>(r)])
-            if (t.kind != Term::Coordinate)
-              classValues(t, b);
+    if (rockBuilt[static_cast<std::size_t>(r)])
+      for (std::size_t b = 0; b < blocks.size(); ++b)
+        for (const Term& t : rockTerms[static_cast<std::size_t>(r)])
+          if (t.kind != Term::Coordinate)
+            classValues(t, b);
   for (std::size_t b = 0; b < blocks.size(); ++b)
     for (std::size_t f = 0; f < faultCount; ++f)
-        classValues({ Term::Fault, static_cast<int>(f), 1.0, 0.0 }, b);
+      classValues({ Term::Fault, static_cast<int>(f), 1.0, 0.0 }, b);
   auto exactSurface = [&](const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3], TriangleMesh& mesh)
   {
     // The rock's box of nodes, within the box's.
