@@ -1,9 +1,13 @@
 // Other modellers' data imported and modelled: the geometry GemPy's models
-// 1, 2, 5 and 6 are known to have (../shared/data/peers/*/README.md), and
-// for every data set the share of contact observations the model honours.
+// 1, 2, 5 and 6 are known to have (../shared/data/peers/*/README.md), for
+// every data set the share of contact observations the model honours, and
+// its rock solids closed and tiling the box.
 #include "GempyImport.h"
 #include "LoopImport.h"
 #include "ModelProbes.h"
+#include "RockSolids.h"
+#include "SolidProbes.h"
+#include "ThreadedFor.h"
 
 #include <gtest/gtest.h>
 
@@ -28,6 +32,37 @@ BuiltModel gempyModel(const std::string& dir, const std::string& points, const s
 }
 
 constexpr std::array<double, 6> Cube = { 0, 0, 0, 1000, 1000, 1000 };
+
+struct Case
+{
+  const char* dir;
+  const char* points;
+  const char* orientations;
+  const char* column;
+  std::vector<std::string> faults;
+  std::array<double, 6> bounds;
+  double atLeast; // share of contact observations honoured, required
+};
+const std::vector<Case>& peerCases()
+{
+  static const std::vector<Case> cases = {
+    { "model1_horizontal", "model1_surface_points.csv", "model1_orientations.csv", "rock1,rock2", {}, Cube, 1.0 },
+    { "model2_anticline", "model2_surface_points.csv", "model2_orientations.csv", "rock1,rock2", {}, Cube, 1.0 },
+    { "model3_recumbent_fold", "model3_surface_points.csv", "model3_orientations.csv", "rock1,rock2", {}, Cube, 0.9 },
+    { "model4_pinchout", "model4_surface_points.csv", "model4_orientations.csv", "rock1,rock2", {}, Cube, 1.0 },
+    { "model5_fault", "model5_surface_points.csv", "model5_orientations.csv", "rock1,rock2", { "fault" }, Cube, 1.0 },
+    { "model6_unconformity", "model6_surface_points.csv", "model6_orientations.csv", "rock1,rock2/rock3", {}, Cube, 1.0 },
+    { "model7_combination", "model7_surface_points.csv", "model7_orientations.csv", "rock1,rock2/rock3",
+      { "fault" }, { 0, 0, 0, 2500, 1000, 1000 }, 0.9 },
+    { "simple_fault_model", "simple_fault_model_points.csv", "simple_fault_model_orientations.csv",
+      "Sandstone_1,Shale,Siltstone,Sandstone_2", { "Main_Fault" }, { 0, 0, 0, 2000, 2000, 750 }, 0.9 },
+    { "tutorial_ch1_1_basics", "Tutorial_ch1-1_Basics_surface_points.csv", "Tutorial_ch1-1_Basics_orientations.csv",
+      "Sandstone_1,Shale,Siltstone,Sandstone_2", { "Main_Fault" }, { 0, 0, 0, 2000, 2000, 2000 }, 0.9 },
+    { "fault_unconformity_model", "fault_unconformity_model_points.csv", "fault_unconformity_model_orientations.csv",
+      "Sandstone_1,Shale,Siltstone,Sandstone_2/Carbonate", { "Main_Fault" }, { 0, 0, 0, 2000, 2000, 2000 }, 0.9 },
+  };
+  return cases;
+}
 
 void expectAllBuilt(const BuiltModel& m)
 {
@@ -132,34 +167,8 @@ TEST(PeerModels, Model6EverythingAbove701IsRock3)
 
 TEST(PeerModels, ShareOfContactObservationsHonoured)
 {
-  struct Case
-  {
-    const char* dir;
-    const char* points;
-    const char* orientations;
-    const char* column;
-    std::vector<std::string> faults;
-    std::array<double, 6> bounds;
-    double atLeast; // share required
-  };
-  const std::vector<Case> cases = {
-    { "model1_horizontal", "model1_surface_points.csv", "model1_orientations.csv", "rock1,rock2", {}, Cube, 1.0 },
-    { "model2_anticline", "model2_surface_points.csv", "model2_orientations.csv", "rock1,rock2", {}, Cube, 1.0 },
-    { "model3_recumbent_fold", "model3_surface_points.csv", "model3_orientations.csv", "rock1,rock2", {}, Cube, 0.9 },
-    { "model4_pinchout", "model4_surface_points.csv", "model4_orientations.csv", "rock1,rock2", {}, Cube, 1.0 },
-    { "model5_fault", "model5_surface_points.csv", "model5_orientations.csv", "rock1,rock2", { "fault" }, Cube, 1.0 },
-    { "model6_unconformity", "model6_surface_points.csv", "model6_orientations.csv", "rock1,rock2/rock3", {}, Cube, 1.0 },
-    { "model7_combination", "model7_surface_points.csv", "model7_orientations.csv", "rock1,rock2/rock3",
-      { "fault" }, { 0, 0, 0, 2500, 1000, 1000 }, 0.9 },
-    { "simple_fault_model", "simple_fault_model_points.csv", "simple_fault_model_orientations.csv",
-      "Sandstone_1,Shale,Siltstone,Sandstone_2", { "Main_Fault" }, { 0, 0, 0, 2000, 2000, 750 }, 0.9 },
-    { "tutorial_ch1_1_basics", "Tutorial_ch1-1_Basics_surface_points.csv", "Tutorial_ch1-1_Basics_orientations.csv",
-      "Sandstone_1,Shale,Siltstone,Sandstone_2", { "Main_Fault" }, { 0, 0, 0, 2000, 2000, 2000 }, 0.9 },
-    { "fault_unconformity_model", "fault_unconformity_model_points.csv", "fault_unconformity_model_orientations.csv",
-      "Sandstone_1,Shale,Siltstone,Sandstone_2/Carbonate", { "Main_Fault" }, { 0, 0, 0, 2000, 2000, 2000 }, 0.9 },
-  };
   std::cout << "share of contact observations honoured (rock just above = label, just below = next older):\n";
-  for (const auto& c : cases)
+  for (const auto& c : peerCases())
   {
     const auto m = gempyModel(c.dir, c.points, c.orientations, c.column, c.faults, c.bounds);
     for (const auto& s : m.report.series)
@@ -181,5 +190,52 @@ TEST(PeerModels, ShareOfContactObservationsHonoured)
               << h.observations << " = " << std::fixed << std::setprecision(1) << 100.0 * h.share() << "% ("
               << h.outside << " more lie outside the model box)\n";
     EXPECT_GE(h.share(), 0.95);
+  }
+}
+
+TEST(PeerModels, RockSolidsAreClosedAndTileTheBox)
+{
+  // The exact sets on data the bundled maps do not cover: GemPy's models,
+  // with horizontal contacts through the grid's nodes (model 1 and 6: a
+  // term below an iso-value is the complement of the one above, so the
+  // rocks part exactly there), and the Hamersley map with its six faults,
+  // whose functions coincide across blocks where a fault does not displace
+  // them. RockSolids tilts such classes apart by 1e-8 of their range: the
+  // rocks are closed and tile the box, but where a contact crosses such a
+  // fault it steps by that much, in needle triangles (Hamersley: about
+  // 1 000 a rock at 40 x 40 x 16; before the tilt, points 1e19 m away and
+  // open surfaces). Marching tetrahedra on the minimum of the terms filled
+  // 92.6% of the Hamersley box and 99.9% of model 6's.
+  std::vector<BuiltModel> models;
+  std::vector<std::string> names;
+  for (const auto& c : peerCases())
+  {
+    models.push_back(gempyModel(c.dir, c.points, c.orientations, c.column, c.faults, c.bounds));
+    names.push_back(c.dir);
+  }
+  models.push_back(buildModel(importLoop(Peers + "loopstructural_geological_map", true)));
+  names.push_back("loopstructural_geological_map");
+  for (std::size_t k = 0; k < models.size(); ++k)
+  {
+    const bool hamersley = k + 1 == models.size();
+    const GeologicModel& model = models[k].model;
+    RockSolidsOptions options;
+    options.nx = 40, options.ny = 40, options.nz = 16;
+    const auto solids = rockSolids(model, options, threadedFor);
+    EXPECT_FALSE(solids.empty()) << names[k];
+    double total = 0;
+    for (const auto& s : solids)
+    {
+      expectClosedAndOriented(s.mesh, names[k] + " " + model.rockNames()[static_cast<std::size_t>(s.rock)], !hamersley);
+      if (hamersley)
+        EXPECT_LT(flatTriangles(s.mesh), s.mesh.triangles.size() / 10) << model.rockNames()[static_cast<std::size_t>(s.rock)];
+      const Box3& box = model.box();
+      std::size_t beyond = 0;
+      for (const Point3& p : s.mesh.points)
+        beyond += (p - p.cwiseMax(box.min).cwiseMin(box.max)).norm() > 1e-9 * (box.max - box.min).norm();
+      EXPECT_EQ(beyond, 0u) << names[k] << ": points beyond the box";
+      total += s.volume;
+    }
+    EXPECT_NEAR(total, boxVolume(model), 1e-9 * boxVolume(model)) << names[k];
   }
 }

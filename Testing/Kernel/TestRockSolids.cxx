@@ -7,11 +7,13 @@
 #include "ModelProbes.h"
 #include "PolylineCut.h"
 #include "RockSolids.h"
+#include "SolidProbes.h"
 #include "ThreadedFor.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <iomanip>
 #include <iostream>
 
 #include <cmath>
@@ -19,41 +21,6 @@
 
 using namespace geosketch;
 using namespace geosketch::testing;
-
-namespace
-{
-void expectClosedAndOriented(const TriangleMesh& m, const std::string& what)
-{
-  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
-  for (const auto& t : m.triangles)
-    for (int e = 0; e < 3; ++e)
-      ++directed[{ t[e], t[(e + 1) % 3] }];
-  int bad = 0;
-  for (const auto& [edge, count] : directed)
-    bad += count != 1 || directed.count({ edge.second, edge.first }) != 1;
-  EXPECT_EQ(bad, 0) << what << ": edges not shared by exactly two oppositely oriented triangles";
-  // No triangle collapsed to a line or a point: its area against the square
-  // of its longest edge. (Where several planes meet within a voxel the
-  // triangles may be tiny, a few 1e-5 m across, but not flat.)
-  int degenerate = 0;
-  double flattest = 1;
-  for (const auto& t : m.triangles)
-  {
-    const Point3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-    const double longest = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
-    const double shape = (b - a).cross(c - a).norm() / longest;
-    flattest = std::min(flattest, shape);
-    degenerate += !(shape > 1e-6);
-  }
-  EXPECT_EQ(degenerate, 0) << what << ": degenerate triangles (the flattest: " << flattest << ")";
-}
-
-double boxVolume(const GeologicModel& model)
-{
-  const Point3 d = model.box().max - model.box().min;
-  return d.x() * d.y() * d.z();
-}
-}
 
 TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
 {
@@ -267,7 +234,7 @@ TEST(RockSolids, EveryVertexLiesOnTheModelsSurfaces)
         far += d > 0.05;
         ++count;
       }
-    std::cout << file << ": vertices' distance from the surfaces, mean " << sum / static_cast<double>(count) << ", largest " << largest
+    std::cout << std::defaultfloat << std::setprecision(3) << file << ": vertices' distance from the surfaces, mean " << sum / static_cast<double>(count) << ", largest " << largest
               << " spacings; " << far << " of " << count << " beyond 0.05\n";
     EXPECT_LT(sum / static_cast<double>(count), 0.01) << file;
     EXPECT_LT(largest, 0.25) << file;

@@ -733,8 +733,9 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // same function in several blocks (a fault's, as far as the younger
   // faults' sides agree; a series', as far as the sides of the faults that
   // displace it agree) is one function, with a negated literal for a block
-  // on a fault's footwall: the blocks then meet exactly, and where the rock
-  // lies on both sides of a fault there is no face on it.
+  // on a fault's footwall (and for a term below an iso-value): the blocks
+  // then meet exactly, and where the rock lies on both sides of a fault
+  // there is no face on it.
   // Such a function's samples, before its sign and iso-value (its class:
   // kind, index and the blocks' sides of the faults it depends on), are
   // made once for all the rocks, on the box's nodes.
@@ -756,12 +757,23 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   // the class is there).
   std::map<FunctionClass, UninitializedLargeVector<double>> classSamples;
   std::map<FunctionClass, double> classSpread; // the largest value less the smallest
-  auto classValues = [&](const Term& t, std::size_t b) -> const UninitializedLargeVector<double>&
+  // The classes the rocks use, and how many there are of each function
+  // (kind and index).
+  std::map<FunctionClass, Term> classTerm;
+  for (int r = 0; r < rocks; ++r)
+    if (rockBuilt[static_cast<std::size_t>(r)])
+      for (std::size_t b = 0; b < blocks.size(); ++b)
+        for (const Term& t : rockTerms[static_cast<std::size_t>(r)])
+          if (t.kind != Term::Coordinate)
+            classTerm.emplace(classOf(t, b), t);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    for (std::size_t f = 0; f < faultCount; ++f)
+      classTerm.emplace(classOf({ Term::Fault, static_cast<int>(f), 1.0, 0.0 }, b), Term{ Term::Fault, static_cast<int>(f), 1.0, 0.0 });
+  std::map<std::pair<int, int>, int> classesOfFunction;
+  for (const auto& [key, t] : classTerm)
+    ++classesOfFunction[{ std::get<0>(key), std::get<1>(key) }];
+  auto makeClass = [&](const FunctionClass& key, const Term& t, int sibling)
   {
-    const FunctionClass key = classOf(t, b);
-    const auto found = classSamples.find(key);
-    if (found != classSamples.end())
-      return found->second;
     const std::uint64_t depends = dependsOn(t), classMask = std::get<2>(key);
     // At each node: its own value when its block is of the class, else
     // the continued one of a block of the class that the node is a ghost
@@ -828,21 +840,53 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
       const auto [low, high] = std::minmax_element(v.begin(), v.end());
       if (!std::isfinite(*low) || !std::isfinite(*high))
         throw std::runtime_error("rock solids: the model has values that are not finite");
-      classSpread[key] = *high - *low;
+      const double spread = *high - *low;
+      classSpread[key] = spread;
+      // Two classes of one function may have the same values over a
+      // region: where a fault in their dependence does not displace the
+      // function there, or where both are filled from the same values. Their
+      // zero sets would then lie on one another, which no exact set can
+      // part (no point where both cross is defined: the Hamersley map's six
+      // faults put points 1e19 m away, and a GemPy unconformity model's
+      // rocks overlapped by 6e-5 of the box). So each class of a function
+      // with several (its `sibling` number among them) is tilted by a
+      // linear function of its own direction, 1e-8 of its spread across the
+      // box: coinciding zero sets cross at a small angle instead, and its
+      // surfaces move by at most 1e-8 of the function's range (10
+      // micrometres for a range of 1 km).
+      if (sibling < 0)
+        return std::move(v);
+      const double golden = 2.399963229728653; // (the golden angle: directions spread apart)
+      const double z = 1.0 - 2.0 * (static_cast<double>(sibling % 97) + 0.5) / 97.0, r = std::sqrt(1.0 - z * z);
+      const Eigen::Vector3d tilt = 1e-8 * spread *
+        Eigen::Vector3d(r * std::cos(golden * static_cast<double>(sibling)), r * std::sin(golden * static_cast<double>(sibling)), z);
+      const Eigen::Vector3d step(2.0 / std::max(inner.nx - 1, 1), 2.0 / std::max(inner.ny - 1, 1), 2.0 / std::max(inner.nz - 1, 1));
+      parallel(innerRows,
+        [&](std::size_t from, std::size_t to)
+        {
+          for (std::size_t row = from; row < to; ++row)
+          {
+            const double cj = static_cast<double>(row % static_cast<std::size_t>(inner.ny)),
+                         ck = static_cast<double>(row / static_cast<std::size_t>(inner.ny));
+            const double base = tilt.y() * (cj * step.y() - 1.0) + tilt.z() * (ck * step.z() - 1.0);
+            double* line = v.data() + row * static_cast<std::size_t>(inner.nx);
+            for (int ci = 0; ci < inner.nx; ++ci)
+              line[ci] += base + tilt.x() * (ci * step.x() - 1.0);
+          }
+        });
+      return std::move(v);
     }
-    else
-      v = UninitializedLargeVector<double>();
-    return classSamples.emplace(key, std::move(v)).first->second;
+    return UninitializedLargeVector<double>();
   };
-  for (int r = 0; r < rocks; ++r)
-    if (rockBuilt[static_cast<std::size_t>(r)])
-      for (std::size_t b = 0; b < blocks.size(); ++b)
-        for (const Term& t : rockTerms[static_cast<std::size_t>(r)])
-          if (t.kind != Term::Coordinate)
-            classValues(t, b);
-  for (std::size_t b = 0; b < blocks.size(); ++b)
-    for (std::size_t f = 0; f < faultCount; ++f)
-      classValues({ Term::Fault, static_cast<int>(f), 1.0, 0.0 }, b);
+  {
+    std::map<std::pair<int, int>, int> siblings;
+    for (const auto& [key, t] : classTerm)
+    {
+      const std::pair<int, int> function(std::get<0>(key), std::get<1>(key));
+      const int sibling = classesOfFunction[function] > 1 ? siblings[function]++ : -1;
+      classSamples.emplace(key, makeClass(key, t, sibling));
+    }
+  }
   auto exactSurface = [&](const std::vector<Term>& terms, std::size_t termCount, const int rlo[3], const int rdims[3], TriangleMesh& mesh)
   {
     // The rock's box of nodes, within the box's.
@@ -877,11 +921,16 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
           continue; // the grid's faces
         const UninitializedLargeVector<double>& samples = classSamples.at(classOf(t, b));
         absent = samples.empty(); // the block is nowhere on the box
-        const double sign = t.kind == Term::Fault ? 1.0 : t.sign;
+        // (A term below a series' iso-value, or on a fault's footwall, is
+        // the negated literal of the function the rock beyond it, or the
+        // hanging wall, has: f < 0 against f >= 0, so the two sides part
+        // exactly, even where a node's value is exactly 0.)
+        const bool complement = t.kind == Term::Fault || t.kind == Term::Series;
+        const double sign = complement ? 1.0 : t.sign;
         const auto [it, fresh] = functionOf.try_emplace(std::make_tuple(static_cast<int>(t.kind), t.index, sign, t.offset,
                                                           std::get<2>(classOf(t, b))),
           static_cast<std::uint32_t>(functions.size()));
-        clause.push_back({ it->second, t.kind == Term::Fault && t.sign < 0 });
+        clause.push_back({ it->second, complement && t.sign < 0 });
         if (fresh)
           functions.push_back({ samples.data(), sign, t.offset, absent ? -1.0 : classSpread.at(classOf(t, b)) });
       }
