@@ -330,7 +330,7 @@ public:
           // (A literal at a time along the row: each function read in order.)
           for (std::size_t c = 0; c < Clauses.size(); ++c)
           {
-            std::uint64_t* out = Masks.data() + Word[c] - Origin * Words;
+            std::uint64_t* out = Masks.data() + Word[c];
             const std::size_t stride = Words;
             for (std::size_t l = 0; l < Clauses[c].size(); ++l)
             {
@@ -340,10 +340,10 @@ public:
               const std::uint64_t bit = std::uint64_t(1) << (Shift[c] + l);
               if (Clauses[c][l].negated)
                 for (std::size_t p = begin; p < end; ++p)
-                  out[p * stride] |= scale * (v[p] - shift) >= 0 ? bit : 0;
+                  out[(p - Origin) * stride] |= scale * (v[p] - shift) >= 0 ? bit : 0;
               else
                 for (std::size_t p = begin; p < end; ++p)
-                  out[p * stride] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
+                  out[(p - Origin) * stride] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
             }
           }
         }

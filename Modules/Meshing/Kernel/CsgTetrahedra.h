@@ -91,13 +91,15 @@ struct CsgSurface
 /// The boundary of the union of `clauses` within the grid, function f given
 /// on the grid's points by values[f] (grid.size() values, x fastest).
 /// Throws std::invalid_argument for a clause of more than 64 literals, a
-/// function without values or with a value that is not finite, or more
-/// than 64 functions changing sign in one tetrahedron. The same surface (points and triangles in the same order)
-/// on any threads.
+/// function without values or with a value that is not finite, more than 64
+/// functions changing sign in one tetrahedron, or (below) a layout whose
+/// rows or layers overlap. The same surface (points and triangles in the
+/// same order) on any threads.
 ///
-/// Voxels where only one function changes sign take a short path; `path`
-/// GeneralOnly sends every voxel through the general one, which gives the
-/// same surface (for tests).
+/// Voxels where only one function changes sign, and voxels on the grid's
+/// boundary that the set fills, take short paths; `path` GeneralOnly sends
+/// every voxel through the general one, which gives the same surface (for
+/// tests).
 enum class CsgPath
 {
   Fastest,
@@ -115,7 +117,7 @@ struct CsgFunction
   double scale = 1;
   double shift = 0;
   /// The largest of the values less the smallest, over the grid or more
-  /// (values near 0 are pushed off it by a thousandth of this), when the
+  /// (a value beyond a thousandth of it is never pushed off 0), when the
   /// caller knows it and that every value is finite; below 0: measured
   /// (and the values checked) by csgTetrahedra.
   double spread = -1;
