@@ -674,6 +674,18 @@ public:
     for (std::size_t c = 0; c < Clauses.size(); ++c)
     {
       std::uint64_t all = ~std::uint64_t(0), some = 0, allOnFaces = ~std::uint64_t(0), someOnFaces = 0;
+      // (A clause that holds neither here nor in the voxels across this
+      // one's faces cuts no tetrahedron here, nor puts points on their
+      // faces or, on the boundary, on the caps' edges from across: the
+      // boundary's triangles across a cap's edge lie in this voxel or one
+      // across its faces.)
+      int away = -1; // whether so (-1: not known yet)
+      auto awayHere = [&]()
+      {
+        if (away < 0)
+          away = all != 0 && deadAround(base, corners, c);
+        return away == 1;
+      };
       for (std::size_t i = 0; i < 8; ++i)
       {
         const std::uint64_t m = mask(c, corners[i]);
@@ -688,14 +700,9 @@ public:
       if (some == 0 && !onBoundary)
         return; // filled
       filled = filled || some == 0;
-      changingOnFaces = changingOnFaces || (someOnFaces & ~allOnFaces) != 0;
+      changingOnFaces = changingOnFaces || ((someOnFaces & ~allOnFaces) != 0 && !awayHere());
       any = any || all == 0;
-      // (A clause that holds neither here nor in the voxels across this
-      // one's faces cuts no tetrahedron here, nor puts points on their
-      // faces from across. On the boundary, where the caps' edges take
-      // points from the boundary's triangles across them, every clause
-      // counts.)
-      if (!single || (some & ~all) == 0 || (!onBoundary && all != 0 && deadAround(corners, c)))
+      if (!single || (some & ~all) == 0 || awayHere())
         continue;
       for (std::uint64_t m = some & ~all; m && single; m &= m - 1)
       {
@@ -761,14 +768,17 @@ public:
   }
 
   /// Whether clause c has a literal negative at all the corners of each of
-  /// the six voxels across the faces of the voxel with these corners (one
-  /// inside the grid).
-  bool deadAround(const std::array<std::size_t, 8>& corners, std::size_t c) const
+  /// the voxels across the faces of the voxel at base with these corners
+  /// (those in the grid).
+  bool deadAround(const Int3& base, const std::array<std::size_t, 8>& corners, std::size_t c) const
   {
     const std::size_t* step = Step;
+    const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
     for (int axis = 0; axis < 3; ++axis)
       for (int high = 0; high < 2; ++high)
       {
+        if (high ? base[static_cast<std::size_t>(axis)] + 2 >= size[axis] : base[static_cast<std::size_t>(axis)] == 0)
+          continue; // (no voxel there)
         std::uint64_t all = ~std::uint64_t(0);
         for (std::size_t i = 0; i < 8; ++i)
           if (((i >> axis) & 1) == static_cast<std::size_t>(high))
