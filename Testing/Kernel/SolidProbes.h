@@ -35,9 +35,9 @@ inline std::size_t flatTriangles(const TriangleMesh& m, double* flattest = nullp
   return flat;
 }
 
-/// Every edge shared by exactly two oppositely oriented triangles, and (when
-/// `flatToo`) no flat triangle.
-inline void expectClosedAndOriented(const TriangleMesh& m, const std::string& what, bool flatToo = true)
+/// The directed edges of `m` not matched by exactly one opposite edge
+/// (0: every edge shared by exactly two oppositely oriented triangles).
+inline int badEdges(const TriangleMesh& m)
 {
   std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
   for (const auto& t : m.triangles)
@@ -46,7 +46,14 @@ inline void expectClosedAndOriented(const TriangleMesh& m, const std::string& wh
   int bad = 0;
   for (const auto& [edge, count] : directed)
     bad += count != 1 || directed.count({ edge.second, edge.first }) != 1;
-  EXPECT_EQ(bad, 0) << what << ": edges not shared by exactly two oppositely oriented triangles";
+  return bad;
+}
+
+/// Every edge shared by exactly two oppositely oriented triangles, and (when
+/// `flatToo`) no flat triangle.
+inline void expectClosedAndOriented(const TriangleMesh& m, const std::string& what, bool flatToo = true)
+{
+  EXPECT_EQ(badEdges(m), 0) << what << ": edges not shared by exactly two oppositely oriented triangles";
   if (!flatToo)
     return;
   double flattest = 1;

@@ -8,6 +8,7 @@
 #include "ModelProbes.h"
 #include "RockSolids.h"
 #include "RockVolumes.h"
+#include "SolidProbes.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -100,19 +101,6 @@ int openEdges(const TriangleMesh& m)
     const auto reverse = directed.find({ edge.second, edge.first });
     bad += reverse == directed.end() || reverse->second != count;
   }
-  return bad;
-}
-
-/// Every edge of `m` shared by exactly two oppositely oriented triangles.
-int badEdges(const TriangleMesh& m)
-{
-  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
-  for (const auto& t : m.triangles)
-    for (int e = 0; e < 3; ++e)
-      ++directed[{ t[e], t[(e + 1) % 3] }];
-  int bad = 0;
-  for (const auto& [edge, count] : directed)
-    bad += count != 1 || directed.count({ edge.second, edge.first }) != 1;
   return bad;
 }
 
