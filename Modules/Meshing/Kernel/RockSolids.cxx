@@ -5,7 +5,6 @@
 #include "NarrowBandSampling.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <atomic>
@@ -14,7 +13,6 @@
 #include <limits>
 #include <map>
 #include <mutex>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <tuple>
