@@ -14,6 +14,8 @@ add_executable(GeoSketchKernelTests
   TestGeologicModel.cxx
   TestHbrbf.cxx
   TestImportTables.cxx
+  TestLayerCakeMeshing.cxx
+  TestLayerCakeModel.cxx
   TestLargeBuffer.cxx
   TestMapConstraints.cxx
   TestMapInterpretation.cxx
@@ -28,7 +30,7 @@ add_executable(GeoSketchKernelTests
   TestSegmentPredicates.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"

@@ -1,0 +1,32 @@
+// A planar domain bounded by polylines, triangulated by CGAL's constrained
+// Delaunay triangulation and refined to quality triangles (Delaunay_mesher_2,
+// Shewchuk's refinement: no angle below about 20.7 degrees away from small
+// input angles, no edge longer than asked).
+#pragma once
+
+#include "Geometry2.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace geosketch
+{
+struct PlanarMesh
+{
+  std::vector<Point2> points;
+  std::vector<std::array<int, 3>> triangles; // counter-clockwise
+  /// The triangle across the edge opposite corner i, or -1 outside the domain.
+  std::vector<std::array<int, 3>> neighbors;
+  /// Bit i: the edge opposite corner i is a piece of a constraint.
+  std::vector<std::uint8_t> constrained;
+};
+
+/// The triangles of the domain the constraints bound: every face that cannot
+/// be reached from outside the convex hull without crossing a constraint.
+/// Constraints may touch and cross (crossings are computed). `edgeLength`
+/// bounds the longest edge (0: no bound); `shapeBound` is CGAL's B = 1/(4 sin^2
+/// of the smallest angle), 0.125 for 20.7 degrees.
+PlanarMesh triangulateDomain(
+  const std::vector<Polyline2>& constraints, double edgeLength, double shapeBound = 0.125);
+}
