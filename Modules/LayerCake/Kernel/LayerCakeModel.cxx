@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <optional>
 
 namespace geosketch
@@ -16,7 +18,7 @@ double LayerCakeModel::tolerance() const
 
 double boundarySpacing(const SectionFrame& frame)
 {
-  return std::max(frame.width, frame.height) / 400.0;
+  return std::max(frame.width, frame.height) / 150.0;
 }
 
 namespace
@@ -95,7 +97,7 @@ struct Builder
 
   double width() const { return model.frame.width; }
 
-  void reject(StrokeOutcome& outcome, const char* rule, std::string message)
+  void reject(SectionStrokeOutcome& outcome, const char* rule, std::string message)
   {
     outcome.accepted = false;
     outcome.rule = rule;
@@ -103,7 +105,7 @@ struct Builder
   }
 
   /// The boundary curve of a stroke, or the rule it breaks.
-  std::optional<Polyline2> boundaryCurve(const Polyline2& points, StrokeOutcome& outcome)
+  std::optional<Polyline2> boundaryCurve(const Polyline2& points, SectionStrokeOutcome& outcome)
   {
     const CurveFault fault = checkFunctionOfX(points);
     if (fault != CurveFault::None)
@@ -140,7 +142,7 @@ struct Builder
         std::swap(model.order[j], model.order[j - 1]);
   }
 
-  void boundary(const SectionStroke& stroke, StrokeOutcome& outcome)
+  void boundary(const SectionStroke& stroke, SectionStrokeOutcome& outcome)
   {
     auto curve = boundaryCurve(stroke.points, outcome);
     if (!curve)
@@ -151,7 +153,7 @@ struct Builder
     sortLayers();
   }
 
-  bool boundaryExists(int k, StrokeOutcome& outcome)
+  bool boundaryExists(int k, SectionStrokeOutcome& outcome)
   {
     if (k >= 0 && k < static_cast<int>(model.boundaries.size()))
       return true;
@@ -161,7 +163,7 @@ struct Builder
     return false;
   }
 
-  void redraw(const SectionStroke& stroke, StrokeOutcome& outcome)
+  void redraw(const SectionStroke& stroke, SectionStrokeOutcome& outcome)
   {
     if (!boundaryExists(stroke.boundary, outcome))
       return;
@@ -174,7 +176,7 @@ struct Builder
     sortLayers();
   }
 
-  void fold(const SectionStroke& stroke, StrokeOutcome& outcome)
+  void fold(const SectionStroke& stroke, SectionStrokeOutcome& outcome)
   {
     std::vector<int> selected = stroke.boundaries;
     if (stroke.allBoundaries)
@@ -268,7 +270,12 @@ struct Builder
   /// The curve with its hanging-wall part moved: the footwall part up to P,
   /// the fault's vertices from P to where P went (`path`, boundaries only),
   /// then the hanging-wall part shifted by (P' - P).
-  Polyline2 displaced(const Polyline2& curve, const Crossing& c, const Polyline2& fault, bool isBoundary)
+  /// Where the boundaries' hanging-wall points went, point by point (for
+  /// the earlier faults, whose traces share those points).
+  using Moves = std::map<std::pair<double, double>, Point2>;
+
+  Polyline2 displaced(const Polyline2& curve, const Crossing& c, const Polyline2& fault, bool isBoundary,
+    Moves* moves = nullptr)
   {
     const Point2 p = fault[c.fromVertex], q = fault[c.toVertex];
     Polyline2 left{ p }, right{ p };
@@ -295,7 +302,19 @@ struct Builder
     }
     out.push_back(q);
     for (std::size_t i = 1; i < hanging.size(); ++i)
-      out.push_back(hanging[i] + shift);
+    {
+      const std::pair<double, double> key(hanging[i].x(), hanging[i].y());
+      Point2 moved = hanging[i] + shift;
+      if (moves && isBoundary)
+        moves->emplace(key, moved);
+      else if (moves)
+      {
+        const auto it = moves->find(key);
+        if (it != moves->end())
+          moved = it->second;
+      }
+      out.push_back(moved);
+    }
     if (!c.rightHangs)
       std::reverse(out.begin(), out.end());
     if (isBoundary)
@@ -306,7 +325,7 @@ struct Builder
     return out;
   }
 
-  void fault(const SectionStroke& stroke, int index, StrokeOutcome& outcome)
+  void fault(const SectionStroke& stroke, int index, SectionStrokeOutcome& outcome)
   {
     Polyline2 curve;
     for (const Point2& p : stroke.points)
@@ -317,6 +336,16 @@ struct Builder
     // Walking "up" the fault is walking toward its higher end.
     if (curve.back().y() < curve.front().y())
       std::reverse(curve.begin(), curve.end());
+    const bool blind = curve.back().y() < model.frame.height - model.tolerance();
+    // An end on the section's edge (or beyond it) goes on beyond it, so a
+    // later fault that moves this one still finds its trace up to the edge.
+    const Box2 inner{ model.tolerance(), model.tolerance(), width() - model.tolerance(),
+      model.frame.height - model.tolerance() };
+    const double beyond = std::hypot(width(), model.frame.height);
+    if (!inner.containsStrictly(curve.front()))
+      curve.insert(curve.begin(), curve.front() + beyond * (curve.front() - curve[1]).normalized());
+    if (!inner.containsStrictly(curve.back()))
+      curve.push_back(curve.back() + beyond * (curve.back() - curve[curve.size() - 2]).normalized());
 
     LayerCakeFault f;
     f.stroke = index;
@@ -335,7 +364,7 @@ struct Builder
     else
       f.reverse = distanceToPolyline(curve, stroke.forceTo) < d0;
     f.slip = force.norm();
-    f.blind = curve.back().y() < model.frame.height - model.tolerance();
+    f.blind = blind;
     const double walk = f.reverse ? f.slip : -f.slip;
 
     // First where the fault crosses each boundary and each earlier fault.
@@ -392,9 +421,10 @@ struct Builder
     }
 
     std::vector<Polyline2> boundaries = model.boundaries;
+    Moves moves;
     for (std::size_t k = 0; k < nb; ++k)
       if (crossings[k])
-        boundaries[k] = displaced(boundaries[k], *crossings[k], line, true);
+        boundaries[k] = displaced(boundaries[k], *crossings[k], line, true, &moves);
     for (std::size_t k = 0; k < boundaries.size(); ++k)
     {
       if (findSelfIntersection(boundaries[k]))
@@ -416,10 +446,34 @@ struct Builder
         const std::optional<Crossing>& c = faultCrossings[j][i];
         if (!c)
         {
-          pieces.push_back(piece);
+          // A trace wholly in the hanging wall of a fault through the
+          // section moves with it: its points as the boundaries' did, the
+          // others with the nearest crossing's displacement.
+          const Point2 middle = piece[piece.size() / 2];
+          Polyline2 kept = piece;
+          if (!f.blind && sideOfPolyline(curve, middle) == f.hangingWallSide)
+            for (Point2& p : kept)
+            {
+              const auto it = moves.find({ p.x(), p.y() });
+              if (it != moves.end())
+              {
+                p = it->second;
+                continue;
+              }
+              double best = std::numeric_limits<double>::infinity();
+              Point2 shift = Point2::Zero();
+              for (const auto& ck : crossings)
+                if (ck && (ck->from - p).norm() < best)
+                {
+                  best = (ck->from - p).norm();
+                  shift = line[ck->toVertex] - line[ck->fromVertex];
+                }
+              p += shift;
+            }
+          pieces.push_back(std::move(kept));
           continue;
         }
-        const Polyline2 moved = displaced(piece, *c, line, false);
+        const Polyline2 moved = displaced(piece, *c, line, false, &moves);
         const Point2 p = line[c->fromVertex], q = line[c->toVertex];
         std::size_t cut = moved.size();
         for (std::size_t v = 0; v + 1 < moved.size() && cut == moved.size(); ++v)
@@ -439,7 +493,7 @@ struct Builder
     sortLayers();
   }
 
-  void texture(const SectionStroke& stroke, int index, StrokeOutcome& outcome)
+  void texture(const SectionStroke& stroke, int index, SectionStrokeOutcome& outcome)
   {
     if (stroke.layer < 0 || stroke.layer >= model.layerCount())
       return reject(outcome, "no-such-layer",
@@ -520,7 +574,7 @@ struct Builder
     for (std::size_t i = 0; i < document.strokes.size(); ++i)
     {
       const SectionStroke& stroke = document.strokes[i];
-      StrokeOutcome outcome;
+      SectionStrokeOutcome outcome;
       outcome.index = static_cast<int>(i);
       outcome.op = stroke.op;
       switch (stroke.op)

@@ -13,7 +13,7 @@ namespace geosketch
 /// What became of one stroke: accepted, or rejected by a rule
 /// (`self-intersection`, `not-a-function-of-x`, `boundaries-cross`,
 /// `no-such-boundary`, `no-such-layer`, `fault-crosses-nothing`).
-struct StrokeOutcome
+struct SectionStrokeOutcome
 {
   int index = 0;
   SectionOp op = SectionOp::Boundary;
@@ -26,7 +26,9 @@ struct LayerCakeFault
 {
   int stroke = 0;
   /// The fault curve as the faults after it displaced it: its pieces, each
-  /// with the points where the boundaries met it inserted.
+  /// with the points where the boundaries met it inserted. An end drawn on
+  /// (or beyond) the section's edge is carried on beyond it by the section's
+  /// diagonal, so a later fault that moves this one leaves no gap at the edge.
   std::vector<Polyline2> pieces;
   bool reverse = false; // convergent force: the hanging wall went up
   double slip = 0.0;    // displacement along the fault (the force's length)
@@ -65,7 +67,7 @@ struct LayerCakeModel
   std::vector<LayerCakeFault> faults;
   std::vector<LayerTexture> textures;
   std::vector<ProjectedDrawing> drawings;
-  std::vector<StrokeOutcome> strokes;
+  std::vector<SectionStrokeOutcome> strokes;
 
   int layerCount() const { return static_cast<int>(boundaries.size()) + 1; }
   /// The length below which two points count as one (1e-9 of the diagonal).
@@ -73,7 +75,7 @@ struct LayerCakeModel
 };
 
 /// How finely boundaries are kept: the largest segment after densifying,
-/// 1/400 of the section's larger side (documented in layer-cake.md).
+/// 1/150 of the section's larger side (documented in layer-cake.md).
 double boundarySpacing(const SectionFrame& frame);
 
 /// Applies the document's strokes in order. Never throws for a stroke that

@@ -46,64 +46,42 @@ std::vector<LayerBlockSolid> extrudeBlocks(
     s.triangles.push_back(front);
     s.faces.push_back(SolidFace::Copy);
   }
-  // Walls: the outline of each block, edge by edge, u along the outline.
-  for (std::size_t b = 0; b < blocks; ++b)
+  // Walls: the outline of each block, edge by edge. A wall takes the face's
+  // texture coordinates at its edge and carries them on around the corner:
+  // an end wall (facing left or right) continues u, a wall facing up or down
+  // continues v, by the distance from the copy (z = depth), which is the face
+  // a viewer sees. So the pattern turns the block's corners unbroken.
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
   {
-    // Directed outline edges (the block on their left) and the next edge at each vertex.
-    std::unordered_map<int, std::pair<int, int>> next; // from -> (to, triangle)
-    std::vector<std::pair<int, int>> outline;
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    const int b = mesh.block[t];
+    for (int i = 0; i < 3; ++i)
     {
-      if (mesh.block[t] != static_cast<int>(b))
+      const int n = mesh.neighbors[t][i];
+      if (n >= 0 && mesh.block[n] == b)
         continue;
-      for (int i = 0; i < 3; ++i)
-      {
-        const int n = mesh.neighbors[t][i];
-        if (n >= 0 && mesh.block[n] == static_cast<int>(b))
-          continue;
-        const int from = mesh.triangles[t][(i + 1) % 3], to = mesh.triangles[t][(i + 2) % 3];
-        outline.emplace_back(from, to);
-        next.emplace(from, std::make_pair(to, static_cast<int>(t)));
-      }
-    }
-    // Arc length along each loop of the outline (a pinched outline, where a
-    // vertex starts two edges, is measured edge by edge from 0).
-    std::unordered_map<int, double> arc;
-    std::unordered_map<int, char> seen;
-    for (const auto& [start, unused] : outline)
-    {
-      if (seen.count(start))
-        continue;
-      double s = 0.0;
-      int v = start;
-      while (!seen.count(v))
-      {
-        seen[v] = 1;
-        arc[v] = s;
-        const auto it = next.find(v);
-        if (it == next.end())
-          break;
-        s += (mesh.points[it->second.first] - mesh.points[v]).norm();
-        v = it->second.first;
-      }
-    }
-    LayerBlockSolid& s = solids[b];
-    for (const auto& [from, to] : outline)
-    {
+      const int from = mesh.triangles[t][(i + 1) % 3], to = mesh.triangles[t][(i + 2) % 3];
       const Point2 a = mesh.points[from], c = mesh.points[to];
-      const double ua = arc.count(from) ? arc[from] : 0.0;
-      double uc = ua + (c - a).norm();
+      const Point2 ua = texture.uv[t][(i + 1) % 3], uc = texture.uv[t][(i + 2) % 3];
+      // The outward normal (the block lies left of from -> to).
+      const Point2 d = c - a;
+      const Point2 outward(d.y(), -d.x());
+      Point2 around(0, 0);
+      if (std::abs(outward.x()) >= std::abs(outward.y()))
+        around.x() = outward.x() > 0 ? 1 : -1;
+      else
+        around.y() = outward.y() > 0 ? 1 : -1;
       const bool top = std::abs(a.y() - height) <= tolerance && std::abs(c.y() - height) <= tolerance;
+      LayerBlockSolid& s = solids[b];
       const int base = static_cast<int>(s.points.size());
       s.points.emplace_back(a.x(), a.y(), 0.0);
       s.points.emplace_back(c.x(), c.y(), 0.0);
       s.points.emplace_back(c.x(), c.y(), depth);
       s.points.emplace_back(a.x(), a.y(), depth);
-      s.uv.emplace_back(ua, 0.0);
-      s.uv.emplace_back(uc, 0.0);
-      s.uv.emplace_back(uc, depth);
-      s.uv.emplace_back(ua, depth);
-      const SolidFace face = top ? SolidFace::Top : SolidFace::Wall;
+      s.uv.push_back(ua + depth * around);
+      s.uv.push_back(uc + depth * around);
+      s.uv.push_back(uc);
+      s.uv.push_back(ua);
+      const SolidFace face = top ? SolidFace::Top : (outward.y() > 0 ? SolidFace::Upper : SolidFace::Wall);
       s.triangles.push_back({ base, base + 1, base + 2 });
       s.triangles.push_back({ base, base + 2, base + 3 });
       s.faces.push_back(face);

@@ -2,8 +2,9 @@
 // triangles of the section mesh) at z = 0 and its copy at z = depth, joined
 // by walls along the block's outline, every triangle turned outward.
 // Texture coordinates: the faces take the section's conformal map; a wall
-// takes the arc length along the outline and the depth ("side faces follow
-// the extrusion"). Points are repeated where the texture is discontinuous
+// takes the face's coordinates at its edge and carries them on around the
+// corner by the distance from z = depth ("side faces follow the
+// extrusion"): u for the walls at the ends, v for those facing up or down. Points are repeated where the texture is discontinuous
 // (face to wall, piece to piece across a fault), with identical coordinates.
 #pragma once
 
@@ -19,7 +20,8 @@ enum class SolidFace : std::uint8_t
 {
   Section, // z = 0
   Copy,    // z = depth
-  Wall,    // along the outline, inside the section
+  Wall,    // along the outline, facing sideways or down
+  Upper,   // along the outline, facing up: the block's upper surface inside the section
   Top      // the wall on the section's top edge (the model's top surface)
 };
 

@@ -113,20 +113,29 @@ bool pinToRectangle(const std::vector<Point2>& points, double area, const std::v
   const double t = area / l;
   if (!arcLength)
   {
-    // v = 0 along the bottom, v = t along the top, u = 0 at the bottom's
-    // start: the map is otherwise free, so it can be conformal.
+    // v = 0 along the bottom, v = t along the top, rising evenly along the
+    // ends; u = 0 at the bottom's start and free elsewhere. v is then the
+    // harmonic function of that outline and u its conjugate: the map is
+    // conformal, and the pattern's rows follow the layer.
     std::unordered_map<int, double> v;
     auto pinV = [&](int vertex, double value) {
       auto [it, added] = v.emplace(vertex, value);
       if (!added && it->second != value)
         it->second = 0.5 * t; // a pinched corner, on the bottom and the top: half-way
     };
-    for (std::size_t e : runs[0])
-      pinV(edges[e].from, 0.0);
-    pinV(edges[runs[0].back()].to, 0.0);
-    for (std::size_t e : runs[2])
-      pinV(edges[e].from, t);
-    pinV(edges[runs[2].back()].to, t);
+    const std::array<double, 4> from{ 0.0, 0.0, t, t }, to{ 0.0, t, t, 0.0 };
+    for (int r = 0; r < 4; ++r)
+    {
+      const double total = length(runs[r]);
+      double s = 0.0;
+      for (std::size_t e : runs[r])
+      {
+        pinV(edges[e].from, from[r] + (total > 0 ? s / total : 0.0) * (to[r] - from[r]));
+        s += (points[edges[e].to] - points[edges[e].from]).norm();
+      }
+      if (!runs[r].empty())
+        pinV(edges[runs[r].back()].to, to[r]);
+    }
     for (const auto& [vertex, value] : v)
       pins.push_back({ vertex, 1, value });
     pins.push_back({ edges[runs[0].front()].from, 0, 0.0 });
@@ -186,6 +195,49 @@ double triangleArea(const Point2& a, const Point2& b, const Point2& c)
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
+/// A triangle whose three corners are all pinned to one v (or one u) would
+/// be mapped flat: where the outline turns sharply, the mesh has such ears
+/// along it. The corner with the largest angle (the turn) is unpinned in
+/// that coordinate, so the map stays one to one there.
+void freeCollapsingCorners(
+  const std::vector<Point2>& points, const std::vector<std::array<int, 3>>& triangles, std::vector<UvPin>& pins)
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    std::unordered_map<int, double> pinned;
+    for (const UvPin& p : pins)
+      if (p.component == c)
+        pinned[p.vertex] = p.value;
+    std::unordered_map<int, char> unpin;
+    for (const auto& t : triangles)
+    {
+      const auto a = pinned.find(t[0]), b = pinned.find(t[1]), d = pinned.find(t[2]);
+      if (a == pinned.end() || b == pinned.end() || d == pinned.end())
+        continue;
+      const double scale = std::max({ std::abs(a->second), std::abs(b->second), std::abs(d->second), 1.0 });
+      if (std::abs(a->second - b->second) > 1e-12 * scale || std::abs(a->second - d->second) > 1e-12 * scale)
+        continue;
+      int widest = 0;
+      double best = -2.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        const Point2 u = (points[t[(i + 1) % 3]] - points[t[i]]).normalized();
+        const Point2 v = (points[t[(i + 2) % 3]] - points[t[i]]).normalized();
+        const double cosine = -u.dot(v); // larger for a wider angle
+        if (cosine > best)
+        {
+          best = cosine;
+          widest = i;
+        }
+      }
+      unpin[t[widest]] = 1;
+    }
+    pins.erase(std::remove_if(pins.begin(), pins.end(),
+                 [&](const UvPin& p) { return p.component == c && unpin.count(p.vertex); }),
+      pins.end());
+  }
+}
+
 /// Maps one connected set of triangles (local indices), boundary edges
 /// classified; returns uv per local point and whether the rectangle pinning held.
 bool mapPiece(const std::vector<Point2>& points, const std::vector<std::array<int, 3>>& triangles,
@@ -204,12 +256,14 @@ bool mapPiece(const std::vector<Point2>& points, const std::vector<std::array<in
       used.insert(used.end(), t.begin(), t.end());
     pinLevel(points, used, pins);
   }
+  freeCollapsingCorners(points, triangles, pins);
   uv = leastSquaresConformalMap(points, triangles, pins);
   return rectangle;
 }
 }
 
-SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& mesh, const SectionTextureOptions& options)
+SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& mesh, const SectionTextureOptions& options,
+  const ParallelFor& parallel)
 {
   const double h = model.frame.height;
   const double tolerance = 1e-9 * std::hypot(model.frame.width, h);
@@ -230,73 +284,73 @@ SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& me
     if (guided[layer])
       strips[layer] = mapStrip(guided[layer]->bottom, guided[layer]->top, model.frame.width, edge, options);
 
-  std::vector<int> local(mesh.points.size(), -1);
-  for (int p = 0; p < pieces; ++p)
-  {
-    const std::vector<int>& tris = trianglesOf[p];
-    if (tris.empty())
-      continue;
-    const int layer = mesh.layer[tris.front()];
-    if (guided[layer])
+  // The pieces are mapped independently, in parallel.
+  std::vector<char> level(pieces, 0);
+  parallel(static_cast<std::size_t>(pieces), [&](std::size_t first, std::size_t last) {
+    for (int p = static_cast<int>(first); p < static_cast<int>(last); ++p)
     {
+      std::unordered_map<int, int> local;
+      const std::vector<int>& tris = trianglesOf[p];
+      if (tris.empty())
+        continue;
+      const int layer = mesh.layer[tris.front()];
+      if (guided[layer])
+      {
+        for (int t : tris)
+          for (int i = 0; i < 3; ++i)
+            texture.uv[t][i] = strips[layer].at(mesh.points[mesh.triangles[t][i]]);
+        continue;
+      }
+      std::vector<Point2> points;
+      std::vector<std::array<int, 3>> triangles;
+      std::vector<BoundaryEdge> edges;
+      for (int t : tris)
+      {
+        std::array<int, 3> lt{};
+        for (int i = 0; i < 3; ++i)
+        {
+          const int v = mesh.triangles[t][i];
+          const auto [it, added] = local.emplace(v, static_cast<int>(points.size()));
+          if (added)
+            points.push_back(mesh.points[v]);
+          lt[i] = it->second;
+        }
+        triangles.push_back(lt);
+      }
       for (int t : tris)
         for (int i = 0; i < 3; ++i)
-          texture.uv[t][i] = strips[layer].at(mesh.points[mesh.triangles[t][i]]);
-      continue;
-    }
-    std::vector<Point2> points;
-    std::vector<int> global;
-    std::vector<std::array<int, 3>> triangles;
-    std::vector<BoundaryEdge> edges;
-    for (int t : tris)
-    {
-      std::array<int, 3> lt{};
-      for (int i = 0; i < 3; ++i)
-      {
-        const int v = mesh.triangles[t][i];
-        if (local[v] < 0)
         {
-          local[v] = static_cast<int>(points.size());
-          points.push_back(mesh.points[v]);
-          global.push_back(v);
-        }
-        lt[i] = local[v];
-      }
-      triangles.push_back(lt);
-    }
-    for (int t : tris)
-      for (int i = 0; i < 3; ++i)
-      {
-        const int n = mesh.neighbors[t][i];
-        if (n >= 0 && mesh.piece[n] == p)
-          continue;
-        const int a = mesh.triangles[t][(i + 1) % 3], b = mesh.triangles[t][(i + 2) % 3];
-        EdgeKind kind = EdgeKind::Side;
-        if (mesh.faultEdges[t] & (1u << i))
-          kind = EdgeKind::Side;
-        else if (n < 0)
-        {
-          const double ya = mesh.points[a].y(), yb = mesh.points[b].y();
-          if (std::abs(ya) <= tolerance && std::abs(yb) <= tolerance)
-            kind = EdgeKind::Bottom;
-          else if (std::abs(ya - h) <= tolerance && std::abs(yb - h) <= tolerance)
+          const int n = mesh.neighbors[t][i];
+          if (n >= 0 && mesh.piece[n] == p)
+            continue;
+          const int a = mesh.triangles[t][(i + 1) % 3], b = mesh.triangles[t][(i + 2) % 3];
+          EdgeKind kind = EdgeKind::Side;
+          if (mesh.faultEdges[t] & (1u << i))
+            kind = EdgeKind::Side;
+          else if (n < 0)
+          {
+            const double ya = mesh.points[a].y(), yb = mesh.points[b].y();
+            if (std::abs(ya) <= tolerance && std::abs(yb) <= tolerance)
+              kind = EdgeKind::Bottom;
+            else if (std::abs(ya - h) <= tolerance && std::abs(yb - h) <= tolerance)
+              kind = EdgeKind::Top;
+          }
+          else if (mesh.layer[n] > layer)
             kind = EdgeKind::Top;
+          else if (mesh.layer[n] < layer)
+            kind = EdgeKind::Bottom;
+          edges.push_back({ local.at(a), local.at(b), kind });
         }
-        else if (mesh.layer[n] > layer)
-          kind = EdgeKind::Top;
-        else if (mesh.layer[n] < layer)
-          kind = EdgeKind::Bottom;
-        edges.push_back({ local[a], local[b], kind });
-      }
-    std::vector<Point2> uv;
-    if (!mapPiece(points, triangles, edges, options.arcLengthPins, uv))
-      ++texture.levelPieces;
-    for (std::size_t k = 0; k < tris.size(); ++k)
-      for (int i = 0; i < 3; ++i)
-        texture.uv[tris[k]][i] = uv[triangles[k][i]];
-    for (int v : global)
-      local[v] = -1;
-  }
+      std::vector<Point2> uv;
+      if (!mapPiece(points, triangles, edges, options.arcLengthPins, uv))
+        level[p] = 1;
+      for (std::size_t k = 0; k < tris.size(); ++k)
+        for (int i = 0; i < 3; ++i)
+          texture.uv[tris[k]][i] = uv[triangles[k][i]];
+    }
+  });
+  for (char l : level)
+    texture.levelPieces += l;
   return texture;
 }
 
@@ -304,6 +358,8 @@ StripMap mapStrip(const Polyline2& bottom, const Polyline2& top, double width, d
   const SectionTextureOptions& options)
 {
   StripMap strip;
+  strip.bottom = bottom;
+  strip.top = top;
   strip.mesh = triangulateDomain(
     { bottom, top, { bottom.front(), top.front() }, { bottom.back(), top.back() } }, edgeLength);
   const PlanarMesh& m = strip.mesh;
@@ -374,17 +430,16 @@ StripMap mapStrip(const Polyline2& bottom, const Polyline2& top, double width, d
   return strip;
 }
 
-Point2 StripMap::at(const Point2& p) const
+int StripMap::locate(const Point2& p, std::array<double, 3>& bestWeights) const
 {
   if (mesh.triangles.empty())
-    return p;
+    return -1;
   auto cell = [&](double v, double lo, double extent, int n) {
     return std::clamp(static_cast<int>((v - lo) / (extent + 1e-300) * n), 0, n - 1);
   };
   const int ci = cell(p.x(), bounds.xmin, bounds.width(), nx), cj = cell(p.y(), bounds.ymin, bounds.height(), ny);
   int best = -1;
   double bestScore = -std::numeric_limits<double>::infinity();
-  std::array<double, 3> bestWeights{};
   for (int ring = 0; ring < std::max(nx, ny) && (best < 0 || bestScore < -1e-12); ++ring)
   {
     for (int j = cj - ring; j <= cj + ring; ++j)
@@ -416,9 +471,37 @@ Point2 StripMap::at(const Point2& p) const
     if (best >= 0 && ring >= 1)
       break; // outside the strip: the nearest triangles' map, extended
   }
-  if (best < 0)
-    return p;
-  const auto& tri = mesh.triangles[best];
-  return bestWeights[0] * uv[tri[0]] + bestWeights[1] * uv[tri[1]] + bestWeights[2] * uv[tri[2]];
+  return best;
+}
+
+Point2 StripMap::at(const Point2& p) const
+{
+  auto interpolate = [&](const Point2& q, double* dvdy) -> Point2 {
+    std::array<double, 3> w{};
+    const int t = locate(q, w);
+    if (t < 0)
+      return q;
+    const auto& tri = mesh.triangles[t];
+    if (dvdy)
+    {
+      // v's rate along y in that triangle (its affine map's gradient).
+      const Point2 a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
+      const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+      const double va = uv[tri[0]].y(), vb = uv[tri[1]].y(), vc = uv[tri[2]].y();
+      *dvdy = area2 != 0 ? ((b.x() - a.x()) * (vc - va) - (c.x() - a.x()) * (vb - va)) / area2 : 1.0;
+    }
+    return w[0] * uv[tri[0]] + w[1] * uv[tri[1]] + w[2] * uv[tri[2]];
+  };
+  if (bottom.empty() || top.empty())
+    return interpolate(p, nullptr);
+  const double yb = heightAt(bottom, p.x()), yt = heightAt(top, p.x());
+  if (p.y() >= yb && p.y() <= yt)
+    return interpolate(p, nullptr);
+  const bool below = p.y() < yb;
+  const double edge = below ? yb : yt;
+  double rate = 1.0;
+  Point2 q = interpolate(Point2(p.x(), edge), &rate);
+  q.y() += std::abs(rate) * (p.y() - edge);
+  return q;
 }
 }

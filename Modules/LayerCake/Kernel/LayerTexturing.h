@@ -1,11 +1,12 @@
 // Texture coordinates of the section's faces (the layer-cake paper, IV-C):
 // each texture piece (a layer block cut along the faults) mapped by a
-// least-squares conformal map whose boundary is pinned to a rectangle of the
-// texture: the piece's bottom boundary to v = 0, its top boundary to v = t,
-// where t is the piece's area over the mean length of the two (so the
-// pattern keeps its size), and u = 0 at the bottom's left end. The ends
-// (section edges, faults) are left free, and so is u along the boundaries:
-// the map can then be conformal while the pattern's rows follow the layer.
+// least-squares conformal map whose boundary is pinned in v: the piece's
+// bottom boundary to v = 0, its top boundary to v = t, where t is the
+// piece's area over the mean length of the two (so the pattern keeps its
+// size), its ends (section edges, faults) rising evenly from 0 to t; and
+// u = 0 at the bottom's left end. u is free elsewhere, so the map can be
+// conformal (v harmonic, u its conjugate) while the pattern's rows follow
+// the layer.
 // `arcLengthPins` pins the whole outline by arc length instead (u along the
 // bottom and top, v along the ends), as the paper does; that forces the
 // pattern to keep its length along both boundaries and shears it where the
@@ -16,6 +17,7 @@
 
 #include "ConformalMap.h"
 #include "ConstrainedTriangulation.h"
+#include "ParallelFor.h"
 #include "SectionMesh.h"
 
 #include <array>
@@ -38,9 +40,10 @@ struct SectionTextureOptions
   bool arcLengthPins = false;
 };
 
-/// The texture coordinates of the (refined) section mesh.
-SectionTexture textureSection(
-  const LayerCakeModel& model, const SectionMesh& mesh, const SectionTextureOptions& options = {});
+/// The texture coordinates of the (refined) section mesh; the pieces are
+/// mapped through `parallel`.
+SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& mesh,
+  const SectionTextureOptions& options = {}, const ParallelFor& parallel = sequentialFor);
 
 /// The map of one strip: the region between `bottom` and `top` (x-ordered
 /// polylines spanning [0, width]), triangulated and mapped as a piece is;
@@ -49,9 +52,14 @@ struct StripMap
 {
   PlanarMesh mesh;
   std::vector<Point2> uv;
-  /// uv at any point: inside the strip from its triangle, outside it
-  /// from the nearest triangle's affine map extended.
+  Polyline2 bottom, top;
+  /// uv at any point: inside the strip from its triangle; above or below it,
+  /// the uv where the vertical through the point meets the strip's edge,
+  /// with v carried on at the edge's rate (so the map stays one to one).
   Point2 at(const Point2& p) const;
+  /// The triangle holding p (or the one p is least outside of), and p's
+  /// barycentric weights in it; -1 for an empty strip.
+  int locate(const Point2& p, std::array<double, 3>& weights) const;
   std::vector<int> grid; // triangle lists per cell (for at())
   std::vector<int> gridStart;
   int nx = 0, ny = 0;

@@ -123,32 +123,44 @@ double distanceToPolyline(const Polyline2& line, const Point2& p, Point2* closes
 
 int sideOfCurve(const Polyline2& curve, const Point2& p, double tolerance)
 {
-  if (distanceToPolyline(curve, p) <= tolerance)
-    return 0;
+  // One pass: the crossings of the ray from p toward +x with the polygon
+  // (the curve closed far below), and whether p is on the curve.
   double low = p.y();
-  for (const Point2& q : curve)
-    low = std::min(low, q.y());
-  low -= 1.0 + std::abs(low);
-  // The polygon: the curve, then down its right end, along y = low, up its left end.
-  const std::size_t n = curve.size() + 2;
-  auto vertex = [&](std::size_t i) -> Point2 {
-    if (i < curve.size())
-      return curve[i];
-    if (i == curve.size())
-      return Point2(curve.back().x(), low);
-    return Point2(curve.front().x(), low);
-  };
   bool inside = false;
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
-  {
-    const Point2 a = vertex(i), b = vertex(j);
+  const double t2 = tolerance * tolerance;
+  auto edge = [&](const Point2& a, const Point2& b) {
     if ((a.y() > p.y()) != (b.y() > p.y()))
     {
       const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
       if (p.x() < x)
         inside = !inside;
     }
+  };
+  for (std::size_t i = 1; i < curve.size(); ++i)
+  {
+    const Point2& a = curve[i - 1];
+    const Point2& b = curve[i];
+    low = std::min(low, a.y());
+    edge(a, b);
+    // On the curve? Only segments whose box comes within the tolerance.
+    if (p.x() < std::min(a.x(), b.x()) - tolerance || p.x() > std::max(a.x(), b.x()) + tolerance ||
+      p.y() < std::min(a.y(), b.y()) - tolerance || p.y() > std::max(a.y(), b.y()) + tolerance)
+      continue;
+    const Point2 d = b - a;
+    const double l2 = d.squaredNorm();
+    const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+    if ((p - (a + t * d)).squaredNorm() <= t2)
+      return 0;
   }
+  if (curve.size() == 1 && (p - curve.front()).squaredNorm() <= t2)
+    return 0;
+  low = std::min(low, curve.back().y());
+  low -= 1.0 + std::abs(low);
+  // Down the curve's right end, along y = low, up its left end.
+  const Point2 rightLow(curve.back().x(), low), leftLow(curve.front().x(), low);
+  edge(curve.back(), rightLow);
+  edge(rightLow, leftLow);
+  edge(leftLow, curve.front());
   return inside ? -1 : 1;
 }
 

@@ -1,4 +1,4 @@
-// How the meshing kernel runs loops in parallel without depending on VTK:
+// How the kernel runs loops in parallel without depending on VTK:
 // callers pass a ParallelFor (the VTK filters wrap vtkSMPTools::For), and
 // the kernel calls it with the number of items and a body over [begin, end).
 // The kernel also calls it from within a body (rock solids build the rocks
