@@ -57,7 +57,7 @@ if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   vtk_module_find_modules(geosketch_module_files "${CMAKE_SOURCE_DIR}/Modules")
   vtk_module_scan(
     MODULE_FILES ${geosketch_module_files}
-    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::Meshing GeoSketch::Rendering
+    REQUEST_MODULES GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::Meshing GeoSketch::LayerCake GeoSketch::Rendering
     PROVIDES_MODULES geosketch_modules
     ENABLE_TESTS OFF)
   vtk_module_build(

@@ -11,4 +11,5 @@ from .GeoSketchCore import *  # noqa: F401,F403
 from .GeoSketchInterpretation import *  # noqa: F401,F403
 from .GeoSketchImplicit import *  # noqa: F401,F403
 from .GeoSketchMeshing import *  # noqa: F401,F403
+from .GeoSketchLayerCake import *  # noqa: F401,F403
 from .GeoSketchRendering import *  # noqa: F401,F403
