@@ -6,6 +6,7 @@
 // any work).
 #include "CommandLine.h"
 #include "MapModel.h"
+#include "OutputFiles.h"
 
 #include "DocumentError.h"
 #include "RockColors.h"
@@ -34,15 +35,6 @@ namespace geosketch::cli
 {
 namespace
 {
-std::string extensionOf(const std::string& path)
-{
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-    return "";
-  return path.substr(dot);
-}
-
 /// The points of `set` into `points`, and its cells of N points (of
 /// `cells`) into `out`.
 template <std::size_t N, class Points, class Cells>
@@ -101,42 +93,6 @@ std::vector<TetrahedralMesh> solidsOf(vtkMultiBlockDataSet* blocks, std::vector<
   return solids;
 }
 
-/// A VTK XML multiblock (OUT.vtm and its folder OUT/) written into a
-/// temporary folder beside it and moved into place.
-void writeMultiBlock(vtkMultiBlockDataSet* blocks, const std::string& path)
-{
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  const std::string stem = target.stem().string();
-  const fs::path temporary = folder / (".geosketch-" + stem + "-" + std::to_string(getpid()));
-  std::error_code ec;
-  fs::remove_all(temporary, ec);
-  fs::create_directories(temporary);
-  vtkNew<vtkXMLMultiBlockDataWriter> writer;
-  writer->SetInputData(blocks);
-  writer->SetFileName((temporary / target.filename()).string().c_str());
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  // LZ4: several times faster than zlib for files a third larger; VTK and
-  // ParaView (5.5 and later) read it.
-  writer->SetCompressorTypeToLZ4();
-  const int ok = writer->Write();
-  if (!ok || writer->GetErrorCode() != 0)
-  {
-    fs::remove_all(temporary, ec);
-    throw std::runtime_error(path + ": cannot be written");
-  }
-  // The pieces' folder first, then the file that refers to it.
-  const fs::path pieces = folder / stem;
-  if (fs::exists(temporary / stem))
-  {
-    fs::remove_all(pieces, ec);
-    fs::rename(temporary / stem, pieces);
-  }
-  fs::rename(temporary / target.filename(), target);
-  fs::remove_all(temporary, ec);
-}
 }
 
 void addBuildCommand(CLI::App& app, std::function<int()>& run)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,12 @@ int runGuarded(const std::function<int()>& body);
 /// Prints warnings to stderr, one per line, prefixed with "warning: ".
 void printWarnings(const std::vector<std::string>& warnings);
 
+/// Rows of `count` finite numbers, one per line ('#' starts a comment, blank
+/// lines skipped); a line that is not such a row is a DocumentError naming
+/// `name` and the line (`shape` says what was expected, e.g. "\"x y\"").
+std::vector<std::vector<double>> readNumberRows(
+  std::istream& in, const std::string& name, int count, const std::string& shape);
+
 /// Each sub-command registers itself; `run` is set to its body.
 void addInterpretCommand(CLI::App& app, std::function<int()>& run);
 void addQueryCommand(CLI::App& app, std::function<int()>& run);
@@ -33,4 +40,5 @@ void addImportCommand(CLI::App& app, std::function<int()>& run);
 void addBuildCommand(CLI::App& app, std::function<int()>& run);
 void addRenderCommand(CLI::App& app, std::function<int()>& run);
 void addViewCommand(CLI::App& app, std::function<int()>& run);
+void addSectionCommand(CLI::App& app, std::function<int()>& run);
 }

@@ -22,29 +22,8 @@ namespace
 std::vector<Point3> readPoints(std::istream& in, const std::string& name)
 {
   std::vector<Point3> points;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line))
-  {
-    ++number;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos)
-      line.erase(hash);
-    std::istringstream fields(line);
-    std::string first;
-    if (!(fields >> first))
-      continue; // blank line
-    fields.clear();
-    fields.str(line);
-    double x, y, z;
-    std::string extra;
-    if (!(fields >> x >> y >> z) || (fields >> extra) || !std::isfinite(x) || !std::isfinite(y) ||
-      !std::isfinite(z))
-      throw DocumentError(name, "", "line " + std::to_string(number) + ": expected \"x y z\" (three numbers), found \"" + line + "\"");
-    points.emplace_back(x, y, z);
-  }
-  if (in.bad())
-    throw DocumentError(name, "", "cannot be read");
+  for (const std::vector<double>& row : readNumberRows(in, name, 3, "\"x y z\""))
+    points.emplace_back(row[0], row[1], row[2]);
   return points;
 }
 }

@@ -5,6 +5,7 @@
 // --cut, else the document's last `cut` stroke) removes the part on the right
 // of the line's drawing direction; each rock shows its section in its colour.
 #include "CommandLine.h"
+#include "OutputFiles.h"
 #include "MapModel.h"
 
 #include "DocumentError.h"
@@ -15,13 +16,11 @@
 #include "vtkGeologicBlockScene.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPoints.h"
 #include "vtkPolylineCutFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLMultiBlockDataReader.h"
 
 #include <CLI/CLI.hpp>
@@ -192,20 +191,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
         window->AddRenderer(renderer);
         window->SetSize(size[0], size[1]);
         window->Render();
-        vtkNew<vtkWindowToImageFilter> grab;
-        grab->SetInput(window);
-        grab->ReadFrontBufferOff();
-        vtkNew<vtkPNGWriter> writer;
-        const std::string temporary = o->png + ".tmp-" + std::to_string(getpid()) + ".png";
-        writer->SetFileName(temporary.c_str());
-        writer->SetInputConnection(grab->GetOutputPort());
-        writer->Write();
-        if (writer->GetErrorCode() != 0)
-        {
-          std::remove(temporary.c_str());
-          throw std::runtime_error(o->png + ": cannot be written");
-        }
-        std::filesystem::rename(temporary, o->png);
+        writeWindowPng(window, o->png);
         return Done;
       };
     });

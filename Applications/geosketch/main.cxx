@@ -22,6 +22,7 @@ int main(int argc, char** argv)
   addRenderCommand(app, run);
   addViewCommand(app, run);
   addImportCommand(app, run);
+  addSectionCommand(app, run);
   try
   {
     app.parse(argc, argv);

@@ -1,0 +1,265 @@
+// `geosketch section SECTION.json -o MODEL.vtm|MODEL.gltf|MODEL.obj [--png OUT.png]
+// [--size WxH] [--view front|iso]`, `--report` and `--query` (cli.md "Section
+// command"): the layer-cake model of a section sketch (vtkLayerCakeSource),
+// its strokes' outcomes, the layer at points, files and a picture.
+#include "CommandLine.h"
+#include "OutputFiles.h"
+
+#include "DocumentError.h"
+#include "SectionDocument.h"
+#include "TexturedMeshFiles.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkLayerCakeScene.h"
+#include "vtkLayerCakeSource.h"
+#include "vtkLithologyPatternSource.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace geosketch::cli
+{
+namespace
+{
+std::array<int, 2> parseSize(const std::string& text)
+{
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
+    h > 8192)
+    throw DocumentError("--size", "", "expected WxH (16 to 8192 pixels each), found \"" + text + "\"");
+  return { w, h };
+}
+
+std::string patternOf(vtkPolyData* poly)
+{
+  auto* a = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray("Pattern"));
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : "";
+}
+
+double fieldValue(vtkPolyData* poly, const char* name, int component, double fallback)
+{
+  vtkDataArray* a = poly->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() && a->GetNumberOfComponents() > component ? a->GetComponent(0, component)
+                                                                                : fallback;
+}
+
+/// The PNG file of a layer's pattern tile.
+std::string patternPng(const std::string& pattern, const std::array<double, 3>& color)
+{
+  vtkNew<vtkLithologyPatternSource> tile;
+  tile->SetPattern(pattern.c_str());
+  tile->SetColor(color[0], color[1], color[2]);
+  vtkNew<vtkPNGWriter> writer;
+  writer->WriteToMemoryOn();
+  writer->SetInputConnection(tile->GetOutputPort());
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (!bytes)
+    throw std::runtime_error("the " + pattern + " pattern could not be encoded");
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)), static_cast<std::size_t>(bytes->GetNumberOfTuples()));
+}
+
+/// The layer blocks as textured meshes, one material per layer.
+void texturedMeshes(vtkMultiBlockDataSet* layers, const std::string& imageStem, std::vector<TexturedMesh>& meshes,
+  std::vector<TexturedMaterial>& materials)
+{
+  std::map<int, int> materialOfLayer;
+  for (unsigned int b = 0; b < layers->GetNumberOfBlocks(); ++b)
+  {
+    vtkPolyData* poly = vtkPolyData::SafeDownCast(layers->GetBlock(b));
+    if (!poly)
+      continue;
+    const int layer = static_cast<int>(fieldValue(poly, "Layer", 0, 0));
+    if (!materialOfLayer.count(layer))
+    {
+      TexturedMaterial m;
+      m.name = "layer" + std::to_string(layer);
+      m.color = { fieldValue(poly, "Color", 0, 0.7), fieldValue(poly, "Color", 1, 0.7),
+        fieldValue(poly, "Color", 2, 0.7) };
+      m.opacity = fieldValue(poly, "Opacity", 0, 1.0);
+      const std::string pattern = patternOf(poly);
+      if (!pattern.empty())
+      {
+        m.png = patternPng(pattern, m.color);
+        m.imageFile = imageStem + "-" + m.name + ".png";
+      }
+      materialOfLayer[layer] = static_cast<int>(materials.size());
+      materials.push_back(std::move(m));
+    }
+    TexturedMesh mesh;
+    mesh.name = layers->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+    mesh.material = materialOfLayer[layer];
+    vtkDataArray* normals = poly->GetPointData()->GetNormals();
+    vtkDataArray* tcoords = poly->GetPointData()->GetTCoords();
+    for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      poly->GetPoint(p, x);
+      mesh.points.emplace_back(x[0], x[1], x[2]);
+      double* n = normals->GetTuple3(p);
+      mesh.normals.emplace_back(n[0], n[1], n[2]);
+      double* t = tcoords->GetTuple2(p);
+      mesh.uv.emplace_back(t[0], t[1]);
+    }
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+    {
+      poly->GetCellPoints(c, ids);
+      mesh.triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
+        static_cast<int>(ids->GetId(2)) });
+    }
+    meshes.push_back(std::move(mesh));
+  }
+}
+
+void writeModel(vtkMultiBlockDataSet* model, const std::string& path)
+{
+  const std::string ext = extensionOf(path);
+  if (ext == ".vtm")
+    return writeMultiBlock(model, path);
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const std::string stem = target.stem().string();
+  std::vector<TexturedMesh> meshes;
+  std::vector<TexturedMaterial> materials;
+  texturedMeshes(vtkMultiBlockDataSet::SafeDownCast(model->GetBlock(0)), stem, meshes, materials);
+  if (ext == ".gltf")
+    return writeFilesAtomically({ { path, formatGltf(meshes, materials) } });
+  // OBJ: the pattern images and the MTL beside it, the OBJ last.
+  const fs::path folder = target.parent_path();
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const TexturedMaterial& m : materials)
+    if (!m.imageFile.empty())
+      files.emplace_back((folder / m.imageFile).string(), m.png);
+  const std::string mtl = stem + ".mtl";
+  files.emplace_back((folder / mtl).string(), formatMtl(materials));
+  files.emplace_back(path, formatTexturedObj(meshes, materials, mtl));
+  writeFilesAtomically(files);
+}
+
+std::string report(vtkLayerCakeSource* source)
+{
+  using nlohmann::json;
+  json strokes = json::array(), layers = json::array();
+  for (int i = 0; i < source->GetNumberOfStrokes(); ++i)
+  {
+    json s = { { "index", i }, { "op", source->GetStrokeOperation(i) }, { "accepted", source->GetStrokeAccepted(i) } };
+    if (!source->GetStrokeAccepted(i))
+    {
+      s["rule"] = source->GetStrokeRule(i);
+      s["message"] = source->GetStrokeMessage(i);
+    }
+    strokes.push_back(s);
+  }
+  for (int k = 0; k < source->GetNumberOfLayers(); ++k)
+    layers.push_back({ { "index", k }, { "blocks", source->GetNumberOfBlocks(k) } });
+  return json({ { "strokes", strokes }, { "layers", layers } }).dump(1);
+}
+}
+
+void addSectionCommand(CLI::App& app, std::function<int()>& run)
+{
+  struct Options
+  {
+    std::string input, output, png, size = "1200x900", view = "iso";
+    bool report = false, query = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("section",
+    "The layer-cake model of a section sketch (geosketch-section/1): layer blocks extruded from the section, "
+    "textured with their rock patterns. Writes the model (-o .vtm, .gltf or .obj with .mtl and pattern PNGs), "
+    "a picture (--png), the strokes' report (--report, JSON on stdout) or the layer at points (--query: "
+    "\"x y\" per line on stdin, the layer index or \"-\" per line on stdout).");
+  cmd->add_option("SECTION.json", o->input, "a geosketch-section/1 document")->required();
+  cmd->add_option("-o,--output", o->output, "MODEL.vtm, MODEL.gltf or MODEL.obj");
+  cmd->add_option("--png", o->png, "a picture of the model");
+  cmd->add_option("--size", o->size, "the picture's size in pixels, WxH (default 1200x900)");
+  cmd->add_option("--view", o->view, "front (the section as sketched) or iso (default)")
+    ->check(CLI::IsMember({ "front", "iso" }));
+  cmd->add_flag("--report", o->report, "the strokes' outcomes and the layers' blocks, as JSON on stdout");
+  cmd->add_flag("--query", o->query, "\"x y\" per line on stdin, the layer at each point on stdout");
+  cmd->callback(
+    [o, &run]()
+    {
+      run = [o]() -> int
+      {
+        if (o->output.empty() && o->png.empty() && !o->report && !o->query)
+          throw DocumentError(o->input, "", "nothing to do: give -o, --png, --report or --query");
+        if (!o->output.empty())
+        {
+          const std::string ext = extensionOf(o->output);
+          if (ext != ".vtm" && ext != ".gltf" && ext != ".obj")
+            throw DocumentError(o->output, "", "the output must end in .vtm, .gltf or .obj");
+        }
+        if (!o->png.empty() && extensionOf(o->png) != ".png")
+          throw DocumentError(o->png, "", "the picture must end in .png");
+        const std::array<int, 2> size = parseSize(o->size);
+        // The document first: its errors name the file and the place.
+        std::vector<std::string> warnings;
+        readSectionDocument(o->input, &warnings);
+        printWarnings(warnings);
+
+        vtkNew<vtkLayerCakeSource> source;
+        source->SetFileName(o->input.c_str());
+        source->Update();
+        if (*source->GetLastError())
+          throw std::runtime_error(source->GetLastError());
+        for (int i = 0; i < source->GetNumberOfStrokes(); ++i)
+          if (!source->GetStrokeAccepted(i))
+            std::cerr << "warning: " << o->input << ": stroke " << i << " (" << source->GetStrokeOperation(i)
+                      << ") rejected: " << source->GetStrokeRule(i) << ": " << source->GetStrokeMessage(i) << "\n";
+
+        if (o->report)
+          std::cout << report(source) << "\n";
+        if (o->query)
+          for (const std::vector<double>& p : readNumberRows(std::cin, "stdin", 2, "\"x y\""))
+          {
+            const int layer = source->LayerAt(p[0], p[1]);
+            if (layer < 0)
+              std::cout << "-\n";
+            else
+              std::cout << layer << "\n";
+          }
+        vtkMultiBlockDataSet* model = source->GetOutput();
+        if (!o->output.empty())
+          writeModel(model, o->output);
+        if (!o->png.empty())
+        {
+          vtkNew<vtkLayerCakeScene> scene;
+          scene->SetModel(model);
+          scene->SetView(o->view == "front" ? vtkLayerCakeScene::Front : vtkLayerCakeScene::Iso);
+          vtkNew<vtkRenderer> renderer;
+          vtkNew<vtkRenderWindow> window;
+          window->SetOffScreenRendering(1);
+          window->SetMultiSamples(0);
+          window->SetAlphaBitPlanes(1);
+          window->AddRenderer(renderer);
+          window->SetSize(size[0], size[1]);
+          scene->Populate(renderer);
+          window->Render();
+          writeWindowPng(window, o->png);
+        }
+        return Done;
+      };
+    });
+}
+}
