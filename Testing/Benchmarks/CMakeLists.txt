@@ -11,3 +11,6 @@ target_link_libraries(BenchMeshing PRIVATE GeoSketch::Meshing VTK::CommonCore VT
 add_executable(BenchSolids BenchSolids.cxx)
 target_link_libraries(BenchSolids PRIVATE GeoSketch::MeshingKernel GeoSketch::InterpretationKernel VTK::CommonCore benchmark::benchmark)
 target_compile_definitions(BenchSolids PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+add_executable(BenchLayerCake BenchLayerCake.cxx)
+target_link_libraries(BenchLayerCake PRIVATE GeoSketch::LayerCakeKernel VTK::CommonCore benchmark::benchmark)
+target_compile_definitions(BenchLayerCake PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
