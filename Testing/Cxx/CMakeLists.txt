@@ -3,6 +3,7 @@ set(geosketch_cxx_tests
   TestContactGraphFilter.cxx
   TestGeologicFieldImplicit.cxx
   TestHBRBFImplicit.cxx
+  TestLayerCakeSource.cxx
   TestMarchingTetrahedra.cxx
   TestPolylineCutFunction.cxx
   TestSeriesCSG.cxx
@@ -15,11 +16,16 @@ set(geosketch_image_tests
   TestExplodedRender.cxx
   TestExplodedPinchOutRender.cxx
   TestContactGraphRender.cxx)
+# The layer-cake pictures: one driver function, one test per section and view.
+set(geosketch_section_renders
+  fig06-fold:iso fig07-normal-fault:iso fig02-reverse-fault:iso fig04-blind-thrust:iso
+  fig08-multiple-faults:front fig09-guided-texture:iso fig13-compression-texture:front
+  fig14-illustrative:iso fig14-illustrative:front fig15-submerged:iso)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
-  ${geosketch_cxx_tests} ${geosketch_image_tests})
+  ${geosketch_cxx_tests} ${geosketch_image_tests} TestLayerCakeRender.cxx)
 add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})
 target_link_libraries(GeoSketchCxxTests PRIVATE
-  GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::MeshingKernel GeoSketch::Rendering VTK::ImagingHybrid
+  GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::MeshingKernel GeoSketch::LayerCake GeoSketch::Rendering VTK::ImagingHybrid VTK::FiltersCore
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
   VTK::TestingRendering)
@@ -38,6 +44,18 @@ foreach (test IN LISTS geosketch_image_tests)
   add_test(NAME GeoSketch.${name}
     COMMAND GeoSketchCxxTests ${name}
       -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
+      -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
+  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image")
+endforeach ()
+foreach (render IN LISTS geosketch_section_renders)
+  string(REPLACE ":" ";" parts "${render}")
+  list(GET parts 0 section)
+  list(GET parts 1 view)
+  set(name "TestLayerCakeRender-${section}-${view}")
+  add_test(NAME GeoSketch.${name}
+    COMMAND GeoSketchCxxTests TestLayerCakeRender
+      -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
+      -F "${section}.json" -W "${view}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
   set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image")
 endforeach ()

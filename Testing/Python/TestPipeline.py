@@ -37,4 +37,21 @@ contour.SetInputConnection(sample.GetOutputPort())
 contour.SetValue(0, field.GetSurfaceValue(field.GetNumberOfRocks() - 1))
 contour.Update()
 assert contour.GetOutput().GetNumberOfPoints() > 0
+# The layer-cake illustrator from a document given as text.
+cake = geosketch.vtkLayerCakeSource()
+cake.SetDocumentText("""{"format": "geosketch-section/1",
+  "section": {"width": 100, "height": 40, "depth": 60},
+  "layers": [{"pattern": "sandstone"}, {"pattern": "shale"}],
+  "strokes": [{"op": "boundary", "points": [[0, 10], [100, 20]]},
+              {"op": "fold", "points": [[20, 15], [50, 25], [80, 15]]}]}""")
+cake.Update()
+assert cake.GetLastError() == "", cake.GetLastError()
+assert cake.GetNumberOfLayers() == 2 and cake.LayerAt(50, 30) == 1 and cake.LayerAt(50, 20) == 0
+layers = cake.GetOutput().GetBlock(0)
+assert layers.GetNumberOfBlocks() == 2
+assert layers.GetBlock(0).GetPointData().GetTCoords() is not None
+tile = geosketch.vtkLithologyPatternSource()
+tile.SetPattern("shale")
+tile.Update()
+assert tile.GetOutput().GetDimensions() == (128, 128, 1)
 print("geosketch from", geosketch.__file__, "OK")

@@ -1,0 +1,217 @@
+// `geosketch section` as a user runs it: the report of a sketch's strokes
+// and layers, the layer at points, the model as .vtm, .gltf and .obj (with
+// its .mtl and pattern images), a picture; bad input is exit 2 with the file
+// and the place, and leaves no file behind.
+#include "CliRun.h"
+
+#include "vtkCleanPolyData.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkFeatureEdges.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkXMLMultiBlockDataReader.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace geosketch::clitest;
+
+namespace
+{
+const std::string Faults = GEOSKETCH_DATA_DIR "/sections/fig08-multiple-faults.json";
+const std::string Blind = GEOSKETCH_DATA_DIR "/sections/fig04-blind-thrust.json";
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+int count(const std::string& text, const std::string& what)
+{
+  int n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1))
+    ++n;
+  return n;
+}
+
+const char* Sketch = R"({"format": "geosketch-section/1",
+  "section": {"width": 1000, "height": 400, "depth": 600},
+  "layers": [{"pattern": "sandstone"}, {"pattern": "shale", "opacity": 0.5}, {}],
+  "strokes": [
+    {"op": "boundary", "points": [[0, 100], [1000, 100]]},
+    {"op": "boundary", "points": [[0, 140], [1000, 140]]},
+    {"op": "boundary", "points": [[0, 50], [1000, 300]]},
+    {"op": "fault", "points": [[400, 400], [600, 0]], "force": [[700, 300], [760, 300]]},
+    {"op": "texture", "layer": 9, "guides": [[[0, 10], [1000, 10]]]}]})";
+}
+
+TEST(SectionCommand, ReportsEachStrokeAndTheBlocksOfEachLayer)
+{
+  const std::string doc = writeTemp("sketch.json", Sketch);
+  const Outcome r = run("section " + doc + " --report");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  ASSERT_EQ(report["strokes"].size(), 5u);
+  EXPECT_EQ(report["strokes"][0]["op"], "boundary");
+  EXPECT_EQ(report["strokes"][0]["accepted"], true);
+  EXPECT_FALSE(report["strokes"][0].contains("rule"));
+  EXPECT_EQ(report["strokes"][2]["accepted"], false);
+  EXPECT_EQ(report["strokes"][2]["rule"], "boundaries-cross");
+  EXPECT_EQ(report["strokes"][3]["op"], "fault");
+  EXPECT_EQ(report["strokes"][4]["rule"], "no-such-layer");
+  // The 53.7 drop separates the 40 thick layer 1: two blocks.
+  ASSERT_EQ(report["layers"].size(), 3u);
+  EXPECT_EQ(report["layers"][0]["blocks"], 1);
+  EXPECT_EQ(report["layers"][1]["blocks"], 2);
+  EXPECT_EQ(report["layers"][2]["blocks"], 1);
+  // Rejected strokes are warnings on stderr, with their rule.
+  EXPECT_NE(r.err.find("stroke 2 (boundary) rejected: boundaries-cross"), std::string::npos) << r.err;
+}
+
+TEST(SectionCommand, QueryGivesTheLayerAtEachPoint)
+{
+  const std::string doc = writeTemp("sketch.json", Sketch);
+  const std::string points = writeTemp("points.txt", "100 50\n100 120  # in layer 1\n\n900 120\n900 60\n-5 10\n500 401\n");
+  const Outcome r = run("section " + doc + " --query < " + points);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // At x = 900 the hanging wall is 53.67 lower: 120 is above both boundaries there.
+  EXPECT_EQ(r.out, "0\n1\n2\n1\n-\n-\n");
+  const std::string bad = writeTemp("bad.txt", "1 2\n3 x\n");
+  const Outcome b = run("section " + doc + " --query < " + bad);
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("line 2"), std::string::npos) << b.err;
+}
+
+TEST(SectionCommand, WritesAMultiblockOfClosedTexturedBlocks)
+{
+  const std::string vtm = tempPath("faults.vtm");
+  ASSERT_EQ(run("section " + Faults + " -o " + vtm).code, 0);
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  reader->SetFileName(vtm.c_str());
+  reader->Update();
+  auto* model = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(model, nullptr);
+  auto* layers = vtkMultiBlockDataSet::SafeDownCast(model->GetBlock(0));
+  ASSERT_NE(layers, nullptr);
+  EXPECT_EQ(layers->GetNumberOfBlocks(), 6u); // the lowest layer is split in two
+  EXPECT_STREQ(layers->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME()), "layer0-0");
+  EXPECT_STREQ(layers->GetMetaData(1u)->Get(vtkCompositeDataSet::NAME()), "layer0-1");
+  EXPECT_STREQ(layers->GetMetaData(5u)->Get(vtkCompositeDataSet::NAME()), "layer4");
+  double volume = 0;
+  for (unsigned int b = 0; b < layers->GetNumberOfBlocks(); ++b)
+  {
+    auto* poly = vtkPolyData::SafeDownCast(layers->GetBlock(b));
+    ASSERT_NE(poly, nullptr);
+    ASSERT_NE(poly->GetPointData()->GetTCoords(), nullptr);
+    EXPECT_STREQ(poly->GetPointData()->GetTCoords()->GetName(), "TCoords");
+    vtkNew<vtkCleanPolyData> merge;
+    merge->SetInputData(poly);
+    merge->SetTolerance(0);
+    vtkNew<vtkFeatureEdges> edges;
+    edges->SetInputConnection(merge->GetOutputPort());
+    edges->BoundaryEdgesOn();
+    edges->NonManifoldEdgesOn();
+    edges->FeatureEdgesOff();
+    edges->ManifoldEdgesOff();
+    edges->Update();
+    EXPECT_EQ(edges->GetOutput()->GetNumberOfCells(), 0) << "block " << b;
+    double bounds[6];
+    poly->GetBounds(bounds);
+    EXPECT_GE(bounds[0], 0);
+    EXPECT_LE(bounds[1], 1200);
+  }
+  EXPECT_NE(model->GetBlock(2), nullptr); // the fault traces
+}
+
+TEST(SectionCommand, WritesObjWithMaterialsAndPatternImages)
+{
+  const std::string obj = tempPath("blind.obj");
+  const Outcome r = run("section " + Blind + " -o " + obj);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string o = slurp(obj);
+  EXPECT_NE(o.find("mtllib " + std::filesystem::path(obj).stem().string() + ".mtl\n"), std::string::npos);
+  for (const char* name : { "\no layer0\n", "\no layer1\n", "\no layer2\n", "\no layer3\n" })
+    EXPECT_NE(o.find(name), std::string::npos) << name;
+  EXPECT_GT(count(o, "\nvt "), 1000);
+  EXPECT_NE(o.find("/"), std::string::npos);
+  const std::filesystem::path folder = std::filesystem::path(obj).parent_path();
+  const std::string stem = std::filesystem::path(obj).stem().string();
+  const std::string mtl = slurp((folder / (stem + ".mtl")).string());
+  EXPECT_EQ(count(mtl, "newmtl "), 4);
+  // Three layers have patterns (the top one only a colour).
+  EXPECT_EQ(count(mtl, "map_Kd "), 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::string png = slurp((folder / (stem + "-layer" + std::to_string(k) + ".png")).string());
+    ASSERT_GT(png.size(), 100u);
+    EXPECT_EQ(png.substr(1, 3), "PNG");
+  }
+}
+
+TEST(SectionCommand, WritesGltfWithEmbeddedTextures)
+{
+  const std::string gltf = tempPath("blind.gltf");
+  ASSERT_EQ(run("section " + Blind + " -o " + gltf).code, 0);
+  const nlohmann::json g = nlohmann::json::parse(slurp(gltf));
+  EXPECT_EQ(g["asset"]["version"], "2.0");
+  ASSERT_EQ(g["meshes"].size(), 4u);
+  EXPECT_EQ(g["nodes"][0]["name"], "layer0");
+  EXPECT_EQ(g["images"].size(), 3u);
+  EXPECT_EQ(g["samplers"][0]["wrapS"], 10497);
+  const auto& primitive = g["meshes"][0]["primitives"][0];
+  EXPECT_TRUE(primitive["attributes"].contains("TEXCOORD_0"));
+  const std::string uri = g["buffers"][0]["uri"];
+  EXPECT_EQ(uri.rfind("data:application/octet-stream;base64,", 0), 0u);
+  // The buffer's length matches its base64 text.
+  const std::size_t text = uri.size() - std::string("data:application/octet-stream;base64,").size();
+  EXPECT_EQ(g["buffers"][0]["byteLength"].get<std::size_t>(), text / 4 * 3 - (uri.back() == '=') - (uri[uri.size() - 2] == '='));
+  // Positions carry their bounds, as glTF requires: the top layer reaches the section's top.
+  const auto& top = g["meshes"][3]["primitives"][0];
+  const auto& position = g["accessors"][top["attributes"]["POSITION"].get<int>()];
+  EXPECT_EQ(position["min"].size(), 3u);
+  EXPECT_NEAR(position["max"][1].get<double>(), 400, 1e-3);
+}
+
+TEST(SectionCommand, DrawsAPicture)
+{
+  const std::string png = tempPath("faults.png");
+  const Outcome r = run("section " + Faults + " --png " + png + " --size 320x200 --view front");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+}
+
+TEST(SectionCommand, BadInputIsExit2AndLeavesNoFile)
+{
+  const std::string out = tempPath("never.vtm");
+  const std::string broken = writeTemp("broken.json",
+    R"({"format": "geosketch-section/1", "section": {"width": 1000, "height": 400, "depth": 600},
+        "layers": [{"pattern": "marble"}], "strokes": []})");
+  Outcome r = run("section " + broken + " -o " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/layers/0/pattern"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(out));
+  r = run("section " + writeTemp("nojson.json", "{\"format\": ") + " --report");
+  EXPECT_EQ(r.code, 2);
+  r = run("section " + Faults + " -o " + tempPath("model.stl"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(".vtm, .gltf or .obj"), std::string::npos);
+  r = run("section " + Faults);
+  EXPECT_EQ(r.code, 2);
+  r = run("section " + Faults + " --png " + tempPath("p.png") + " --size 10x10");
+  EXPECT_EQ(r.code, 2);
+  r = run("section " + Faults + " --view side --report");
+  EXPECT_EQ(r.code, 2);
+  // An unwritable place: an error, nothing half-written.
+  r = run("section " + Faults + " -o /nonexistent-folder/model.obj");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_FALSE(exists("/nonexistent-folder/model.obj"));
+}
