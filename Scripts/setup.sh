@@ -42,6 +42,10 @@ case "$mode" in
     echo "== geosketch query Data/maps/fig14-complex.json: the rock every 100 m down at (300, 500)"
     for z in 0 -100 -200 -300 -399; do echo "300 500 $z"; done |
       "$top/build/bin/geosketch" query "$top/Data/maps/fig14-complex.json"
+    echo "== geosketch section Data/sections/fig14-illustrative.json: its strokes, and the layer every 100 down x = 600"
+    "$top/build/bin/geosketch" section "$top/Data/sections/fig14-illustrative.json" --report
+    for y in 450 350 250 150 50; do echo "600 $y"; done |
+      "$top/build/bin/geosketch" section "$top/Data/sections/fig14-illustrative.json" --query
     ;;
   test)
     echo "== kernel unit tests with AddressSanitizer and UndefinedBehaviorSanitizer"

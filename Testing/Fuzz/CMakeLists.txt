@@ -10,6 +10,8 @@
 #   geosketch::DocumentError; a parsed map must parse again after formatMapDocument.
 # FuzzInterpret: interpretMap and interpretationReport(...).dump() on small maps.
 # FuzzModel: GeologicModel::build and rockAt on small maps.
+# FuzzLayerCake: the layer-cake workflow (operations to extruded, textured
+#   blocks) on small section sketches; the blocks must fill the box.
 if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GEOSKETCH_FUZZ needs clang (libFuzzer); configure with CC=clang CXX=clang++")
 endif ()
@@ -24,7 +26,8 @@ option(GEOSKETCH_FUZZ_ASSERTIONS
 # coverage, and the interesting code lives in the kernel libraries, not in the
 # small target files. Instrument them too (-fsanitize=fuzzer-no-link: coverage
 # without libFuzzer's main; the callbacks resolve against the fuzz executables).
-set(geosketch_fuzz_kernel_libraries GeoSketchCoreKernel GeoSketchInterpretationKernel GeoSketchImplicitKernel)
+set(geosketch_fuzz_kernel_libraries GeoSketchCoreKernel GeoSketchInterpretationKernel GeoSketchImplicitKernel
+  GeoSketchLayerCakeKernel)
 foreach (lib IN LISTS geosketch_fuzz_kernel_libraries)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   if (GEOSKETCH_FUZZ_ASSERTIONS)
@@ -100,7 +103,8 @@ endif ()
 set(FuzzDocumentReader_libraries GeoSketch::CoreKernel)
 set(FuzzInterpret_libraries GeoSketch::InterpretationKernel)
 set(FuzzModel_libraries GeoSketch::ImplicitKernel)
-foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel)
+set(FuzzLayerCake_libraries GeoSketch::LayerCakeKernel)
+foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE ${${name}_libraries})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)

@@ -3,6 +3,8 @@
 #include "JsonFields.h"
 #include "TextFile.h"
 
+#include <algorithm>
+
 namespace geosketch
 {
 namespace
@@ -80,6 +82,11 @@ SectionDocument parseSectionDocument(
   doc.section.width = positive(f, f.required(section, "/section", "width"), "/section/width");
   doc.section.height = positive(f, f.required(section, "/section", "height"), "/section/height");
   doc.section.depth = positive(f, f.required(section, "/section", "depth"), "/section/depth");
+  // A section a thousand times longer than high (or the reverse) is a line,
+  // not a section: its quality triangles would number in the millions.
+  if (std::max(doc.section.width, doc.section.height) > 1000.0 * std::min(doc.section.width, doc.section.height))
+    f.fail("/section", "the section must be at most 1000 times as wide as high (or as high as wide), found " +
+      std::to_string(doc.section.width) + " by " + std::to_string(doc.section.height));
 
   if (const json* layers = f.optional(root, "layers"))
   {
