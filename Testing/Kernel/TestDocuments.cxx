@@ -848,6 +848,8 @@ std::vector<MalformedCase> malformedSectionCases()
     { "depth_string", sectionFrame(R"({"width": 1000, "height": 400, "depth": "600"})"), "/section/depth" },
     { "missing_depth", sectionFrame(R"({"width": 1000, "height": 400})"), "/section", { "depth" } },
     { "width_huge", sectionFrame(R"({"width": 1e300, "height": 400, "depth": 600})"), "/section/width" },
+    { "section_a_line", sectionFrame(R"({"width": 1000000, "height": 400, "depth": 600})"), "/section" },
+    { "section_a_column", sectionFrame(R"({"width": 1, "height": 1001, "depth": 600})"), "/section" },
     { "layers_not_array", sectionWith(R"("layers": {"pattern": "shale"})"), "/layers" },
     { "layer_not_object", sectionWith(R"("layers": [{}, "shale"])"), "/layers/1" },
     { "layer_opacity_1_5", sectionWith(R"("layers": [{"pattern": "shale", "opacity": 1.5}])"),
