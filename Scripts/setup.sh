@@ -62,7 +62,7 @@ case "$mode" in
     CC=clang CXX=clang++ cmake -S "$top" -B "$top/build-fuzz" -G Ninja \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
       -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined
-    cmake --build "$top/build-fuzz" -j "$jobs"
+    cmake --build "$top/build-fuzz" -j "$jobs" --target geosketch_fuzzers
     (cd "$top/build-fuzz" && ctest --output-on-failure -j "$jobs")
 
     echo "== the whole suite"

@@ -29,6 +29,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -188,7 +189,8 @@ void addSectionCommand(CLI::App& app, std::function<int()>& run)
     "The layer-cake model of a section sketch (geosketch-section/1): layer blocks extruded from the section, "
     "textured with their rock patterns. Writes the model (-o .vtm, .gltf or .obj with .mtl and pattern PNGs), "
     "a picture (--png), the strokes' report (--report, JSON on stdout) or the layer at points (--query: "
-    "\"x y\" per line on stdin, the layer index or \"-\" per line on stdout).");
+    "\"x y\" per line on stdin, the layer index or \"-\" per line on stdout). --png needs an X display "
+    "(run it under xvfb-run without one).");
   cmd->add_option("SECTION.json", o->input, "a geosketch-section/1 document")->required();
   cmd->add_option("-o,--output", o->output, "MODEL.vtm, MODEL.gltf or MODEL.obj");
   cmd->add_option("--png", o->png, "a picture of the model");
@@ -217,6 +219,17 @@ void addSectionCommand(CLI::App& app, std::function<int()>& run)
         std::vector<std::string> warnings;
         readSectionDocument(o->input, &warnings);
         printWarnings(warnings);
+
+        // A picture needs an X display (VTK's offscreen windows on Debian are X windows).
+        if (!o->png.empty())
+        {
+          const char* display = std::getenv("DISPLAY");
+          if (!display || !*display)
+          {
+            std::cerr << "error: section --png needs an X display (DISPLAY is not set); run it under xvfb-run\n";
+            return NothingBuilt;
+          }
+        }
 
         vtkNew<vtkLayerCakeSource> source;
         source->SetFileName(o->input.c_str());

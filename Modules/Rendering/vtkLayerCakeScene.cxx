@@ -4,6 +4,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
@@ -44,6 +45,7 @@ void vtkLayerCakeScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "View: " << (this->View == Front ? "front" : "iso") << "\n";
   os << indent << "PatternSize: " << this->PatternSize << "\n";
   os << indent << "Outlines: " << this->Outlines << "\n";
+  os << indent << "HeightColors: " << this->HeightColors << "\n";
 }
 
 namespace
@@ -56,6 +58,28 @@ std::array<double, 3> fieldTuple(vtkPolyData* poly, const char* name, std::array
   for (int k = 0; k < std::min(3, a->GetNumberOfComponents()); ++k)
     fallback[k] = a->GetComponent(0, k);
   return fallback;
+}
+
+/// The polygons of `poly` that `keep` selects, on the same points (and
+/// point data), with their cell data.
+template <typename Keep>
+vtkSmartPointer<vtkPolyData> cellsWhere(vtkPolyData* poly, Keep keep)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(poly->GetPoints());
+  out->GetPointData()->ShallowCopy(poly->GetPointData());
+  vtkNew<vtkCellArray> polys;
+  out->GetCellData()->CopyAllocate(poly->GetCellData());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+    if (keep(c))
+    {
+      poly->GetCellPoints(c, ids);
+      const vtkIdType n = polys->InsertNextCell(ids);
+      out->GetCellData()->CopyData(poly->GetCellData(), c, n);
+    }
+  out->SetPolys(polys);
+  return out;
 }
 
 /// A terrain ramp: low green, middle tan, high white-brown.
@@ -107,14 +131,35 @@ void vtkLayerCakeScene::Populate(vtkRenderer* renderer)
     auto* patterns = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray("Pattern"));
     const std::string pattern = patterns && patterns->GetNumberOfValues() ? patterns->GetValue(0) : "";
 
-    vtkNew<vtkPolyDataMapper> mapper;
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetOpacity(opacity);
-    // Lit softly, as a printed illustration: the top keeps its pattern readable.
-    actor->GetProperty()->SetAmbient(0.45);
-    actor->GetProperty()->SetDiffuse(0.6);
     translucent = translucent || opacity < 1.0;
+    auto addActor = [&](vtkPolyData* part, vtkTexture* texture) {
+      vtkNew<vtkPolyDataMapper> mapper;
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetOpacity(opacity);
+      // Lit softly, as a printed illustration: the top keeps its pattern readable.
+      actor->GetProperty()->SetAmbient(0.45);
+      actor->GetProperty()->SetDiffuse(0.6);
+      mapper->SetInputData(part);
+      if (texture)
+      {
+        mapper->ScalarVisibilityOff();
+        actor->SetTexture(texture);
+        actor->GetProperty()->SetColor(1, 1, 1);
+      }
+      else
+      {
+        mapper->SetScalarModeToUseCellData();
+        mapper->SetColorModeToDirectScalars();
+        mapper->ScalarVisibilityOn();
+      }
+      renderer->AddActor(actor);
+    };
+    vtkDataArray* face = poly->GetCellData()->GetArray("Face");
+    auto upward = [&](vtkIdType c) {
+      const int kind = face ? static_cast<int>(face->GetTuple1(c)) : 0;
+      return kind == 3 || kind == 4;
+    };
     if (!pattern.empty())
     {
       vtkNew<vtkLithologyPatternSource> tile;
@@ -126,30 +171,30 @@ void vtkLayerCakeScene::Populate(vtkRenderer* renderer)
       texture->RepeatOn();
       texture->InterpolateOn();
       texture->MipmapOn();
-      mapper->SetInputData(poly);
-      mapper->ScalarVisibilityOff();
-      actor->SetTexture(texture);
-      actor->GetProperty()->SetColor(1, 1, 1);
+      addActor(this->HeightColors ? cellsWhere(poly, [&](vtkIdType c) { return !upward(c); }).GetPointer() : poly,
+        texture);
     }
-    else
+    if (pattern.empty() || this->HeightColors)
     {
-      // Its colour, and its upper surfaces by height.
+      // The layer's colour, its upward faces by height.
+      vtkSmartPointer<vtkPolyData> plain = pattern.empty() ? vtkSmartPointer<vtkPolyData>(poly)
+                                                           : cellsWhere(poly, upward);
       vtkNew<vtkPolyData> coloured;
-      coloured->ShallowCopy(poly);
-      vtkDataArray* face = poly->GetCellData()->GetArray("Face");
-      vtkDataArray* elevation = poly->GetPointData()->GetArray("Elevation");
+      coloured->ShallowCopy(plain);
+      vtkDataArray* kinds = plain->GetCellData()->GetArray("Face");
+      vtkDataArray* elevation = plain->GetPointData()->GetArray("Elevation");
       vtkNew<vtkUnsignedCharArray> rgb;
       rgb->SetName("Colors");
       rgb->SetNumberOfComponents(3);
-      rgb->SetNumberOfTuples(poly->GetNumberOfCells());
+      rgb->SetNumberOfTuples(plain->GetNumberOfCells());
       vtkNew<vtkIdList> ids;
-      for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+      for (vtkIdType c = 0; c < plain->GetNumberOfCells(); ++c)
       {
         std::array<double, 3> rgbc = color;
-        const int kind = face ? static_cast<int>(face->GetTuple1(c)) : 0;
+        const int kind = kinds ? static_cast<int>(kinds->GetTuple1(c)) : 0;
         if (elevation && (kind == 3 || kind == 4) && height > 0)
         {
-          poly->GetCellPoints(c, ids);
+          plain->GetCellPoints(c, ids);
           double y = 0;
           for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
             y += elevation->GetTuple1(ids->GetId(k));
@@ -159,12 +204,8 @@ void vtkLayerCakeScene::Populate(vtkRenderer* renderer)
           rgb->SetComponent(c, k, std::round(255 * std::clamp(rgbc[k], 0.0, 1.0)));
       }
       coloured->GetCellData()->SetScalars(rgb);
-      mapper->SetInputData(coloured);
-      mapper->SetScalarModeToUseCellData();
-      mapper->SetColorModeToDirectScalars();
-      mapper->ScalarVisibilityOn();
+      addActor(coloured, nullptr);
     }
-    renderer->AddActor(actor);
 
     if (this->Outlines)
     {

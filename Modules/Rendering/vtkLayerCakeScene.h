@@ -56,6 +56,16 @@ public:
   vtkBooleanMacro(Outlines, bool);
   ///@}
 
+  ///@{
+  /**
+   * Colour the upward faces of every block by height, patterned or not
+   * (default off: only the layers without a pattern are coloured by height).
+   */
+  vtkSetMacro(HeightColors, bool);
+  vtkGetMacro(HeightColors, bool);
+  vtkBooleanMacro(HeightColors, bool);
+  ///@}
+
   /**
    * Adds the actors to `renderer` and sets its camera and background. Add
    * the renderer to its window, sized, first: the front view fits the
@@ -71,6 +81,7 @@ protected:
   int View = Iso;
   int PatternSize = 128;
   bool Outlines = true;
+  bool HeightColors = false;
 
 private:
   vtkLayerCakeScene(const vtkLayerCakeScene&) = delete;

@@ -189,6 +189,19 @@ TEST(SectionCommand, DrawsAPicture)
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
 }
 
+TEST(SectionCommand, APictureWithoutADisplayIsExit1AndWritesNothing)
+{
+  const std::string png = tempPath("headless.png"), vtm = tempPath("headless.vtm");
+  const Outcome r = run("section " + Faults + " --png " + png + " -o " + vtm, "env -u DISPLAY ");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("X display"), std::string::npos) << r.err;
+  EXPECT_FALSE(exists(png));
+  EXPECT_FALSE(exists(vtm));
+  // The document is still checked first: bad input is exit 2 with or without a display.
+  const std::string broken = writeTemp("headless-broken.json", "{}");
+  EXPECT_EQ(run("section " + broken + " --png " + png, "env -u DISPLAY ").code, 2);
+}
+
 TEST(SectionCommand, BadInputIsExit2AndLeavesNoFile)
 {
   const std::string out = tempPath("never.vtm");

@@ -20,7 +20,7 @@ set(geosketch_image_tests
 set(geosketch_section_renders
   fig06-fold:iso fig07-normal-fault:iso fig02-reverse-fault:iso fig04-blind-thrust:iso
   fig08-multiple-faults:front fig09-guided-texture:iso fig13-compression-texture:front
-  fig14-illustrative:iso fig14-illustrative:front fig15-submerged:iso)
+  fig14-illustrative:iso fig14-illustrative:front fig15-submerged:iso fig15-submerged:iso-heights)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
   ${geosketch_cxx_tests} ${geosketch_image_tests} TestLayerCakeRender.cxx)
 add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})

@@ -1,6 +1,7 @@
 // Image regression tests of the layer-cake illustrator (vtkLayerCakeSource,
-// vtkLayerCakeScene): one section of Data/sections (-F) in one view (-W front
-// or iso) per test, each against its baseline. The sections reproduce the
+// vtkLayerCakeScene): one section of Data/sections (-F) in one view (-W front,
+// iso, or iso-heights with the upward faces coloured by height) per test,
+// each against its baseline. The sections reproduce the
 // paper's figures: folding (Fig. 6), normal and reverse faults (Figs. 2, 7),
 // a blind thrust with a river (Fig. 4), several faults with arrows (Fig. 8),
 // guided and compression textures (Figs. 9, 13), the illustrative block
@@ -38,7 +39,9 @@ int TestLayerCakeRender(int argc, char* argv[])
   }
   vtkNew<vtkLayerCakeScene> scene;
   scene->SetModel(source->GetOutput());
-  scene->SetView(view == "front" ? vtkLayerCakeScene::Front : vtkLayerCakeScene::Iso);
+  scene->SetView(view.rfind("front", 0) == 0 ? vtkLayerCakeScene::Front : vtkLayerCakeScene::Iso);
+  // "iso-heights": every block's upward faces coloured by height.
+  scene->SetHeightColors(view.find("heights") != std::string::npos);
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   window->AddRenderer(renderer);

@@ -2,7 +2,7 @@
 #
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DGEOSKETCH_FUZZ=ON \
 #     -DGEOSKETCH_SANITIZE=address,undefined -DCMAKE_BUILD_TYPE=RelWithDebInfo
-#   cmake --build build-fuzz
+#   cmake --build build-fuzz --target geosketch_fuzzers
 #   ctest --test-dir build-fuzz -R 'Fuzz.*\.regressions'   # the saved reproducers
 #   ctest --test-dir build-fuzz -R 'Fuzz.*\.run'           # GEOSKETCH_FUZZ_SECONDS each
 #
@@ -104,8 +104,12 @@ set(FuzzDocumentReader_libraries GeoSketch::CoreKernel)
 set(FuzzInterpret_libraries GeoSketch::InterpretationKernel)
 set(FuzzModel_libraries GeoSketch::ImplicitKernel)
 set(FuzzLayerCake_libraries GeoSketch::LayerCakeKernel)
+# `cmake --build build-fuzz --target geosketch_fuzzers` builds the fuzzers and
+# the kernel libraries they need only (not the meshing kernel's Mesh_3 units).
+add_custom_target(geosketch_fuzzers)
 foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake)
   add_executable(${name} ${name}.cxx)
+  add_dependencies(geosketch_fuzzers ${name})
   target_link_libraries(${name} PRIVATE ${${name}_libraries})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
