@@ -3,6 +3,7 @@
 #include "DocumentError.h"
 
 #include <cmath>
+#include <regex>
 #include <exception>
 #include <iostream>
 #include <sstream>
@@ -67,5 +68,17 @@ std::vector<std::vector<double>> readNumberRows(
   if (in.bad())
     throw DocumentError(name, "", "cannot be read");
   return rows;
+}
+
+std::array<int, 2> parseWindowSize(const std::string& text)
+{
+  static const std::regex form("^([0-9]+)x([0-9]+)$");
+  std::smatch m;
+  if (!std::regex_match(text, m, form))
+    throw DocumentError("--size", "", "expected WxH (for example 1200x900), found \"" + text + "\"");
+  const long w = std::stol(m[1].str()), h = std::stol(m[2].str());
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw DocumentError("--size", "", "width and height must lie in [16, 8192], found \"" + text + "\"");
+  return { static_cast<int>(w), static_cast<int>(h) };
 }
 }

@@ -1,6 +1,7 @@
 // What every sub-command shares: exit codes (cli.md) and how failures are told.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -32,6 +33,10 @@ void printWarnings(const std::vector<std::string>& warnings);
 /// `name` and the line (`shape` says what was expected, e.g. "\"x y\"").
 std::vector<std::vector<double>> readNumberRows(
   std::istream& in, const std::string& name, int count, const std::string& shape);
+
+/// `--size WxH` of a picture: 16 to 8192 pixels a side (DocumentError at
+/// "--size" otherwise).
+std::array<int, 2> parseWindowSize(const std::string& text);
 
 /// Each sub-command registers itself; `run` is set to its body.
 void addInterpretCommand(CLI::App& app, std::function<int()>& run);

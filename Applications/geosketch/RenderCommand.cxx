@@ -38,18 +38,6 @@ namespace geosketch::cli
 {
 namespace
 {
-std::array<int, 2> parseSize(const std::string& text)
-{
-  static const std::regex form("^([0-9]+)x([0-9]+)$");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
-    throw DocumentError("--size", "", "expected WxH (for example 1200x900), found \"" + text + "\"");
-  const long w = std::stol(m[1].str()), h = std::stol(m[2].str());
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw DocumentError("--size", "", "width and height must lie in [16, 8192], found \"" + text + "\"");
-  return { static_cast<int>(w), static_cast<int>(h) };
-}
-
 /// "x0,y0,x1,y1[,...]": at least two distinct points.
 Polyline2 parseCutLine(const std::string& text)
 {
@@ -119,7 +107,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
       {
         if (!endsWith(o->png, ".png"))
           throw DocumentError(o->png, "", "the picture must end in .png");
-        const std::array<int, 2> size = parseSize(o->size);
+        const std::array<int, 2> size = parseWindowSize(o->size);
         const std::array<int, 3> grid = parseResolution(o->resolution);
         std::optional<Polyline2> cutLine;
         if (!o->cut.empty())

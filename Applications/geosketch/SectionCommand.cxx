@@ -40,16 +40,6 @@ namespace geosketch::cli
 {
 namespace
 {
-std::array<int, 2> parseSize(const std::string& text)
-{
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
-    h > 8192)
-    throw DocumentError("--size", "", "expected WxH (16 to 8192 pixels each), found \"" + text + "\"");
-  return { w, h };
-}
-
 std::string patternOf(vtkPolyData* poly)
 {
   auto* a = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray("Pattern"));
@@ -214,7 +204,7 @@ void addSectionCommand(CLI::App& app, std::function<int()>& run)
         }
         if (!o->png.empty() && extensionOf(o->png) != ".png")
           throw DocumentError(o->png, "", "the picture must end in .png");
-        const std::array<int, 2> size = parseSize(o->size);
+        const std::array<int, 2> size = parseWindowSize(o->size);
         // The document first: its errors name the file and the place.
         std::vector<std::string> warnings;
         readSectionDocument(o->input, &warnings);

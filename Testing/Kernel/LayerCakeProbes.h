@@ -4,6 +4,7 @@
 #include "LayerCakeModel.h"
 #include "LayerSolids.h"
 #include "SectionDocument.h"
+#include "SolidProbes.h"
 
 #include <map>
 #include <string>
@@ -21,26 +22,23 @@ inline SectionDocument sectionWith(const std::string& strokes, const std::string
 }
 
 /// Whether a solid is closed and consistently oriented once its repeated
-/// points (same coordinates) are merged: every edge used once each way.
+/// points (same coordinates) are merged: SolidProbes' badEdges of the
+/// merged mesh is 0.
 inline bool closedAndOriented(const LayerBlockSolid& solid)
 {
-  std::map<std::tuple<double, double, double>, int> ids;
-  std::vector<int> id(solid.points.size());
+  std::map<std::tuple<double, double, double>, std::int64_t> ids;
+  TriangleMesh merged;
+  std::vector<std::int64_t> id(solid.points.size());
   for (std::size_t i = 0; i < solid.points.size(); ++i)
   {
     const auto key = std::make_tuple(solid.points[i].x(), solid.points[i].y(), solid.points[i].z());
-    id[i] = ids.emplace(key, static_cast<int>(ids.size())).first->second;
+    const auto [it, added] = ids.emplace(key, static_cast<std::int64_t>(ids.size()));
+    if (added)
+      merged.points.push_back(solid.points[i]);
+    id[i] = it->second;
   }
-  std::map<std::pair<int, int>, int> edges;
   for (const auto& t : solid.triangles)
-    for (int i = 0; i < 3; ++i)
-      ++edges[{ id[t[i]], id[t[(i + 1) % 3]] }];
-  for (const auto& [edge, count] : edges)
-  {
-    const auto back = edges.find({ edge.second, edge.first });
-    if (count != 1 || back == edges.end() || back->second != 1)
-      return false;
-  }
-  return !edges.empty();
+    merged.triangles.push_back({ id[t[0]], id[t[1]], id[t[2]] });
+  return !solid.triangles.empty() && badEdges(merged) == 0;
 }
 }
