@@ -152,23 +152,35 @@ int vtkLayerCakeSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
   }
 
   Internals& m = *this->Model;
-  m.model = geosketch::buildLayerCake(document);
-  this->UpdateProgress(0.1);
-  geosketch::SectionMeshOptions meshing;
-  meshing.edgeLength = this->EdgeLength;
-  const geosketch::SectionMesh mesh = geosketch::refineOneToFour(geosketch::meshSection(m.model, meshing));
-  this->UpdateProgress(0.5);
-  geosketch::SectionTextureOptions texturing;
-  texturing.arcLengthPins = this->ArcLengthPins;
-  const geosketch::SectionTexture texture = geosketch::textureSection(m.model, mesh, texturing,
-    [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-        [&](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
-    });
-  this->UpdateProgress(0.8);
+  geosketch::SectionMesh mesh;
+  geosketch::SectionTexture texture;
+  std::vector<geosketch::LayerBlockSolid> solids;
   const auto& frame = document.section;
-  const std::vector<geosketch::LayerBlockSolid> solids =
-    geosketch::extrudeBlocks(mesh, texture, frame.depth, frame.height);
+  try
+  {
+    m.model = geosketch::buildLayerCake(document);
+    this->UpdateProgress(0.1);
+    geosketch::SectionMeshOptions meshing;
+    meshing.edgeLength = this->EdgeLength;
+    mesh = geosketch::refineOneToFour(geosketch::meshSection(m.model, meshing));
+    this->UpdateProgress(0.5);
+    geosketch::SectionTextureOptions texturing;
+    texturing.arcLengthPins = this->ArcLengthPins;
+    texture = geosketch::textureSection(m.model, mesh, texturing,
+      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) {
+        vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+          [&](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
+      });
+    this->UpdateProgress(0.8);
+    solids = geosketch::extrudeBlocks(mesh, texture, frame.depth, frame.height);
+  }
+  catch (const std::exception& e)
+  {
+    // (The kernel rejects bad strokes without throwing; this is a failure of its own.)
+    this->LastError = name + ": the section could not be built: " + e.what();
+    vtkErrorMacro(<< this->LastError);
+    return 0;
+  }
   m.blocksPerLayer = mesh.blocksPerLayer;
 
   // The map's quality over the layers the boundaries texture.

@@ -292,3 +292,16 @@ TEST(LithologyPatterns, TilesWrapAround)
   for (int y = 0; y < 128; ++y)
     EXPECT_NEAR(image.at(0, y)[0], image.at(127, y)[0], 1) << y;
 }
+
+TEST(ConformalMap, AStripWhoseGuidesCrossIsStillMapped)
+{
+  // Crossing guides bound two strips that touch at a point: the map falls
+  // back to level pins on the part the pins miss instead of failing.
+  const Polyline2 bottom{ Point2(0, 140), Point2(500, 175), Point2(1000, 200) };
+  const Polyline2 top{ Point2(0, 28), Point2(500, 245), Point2(1000, 220) };
+  StripMap strip;
+  EXPECT_NO_THROW(strip = mapStrip(bottom, top, 1000, 30));
+  ASSERT_EQ(strip.uv.size(), strip.mesh.points.size());
+  for (const Point2& uv : strip.uv)
+    EXPECT_TRUE(std::isfinite(uv.x()) && std::isfinite(uv.y()));
+}

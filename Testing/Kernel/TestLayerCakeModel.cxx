@@ -191,3 +191,17 @@ TEST(LayerCakeModel, LaterFaultsOffsetTheBoundariesAgain)
   EXPECT_EQ(layerAt(m, { 950, 100 }), 2);
   EXPECT_EQ(layerAt(m, { 950, 80 }), 1);
 }
+
+TEST(LayerCakeModel, TwoTextureGuidesThatCrossAreRejected)
+{
+  // (Found by FuzzLayerCake: Testing/Data/FuzzCrashes/layercake-crossing-guides.json.)
+  const LayerCakeModel m = buildLayerCake(sectionWith(R"(
+    {"op": "boundary", "points": [[0, 130], [1000, 130]]},
+    {"op": "boundary", "points": [[0, 290], [1000, 290]]},
+    {"op": "texture", "layer": 1, "guides": [[[0, 140], [500, 175], [1000, 200]], [[0, 28], [500, 245], [1000, 220]]]},
+    {"op": "texture", "layer": 1, "guides": [[[0, 140], [1000, 200]], [[0, 280], [1000, 220]]]})"));
+  EXPECT_EQ(m.strokes[2].rule, "boundaries-cross");
+  EXPECT_TRUE(m.strokes[3].accepted) << m.strokes[3].message;
+  ASSERT_EQ(m.textures.size(), 1u);
+  EXPECT_EQ(m.textures[0].stroke, 3);
+}

@@ -507,6 +507,15 @@ struct Builder
           fault == CurveFault::SelfIntersection ? "a texture guide crosses itself"
                                                 : "a texture guide turns back in x (one height per x is needed)");
     }
+    // Two guides that cross bound no strip.
+    if (stroke.guides.size() == 2)
+    {
+      auto spanned = [&](const Polyline2& g) {
+        return densify(spanSection(orderedByX(g), width()), boundarySpacing(model.frame));
+      };
+      if (curvesCross(spanned(stroke.guides[0]), spanned(stroke.guides[1]), width(), model.tolerance()))
+        return reject(outcome, "boundaries-cross", "the texture's two guides cross");
+    }
     LayerTexture t;
     t.stroke = index;
     t.layer = stroke.layer;

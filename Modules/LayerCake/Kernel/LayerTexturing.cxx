@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace geosketch
@@ -257,8 +258,30 @@ bool mapPiece(const std::vector<Point2>& points, const std::vector<std::array<in
     pinLevel(points, used, pins);
   }
   freeCollapsingCorners(points, triangles, pins);
-  uv = leastSquaresConformalMap(points, triangles, pins);
-  return rectangle;
+  try
+  {
+    uv = leastSquaresConformalMap(points, triangles, pins);
+    return rectangle;
+  }
+  catch (const std::invalid_argument&)
+  {
+    // A part of the piece the pins do not reach (a strip whose guides meet
+    // cuts itself in two): pinned level instead, or left as it lies.
+  }
+  std::vector<int> used;
+  for (const auto& t : triangles)
+    used.insert(used.end(), t.begin(), t.end());
+  pins.clear();
+  pinLevel(points, used, pins);
+  try
+  {
+    uv = leastSquaresConformalMap(points, triangles, pins);
+  }
+  catch (const std::invalid_argument&)
+  {
+    uv = points;
+  }
+  return false;
 }
 }
 
