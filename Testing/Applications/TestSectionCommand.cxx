@@ -104,7 +104,6 @@ TEST(SectionCommand, WritesAMultiblockOfClosedTexturedBlocks)
   EXPECT_STREQ(layers->GetMetaData(0u)->Get(vtkCompositeDataSet::NAME()), "layer0-0");
   EXPECT_STREQ(layers->GetMetaData(1u)->Get(vtkCompositeDataSet::NAME()), "layer0-1");
   EXPECT_STREQ(layers->GetMetaData(5u)->Get(vtkCompositeDataSet::NAME()), "layer4");
-  double volume = 0;
   for (unsigned int b = 0; b < layers->GetNumberOfBlocks(); ++b)
   {
     auto* poly = vtkPolyData::SafeDownCast(layers->GetBlock(b));
@@ -140,7 +139,7 @@ TEST(SectionCommand, WritesObjWithMaterialsAndPatternImages)
   for (const char* name : { "\no layer0\n", "\no layer1\n", "\no layer2\n", "\no layer3\n" })
     EXPECT_NE(o.find(name), std::string::npos) << name;
   EXPECT_GT(count(o, "\nvt "), 1000);
-  EXPECT_NE(o.find("/"), std::string::npos);
+  EXPECT_GT(count(o, "\nf "), 1000);
   const std::filesystem::path folder = std::filesystem::path(obj).parent_path();
   const std::string stem = std::filesystem::path(obj).stem().string();
   const std::string mtl = slurp((folder / (stem + ".mtl")).string());

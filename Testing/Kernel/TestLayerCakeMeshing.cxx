@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -53,7 +54,6 @@ void expectSolidsMatchAreas(const Built& b, const std::vector<double>& areas)
   for (std::size_t k = 0; k < areas.size(); ++k)
   {
     EXPECT_NEAR(meshed[k], areas[k], 1e-6 * areas[k]) << "layer " << k;
-    EXPECT_NEAR(volume[k], areas[k] * 600, 0.01 * areas[k] * 600) << "layer " << k;
     EXPECT_NEAR(volume[k], areas[k] * 600, 1e-6 * areas[k] * 600) << "layer " << k;
   }
 }
@@ -279,8 +279,9 @@ TEST(LithologyPatterns, EveryNameGivesItsOwnTileOfLineWork)
       EXPECT_LT(fraction, 0.45) << name;
     }
     EXPECT_TRUE(seen.insert(image.rgb).second) << name << " looks like another pattern";
-    // The background is the rock's colour.
-    EXPECT_TRUE(name == "coal" || image.rgb != std::vector<std::uint8_t>(image.rgb.size(), 20)) << name;
+    // The background is the rock's colour: the brightest pixel is (230, 204, 153).
+    if (name != "coal")
+      EXPECT_EQ(*std::max_element(image.rgb.begin(), image.rgb.end()), 230) << name;
   }
   EXPECT_THROW(lithologyPattern("marble", { 1, 1, 1 }), std::invalid_argument);
 }

@@ -510,10 +510,7 @@ struct Builder
     // Two guides that cross bound no strip.
     if (stroke.guides.size() == 2)
     {
-      auto spanned = [&](const Polyline2& g) {
-        return densify(spanSection(orderedByX(g), width()), boundarySpacing(model.frame));
-      };
-      if (curvesCross(spanned(stroke.guides[0]), spanned(stroke.guides[1]), width(), model.tolerance()))
+      if (curvesCross(spannedGuide(stroke.guides[0]), spannedGuide(stroke.guides[1]), width(), model.tolerance()))
         return reject(outcome, "boundaries-cross", "the texture's two guides cross");
     }
     LayerTexture t;
@@ -522,18 +519,21 @@ struct Builder
     model.textures.push_back(t);
   }
 
+  /// A texture guide as a curve over the section (ordered, spanning it, densified).
+  Polyline2 spannedGuide(const Polyline2& guide) const
+  {
+    return densify(spanSection(orderedByX(guide), width()), boundarySpacing(model.frame));
+  }
+
   /// The strips of the texture strokes, from the final boundaries.
   void placeTextures()
   {
     for (LayerTexture& t : model.textures)
     {
       const SectionStroke& stroke = document.strokes[t.stroke];
-      auto spanned = [&](const Polyline2& g) {
-        return densify(spanSection(orderedByX(g), width()), boundarySpacing(model.frame));
-      };
       if (stroke.guides.size() == 2)
       {
-        Polyline2 a = spanned(stroke.guides[0]), b = spanned(stroke.guides[1]);
+        Polyline2 a = spannedGuide(stroke.guides[0]), b = spannedGuide(stroke.guides[1]);
         auto mean = [](const Polyline2& p) {
           double s = 0;
           for (const Point2& q : p)
@@ -561,7 +561,7 @@ struct Builder
         for (const Point2& p : model.boundaries[model.order[t.layer]])
           layerHigh = std::max(layerHigh, std::clamp(p.y(), 0.0, h));
       }
-      const Polyline2 g = spanned(stroke.guides[0]);
+      const Polyline2 g = spannedGuide(stroke.guides[0]);
       double gLow = g.front().y(), gHigh = gLow;
       for (const Point2& p : g)
       {

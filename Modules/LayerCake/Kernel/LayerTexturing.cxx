@@ -173,8 +173,12 @@ bool pinToRectangle(const std::vector<Point2>& points, double area, const std::v
 
 /// Two pins at the leftmost and rightmost points, at their own coordinates:
 /// a level, undistorted pattern.
-void pinLevel(const std::vector<Point2>& points, const std::vector<int>& used, std::vector<UvPin>& pins)
+void pinLevel(const std::vector<Point2>& points, const std::vector<std::array<int, 3>>& triangles,
+  std::vector<UvPin>& pins)
 {
+  std::vector<int> used;
+  for (const auto& t : triangles)
+    used.insert(used.end(), t.begin(), t.end());
   int left = used.front(), right = used.front();
   for (int v : used)
   {
@@ -252,10 +256,7 @@ bool mapPiece(const std::vector<Point2>& points, const std::vector<std::array<in
   if (!rectangle)
   {
     pins.clear();
-    std::vector<int> used;
-    for (const auto& t : triangles)
-      used.insert(used.end(), t.begin(), t.end());
-    pinLevel(points, used, pins);
+    pinLevel(points, triangles, pins);
   }
   freeCollapsingCorners(points, triangles, pins);
   try
@@ -268,11 +269,8 @@ bool mapPiece(const std::vector<Point2>& points, const std::vector<std::array<in
     // A part of the piece the pins do not reach (a strip whose guides meet
     // cuts itself in two): pinned level instead, or left as it lies.
   }
-  std::vector<int> used;
-  for (const auto& t : triangles)
-    used.insert(used.end(), t.begin(), t.end());
   pins.clear();
-  pinLevel(points, used, pins);
+  pinLevel(points, triangles, pins);
   try
   {
     uv = leastSquaresConformalMap(points, triangles, pins);
