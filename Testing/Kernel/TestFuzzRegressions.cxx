@@ -1,10 +1,15 @@
 // Every input the fuzzers ever crashed on stays a test: each file of
-// Testing/Data/FuzzCrashes is read and, when it parses, interpreted; the only
-// acceptable failure is a DocumentError.
+// Testing/Data/FuzzCrashes is read and, when it parses, interpreted (a map) or
+// built, meshed, textured and extruded (a section); the only acceptable failure
+// is a DocumentError. (The fuzz build runs them too, with CGAL's assertions.)
 #include "DocumentError.h"
+#include "LayerCakeModel.h"
+#include "LayerSolids.h"
+#include "LayerTexturing.h"
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 #include "SectionDocument.h"
+#include "SectionMesh.h"
 #include "TextFile.h"
 
 #include <gtest/gtest.h>
@@ -37,7 +42,15 @@ TEST(FuzzRegressions, EveryKeptInputIsHandled)
     }
     try
     {
-      parseSectionDocument(text, entry.path().string());
+      const SectionDocument doc = parseSectionDocument(text, entry.path().string());
+      const LayerCakeModel model = buildLayerCake(doc);
+      const SectionMesh mesh = refineOneToFour(meshSection(model));
+      const SectionTexture texture = textureSection(model, mesh);
+      double volume = 0;
+      for (const LayerBlockSolid& s : extrudeBlocks(mesh, texture, doc.section.depth, doc.section.height))
+        volume += enclosedVolume(s);
+      const double box = doc.section.width * doc.section.height * doc.section.depth;
+      EXPECT_NEAR(volume, box, 1e-6 * box);
     }
     catch (const DocumentError& e)
     {

@@ -1,6 +1,7 @@
 // The section triangulated, extruded and textured: areas, volumes, blocks,
 // closed solids, and the conformal map's quality, against hand-worked numbers.
 #include "ConformalMap.h"
+#include "ConstrainedTriangulation.h"
 #include "LayerCakeModel.h"
 #include "LayerCakeProbes.h"
 #include "LayerSolids.h"
@@ -305,4 +306,69 @@ TEST(ConformalMap, AStripWhoseGuidesCrossIsStillMapped)
   ASSERT_EQ(strip.uv.size(), strip.mesh.points.size());
   for (const Point2& uv : strip.uv)
     EXPECT_TRUE(std::isfinite(uv.x()) && std::isfinite(uv.y()));
+}
+
+TEST(ConstrainedTriangulation, ConstraintsOnOneLineBoundNothing)
+{
+  // (Found by FuzzLayerCake: Testing/Data/FuzzCrashes/layercake-boundary-on-top-edge.json.)
+  // Two copies of a level line (a strip of no area): the triangulation is one
+  // dimensional, which CGAL's mesher must not be given.
+  const Polyline2 line{ Point2(0, 200), Point2(400, 200), Point2(1000, 200) };
+  PlanarMesh mesh;
+  EXPECT_NO_THROW(mesh = triangulateDomain({ line, line, { line.front(), line.front() } }, 30));
+  EXPECT_TRUE(mesh.triangles.empty());
+  EXPECT_TRUE(mesh.points.empty());
+  const StripMap strip = mapStrip(line, line, 1000, 30);
+  EXPECT_TRUE(strip.mesh.triangles.empty());
+}
+
+TEST(LayerCakeMeshing, BoundariesOnAndAboveTheTopEdgeLeaveEmptyLayers)
+{
+  // (Found by FuzzLayerCake: Testing/Data/FuzzCrashes/layercake-boundary-on-top-edge.json.)
+  // Boundary 1 lies on the top edge, boundary 2 above the section, and the
+  // fold lifts both further: layers 2 and 3 hold nothing, and the texture
+  // stroke of layer 3 has a strip of no area (its copies meet at the top).
+  const Built b = build(sectionWith(R"(
+    {"op": "boundary", "points": [[0, 250], [1000, 250]]},
+    {"op": "boundary", "points": [[0, 400], [1000, 400]]},
+    {"op": "boundary", "points": [[0, 480], [1000, 480]]},
+    {"op": "fold", "points": [[100, 5], [300, 90], [500, 130], [700, 90], [900, 0]]},
+    {"op": "texture", "layer": 3, "guides": [[[0, 580], [1000, 580]]]})"));
+  for (const SectionStrokeOutcome& s : b.model.strokes)
+    EXPECT_TRUE(s.accepted) << s.index << ": " << s.message;
+  const std::vector<double> areas = layerAreas(b.mesh, b.model.layerCount());
+  ASSERT_EQ(areas.size(), 4u);
+  EXPECT_EQ(areas[2], 0.0);
+  EXPECT_EQ(areas[3], 0.0);
+  EXPECT_NEAR(areas[0] + areas[1], 1000.0 * 400.0, 1e-6 * 1000 * 400);
+  // The fold lifts boundary 0 (250 at the ends of the stroke's chord) into
+  // layer 1's place: layer 1 is thinner than the 150 it started with.
+  EXPECT_GT(areas[0], 250.0 * 1000);
+  EXPECT_GT(areas[1], 0.0);
+  double volume = 0;
+  for (const LayerBlockSolid& s : b.solids)
+  {
+    EXPECT_TRUE(closedAndOriented(s)) << "layer " << s.layer << " block " << s.index;
+    EXPECT_LT(s.layer, 2);
+    volume += enclosedVolume(s);
+  }
+  EXPECT_NEAR(volume, 1000.0 * 400 * 600, 1e-6 * 1000 * 400 * 600);
+}
+
+TEST(ConformalMap, GuidesThatCoincideGuideNothing)
+{
+  // Two guides drawn on top of each other touch everywhere (so they do not
+  // cross) but bound no strip: the layer is mapped as if unguided.
+  const std::string strokes = R"(
+    {"op": "boundary", "points": [[0, 100], [1000, 100]]},
+    {"op": "boundary", "points": [[0, 200], [1000, 200]]},
+    {"op": "fold", "points": [[300, 200], [500, 300], [700, 200]]})";
+  const Built guided = build(sectionWith(strokes + R"(,
+    {"op": "texture", "layer": 1, "guides": [[[0, 150], [1000, 160]], [[0, 150], [1000, 160]]]})"));
+  const Built plain = build(sectionWith(strokes));
+  ASSERT_TRUE(guided.model.strokes[3].accepted) << guided.model.strokes[3].message;
+  ASSERT_EQ(guided.mesh.triangles.size(), plain.mesh.triangles.size());
+  for (std::size_t t = 0; t < guided.mesh.triangles.size(); ++t)
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(guided.texture.uv[t][i], plain.texture.uv[t][i]) << t;
 }

@@ -35,9 +35,13 @@ PlanarMesh triangulateDomain(const std::vector<Polyline2>& constraints, double e
       previous = v;
     }
   }
+  PlanarMesh mesh;
+  // Constraints on one line (a strip whose guides coincide) bound no area; the
+  // mesher would walk off a one-dimensional triangulation, so stop here.
+  if (cdt.dimension() < 2)
+    return mesh;
   CGAL::refine_Delaunay_mesh_2(cdt, Criteria(shapeBound, edgeLength));
 
-  PlanarMesh mesh;
   std::unordered_map<Cdt::Vertex_handle, int> vertexIndex;
   std::unordered_map<Cdt::Face_handle, int> faceIndex;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)

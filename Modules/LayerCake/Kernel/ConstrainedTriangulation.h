@@ -26,7 +26,8 @@ struct PlanarMesh
 /// be reached from outside the convex hull without crossing a constraint.
 /// Constraints may touch and cross (crossings are computed). `edgeLength`
 /// bounds the longest edge (0: no bound); `shapeBound` is CGAL's B = 1/(4 sin^2
-/// of the smallest angle), 0.125 for 20.7 degrees.
+/// of the smallest angle), 0.125 for 20.7 degrees. Constraints that all lie
+/// on one line bound no area: the mesh is empty.
 PlanarMesh triangulateDomain(
   const std::vector<Polyline2>& constraints, double edgeLength, double shapeBound = 0.125);
 }

@@ -315,7 +315,9 @@ SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& me
       if (tris.empty())
         continue;
       const int layer = mesh.layer[tris.front()];
-      if (guided[layer])
+      // A strip of no area (guides that coincide) guides nothing: the piece
+      // is mapped as if unguided.
+      if (guided[layer] && !strips[layer].mesh.triangles.empty())
       {
         for (int t : tris)
           for (int i = 0; i < 3; ++i)
