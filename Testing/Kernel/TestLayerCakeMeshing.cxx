@@ -8,6 +8,7 @@
 #include "LayerTexturing.h"
 #include "LithologyPatterns.h"
 #include "Lithology.h"
+#include "SectionCurves.h"
 #include "SectionMesh.h"
 
 #include <Eigen/Geometry>
@@ -302,7 +303,7 @@ TEST(ConformalMap, AStripWhoseGuidesCrossIsStillMapped)
   const Polyline2 bottom{ Point2(0, 140), Point2(500, 175), Point2(1000, 200) };
   const Polyline2 top{ Point2(0, 28), Point2(500, 245), Point2(1000, 220) };
   StripMap strip;
-  EXPECT_NO_THROW(strip = mapStrip(bottom, top, 1000, 30));
+  EXPECT_NO_THROW(strip = mapStrip(bottom, top, 1000, 30, 0.1));
   ASSERT_EQ(strip.uv.size(), strip.mesh.points.size());
   for (const Point2& uv : strip.uv)
     EXPECT_TRUE(std::isfinite(uv.x()) && std::isfinite(uv.y()));
@@ -318,7 +319,7 @@ TEST(ConstrainedTriangulation, ConstraintsOnOneLineBoundNothing)
   EXPECT_NO_THROW(mesh = triangulateDomain({ line, line, { line.front(), line.front() } }, 30));
   EXPECT_TRUE(mesh.triangles.empty());
   EXPECT_TRUE(mesh.points.empty());
-  const StripMap strip = mapStrip(line, line, 1000, 30);
+  const StripMap strip = mapStrip(line, line, 1000, 30, 0.1);
   EXPECT_TRUE(strip.mesh.triangles.empty());
 }
 
@@ -371,4 +372,62 @@ TEST(ConformalMap, GuidesThatCoincideGuideNothing)
   for (std::size_t t = 0; t < guided.mesh.triangles.size(); ++t)
     for (int i = 0; i < 3; ++i)
       EXPECT_EQ(guided.texture.uv[t][i], plain.texture.uv[t][i]) << t;
+}
+
+TEST(ConstrainedTriangulation, CurvesCloserThanTheJoinDistanceAreMadeOne)
+{
+  // Line 1 runs 0.5 above line 0 with its vertices elsewhere; joined within 1
+  // they coincide, on line 0's shape (earlier lines keep theirs).
+  const Polyline2 first{ Point2(0, 100), Point2(300, 100), Point2(600, 130), Point2(1000, 130) };
+  std::vector<Polyline2> lines{ first,
+    { Point2(0, 100.5), Point2(150, 100.5), Point2(299, 100.5), Point2(450, 115.5), Point2(601, 130.5),
+      Point2(800, 130.5), Point2(1000, 130.5) } };
+  snapConstraints(lines, 1e-9, 1.0);
+  EXPECT_EQ(lines[0], lines[1]);
+  for (const Point2& p : first)
+    EXPECT_NE(std::find(lines[0].begin(), lines[0].end(), p), lines[0].end()) << p.transpose();
+  for (const Point2& p : lines[0])
+    EXPECT_LE(distanceToPolyline(first, p), 1e-9) << p.transpose();
+
+  // Farther apart than the join distance nothing moves.
+  std::vector<Polyline2> apart{ first, { Point2(0, 102), Point2(450, 117), Point2(1000, 132) } };
+  const std::vector<Polyline2> before = apart;
+  snapConstraints(apart, 1e-9, 1.0);
+  EXPECT_EQ(apart, before);
+}
+
+TEST(ConstrainedTriangulation, TheOutlineKeepsItsShape)
+{
+  // A curve 0.5 under the top edge, and one whose end lies 0.5 right of a
+  // corner: the curves move onto the outline, which stays a rectangle.
+  std::vector<Polyline2> lines{ { Point2(0, 0), Point2(1000, 0), Point2(1000, 400), Point2(0, 400), Point2(0, 0) },
+    { Point2(0, 300), Point2(200, 399.5), Point2(700, 399.5), Point2(1000, 300) },
+    { Point2(0.5, 0), Point2(500, 200) } };
+  snapConstraints(lines, 1e-9, 1.0);
+  EXPECT_EQ(lines[0].front(), Point2(0, 0));
+  for (const Point2& p : lines[0])
+    EXPECT_TRUE(p.x() == 0 || p.x() == 1000 || p.y() == 0 || p.y() == 400) << p.transpose();
+  EXPECT_EQ(lines[1][1], Point2(200, 400));
+  EXPECT_EQ(lines[1][2], Point2(700, 400));
+  EXPECT_EQ(lines[2].front(), Point2(0, 0));
+}
+
+TEST(LayerCakeMeshing, ALayerThinnerThanTheJoinDistanceVanishes)
+{
+  // The join distance of a 1000 x 400 section is 1.077. A layer 0.001 thick
+  // would need millions of quality triangles; it is meshed as none (its top
+  // joined to its bottom, which keeps its place), and the others keep their
+  // exact areas. A layer 3 thick keeps its own.
+  const Built thin = build(sectionWith(R"(
+    {"op": "boundary", "points": [[0, 100], [1000, 100]]},
+    {"op": "boundary", "points": [[0, 100.001], [1000, 100.001]]},
+    {"op": "boundary", "points": [[0, 200], [1000, 200]]},
+    {"op": "boundary", "points": [[0, 203], [1000, 203]]})"));
+  const std::vector<double> areas = layerAreas(thin.mesh, 5);
+  EXPECT_NEAR(areas[0], 100000, 1e-6 * 100000);
+  EXPECT_EQ(areas[1], 0.0);
+  EXPECT_NEAR(areas[2], 100000, 1e-6 * 100000); // from the boundary it was joined to
+  EXPECT_NEAR(areas[3], 3000, 1e-6 * 3000);
+  EXPECT_NEAR(areas[4], 197000, 1e-6 * 197000);
+  EXPECT_LT(thin.mesh.triangles.size(), 40000u);
 }

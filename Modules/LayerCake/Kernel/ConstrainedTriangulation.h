@@ -28,6 +28,16 @@ struct PlanarMesh
 /// bounds the longest edge (0: no bound); `shapeBound` is CGAL's B = 1/(4 sin^2
 /// of the smallest angle), 0.125 for 20.7 degrees. Constraints that all lie
 /// on one line bound no area: the mesh is empty.
+/// Makes the constraints meet exactly where they nearly meet, before the
+/// triangulation. Vertices within `tolerance` of one another become one, and
+/// a vertex within `tolerance` of a segment's interior becomes a vertex of
+/// it: CGAL's mesher with inexact constructions does not survive a point a
+/// rounding error off a segment. Between different lines the same is done
+/// within `joinDistance` (>= tolerance): curves that run closer than that are
+/// made to coincide there, since the mesher would otherwise fill the gap with
+/// about (length / gap) triangles (a layer 1e-6 thick never finishes).
+void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joinDistance);
+
 PlanarMesh triangulateDomain(
   const std::vector<Polyline2>& constraints, double edgeLength, double shapeBound = 0.125);
 }

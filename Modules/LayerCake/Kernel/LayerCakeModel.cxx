@@ -21,6 +21,11 @@ double boundarySpacing(const SectionFrame& frame)
   return std::max(frame.width, frame.height) / 150.0;
 }
 
+double joinDistance(const SectionFrame& frame)
+{
+  return 1e-3 * std::hypot(frame.width, frame.height);
+}
+
 namespace
 {
 const char* ruleName(CurveFault fault)

@@ -78,6 +78,11 @@ struct LayerCakeModel
 /// 1/150 of the section's larger side (documented in layer-cake.md).
 double boundarySpacing(const SectionFrame& frame);
 
+/// How close two curves may run before the meshing makes them coincide there
+/// (1e-3 of the section's diagonal; a layer thinner than that vanishes where
+/// it is): see snapConstraints.
+double joinDistance(const SectionFrame& frame);
+
 /// Applies the document's strokes in order. Never throws for a stroke that
 /// breaks a rule: it is recorded as rejected and the rest is built.
 LayerCakeModel buildLayerCake(const SectionDocument& document);

@@ -303,7 +303,8 @@ SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& me
   const double edge = std::hypot(model.frame.width, h) / 40.0;
   for (int layer = 0; layer < model.layerCount(); ++layer)
     if (guided[layer])
-      strips[layer] = mapStrip(guided[layer]->bottom, guided[layer]->top, model.frame.width, edge, options);
+      strips[layer] = mapStrip(
+        guided[layer]->bottom, guided[layer]->top, model.frame.width, edge, joinDistance(model.frame), options);
 
   // The pieces are mapped independently, in parallel.
   std::vector<char> level(pieces, 0);
@@ -378,17 +379,19 @@ SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& me
 }
 
 StripMap mapStrip(const Polyline2& bottom, const Polyline2& top, double width, double edgeLength,
-  const SectionTextureOptions& options)
+  double joinDistance, const SectionTextureOptions& options)
 {
   StripMap strip;
-  strip.bottom = bottom;
-  strip.top = top;
-  strip.mesh = triangulateDomain(
-    { bottom, top, { bottom.front(), top.front() }, { bottom.back(), top.back() } }, edgeLength);
-  const PlanarMesh& m = strip.mesh;
+  std::vector<Polyline2> outline{ bottom, top, { bottom.front(), top.front() }, { bottom.back(), top.back() } };
   double extent = width;
-  for (const Point2& p : m.points)
-    extent = std::max(extent, std::abs(p.y()));
+  for (const Polyline2& l : outline)
+    for (const Point2& p : l)
+      extent = std::max(extent, std::abs(p.y()));
+  snapConstraints(outline, 1e-9 * extent, joinDistance);
+  strip.bottom = outline[0]; // as meshed
+  strip.top = outline[1];
+  strip.mesh = triangulateDomain(outline, edgeLength);
+  const PlanarMesh& m = strip.mesh;
   const double tolerance = 1e-9 * extent;
   std::vector<BoundaryEdge> edges;
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
@@ -402,7 +405,7 @@ StripMap mapStrip(const Polyline2& bottom, const Polyline2& top, double width, d
       if ((std::abs(pa.x()) <= tolerance && std::abs(pb.x()) <= tolerance) ||
         (std::abs(pa.x() - width) <= tolerance && std::abs(pb.x() - width) <= tolerance))
         kind = EdgeKind::Side;
-      else if (distanceToPolyline(bottom, 0.5 * (pa + pb)) <= 1e-7 * extent)
+      else if (distanceToPolyline(strip.bottom, 0.5 * (pa + pb)) <= 1e-7 * extent)
         kind = EdgeKind::Bottom;
       edges.push_back({ a, b, kind });
     }

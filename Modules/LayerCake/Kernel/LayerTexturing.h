@@ -46,8 +46,9 @@ SectionTexture textureSection(const LayerCakeModel& model, const SectionMesh& me
   const SectionTextureOptions& options = {}, const ParallelFor& parallel = sequentialFor);
 
 /// The map of one strip: the region between `bottom` and `top` (x-ordered
-/// polylines spanning [0, width]), triangulated and mapped as a piece is;
-/// the strip's mesh and each point's uv.
+/// polylines spanning [0, width]), its constraints snapped (curves closer than
+/// `joinDistance` made one), triangulated and mapped as a piece is; the
+/// strip's mesh and each point's uv. Guides that coincide give an empty strip.
 struct StripMap
 {
   PlanarMesh mesh;
@@ -66,5 +67,5 @@ struct StripMap
   Box2 bounds;
 };
 StripMap mapStrip(const Polyline2& bottom, const Polyline2& top, double width, double edgeLength,
-  const SectionTextureOptions& options = {});
+  double joinDistance, const SectionTextureOptions& options = {});
 }

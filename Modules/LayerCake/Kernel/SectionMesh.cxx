@@ -51,107 +51,6 @@ std::vector<Polyline2> clipToBox(const Polyline2& line, const Box2& box, double 
   return parts;
 }
 
-/// Makes the constraints meet exactly where they meet within `tolerance`:
-/// vertices that close are made one, and a vertex that close to another
-/// constraint's segment becomes a vertex of it too. The constrained Delaunay
-/// triangulation then never sees a point a rounding error off a segment
-/// (which CGAL's mesher does not survive with inexact constructions).
-void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double cellSize)
-{
-  // A grid of cells of `cellSize` holding vertices and segments.
-  Box2 box{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-    -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
-  for (const Polyline2& l : lines)
-    for (const Point2& p : l)
-    {
-      box.xmin = std::min(box.xmin, p.x());
-      box.ymin = std::min(box.ymin, p.y());
-      box.xmax = std::max(box.xmax, p.x());
-      box.ymax = std::max(box.ymax, p.y());
-    }
-  if (!(box.xmax >= box.xmin))
-    return;
-  const int nx = std::max(1, static_cast<int>(box.width() / cellSize) + 1);
-  const int ny = std::max(1, static_cast<int>(box.height() / cellSize) + 1);
-  auto cx = [&](double x) { return std::clamp(static_cast<int>((x - box.xmin) / cellSize), 0, nx - 1); };
-  auto cy = [&](double y) { return std::clamp(static_cast<int>((y - box.ymin) / cellSize), 0, ny - 1); };
-  auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
-
-  // 1. Vertices within the tolerance become the first of them.
-  std::unordered_map<std::size_t, std::vector<Point2>> kept;
-  for (Polyline2& l : lines)
-    for (Point2& p : l)
-    {
-      bool merged = false;
-      for (int j = cy(p.y() - tolerance); j <= cy(p.y() + tolerance) && !merged; ++j)
-        for (int i = cx(p.x() - tolerance); i <= cx(p.x() + tolerance) && !merged; ++i)
-        {
-          const auto it = kept.find(cell(i, j));
-          if (it == kept.end())
-            continue;
-          for (const Point2& q : it->second)
-            if ((q - p).norm() <= tolerance)
-            {
-              p = q;
-              merged = true;
-              break;
-            }
-        }
-      if (!merged)
-        kept[cell(cx(p.x()), cy(p.y()))].push_back(p);
-    }
-  for (Polyline2& l : lines)
-    l.erase(std::unique(l.begin(), l.end()), l.end());
-
-  // 2. Vertices on other segments' interiors become their vertices.
-  std::unordered_map<std::size_t, std::vector<std::pair<int, int>>> segments; // cell -> (line, segment)
-  for (std::size_t li = 0; li < lines.size(); ++li)
-    for (std::size_t s = 1; s < lines[li].size(); ++s)
-    {
-      const Point2 a = lines[li][s - 1], b = lines[li][s];
-      for (int j = cy(std::min(a.y(), b.y()) - tolerance); j <= cy(std::max(a.y(), b.y()) + tolerance); ++j)
-        for (int i = cx(std::min(a.x(), b.x()) - tolerance); i <= cx(std::max(a.x(), b.x()) + tolerance); ++i)
-          segments[cell(i, j)].emplace_back(static_cast<int>(li), static_cast<int>(s - 1));
-    }
-  std::vector<std::vector<std::vector<std::pair<double, Point2>>>> inserts(lines.size());
-  for (std::size_t li = 0; li < lines.size(); ++li)
-    inserts[li].resize(lines[li].size());
-  for (const auto& [c, vertices] : kept)
-  {
-    const auto it = segments.find(c);
-    if (it == segments.end())
-      continue;
-    for (const Point2& p : vertices)
-      for (const auto& [li, s] : it->second)
-      {
-        const Point2 a = lines[li][s], b = lines[li][s + 1];
-        if (p == a || p == b)
-          continue;
-        const Point2 d = b - a;
-        const double t = (p - a).dot(d) / d.squaredNorm();
-        if (t <= 0.0 || t >= 1.0 || (a + t * d - p).norm() > tolerance)
-          continue;
-        auto& list = inserts[li][s];
-        if (std::none_of(list.begin(), list.end(), [&](const auto& e) { return e.second == p; }))
-          list.emplace_back(t, p);
-      }
-  }
-  for (std::size_t li = 0; li < lines.size(); ++li)
-  {
-    Polyline2 out;
-    for (std::size_t s = 0; s < lines[li].size(); ++s)
-    {
-      out.push_back(lines[li][s]);
-      auto& list = inserts[li][s];
-      std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-      for (const auto& e : list)
-        if (e.second != out.back())
-          out.push_back(e.second);
-    }
-    lines[li] = std::move(out);
-  }
-}
-
 struct UnionFind
 {
   std::vector<int> parent;
@@ -256,18 +155,17 @@ SectionMesh meshSection(const LayerCakeModel& model, const SectionMeshOptions& o
   const double snap = 1e-9 * diagonal;
   const Box2 box{ 0, 0, w, h };
   std::vector<Polyline2> constraints{ { Point2(0, 0), Point2(w, 0), Point2(w, h), Point2(0, h), Point2(0, 0) } };
-  std::vector<Polyline2> faults;
   for (const Polyline2& curve : model.boundaries)
     for (Polyline2& part : clipToBox(curve, box, snap))
       constraints.push_back(std::move(part));
+  const std::size_t firstFault = constraints.size();
   for (const LayerCakeFault& f : model.faults)
     for (const Polyline2& piece : f.pieces)
       for (Polyline2& part : clipToBox(piece, box, snap))
-      {
-        faults.push_back(part);
         constraints.push_back(std::move(part));
-      }
-  snapConstraints(constraints, snap, diagonal / 400.0);
+  snapConstraints(constraints, snap, joinDistance(model.frame));
+  // The fault traces as meshed (snapping may have moved them by the join distance).
+  const std::vector<Polyline2> faults(constraints.begin() + static_cast<std::ptrdiff_t>(firstFault), constraints.end());
   const double edge = options.edgeLength > 0 ? options.edgeLength : diagonal / 40.0;
   PlanarMesh planar = triangulateDomain(constraints, edge, options.shapeBound);
 
