@@ -431,3 +431,35 @@ TEST(LayerCakeMeshing, ALayerThinnerThanTheJoinDistanceVanishes)
   EXPECT_NEAR(areas[4], 197000, 1e-6 * 197000);
   EXPECT_LT(thin.mesh.triangles.size(), 40000u);
 }
+
+TEST(LayerCakeMeshing, BoundaryEndsThatNearlyMeetOnAFaultMeshCoarsely)
+{
+  // (Found by FuzzLayerCake: Testing/Data/FuzzCrashes/layercake-fault-ends-nearly-meet.json.)
+  // A reverse fault whose throw (59.96) nearly equals the layers' spacing
+  // (60): on the fault, a boundary's hanging-wall end lies 0.05 from the next
+  // boundary's footwall end. Joining those two points would have moved one
+  // boundary off the fault trace it shares, leaving slivers 70 long that the
+  // mesher filled with 55 000 triangles; the points stay apart (the fault
+  // passes through both) and the mesh is as coarse as for any other throw.
+  const std::string boundaries = R"(
+    {"op": "boundary", "points": [[0, 100], [1000, 100]]},
+    {"op": "boundary", "points": [[0, 170], [1000, 170]]},
+    {"op": "boundary", "points": [[0, 230], [1000, 230]]},
+    {"op": "boundary", "points": [[0, 290], [1000, 290]]},)";
+  SectionMeshOptions options;
+  const LayerCakeModel nearly = buildLayerCake(sectionWith(boundaries + R"(
+    {"op": "fault", "points": [[380, 400], [621, 0]], "force": [[800, 200], [730, 200]]})"));
+  const LayerCakeModel apart = buildLayerCake(sectionWith(boundaries + R"(
+    {"op": "fault", "points": [[380, 400], [621, 0]], "force": [[800, 200], [750, 200]]})"));
+  ASSERT_TRUE(nearly.strokes[4].accepted && apart.strokes[4].accepted);
+  const SectionMesh a = meshSection(nearly, options), b = meshSection(apart, options);
+  EXPECT_LT(a.triangles.size(), 2 * b.triangles.size());
+  const std::vector<double> areas = layerAreas(a, 5);
+  double sum = 0;
+  for (double v : areas)
+  {
+    EXPECT_GT(v, 0.0);
+    sum += v;
+  }
+  EXPECT_NEAR(sum, 1000.0 * 400, 1e-6 * 1000 * 400);
+}

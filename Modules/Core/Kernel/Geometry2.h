@@ -30,6 +30,12 @@ struct Box2
   }
 };
 
+/// The signed area of the triangle abc (positive counter-clockwise).
+inline double triangleArea(const Point2& a, const Point2& b, const Point2& c)
+{
+  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
 /// The parameter interval [t0, t1] (within [0, 1]) of the segment a + t (b - a)
 /// that lies in the box (Liang-Barsky); false when no part does.
 bool clipSegment(const Box2& box, const Point2& a, const Point2& b, double& t0, double& t1);

@@ -24,6 +24,39 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_
 using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
 }
 
+namespace
+{
+/// Exact coordinates as a hash key (-0 and +0 made one).
+struct PointKey
+{
+  double x, y;
+  bool operator==(const PointKey& o) const { return x == o.x && y == o.y; }
+};
+struct PointKeyHash
+{
+  std::size_t operator()(const PointKey& k) const
+  {
+    const std::size_t h = std::hash<double>()(k.x + 0.0);
+    return h ^ (std::hash<double>()(k.y + 0.0) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2));
+  }
+};
+PointKey keyOf(const Point2& p)
+{
+  return { p.x() + 0.0, p.y() + 0.0 };
+}
+
+bool contains(const std::vector<int>& list, int value)
+{
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+void addOnce(std::vector<int>& list, int value)
+{
+  if (!contains(list, value))
+    list.push_back(value);
+}
+}
+
 void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joinDistance)
 {
   joinDistance = std::max(joinDistance, tolerance);
@@ -48,109 +81,138 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
   auto cx = [&](double x) { return std::clamp(static_cast<int>((x - box.xmin) / cellSize), 0, nx - 1); };
   auto cy = [&](double y) { return std::clamp(static_cast<int>((y - box.ymin) / cellSize), 0, ny - 1); };
   auto cell = [&](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
-  // Whether a point at distance d from something of `owners` snaps to it from line `li`.
-  auto snaps = [&](double d, const std::vector<int>& owners, int li) {
-    return d <= tolerance || (d <= joinDistance && std::find(owners.begin(), owners.end(), li) == owners.end());
-  };
 
-  // 1. Each vertex becomes the nearest kept vertex it snaps to, or is kept.
+  // The lines through each distinct point. Points are snapped as a whole, so
+  // lines that shared a vertex (or a segment) still do afterwards.
+  std::unordered_map<PointKey, std::vector<int>, PointKeyHash> linesAt;
+  for (std::size_t li = 0; li < lines.size(); ++li)
+    for (const Point2& p : lines[li])
+      addOnce(linesAt[keyOf(p)], static_cast<int>(li));
+
+  // 1. Each distinct point becomes the nearest kept point within the
+  // tolerance, or within the join distance when no line passes through both
+  // (a line's own vertices are never joined); otherwise it is kept. Lines are
+  // taken in order, so a kept point's first line is its earliest.
   struct Kept
   {
     Point2 point;
-    std::vector<int> lines; // the lines passing through it
+    std::vector<int> lines;     // every line through it
+    std::vector<int> neighbors; // the kept points next to it on those lines
   };
   std::vector<Kept> kept;
-  std::unordered_map<std::size_t, std::vector<int>> keptIn; // cell -> kept vertices
+  std::unordered_map<std::size_t, std::vector<int>> keptIn; // cell -> kept points
+  std::unordered_map<PointKey, int, PointKeyHash> keptOf;
+  std::vector<std::vector<int>> chain(lines.size()); // each line as kept points
   for (std::size_t li = 0; li < lines.size(); ++li)
-    for (Point2& p : lines[li])
+    for (const Point2& p : lines[li])
     {
-      int best = -1;
-      double bestDistance = std::numeric_limits<double>::infinity();
-      for (int j = cy(p.y() - joinDistance); j <= cy(p.y() + joinDistance); ++j)
-        for (int i = cx(p.x() - joinDistance); i <= cx(p.x() + joinDistance); ++i)
-        {
-          const auto it = keptIn.find(cell(i, j));
-          if (it == keptIn.end())
-            continue;
-          for (int k : it->second)
+      const PointKey key = keyOf(p);
+      auto found = keptOf.find(key);
+      int k = -1;
+      if (found != keptOf.end())
+        k = found->second;
+      else
+      {
+        const std::vector<int>& own = linesAt[key];
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (int j = cy(p.y() - joinDistance); j <= cy(p.y() + joinDistance); ++j)
+          for (int i = cx(p.x() - joinDistance); i <= cx(p.x() + joinDistance); ++i)
           {
-            const double d = (kept[k].point - p).norm();
-            if (d < bestDistance && snaps(d, kept[k].lines, static_cast<int>(li)))
+            const auto it = keptIn.find(cell(i, j));
+            if (it == keptIn.end())
+              continue;
+            for (int c : it->second)
             {
-              best = k;
-              bestDistance = d;
+              const double d = (kept[c].point - p).norm();
+              if (!(d < bestDistance))
+                continue;
+              const bool shared = std::any_of(
+                own.begin(), own.end(), [&](int l) { return contains(kept[c].lines, l); });
+              if (d <= tolerance || (d <= joinDistance && !shared))
+              {
+                k = c;
+                bestDistance = d;
+              }
             }
           }
+        if (k < 0)
+        {
+          k = static_cast<int>(kept.size());
+          kept.push_back({ p, {}, {} });
+          keptIn[cell(cx(p.x()), cy(p.y()))].push_back(k);
         }
-      if (best < 0)
-      {
-        best = static_cast<int>(kept.size());
-        kept.push_back({ p, {} });
-        keptIn[cell(cx(p.x()), cy(p.y()))].push_back(best);
+        for (int l : own)
+          addOnce(kept[k].lines, l);
+        keptOf.emplace(key, k);
       }
-      p = kept[best].point;
-      std::vector<int>& owners = kept[best].lines;
-      if (std::find(owners.begin(), owners.end(), static_cast<int>(li)) == owners.end())
-        owners.push_back(static_cast<int>(li));
+      if (chain[li].empty() || chain[li].back() != k)
+        chain[li].push_back(k);
     }
-  for (Polyline2& l : lines)
-    l.erase(std::unique(l.begin(), l.end()), l.end());
+  for (const std::vector<int>& c : chain)
+    for (std::size_t i = 1; i < c.size(); ++i)
+    {
+      addOnce(kept[c[i - 1]].neighbors, c[i]);
+      addOnce(kept[c[i]].neighbors, c[i - 1]);
+    }
 
-  // The segments of the lines by cell, and where a point falls on one.
+  // The segments by cell, and the foot of a point on one.
   std::unordered_map<std::size_t, std::vector<std::pair<int, int>>> segments; // cell -> (line, segment)
   auto gridSegments = [&]() {
     segments.clear();
-    for (std::size_t li = 0; li < lines.size(); ++li)
-      for (std::size_t s = 1; s < lines[li].size(); ++s)
+    for (std::size_t li = 0; li < chain.size(); ++li)
+      for (std::size_t s = 1; s < chain[li].size(); ++s)
       {
-        const Point2 a = lines[li][s - 1], b = lines[li][s];
+        const Point2 a = kept[chain[li][s - 1]].point, b = kept[chain[li][s]].point;
         for (int j = cy(std::min(a.y(), b.y()) - joinDistance); j <= cy(std::max(a.y(), b.y()) + joinDistance); ++j)
           for (int i = cx(std::min(a.x(), b.x()) - joinDistance); i <= cx(std::max(a.x(), b.x()) + joinDistance); ++i)
             segments[cell(i, j)].emplace_back(static_cast<int>(li), static_cast<int>(s - 1));
       }
   };
-  // The parameter of p's foot on segment s of line li (NaN off its interior)
-  // and the distance to it.
-  auto foot = [&](const Point2& p, int li, int s, double& distance) {
-    const Point2 a = lines[li][s], b = lines[li][s + 1];
-    const Point2 d = b - a;
+  // The parameter of kept point k's foot on segment s of line li, and the
+  // distance to it (infinite when the foot is not inside the segment or k
+  // ends it).
+  auto foot = [&](int k, int li, int s, double& distance) {
+    const int ka = chain[li][s], kb = chain[li][s + 1];
+    const Point2 p = kept[k].point, a = kept[ka].point, d = kept[kb].point - a;
     distance = std::numeric_limits<double>::infinity();
-    if (p == a || p == b || !(d.squaredNorm() > 0.0))
-      return std::numeric_limits<double>::quiet_NaN();
+    if (k == ka || k == kb || !(d.squaredNorm() > 0.0))
+      return 0.0;
     const double t = (p - a).dot(d) / d.squaredNorm();
-    if (!(t > 0.0 && t < 1.0))
-      return std::numeric_limits<double>::quiet_NaN();
-    distance = (a + t * d - p).norm();
+    if (t > 0.0 && t < 1.0)
+      distance = (a + t * d - p).norm();
     return t;
   };
-  // Points to insert into each segment.
-  std::vector<std::vector<std::vector<Point2>>> inserts(lines.size());
-  for (std::size_t li = 0; li < lines.size(); ++li)
-    inserts[li].resize(lines[li].size());
-  auto insert = [&](int li, int s, const Point2& p) {
-    auto& list = inserts[li][s];
-    if (std::find(list.begin(), list.end(), p) == list.end())
-      list.push_back(p);
+  // Whether joining k to the segment would bend a line where it already meets
+  // another: the segment ends at a neighbour of k (the two lines share that
+  // point, and run apart from it at a small angle).
+  auto meetsNextTo = [&](int k, int li, int s) {
+    return contains(kept[k].neighbors, chain[li][s]) || contains(kept[k].neighbors, chain[li][s + 1]);
   };
+  std::vector<std::vector<std::vector<int>>> inserts(chain.size()); // kept points per segment
+  for (std::size_t li = 0; li < chain.size(); ++li)
+    inserts[li].resize(chain[li].size());
 
-  // 2. A vertex near a segment of an earlier line (within the join distance)
-  // moves onto it, and becomes its vertex: earlier lines (the section's
-  // outline first) keep their shape.
+  // 2. A point within the join distance of an earlier line's segment moves
+  // onto the nearest such segment and becomes its vertex: earlier lines (the
+  // section's outline first) keep their shape, and every line through the
+  // point moves with it.
   gridSegments();
-  std::vector<std::pair<int, Point2>> moves; // kept vertex, new place
-  for (std::size_t k = 0; k < kept.size(); ++k)
+  std::vector<std::pair<int, Point2>> moves;
+  for (int k = 0; k < static_cast<int>(kept.size()); ++k)
   {
     const auto it = segments.find(cell(cx(kept[k].point.x()), cy(kept[k].point.y())));
     if (it == segments.end())
       continue;
-    const int creator = kept[k].lines.front();
+    const int first = kept[k].lines.front();
     int bestLine = -1, bestSegment = -1;
-    double bestDistance = std::numeric_limits<double>::infinity(), bestT = 0;
+    double bestDistance = std::numeric_limits<double>::infinity(), bestT = 0.0;
     for (const auto& [li, s] : it->second)
     {
+      if (li >= first || contains(kept[k].lines, li))
+        continue;
       double distance;
-      const double t = foot(kept[k].point, li, s, distance);
-      if (li < creator && distance <= joinDistance && distance > tolerance && distance < bestDistance)
+      const double t = foot(k, li, s, distance);
+      if (distance > tolerance && distance <= joinDistance && distance < bestDistance)
       {
         bestLine = li;
         bestSegment = s;
@@ -160,53 +222,47 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
     }
     if (bestLine < 0)
       continue;
-    const Point2 a = lines[bestLine][bestSegment], b = lines[bestLine][bestSegment + 1];
-    const Point2 q = a + bestT * (b - a);
-    moves.emplace_back(static_cast<int>(k), q);
-    insert(bestLine, bestSegment, q);
+    const Point2 a = kept[chain[bestLine][bestSegment]].point, b = kept[chain[bestLine][bestSegment + 1]].point;
+    moves.emplace_back(k, a + bestT * (b - a));
+    addOnce(inserts[bestLine][bestSegment], k);
   }
   for (const auto& [k, q] : moves)
-  {
-    for (int li : kept[k].lines)
-      for (Point2& p : lines[li])
-        if (p == kept[k].point)
-          p = q;
     kept[k].point = q;
-  }
 
-  // 3. A vertex within the tolerance of a segment, or within the join
-  // distance of a later line's segment, becomes a vertex of that segment.
+  // 3. A point within the tolerance of a segment, or within the join distance
+  // of a later line's segment that does not meet it next to it, becomes a
+  // vertex of that segment.
   gridSegments();
-  for (const Kept& k : kept)
+  for (int k = 0; k < static_cast<int>(kept.size()); ++k)
   {
-    const auto it = segments.find(cell(cx(k.point.x()), cy(k.point.y())));
+    const auto it = segments.find(cell(cx(kept[k].point.x()), cy(kept[k].point.y())));
     if (it == segments.end())
       continue;
     for (const auto& [li, s] : it->second)
     {
       double distance;
-      foot(k.point, li, s, distance);
+      foot(k, li, s, distance);
       if (distance <= tolerance ||
-        (distance <= joinDistance && li > k.lines.front() &&
-          std::find(k.lines.begin(), k.lines.end(), li) == k.lines.end()))
-        insert(li, s, k.point);
+        (distance <= joinDistance && li > kept[k].lines.front() && !contains(kept[k].lines, li) &&
+          !meetsNextTo(k, li, s)))
+        addOnce(inserts[li][s], k);
     }
   }
-  for (std::size_t li = 0; li < lines.size(); ++li)
+  for (std::size_t li = 0; li < chain.size(); ++li)
   {
     Polyline2 out;
-    for (std::size_t s = 0; s < lines[li].size(); ++s)
+    for (std::size_t s = 0; s < chain[li].size(); ++s)
     {
-      out.push_back(lines[li][s]);
-      if (s + 1 == lines[li].size())
+      out.push_back(kept[chain[li][s]].point);
+      if (s + 1 == chain[li].size())
         break;
-      const Point2 a = lines[li][s], d = lines[li][s + 1] - a;
-      auto& list = inserts[li][s];
+      const Point2 a = kept[chain[li][s]].point, d = kept[chain[li][s + 1]].point - a;
+      std::vector<int>& list = inserts[li][s];
       std::sort(list.begin(), list.end(),
-        [&](const Point2& x, const Point2& y) { return (x - a).dot(d) < (y - a).dot(d); });
-      for (const Point2& p : list)
-        if (p != out.back())
-          out.push_back(p);
+        [&](int x, int y) { return (kept[x].point - a).dot(d) < (kept[y].point - a).dot(d); });
+      for (int k : list)
+        if (kept[k].point != out.back())
+          out.push_back(kept[k].point);
     }
     out.erase(std::unique(out.begin(), out.end()), out.end());
     lines[li] = std::move(out);

@@ -22,12 +22,6 @@ struct PlanarMesh
   std::vector<std::uint8_t> constrained;
 };
 
-/// The triangles of the domain the constraints bound: every face that cannot
-/// be reached from outside the convex hull without crossing a constraint.
-/// Constraints may touch and cross (crossings are computed). `edgeLength`
-/// bounds the longest edge (0: no bound); `shapeBound` is CGAL's B = 1/(4 sin^2
-/// of the smallest angle), 0.125 for 20.7 degrees. Constraints that all lie
-/// on one line bound no area: the mesh is empty.
 /// Makes the constraints meet exactly where they nearly meet, before the
 /// triangulation. Vertices within `tolerance` of one another become one, and
 /// a vertex within `tolerance` of a segment's interior becomes a vertex of
@@ -35,9 +29,17 @@ struct PlanarMesh
 /// rounding error off a segment. Between different lines the same is done
 /// within `joinDistance` (>= tolerance): curves that run closer than that are
 /// made to coincide there, since the mesher would otherwise fill the gap with
-/// about (length / gap) triangles (a layer 1e-6 thick never finishes).
+/// about (length / gap) triangles (a layer 1e-6 thick never finishes). The
+/// earlier line keeps its shape: the later one's vertices move onto it, and
+/// the later one takes on its vertices.
 void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joinDistance);
 
+/// The triangles of the domain the constraints bound: every face that cannot
+/// be reached from outside the convex hull without crossing a constraint.
+/// Constraints may touch and cross (crossings are computed). `edgeLength`
+/// bounds the longest edge (0: no bound); `shapeBound` is CGAL's B = 1/(4 sin^2
+/// of the smallest angle), 0.125 for 20.7 degrees. Constraints that all lie
+/// on one line bound no area: the mesh is empty.
 PlanarMesh triangulateDomain(
   const std::vector<Polyline2>& constraints, double edgeLength, double shapeBound = 0.125);
 }

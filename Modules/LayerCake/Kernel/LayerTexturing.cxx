@@ -195,11 +195,6 @@ void pinLevel(const std::vector<Point2>& points, const std::vector<std::array<in
     { right, 1, points[right].y() } };
 }
 
-double triangleArea(const Point2& a, const Point2& b, const Point2& c)
-{
-  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-}
-
 /// A triangle whose three corners are all pinned to one v (or one u) would
 /// be mapped flat: where the outline turns sharply, the mesh has such ears
 /// along it. The corner with the largest angle (the turn) is unpinned in

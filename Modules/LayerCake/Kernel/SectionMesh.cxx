@@ -176,24 +176,30 @@ SectionMesh meshSection(const LayerCakeModel& model, const SectionMeshOptions& o
   const std::size_t n = mesh.triangles.size();
 
   // Regions: triangles reached from one another without crossing a constraint.
+  // Each region's layer is the one at its largest triangle's centroid (where
+  // joined curves moved, a small triangle by them may lie across the drawn
+  // curve).
   std::vector<int> region(n, -1);
+  std::vector<int> largest; // per region
   int regions = 0;
   std::vector<int> stack;
-  mesh.layer.assign(n, 0);
+  auto area = [&](int t) {
+    const auto& tri = mesh.triangles[t];
+    return triangleArea(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
+  };
   for (std::size_t seed = 0; seed < n; ++seed)
   {
     if (region[seed] >= 0)
       continue;
-    const auto& tri = mesh.triangles[seed];
-    const Point2 centroid = (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0;
-    const int layer = std::max(0, layerAt(model, centroid));
     region[seed] = regions;
+    largest.push_back(static_cast<int>(seed));
     stack.assign(1, static_cast<int>(seed));
     while (!stack.empty())
     {
       const int t = stack.back();
       stack.pop_back();
-      mesh.layer[t] = layer;
+      if (area(t) > area(largest.back()))
+        largest.back() = t;
       for (int i = 0; i < 3; ++i)
       {
         const int nb = mesh.neighbors[t][i];
@@ -206,6 +212,15 @@ SectionMesh meshSection(const LayerCakeModel& model, const SectionMeshOptions& o
     }
     ++regions;
   }
+  std::vector<int> regionLayer(regions);
+  for (int r = 0; r < regions; ++r)
+  {
+    const auto& tri = mesh.triangles[largest[r]];
+    regionLayer[r] = std::max(0, layerAt(model, (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0));
+  }
+  mesh.layer.resize(n);
+  for (std::size_t t = 0; t < n; ++t)
+    mesh.layer[t] = regionLayer[region[t]];
 
   // Fault edges: constrained edges lying on a fault piece.
   const double onFault = 1e-7 * diagonal;
@@ -274,8 +289,7 @@ std::vector<double> layerAreas(const SectionMesh& mesh, int layers)
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
   {
     const auto& tri = mesh.triangles[t];
-    const Point2 u = mesh.points[tri[1]] - mesh.points[tri[0]], v = mesh.points[tri[2]] - mesh.points[tri[0]];
-    area[mesh.layer[t]] += 0.5 * (u.x() * v.y() - u.y() * v.x());
+    area[mesh.layer[t]] += triangleArea(mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]);
   }
   return area;
 }
