@@ -1,5 +1,6 @@
 set(classes
   vtkStrokeSource)
 vtk_module_add_module(GeoSketch::Core
-  CLASSES ${classes})
+  CLASSES ${classes}
+  HEADERS SMPParallelFor.h)
 vtk_module_link(GeoSketch::Core PRIVATE GeoSketch::CoreKernel)

@@ -2,6 +2,7 @@
 
 #include "DocumentError.h"
 #include "LayerSolids.h"
+#include "SMPParallelFor.h"
 #include "LithologyPatterns.h"
 #include "ProjectedDrawings.h"
 #include "RockColors.h"
@@ -22,7 +23,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -166,11 +166,7 @@ int vtkLayerCakeSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
     this->UpdateProgress(0.5);
     geosketch::SectionTextureOptions texturing;
     texturing.arcLengthPins = this->ArcLengthPins;
-    texture = geosketch::textureSection(m.model, mesh, texturing,
-      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) {
-        vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-          [&](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
-      });
+    texture = geosketch::textureSection(m.model, mesh, texturing, geosketch::smpFor);
     this->UpdateProgress(0.8);
     solids = geosketch::extrudeBlocks(mesh, texture, frame.depth, frame.height);
   }

@@ -1,6 +1,7 @@
 #include "vtkMarchingTetrahedra.h"
 
 #include "MarchingTetrahedra.h"
+#include "SMPParallelFor.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
@@ -70,12 +71,6 @@ struct CopyComponent
       });
   }
 };
-
-void smpFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-    [&](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
-}
 
 /// Normals: the gradient at each surface point, interpolated trilinearly
 /// between the grid gradients of the voxel holding it, normalised.
@@ -158,7 +153,7 @@ void fillCells(const geosketch::MarchingTetrahedraExtraction& extraction, void* 
 /// What the filter keeps from one run to the next.
 struct vtkMarchingTetrahedra::Internals
 {
-  geosketch::MarchingTetrahedraExtraction Extraction{ smpFor };
+  geosketch::MarchingTetrahedraExtraction Extraction{ geosketch::smpFor };
   std::vector<double> Values; // non-double scalars as double
   vtkSmartPointer<vtkFloatArray> FloatPoints, Normals;
   vtkSmartPointer<vtkDoubleArray> DoublePoints;

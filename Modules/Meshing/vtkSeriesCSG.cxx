@@ -2,6 +2,7 @@
 
 #include "GeologicModel.h"
 #include "MapDocumentIO.h"
+#include "SMPParallelFor.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
 #include "RockVolumes.h"
@@ -167,19 +168,13 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
           cut->FunctionGradient(p, g->data());
         return cut->FunctionValue(p);
       };
-    const geosketch::ParallelFor parallel =
-      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-    {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType b, vtkIdType e)
-        { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
-    };
     // (Nested parallelism on: the rocks are built in parallel, and the loops
     // within each rock too, so one large rock does not run on one thread
     // while the others wait. The thread count and backend stay the caller's.)
     std::vector<geosketch::RockSolid> solids;
     vtkSMPTools::LocalScope(
       vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
-      [&]() { solids = geosketch::rockSolids(model, options, parallel); });
+      [&]() { solids = geosketch::rockSolids(model, options, geosketch::smpFor); });
     this->UpdateProgress(0.9);
 
     // Every rock's place in the age order of the whole model (oldest 0):

@@ -7,10 +7,10 @@
 #include "LayerCakeModel.h"
 #include "LayerSolids.h"
 #include "LayerTexturing.h"
+#include "SMPParallelFor.h"
 #include "SectionDocument.h"
 #include "SectionMesh.h"
 
-#include "vtkSMPTools.h"
 
 #include <benchmark/benchmark.h>
 
@@ -24,13 +24,6 @@ const SectionDocument& document()
 {
   static const SectionDocument d = readSectionDocument(GEOSKETCH_DATA_DIR "/sections/fig14-illustrative.json");
   return d;
-}
-
-/// The pieces' conformal maps in parallel, as vtkLayerCakeSource runs them.
-void smpFor(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(count),
-    [&](vtkIdType b, vtkIdType e) { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
 }
 
 SectionMeshOptions meshing(int divisor)

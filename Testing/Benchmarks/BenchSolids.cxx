@@ -14,6 +14,7 @@
 #include "GeologicModel.h"
 #include "LargeBuffer.h"
 #include "MapDocumentIO.h"
+#include "SMPParallelFor.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
 #include "RockVolumes.h"
@@ -31,12 +32,6 @@ using namespace geosketch;
 
 namespace
 {
-const ParallelFor smpFor = [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType b, vtkIdType e)
-    { body(static_cast<std::size_t>(b), static_cast<std::size_t>(e)); });
-};
-
 void BM_BuildFig14(benchmark::State& state)
 {
   if (state.range(3) > 0)

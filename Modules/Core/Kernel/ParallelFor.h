@@ -1,5 +1,6 @@
 // How the kernel runs loops in parallel without depending on VTK:
-// callers pass a ParallelFor (the VTK filters wrap vtkSMPTools::For), and
+// callers pass a ParallelFor (the VTK filters pass geosketch::smpFor of
+// Modules/Core/SMPParallelFor.h, over vtkSMPTools::For), and
 // the kernel calls it with the number of items and a body over [begin, end).
 // The kernel also calls it from within a body (rock solids build the rocks
 // in parallel, and run the loops of each rock through it too). A
