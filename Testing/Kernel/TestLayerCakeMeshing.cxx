@@ -463,3 +463,31 @@ TEST(LayerCakeMeshing, BoundaryEndsThatNearlyMeetOnAFaultMeshCoarsely)
   }
   EXPECT_NEAR(sum, 1000.0 * 400, 1e-6 * 1000 * 400);
 }
+
+TEST(LayerCakeMeshing, ABoundaryMeetingAFaultAtASmallAngleIsJoinedToIt)
+{
+  // (Found by FuzzLayerCake: Testing/Data/FuzzCrashes/layercake-boundary-meets-fault-at-corner.json.)
+  // A level fault along y = 200, and a boundary falling from 220 to meet it
+  // at the section's right edge (1 in 50): over the last 54 the two run
+  // closer than the join distance and are joined. The fault took the
+  // boundary's points but one, which was left a rounding error off the
+  // fault's new segment (CGAL's mesher then hung, or asserted on a NaN); the
+  // joins are now followed by a pass at the rounding tolerance.
+  const Built b = build(sectionWith(R"(
+    {"op": "boundary", "points": [[0, 220], [1000, 200]]},
+    {"op": "fault", "points": [[0, 200], [1000, 200]], "force": [[500, 300], [600, 300]]})"));
+  ASSERT_TRUE(b.model.strokes[1].accepted) << b.model.strokes[1].message;
+  EXPECT_LT(b.mesh.triangles.size(), 40000u);
+  const std::vector<double> areas = layerAreas(b.mesh, b.model.layerCount());
+  double sum = 0;
+  for (double a : areas)
+    sum += a;
+  EXPECT_NEAR(sum, 1000.0 * 400, 1e-6 * 1000 * 400);
+  double volume = 0;
+  for (const LayerBlockSolid& s : b.solids)
+  {
+    EXPECT_TRUE(closedAndOriented(s)) << "layer " << s.layer << " block " << s.index;
+    volume += enclosedVolume(s);
+  }
+  EXPECT_NEAR(volume, 1000.0 * 400 * 600, 1e-6 * 1000 * 400 * 600);
+}

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <unordered_map>
 
@@ -96,8 +97,7 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
   struct Kept
   {
     Point2 point;
-    std::vector<int> lines;     // every line through it
-    std::vector<int> neighbors; // the kept points next to it on those lines
+    std::vector<int> lines; // every line through it
   };
   std::vector<Kept> kept;
   std::unordered_map<std::size_t, std::vector<int>> keptIn; // cell -> kept points
@@ -138,7 +138,7 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
         if (k < 0)
         {
           k = static_cast<int>(kept.size());
-          kept.push_back({ p, {}, {} });
+          kept.push_back({ p, {} });
           keptIn[cell(cx(p.x()), cy(p.y()))].push_back(k);
         }
         for (int l : own)
@@ -147,12 +147,6 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
       }
       if (chain[li].empty() || chain[li].back() != k)
         chain[li].push_back(k);
-    }
-  for (const std::vector<int>& c : chain)
-    for (std::size_t i = 1; i < c.size(); ++i)
-    {
-      addOnce(kept[c[i - 1]].neighbors, c[i]);
-      addOnce(kept[c[i]].neighbors, c[i - 1]);
     }
 
   // The segments by cell, and the foot of a point on one.
@@ -182,11 +176,20 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
       distance = (a + t * d - p).norm();
     return t;
   };
-  // Whether joining k to the segment would bend a line where it already meets
-  // another: the segment ends at a neighbour of k (the two lines share that
-  // point, and run apart from it at a small angle).
-  auto meetsNextTo = [&](int k, int li, int s) {
-    return contains(kept[k].neighbors, chain[li][s]) || contains(kept[k].neighbors, chain[li][s + 1]);
+  // The lines having each segment (by its two kept points, lower first).
+  std::unordered_map<std::uint64_t, std::vector<int>> linesOfSegment;
+  auto segmentKey = [](int a, int b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+      static_cast<std::uint32_t>(std::max(a, b));
+  };
+  for (std::size_t li = 0; li < chain.size(); ++li)
+    for (std::size_t s = 1; s < chain[li].size(); ++s)
+      addOnce(linesOfSegment[segmentKey(chain[li][s - 1], chain[li][s])], static_cast<int>(li));
+  // Whether the segment is also one of k's own lines' (a line through k that
+  // has that segment too would pass through k twice if it were joined).
+  auto ownSegment = [&](int k, int li, int s) {
+    const std::vector<int>& having = linesOfSegment[segmentKey(chain[li][s], chain[li][s + 1])];
+    return std::any_of(having.begin(), having.end(), [&](int l) { return contains(kept[k].lines, l); });
   };
   std::vector<std::vector<std::vector<int>>> inserts(chain.size()); // kept points per segment
   for (std::size_t li = 0; li < chain.size(); ++li)
@@ -208,7 +211,7 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
     double bestDistance = std::numeric_limits<double>::infinity(), bestT = 0.0;
     for (const auto& [li, s] : it->second)
     {
-      if (li >= first || contains(kept[k].lines, li))
+      if (li >= first || contains(kept[k].lines, li) || ownSegment(k, li, s))
         continue;
       double distance;
       const double t = foot(k, li, s, distance);
@@ -244,7 +247,7 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
       foot(k, li, s, distance);
       if (distance <= tolerance ||
         (distance <= joinDistance && li > kept[k].lines.front() && !contains(kept[k].lines, li) &&
-          !meetsNextTo(k, li, s)))
+          !ownSegment(k, li, s)))
         addOnce(inserts[li][s], k);
     }
   }
@@ -267,6 +270,11 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
     out.erase(std::unique(out.begin(), out.end()), out.end());
     lines[li] = std::move(out);
   }
+  // The joins were found on the segments as they were: once more at the
+  // tolerance only, so that no point is left a rounding error off a segment
+  // the joins made.
+  if (joinDistance > tolerance)
+    snapConstraints(lines, tolerance, tolerance);
 }
 
 PlanarMesh triangulateDomain(const std::vector<Polyline2>& constraints, double edgeLength, double shapeBound)
