@@ -233,7 +233,7 @@ void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joi
     kept[k].point = q;
 
   // 3. A point within the tolerance of a segment, or within the join distance
-  // of a later line's segment that does not meet it next to it, becomes a
+  // of a later line's segment (not one of its own lines' segments), becomes a
   // vertex of that segment.
   gridSegments();
   for (int k = 0; k < static_cast<int>(kept.size()); ++k)

@@ -31,7 +31,10 @@ struct PlanarMesh
 /// made to coincide there, since the mesher would otherwise fill the gap with
 /// about (length / gap) triangles (a layer 1e-6 thick never finishes). The
 /// earlier line keeps its shape: the later one's vertices move onto it, and
-/// the later one takes on its vertices.
+/// the later one takes on its vertices. Points move as a whole (with every
+/// line through them), two points of one line are never joined, and no point
+/// joins a segment one of its own lines also has. A pass at `tolerance`
+/// follows the joins.
 void snapConstraints(std::vector<Polyline2>& lines, double tolerance, double joinDistance);
 
 /// The triangles of the domain the constraints bound: every face that cannot
