@@ -2,10 +2,10 @@
 
 #include "DocumentError.h"
 #include "LayerSolids.h"
-#include "SMPParallelFor.h"
 #include "LithologyPatterns.h"
 #include "ProjectedDrawings.h"
 #include "RockColors.h"
+#include "SMPParallelFor.h"
 #include "SectionDocument.h"
 #include "SectionMesh.h"
 

@@ -2,10 +2,10 @@
 
 #include "GeologicModel.h"
 #include "MapDocumentIO.h"
-#include "SMPParallelFor.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
 #include "RockVolumes.h"
+#include "SMPParallelFor.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

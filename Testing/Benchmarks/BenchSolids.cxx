@@ -14,10 +14,10 @@
 #include "GeologicModel.h"
 #include "LargeBuffer.h"
 #include "MapDocumentIO.h"
-#include "SMPParallelFor.h"
 #include "MapInterpretation.h"
 #include "RockSolids.h"
 #include "RockVolumes.h"
+#include "SMPParallelFor.h"
 
 #include <vtkSMPTools.h>
 

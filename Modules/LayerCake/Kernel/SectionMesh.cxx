@@ -181,6 +181,7 @@ SectionMesh meshSection(const LayerCakeModel& model, const SectionMeshOptions& o
   // curve).
   std::vector<int> region(n, -1);
   std::vector<int> largest; // per region
+  double largestArea = 0.0; // of the region being filled
   int regions = 0;
   std::vector<int> stack;
   auto area = [&](int t) {
@@ -193,13 +194,17 @@ SectionMesh meshSection(const LayerCakeModel& model, const SectionMeshOptions& o
       continue;
     region[seed] = regions;
     largest.push_back(static_cast<int>(seed));
+    largestArea = area(static_cast<int>(seed));
     stack.assign(1, static_cast<int>(seed));
     while (!stack.empty())
     {
       const int t = stack.back();
       stack.pop_back();
-      if (area(t) > area(largest.back()))
+      if (const double a = area(t); a > largestArea)
+      {
         largest.back() = t;
+        largestArea = a;
+      }
       for (int i = 0; i < 3; ++i)
       {
         const int nb = mesh.neighbors[t][i];
