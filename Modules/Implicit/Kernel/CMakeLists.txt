@@ -1,8 +1,10 @@
 # GeoSketch implicit kernel: HBRBF interpolation, constraints from the map,
 # fault surfaces and displacements, the geologic model (rock at a point).
 geosketch_add_kernel(Implicit
-  SOURCES FaultDisplacement.cxx FaultSurface.cxx GeologicModel.cxx Hbrbf.cxx MapConstraints.cxx
-  HEADERS FaultDisplacement.h FaultSurface.h GeologicModel.h Hbrbf.h MapConstraints.h
+  SOURCES DisplacedSeries.cxx FaultDisplacement.cxx FaultSolution.cxx FaultSurface.cxx GeologicModel.cxx
+    GeologicModeller.cxx Hbrbf.cxx MapConstraints.cxx SeriesSolution.cxx
+  HEADERS DisplacedSeries.h FaultDisplacement.h FaultSolution.h FaultSurface.h GeologicModel.h GeologicModeller.h
+    Hbrbf.h MapConstraints.h SeriesSolution.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchInterpretationKernel)
 # Eigen runs its dense products (the bulk of the LU of a large system) on
 # OpenMP threads when it is compiled with OpenMP.

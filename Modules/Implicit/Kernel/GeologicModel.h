@@ -78,6 +78,9 @@ struct GeologicModelOptions
   std::size_t denseLimit = HbrbfOptions().denseLimit;
 };
 
+/// The model box of a map frame: its bounds from bottom to top.
+Box3 modelBox(const MapFrame& map);
+
 class GeologicModel
 {
 public:
@@ -86,8 +89,9 @@ public:
 
   GeologicModel() = default;
 
-  /// Builds the model. Never throws for bad geology: a series or fault that
-  /// cannot be built is reported (with its reason) and left out.
+  /// Builds the model (GeologicModeller, with nothing kept). Never throws
+  /// for bad geology: a series or fault that cannot be built is reported
+  /// (with its reason) and left out.
   static GeologicModel build(const MapDocument& document, const MapInterpretation& interpretation,
     GeologicModelReport* report = nullptr, const GeologicModelOptions& options = {});
 
@@ -147,6 +151,15 @@ public:
   /// function in two blocks is the same where they agree on these).
   std::uint64_t faultsDisplacingSeries(int s) const;
   const std::vector<int>& faultStructures() const { return FaultStructure; }
+
+  ///@{
+  /// The identity of a series' function (with its rocks' base values) and
+  /// of a fault's (with its displacement): two models built by one
+  /// GeologicModeller whose series (or faults) have the same id have the
+  /// same function, so that what was made from it can be kept. 0: not built.
+  std::uint64_t seriesFunctionId(int s) const { return Series.at(static_cast<std::size_t>(s)).id; }
+  std::uint64_t faultFunctionId(int f) const { return FaultIds.at(static_cast<std::size_t>(f)); }
+  ///@}
   /// The function of the fault given by its structure index (> 0 on the
   /// hanging wall), at x restored through the younger faults; NaN when that
   /// fault was not built.
@@ -154,8 +167,10 @@ public:
   Eigen::Vector3d faultGradient(int structure, const Point3& x) const;
 
 private:
+  friend class GeologicModeller;
   struct SeriesField
   {
+    std::uint64_t id = 0;
     bool built = false;
     bool root = false;
     Hbrbf field;
@@ -173,6 +188,7 @@ private:
   std::vector<SeriesField> Series;
   std::vector<FaultDisplacement> Faults; // youngest first
   std::vector<int> FaultStructure;       // the structure index of each
+  std::vector<std::uint64_t> FaultIds;   // the identity of each
 };
 
 /// A fault's offset inferred from the data on both sides of it, as GemPy
