@@ -33,6 +33,7 @@
 #include "MarchingTetrahedra.h"
 #include "ParallelFor.h"
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -59,6 +60,10 @@ struct RockSolidsOptions
   /// is not null, sets *g to the gradient. It must be continuous with a
   /// bounded gradient (a signed distance, a plane).
   std::function<double(const Point3&, Eigen::Vector3d*)> cut;
+  /// The cut's identity for a RockMesher that meshes again: the same
+  /// non-zero id as last time says the cut is the same (its samples are
+  /// kept); 0 says nothing.
+  std::uint64_t cutId = 0;
 };
 
 struct RockSolidsReport
@@ -68,12 +73,17 @@ struct RockSolidsReport
   // Wall-clock seconds of the phases.
   double sampling = 0.0;   // the functions on the grid (blocks, series, faults)
   double extraction = 0.0; // the rocks' sets and their surfaces
+  // What was made and what was kept (RockMesher).
+  std::size_t classesMade = 0, classesKept = 0;
+  std::size_t rocksKept = 0;
+  std::vector<int> meshedRocks; // the rocks meshed (indices into GeologicModel::rockNames())
 };
 
 /// One solid per rock that the grid finds (a rock thinner than the sampling
-/// everywhere may have none). Throws std::invalid_argument for a resolution
-/// below 2 along an axis, a model of more than 64 faults, or a rock with
-/// more than 64 terms in a fault block.
+/// everywhere may have none): the model sampled (ModelSampler.h) and meshed
+/// (RockMesher.h), nothing kept. Throws std::invalid_argument for a
+/// resolution below 2 along an axis, a model of more than 64 faults, or a
+/// rock with more than 64 terms in a fault block.
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options,
   const ParallelFor& parallel = sequentialFor, RockSolidsReport* report = nullptr);
 

@@ -1,0 +1,68 @@
+// The rock solids of a sampled geologic model (RockSolids.h): each rock's
+// CSG set over its fault blocks, meshed exactly for the functions'
+// interpolants (CsgTetrahedra.h) within its box of nodes.
+//
+// A RockMesher keeps what it made: meshing again after a change, it keeps
+// every function class (FunctionClasses.h) whose samples are the same (the
+// same fault blocks, series samples and cut, by identity), and every rock
+// whose set is made of the same classes with the same signs and iso-values
+// within the same box of nodes, and meshes only the others. A rock kept is
+// the mesh it would be made again: the extraction is a function of those
+// inputs alone.
+#pragma once
+
+#include "FunctionClasses.h"
+#include "ModelSampler.h"
+#include "RockSolids.h"
+#include "RockTerms.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace geosketch
+{
+class RockMesher
+{
+public:
+  /// `keep`: keep the classes and rocks for the next meshing (off for a
+  /// single meshing: the rocks' meshes are not copied).
+  explicit RockMesher(bool keep = true)
+    : Keep(keep)
+  {
+  }
+
+  /// The solids of `model` from its samples (made by a ModelSampler for
+  /// this model). options.cut cuts them; options.cutId names the cut: the
+  /// same non-zero id says the cut function is the same as last time (its
+  /// samples are kept), 0 that it is new. options.nx, ny, nz and
+  /// coarseStep are the samples' own and are not read here. Throws
+  /// std::invalid_argument for a rock of more than 64 terms in a block.
+  std::vector<RockSolid> mesh(const GeologicModel& model, const ModelSamples& samples, const RockSolidsOptions& options,
+    const ParallelFor& parallel, RockSolidsReport* report = nullptr);
+
+  /// Forgets everything kept.
+  void clear();
+
+private:
+  using ClassKey = std::tuple<int, std::uint64_t, std::uint64_t, int, std::uint64_t>; // kind, function id, mask, sibling, source uid
+  struct KeptRock
+  {
+    std::vector<int> box;               // lo and dims of its nodes
+    std::vector<std::uint64_t> classes; // per function: its class's uid
+    std::vector<double> numbers;        // per function: sign, shift, spread
+    std::vector<std::vector<std::pair<std::uint32_t, bool>>> clauses;
+    TriangleMesh mesh;
+    double volume = 0.0;
+    long long usedBy = 0;
+  };
+  std::map<ClassKey, std::shared_ptr<const FunctionClass>> Classes;
+  std::uint64_t CutSamplesUid = 0, CutId = 0;
+  std::shared_ptr<const LargeVector<double>> CutSamples;
+  std::multimap<std::string, KeptRock> Rocks;
+  long long Meshings = 0;
+  bool Keep = true;
+};
+}
