@@ -14,6 +14,7 @@ add_executable(GeoSketchKernelTests
   TestGeologicModel.cxx
   TestHbrbf.cxx
   TestImportTables.cxx
+  TestKuhnTetrahedra.cxx
   TestLayerCakeMeshing.cxx
   TestLayerCakeModel.cxx
   TestLargeBuffer.cxx

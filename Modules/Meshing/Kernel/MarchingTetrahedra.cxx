@@ -1,5 +1,7 @@
 #include "MarchingTetrahedra.h"
 
+#include "KuhnTetrahedra.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -9,36 +11,6 @@
 
 namespace geosketch
 {
-namespace
-{
-// Voxel corners by bits: x = 1, y = 2, z = 4.
-// The six tetrahedra: 0 -> 0+a -> 0+a+b -> 7 for every order (a, b, c) of the axes.
-constexpr int Tetrahedra[6][4] = {
-  { 0, 1, 3, 7 }, // x, y, z
-  { 0, 1, 5, 7 }, // x, z, y
-  { 0, 2, 3, 7 }, // y, x, z
-  { 0, 2, 6, 7 }, // y, z, x
-  { 0, 4, 5, 7 }, // z, x, y
-  { 0, 4, 6, 7 }, // z, y, x
-};
-
-/// The edge direction index (0..6) of the step from corner a to corner b
-/// (b's bits a superset of a's): +x, +y, +z, +x+y, +x+z, +y+z, +x+y+z.
-int direction(int a, int b)
-{
-  switch (b & ~a)
-  {
-    case 1: return 0;
-    case 2: return 1;
-    case 4: return 2;
-    case 3: return 3;
-    case 5: return 4;
-    case 6: return 5;
-    default: return 6; // 7
-  }
-}
-}
-
 SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int k0, int k1)
 {
   SlabSurface out;
@@ -52,7 +24,7 @@ SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int 
   {
     // a is the corner with the lower bits (the edge starts there).
     const std::int64_t ia = base + (a & 1) + nx * (((a >> 1) & 1) + ny * ((a >> 2) & 1));
-    const std::int64_t id = ia * 7 + direction(a, b);
+    const std::int64_t id = ia * 7 + kuhn::direction(a, b);
     if (local(id) < 0)
     {
       double t = (iso - fa) / (fb - fa);
@@ -80,7 +52,7 @@ SlabSurface extractSlab(const GridGeometry& g, const double* f, double iso, int 
           continue;
         const std::int64_t base = index(i, j, k);
         const int ci[3] = { i, j, k };
-        for (const auto& tet : Tetrahedra)
+        for (const auto& tet : kuhn::Tetrahedra)
         {
           int up[4], down[4], nu = 0, nd = 0;
           for (int c : tet)
@@ -185,14 +157,11 @@ TriangleMesh mergeSlabs(const std::vector<SlabSurface>& slabs)
 // The fast path.
 namespace
 {
-// Edge directions 0..6 as corner bits (x = 1, y = 2, z = 4).
-constexpr int DirectionBits[7] = { 1, 2, 4, 3, 5, 6, 7 };
-
-/// The 19 edges of a voxel's tetrahedra: every pair of corners a -> b with
-/// a's bits a proper subset of b's. Each is the edge of direction d of the
-/// node at corner a, in the node row a >> 1 (0: (j, k), 1: (j+1, k),
-/// 2: (j, k+1), 3: (j+1, k+1)) at x offset a & 1; its slot (node row * 7 +
-/// direction) names the counter of that row and direction.
+/// The 19 edges of a voxel's tetrahedra (kuhn::Edges: every pair of corners
+/// a -> b with a's bits a proper subset of b's). Each is the edge of
+/// direction d of the node at corner a, in the node row a >> 1 (0: (j, k),
+/// 1: (j+1, k), 2: (j, k+1), 3: (j+1, k+1)) at x offset a & 1; its slot (node
+/// row * 7 + direction) names the counter of that row and direction.
 struct LocalEdges
 {
   int count = 0;
@@ -200,17 +169,15 @@ struct LocalEdges
   int index[8][8] = {};
   LocalEdges()
   {
-    for (auto& row : index)
-      for (int& e : row)
-        e = -1;
+    const kuhn::EdgeTable& edges = kuhn::Edges;
     for (int a = 0; a < 8; ++a)
-      for (int d = 0; d < 7; ++d)
-        if ((a & DirectionBits[d]) == 0)
-        {
-          const int b = a | DirectionBits[d];
-          from[count] = a, to[count] = b, slot[count] = (a >> 1) * 7 + d;
-          index[a][b] = index[b][a] = count++;
-        }
+      for (int b = 0; b < 8; ++b)
+        index[a][b] = edges.index[a][b];
+    for (count = 0; count < kuhn::EdgeCount; ++count)
+    {
+      const int a = edges.from[count];
+      from[count] = a, to[count] = edges.to[count], slot[count] = (a >> 1) * 7 + edges.direction[count];
+    }
   }
   /// The edges whose points a voxel writes: those of its corner 0, those of
   /// corners 2, 4, 6 in the last node rows along y and z (no voxel row
@@ -281,7 +248,7 @@ struct CaseTable
         if ((a & 1) == 0)
           c.increment[c.incrementCount++] = static_cast<std::uint8_t>(edges.slot[e]);
       }
-      for (const auto& tet : Tetrahedra)
+      for (const auto& tet : kuhn::Tetrahedra)
       {
         int up[4], down[4], nu = 0, nd = 0;
         for (int v : tet)
