@@ -4,7 +4,7 @@ geosketch_add_kernel(Meshing
   SOURCES CsgTetrahedra.cxx FaultBlocks.cxx FunctionClasses.cxx MarchingTetrahedra.cxx ModelGrid.cxx ModelSampler.cxx
     NarrowBandSampling.cxx PolylineCut.cxx RockMesher.cxx RockSolids.cxx RockTerms.cxx RockVolumes.cxx SectionCaps.cxx
     SeriesSamples.cxx
-  HEADERS CsgTetrahedra.h KuhnTetrahedra.h MarchingTetrahedra.h NarrowBandSampling.h PolylineCut.h RockSolids.h
-    RockVolumes.h SectionCaps.h FaultBlocks.h FunctionClasses.h ModelGrid.h ModelSampler.h NodeSlots.h RockMesher.h RockTerms.h SeriesSamples.h
+  HEADERS CsgTetrahedra.h GridGeometry.h KuhnTetrahedra.h MarchingTetrahedra.h NarrowBandSampling.h PolylineCut.h
+    RockSolids.h RockVolumes.h SectionCaps.h TriangleMesh.h FaultBlocks.h FunctionClasses.h ModelGrid.h ModelSampler.h NodeSlots.h RockMesher.h RockTerms.h SeriesSamples.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchImplicitKernel
   PRIVATE_LINK CGAL::CGAL)

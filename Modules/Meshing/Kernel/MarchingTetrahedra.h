@@ -6,7 +6,9 @@
 // cut along the diagonal from its lowest to its highest corner in every voxel
 // that shares it: neighbours agree, and the surface is watertight and
 // 2-manifold (every edge of the surface inside the grid borders exactly two
-// triangles), with none of the ambiguous cases of marching cubes.
+// triangles), with none of the ambiguous cases of marching cubes. (The
+// split's tables: KuhnTetrahedra.h; the grid and the mesh: GridGeometry.h,
+// TriangleMesh.h.)
 //
 // - A grid point belongs to the "high" side when its value is >= the
 //   iso-value, so points that equal it are classified, never straddled.
@@ -41,7 +43,8 @@
 //   high, and the sign of the spacings).
 #pragma once
 
-#include "LargeBuffer.h"
+#include "GridGeometry.h"
+#include "TriangleMesh.h"
 
 #include "Geometry2.h"
 #include "ParallelFor.h"
@@ -52,26 +55,6 @@
 
 namespace geosketch
 {
-/// The points of a regular grid: nx * ny * nz values, x fastest.
-struct GridGeometry
-{
-  Point3 origin = Point3::Zero();
-  Point3 spacing = Point3::Ones();
-  int nx = 0, ny = 0, nz = 0;
-  std::size_t size() const { return static_cast<std::size_t>(nx) * ny * nz; }
-  Point3 point(int i, int j, int k) const
-  {
-    return origin + Point3(i * spacing.x(), j * spacing.y(), k * spacing.z());
-  }
-};
-
-/// (In large buffers: LargeBuffer.h.)
-struct TriangleMesh
-{
-  LargeVector<Point3> points;
-  LargeVector<std::array<std::int64_t, 3>> triangles;
-};
-
 /// What one slab found: its crossing points with their global edge ids, and
 /// its triangles (indices into its points).
 struct SlabSurface
