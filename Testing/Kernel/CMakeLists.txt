@@ -7,7 +7,10 @@ include(GoogleTest)
 add_executable(GeoSketchKernelTests
   TestAgeOrder.cxx
   TestContactGraph.cxx
+  TestCsgPointNames.cxx
+  TestCsgShortPaths.cxx
   TestCsgTetrahedra.cxx
+  TestCsgTouchingSheets.cxx
   TestDocuments.cxx
   TestFaultSurface.cxx
   TestFuzzRegressions.cxx

@@ -4,7 +4,7 @@
 // The set is a union of clauses, each the intersection of half-spaces
 // f >= 0 (or f <= 0, a negated literal) of functions sampled on a regular
 // grid. Every voxel is split into the six Kuhn tetrahedra of
-// MarchingTetrahedra.h, and in each tetrahedron every function is taken
+// KuhnTetrahedra.h, and in each tetrahedron every function is taken
 // affine (interpolated from its four corners). There the set is a union of
 // convex polyhedra, and its boundary is found exactly: pieces of the
 // functions' planes, meeting at sharp creases where two of them are zero
@@ -51,10 +51,19 @@
 // position (no two zero sets along one face of the grid's tetrahedra, as
 // two axis-aligned planes through a diagonal of the grid would be), and
 // its triangles face out of the set.
+//
+// The implementation, by idea: CsgTetrahedra.cxx (the input checked, the
+// layers run, their points numbered); CsgExtractor.h/.cxx (the values kept
+// off 0, the clauses' signs per node, which path a voxel takes);
+// CsgShortPaths.cxx (one function alone changing sign, filled caps on the
+// grid's boundary); CsgGeneralPath.cxx (the planes of a tetrahedron cut by
+// each other); CsgTouchingSheets.h/.cxx (touching wedges and corners);
+// CsgPointNames.h (the names of points and one layer's points by name).
 #pragma once
 
-#include "MarchingTetrahedra.h"
+#include "GridGeometry.h"
 #include "ParallelFor.h"
+#include "TriangleMesh.h"
 
 #include <array>
 #include <cstdint>

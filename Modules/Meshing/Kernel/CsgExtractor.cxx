@@ -1,0 +1,272 @@
+#include "CsgExtractor.h"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace geosketch
+{
+namespace csg
+{
+Extractor::Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& values, const std::vector<CsgClause>& clauses,
+  const CsgLayout& layout)
+  : Grid(grid)
+  , Values(values)
+  , Clauses(clauses)
+{
+  Origin = layout.origin;
+  Step[0] = 1;
+  Step[1] = layout.rowStride != 0 ? layout.rowStride : static_cast<std::size_t>(grid.nx);
+  Step[2] = layout.layerStride != 0 ? layout.layerStride : Step[1] * static_cast<std::size_t>(grid.ny);
+  Span = nodeIndex({ grid.nx - 1, grid.ny - 1, grid.nz - 1 }) + 1 - Origin;
+  // Per kind of tetrahedron, the inverse of its edges from corner 0 (the
+  // gradient of an interpolant from its corner differences).
+  for (int t = 0; t < 6; ++t)
+  {
+    Eigen::Matrix3d edges;
+    for (int i = 0; i < 3; ++i)
+    {
+      const int corner = kuhn::Tetrahedra[t][i + 1];
+      edges.row(i) = Eigen::Vector3d((corner & 1) * grid.spacing.x(), ((corner >> 1) & 1) * grid.spacing.y(),
+        ((corner >> 2) & 1) * grid.spacing.z()).transpose();
+    }
+    Inverse[static_cast<std::size_t>(t)] = edges.inverse();
+  }
+}
+
+void Extractor::computeMasks(const ParallelFor& parallel)
+{
+  const std::size_t rows = static_cast<std::size_t>(Grid.ny) * static_cast<std::size_t>(Grid.nz);
+  const std::size_t nx = static_cast<std::size_t>(Grid.nx);
+  auto rowStart = [&](std::size_t row)
+  { return nodeIndex({ 0, static_cast<int>(row % static_cast<std::size_t>(Grid.ny)), static_cast<int>(row / static_cast<std::size_t>(Grid.ny)) }); };
+  // Per function, a bound on Keep times any node's largest difference to
+  // an axis neighbour (Keep times its range): values above it are kept
+  // as they are.
+  Threshold.assign(Values.size(), 0.0);
+  std::vector<char> used(Values.size(), 0);
+  for (const CsgClause& clause : Clauses)
+    for (const CsgLiteral& l : clause)
+      used[l.function] = 1;
+  parallel(Values.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t f = begin; f < end; ++f)
+      {
+        if (!used[f])
+          continue;
+        if (Values[f].spread >= 0)
+        {
+          Threshold[f] = std::max(Keep * std::abs(Values[f].scale) * Values[f].spread, std::numeric_limits<double>::min());
+          continue;
+        }
+        double low = std::numeric_limits<double>::infinity(), high = -low;
+        bool finite = true;
+        for (std::size_t row = 0; row < rows; ++row)
+          for (std::size_t p = rowStart(row), end = p + nx; p < end; ++p)
+          {
+            const double v = sampled(static_cast<std::uint32_t>(f), p);
+            low = std::min(low, v), high = std::max(high, v);
+            finite = finite && std::isfinite(v);
+          }
+        Threshold[f] = std::max(Keep * (high - low), std::numeric_limits<double>::min());
+        if (!finite)
+          NotFinite = true;
+      }
+    });
+  // The clauses' bits packed into words, a clause within one word (most
+  // sets fit one word a node: Fig. 14's rocks have 4 clauses of 5).
+  Word.resize(Clauses.size());
+  Shift.resize(Clauses.size());
+  Bits.resize(Clauses.size());
+  Words = 0;
+  for (std::size_t c = 0, used = 0; c < Clauses.size(); ++c)
+  {
+    const std::size_t size = Clauses[c].size();
+    if (Words == 0 || used + size > 64)
+      ++Words, used = 0;
+    Word[c] = Words - 1;
+    Shift[c] = static_cast<unsigned>(used);
+    Bits[c] = size == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << size) - 1;
+    used += size;
+  }
+  Masks.resize(Words * Span); // (every node's words written below)
+  parallel(rows,
+    [&](std::size_t firstRow, std::size_t lastRow)
+    {
+      for (std::size_t row = firstRow; row < lastRow; ++row)
+      {
+        const std::size_t begin = rowStart(row), end = begin + nx;
+        for (std::size_t w = 0; w < Words; ++w)
+          for (std::size_t p = begin; p < end; ++p)
+            Masks[(p - Origin) * Words + w] = 0;
+        // (A literal at a time along the row: each function read in order.)
+        for (std::size_t c = 0; c < Clauses.size(); ++c)
+        {
+          std::uint64_t* out = Masks.data() + Word[c];
+          const std::size_t stride = Words;
+          for (std::size_t l = 0; l < Clauses[c].size(); ++l)
+          {
+            const CsgFunction& f = Values[Clauses[c][l].function];
+            const double* v = f.values;
+            const double scale = f.scale, shift = f.shift;
+            const std::uint64_t bit = std::uint64_t(1) << (Shift[c] + l);
+            if (Clauses[c][l].negated)
+              for (std::size_t p = begin; p < end; ++p)
+                out[(p - Origin) * stride] |= scale * (v[p] - shift) >= 0 ? bit : 0;
+            else
+              for (std::size_t p = begin; p < end; ++p)
+                out[(p - Origin) * stride] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
+          }
+        }
+      }
+    });
+}
+
+Scratch& Extractor::scratch()
+{
+  thread_local Scratch s;
+  return s;
+}
+
+void Extractor::row(int j, int k, LayerOutput& out, std::vector<std::uint64_t>& columns) const
+{
+  const std::size_t clauses = Clauses.size();
+  columns.resize(4 * Words);
+  std::uint64_t* all[2] = { columns.data(), columns.data() + Words };
+  std::uint64_t* some[2] = { columns.data() + 2 * Words, columns.data() + 3 * Words };
+  auto column = [&](int i, int slot)
+  {
+    const std::size_t n0 = (nodeIndex({ i, j, k }) - Origin) * Words, n1 = n0 + Step[1] * Words, n2 = n0 + Step[2] * Words,
+                      n3 = n2 + Step[1] * Words;
+    for (std::size_t w = 0; w < Words; ++w)
+    {
+      const std::uint64_t* m = Masks.data() + w;
+      all[slot][w] = m[n0] & m[n1] & m[n2] & m[n3];
+      some[slot][w] = m[n0] | m[n1] | m[n2] | m[n3];
+    }
+  };
+  const bool rowOnBoundary = j == 0 || k == 0 || j + 2 == Grid.ny || k + 2 == Grid.nz;
+  Scratch& z = scratch();
+  column(0, 0);
+  for (int i = 0; i + 1 < Grid.nx; ++i)
+  {
+    const int here = i & 1, next = here ^ 1;
+    column(i + 1, next);
+    bool filled = false, missed = true;
+    for (std::size_t c = 0; c < clauses && !filled; ++c)
+    {
+      const std::size_t w = Word[c];
+      filled = (((some[here][w] | some[next][w]) >> Shift[c]) & Bits[c]) == 0;
+      missed = missed && (((all[here][w] & all[next][w]) >> Shift[c]) & Bits[c]) != 0;
+    }
+    const bool onBoundary = rowOnBoundary || i == 0 || i + 2 == Grid.nx;
+    if ((filled && !onBoundary) || (missed && !filled))
+      continue;
+    voxel({ i, j, k }, out, z);
+  }
+}
+
+void Extractor::voxel(const Int3& base, LayerOutput& out, Scratch& z) const
+{
+  std::array<std::size_t, 8> corners{};
+  for (int c = 0; c < 8; ++c)
+    corners[static_cast<std::size_t>(c)] = nodeIndex({ base[0] + (c & 1), base[1] + ((c >> 1) & 1), base[2] + ((c >> 2) & 1) });
+  const bool onBoundary = base[0] == 0 || base[1] == 0 || base[2] == 0 || base[0] + 2 == Grid.nx ||
+    base[1] + 2 == Grid.ny || base[2] + 2 == Grid.nz;
+  bool any = false;
+  // The one function changing sign here, if only one does (None: none
+  // yet; `single` false: more than one, or a voxel on the grid's
+  // boundary, where caps are made).
+  std::uint32_t only = None;
+  bool single = !GeneralOnly;
+  // (On the boundary: whether a clause fills the voxel, and whether any
+  // literal changes sign between its corners on the grid's faces.)
+  bool filled = false, changingOnFaces = false;
+  int onFaces = 0; // those corners, as bits
+  if (onBoundary)
+    for (int i = 0; i < 8; ++i)
+      for (int a = 0; a < 3; ++a)
+      {
+        const int at = base[static_cast<std::size_t>(a)] + ((i >> a) & 1);
+        if (at == 0 || at + 1 == (a == 0 ? Grid.nx : a == 1 ? Grid.ny : Grid.nz))
+          onFaces |= 1 << i;
+      }
+  for (std::size_t c = 0; c < Clauses.size(); ++c)
+  {
+    std::uint64_t all = ~std::uint64_t(0), some = 0, allOnFaces = ~std::uint64_t(0), someOnFaces = 0;
+    // (A clause that holds neither here nor in the voxels across this
+    // one's faces cuts no tetrahedron here, nor puts points on their
+    // faces or, on the boundary, on the caps' edges from across: the
+    // boundary's triangles across a cap's edge lie in this voxel or one
+    // across its faces.)
+    int away = -1; // whether so (-1: not known yet)
+    auto awayHere = [&]()
+    {
+      if (away < 0)
+        away = all != 0 && deadAround(base, corners, c);
+      return away == 1;
+    };
+    for (std::size_t i = 0; i < 8; ++i)
+    {
+      const std::uint64_t m = mask(c, corners[i]);
+      all &= m;
+      some |= m;
+      if ((onFaces >> i) & 1)
+      {
+        allOnFaces &= m;
+        someOnFaces |= m;
+      }
+    }
+    if (some == 0 && !onBoundary)
+      return; // filled
+    filled = filled || some == 0;
+    changingOnFaces = changingOnFaces || ((someOnFaces & ~allOnFaces) != 0 && !awayHere());
+    any = any || all == 0;
+    if (!single || (some & ~all) == 0 || awayHere())
+      continue;
+    for (std::uint64_t m = some & ~all; m && single; m &= m - 1)
+    {
+      const std::uint32_t f = Clauses[c][static_cast<std::size_t>(__builtin_ctzll(m))].function;
+      single = only == None || f == only;
+      only = f;
+    }
+  }
+  if (!any)
+    return; // missed
+  if (single && only != None && singleFunctionVoxel(base, corners, only, onBoundary, out))
+    return;
+  if (filled && !changingOnFaces && !GeneralOnly)
+  {
+    filledVoxelCaps(base, corners, out);
+    return;
+  }
+  for (int t = 0; t < 6; ++t)
+    tetrahedron(base, t, onBoundary, out, z);
+}
+
+bool Extractor::deadAround(const Int3& base, const std::array<std::size_t, 8>& corners, std::size_t c) const
+{
+  const std::size_t* step = Step;
+  const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int high = 0; high < 2; ++high)
+    {
+      if (high ? base[static_cast<std::size_t>(axis)] + 2 >= size[axis] : base[static_cast<std::size_t>(axis)] == 0)
+        continue; // (no voxel there)
+      std::uint64_t all = ~std::uint64_t(0);
+      for (std::size_t i = 0; i < 8; ++i)
+        if (((i >> axis) & 1) == static_cast<std::size_t>(high))
+        {
+          const std::size_t n = corners[i];
+          all &= mask(c, n) & mask(c, high ? n + step[axis] : n - step[axis]);
+        }
+      if (all == 0)
+        return false;
+    }
+  return true;
+}
+}
+}

@@ -1,0 +1,354 @@
+// The extractor of csgTetrahedra (CsgTetrahedra.h): what it knows of the
+// grid, the functions and the clauses, and how it walks the voxels.
+//
+// - CsgExtractor.cxx: the functions' values kept off 0 and the clauses'
+//   signs packed per node (computeMasks); the voxels of a row, those the
+//   set fills or misses skipped, and per voxel the path it takes (voxel).
+// - CsgShortPaths.cxx: a voxel where one function alone changes sign
+//   (singleFunctionVoxel), a voxel on the grid's boundary that the set fills
+//   (filledVoxelCaps).
+// - CsgGeneralPath.cxx: any other voxel, tetrahedron by tetrahedron: the
+//   cutting set (relevance), the pieces of its planes and of the caps cut
+//   by each other, the points from across the faces, the polygons fanned.
+// - CsgTouchingSheets.cxx: where the set is two wedges touching along a
+//   line or two corners touching at a point.
+//
+// The small functions every path calls (a node's value, a clause's signs,
+// the points on grid edges) are defined here, in the class, so that each
+// path inlines them; nothing here is virtual, and the per-tetrahedron
+// buffers are kept per thread (Scratch).
+//
+// (Internal to the meshing kernel: not installed.)
+#pragma once
+
+#include "CsgPointNames.h"
+#include "CsgTetrahedra.h"
+#include "KuhnTetrahedra.h"
+
+#include "LargeBuffer.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace geosketch
+{
+namespace csg
+{
+/// A value within this fraction of its node's largest difference to an
+/// axis neighbour is pushed out to it (keeping its side; 0 counts as
+/// positive): the interpolant's zero set then keeps that far from the node,
+/// and no two named points fall on one place.
+constexpr double Keep = 1e-3;
+
+using Int3 = std::array<int, 3>;
+
+/// A grid node: its index and coordinates.
+struct NodeRef
+{
+  std::size_t n = 0;
+  Int3 c{};
+};
+
+/// A short list in place (no allocation): a cell's points. A convex piece
+/// gains at most one point per cut, and a tetrahedron has few cutting
+/// functions; past the capacity, further points are dropped (never seen).
+template <class T, std::size_t N>
+class Small
+{
+public:
+  void push_back(const T& x)
+  {
+    if (Size < N)
+      Items[Size++] = x;
+  }
+  std::size_t size() const { return Size; }
+  bool empty() const { return Size == 0; }
+  void clear() { Size = 0; }
+  T& operator[](std::size_t i) { return Items[i]; }
+  const T& operator[](std::size_t i) const { return Items[i]; }
+  const T* begin() const { return Items.data(); }
+  const T* end() const { return Items.data() + Size; }
+  Small& operator=(std::initializer_list<T> list)
+  {
+    Size = 0;
+    for (const T& x : list)
+      push_back(x);
+    return *this;
+  }
+
+private:
+  std::array<T, N> Items; // (left uninitialized: only [0, Size) is read)
+  std::size_t Size = 0;
+};
+
+/// A convex piece of one function's plane in a tetrahedron: its points in
+/// order, what each edge (point i to i + 1) lies on (a face of the
+/// tetrahedron: -(k + 1) for the face opposite corner k; or a function),
+/// and its side of every other plane of the cutting set (bit r set: where
+/// cutting function r is positive).
+struct Cell
+{
+  Small<std::int16_t, 16> v;
+  Small<std::int32_t, 16> support;
+  std::uint64_t plus = 0;
+};
+
+/// What the set does in a tetrahedron: misses it (-1), fills it (+1), or
+/// passes through (0) with these functions mattering (ascending), and per
+/// clause that can hold there its literals that change sign (as indices
+/// into functions, with the literal's negation).
+struct Relevance
+{
+  int status = -1;
+  std::size_t count = 0;
+  std::array<std::uint32_t, 64> functions{};
+  /// Per clause that can hold: its literals that change sign, as bits over
+  /// functions, and which of them are negated.
+  std::vector<std::array<std::uint64_t, 2>> clauses;
+  std::vector<std::pair<std::size_t, std::uint64_t>> partial; // (work space)
+  /// Per clause, the negative literals at each corner (as relevance read them).
+  std::vector<std::array<std::uint64_t, 4>> corners;
+  const std::uint32_t* begin() const { return functions.data(); }
+  const std::uint32_t* end() const { return functions.data() + count; }
+  std::size_t size() const { return count; }
+  std::uint32_t operator[](std::size_t i) const { return functions[i]; }
+  bool has(std::uint32_t f) const { return std::binary_search(begin(), end(), f); }
+};
+
+/// The plane a cell lies on: function `function`, or (a cap) face
+/// `face` of the tetrahedron on the grid's boundary.
+struct Plane
+{
+  std::uint32_t function = None;
+  int face = -1;
+};
+
+/// A piece of the boundary: a cell of a plane where the set lies on one
+/// side of it, and the way out of the set.
+struct Piece
+{
+  Cell cell;
+  Plane plane;
+  Eigen::Vector3d outward;
+};
+
+/// What one tetrahedron works in, kept per thread (the buffers keep their
+/// memory from one tetrahedron to the next).
+struct Scratch
+{
+  Relevance r, other;
+  std::vector<Vertex> pool;
+  std::vector<Cell> cells, next;
+  std::vector<Piece> pieces;
+  std::array<std::vector<std::uint32_t>, 4> acrossFace;
+  std::vector<std::uint32_t> onGrid, ids;
+  std::vector<int> polygon;
+  std::vector<std::pair<double, int>> along;
+  std::vector<std::array<int, 2>> creases;
+};
+
+class Extractor
+{
+public:
+  Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& values, const std::vector<CsgClause>& clauses,
+    const CsgLayout& layout);
+
+  /// A node's index in the functions' values (CsgLayout).
+  std::size_t nodeIndex(const Int3& c) const
+  {
+    return Origin + static_cast<std::size_t>(c[0]) + Step[1] * static_cast<std::size_t>(c[1]) + Step[2] * static_cast<std::size_t>(c[2]);
+  }
+  Int3 coordsOf(std::size_t n) const
+  {
+    const std::size_t m = n - Origin, inLayer = m % Step[2];
+    return { static_cast<int>(inLayer % Step[1]), static_cast<int>(inLayer / Step[1]), static_cast<int>(m / Step[2]) };
+  }
+  bool inGrid(const Int3& c) const
+  {
+    return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < Grid.nx && c[1] < Grid.ny && c[2] < Grid.nz;
+  }
+  /// Function f at node n, as sampled.
+  double sampled(std::uint32_t f, std::size_t n) const
+  {
+    const CsgFunction& function = Values[f];
+    return function.scale * (function.values[n] - function.shift);
+  }
+  /// Function f at node n, kept off 0 (Keep).
+  double value(std::uint32_t f, std::size_t n) const
+  {
+    const double v = sampled(f, n);
+    if (std::abs(v) >= Threshold[f])
+      return v;
+    const Int3 c = coordsOf(n);
+    const std::size_t* step = Step;
+    const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
+    double largest = 0;
+    for (std::size_t axis = 0; axis < 3; ++axis)
+    {
+      if (c[axis] > 0)
+        largest = std::max(largest, std::abs(sampled(f, n - step[axis]) - v));
+      if (c[axis] + 1 < size[axis])
+        largest = std::max(largest, std::abs(sampled(f, n + step[axis]) - v));
+    }
+    const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
+    return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
+  }
+
+  /// Per function, the threshold below which a value is pushed off 0, and
+  /// the clauses' signs per node (Masks); NotFinite set for a value that is
+  /// not finite.
+  void computeMasks(const ParallelFor& parallel);
+  /// Clause c's negative literals at a node, as bits by literal.
+  std::uint64_t mask(std::size_t c, std::size_t node) const { return (Masks[(node - Origin) * Words + Word[c]] >> Shift[c]) & Bits[c]; }
+
+  /// The simplex code of nodes of one voxel's closure.
+  std::uint64_t simplexCode(const NodeRef* nodes, int count) const
+  {
+    Int3 lo = nodes[0].c;
+    for (int i = 1; i < count; ++i)
+      for (std::size_t a = 0; a < 3; ++a)
+        lo[a] = std::min(lo[a], nodes[i].c[a]);
+    std::uint64_t bits = 0;
+    for (int i = 0; i < count; ++i)
+      bits |= std::uint64_t(1) << ((nodes[i].c[0] - lo[0]) + 2 * (nodes[i].c[1] - lo[1]) + 4 * (nodes[i].c[2] - lo[2]));
+    return (static_cast<std::uint64_t>(nodeIndex(lo)) << 8) | bits;
+  }
+  Point3 position(const NodeRef& r) const { return Grid.point(r.c[0], r.c[1], r.c[2]); }
+
+  /// A grid node as a point of a cap.
+  Vertex nodeVertex(const NodeRef& node) const
+  {
+    Vertex v;
+    v.count = 1;
+    v.node = { node.n, 0, 0, 0 };
+    v.w = { 1, 0, 0, 0 };
+    v.x = position(node);
+    v.key = { simplexCode(&node, 1), functionCode(None) };
+    return v;
+  }
+
+  /// Which faces of the tetrahedron with corners c lie on the grid's
+  /// boundary (face k: the one opposite corner k), with their outward
+  /// normals; whether any does.
+  bool caps(const std::array<Int3, 4>& c, std::array<bool, 4>& cap, std::array<Eigen::Vector3d, 4>& normal) const
+  {
+    bool any = false;
+    for (int k = 0; k < 4; ++k)
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const std::size_t a = static_cast<std::size_t>(axis);
+        const int size = axis == 0 ? Grid.nx : axis == 1 ? Grid.ny : Grid.nz;
+        bool low = true, high = true;
+        for (int i = 0; i < 4; ++i)
+          if (i != k)
+          {
+            low = low && c[static_cast<std::size_t>(i)][a] == 0;
+            high = high && c[static_cast<std::size_t>(i)][a] == size - 1;
+          }
+        if (low || high)
+        {
+          cap[static_cast<std::size_t>(k)] = any = true;
+          normal[static_cast<std::size_t>(k)] = Eigen::Vector3d::Unit(axis) * ((low ? -1.0 : 1.0) * (Grid.spacing[axis] < 0 ? -1 : 1));
+        }
+      }
+    return any;
+  }
+
+  /// The point of grid edge (a, b) where f is zero.
+  Vertex edgeVertex(NodeRef a, NodeRef b, std::uint32_t f) const
+  {
+    if (b.n < a.n)
+      std::swap(a, b);
+    Vertex v;
+    v.count = 2;
+    v.node = { a.n, b.n, 0, 0 };
+    const double fa = value(f, a.n), fb = value(f, b.n);
+    const double t = fa / (fa - fb);
+    v.w = { 1 - t, t, 0, 0 };
+    v.x = (1 - t) * position(a) + t * position(b);
+    const NodeRef both[2] = { a, b };
+    v.key = { simplexCode(both, 2), functionCode(f) };
+    return v;
+  }
+
+  /// The voxels of row (j, k) of voxels, along x. Most are filled or
+  /// missed: that is read from the masks of their corners a column (four
+  /// nodes across the row) at a time, each column once for both voxels it
+  /// bounds.
+  void row(int j, int k, LayerOutput& out, std::vector<std::uint64_t>& columns) const;
+
+  std::atomic<bool> NotFinite{ false }; // a value NaN or infinite
+  bool GeneralOnly = false; // every voxel through tetrahedron() (for tests)
+
+private:
+  static Scratch& scratch();
+
+  // Which path a voxel takes (CsgExtractor.cxx).
+  void voxel(const Int3& base, LayerOutput& out, Scratch& z) const;
+  /// Whether clause c has a literal negative at all the corners of each of
+  /// the voxels across the faces of the voxel at base with these corners
+  /// (those in the grid).
+  bool deadAround(const Int3& base, const std::array<std::size_t, 8>& corners, std::size_t c) const;
+
+  // The short paths (CsgShortPaths.cxx).
+  void filledVoxelCaps(const Int3& base, const std::array<std::size_t, 8>& corners, LayerOutput& out) const;
+  bool singleFunctionVoxel(
+    const Int3& base, const std::array<std::size_t, 8>& corners, std::uint32_t f, bool onBoundary, LayerOutput& out) const;
+
+  // The general path (CsgGeneralPath.cxx).
+  /// The set in the tetrahedron with these nodes (into r, whose storage
+  /// is reused).
+  void relevance(const std::array<std::size_t, 4>& nodes, Relevance& r) const;
+  /// The point of a face (three nodes) where f and g are both zero.
+  Vertex faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g) const;
+  /// The point of a tetrahedron where f, g and h are all zero.
+  Vertex tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h) const;
+  /// The side of f at a point: 0 on its zero set (named so), else +-1.
+  int sideAt(const Vertex& v, std::uint32_t f) const;
+  // What an edge of a cell lies on: a face of its tetrahedron (the one
+  // opposite corner k), a grid edge (corners i < j), or a function.
+  static std::int32_t onFace(int k) { return -(k + 1); }
+  static std::int32_t onGridEdge(int i, int j) { return -(10 + 4 * i + j); }
+  static bool isFace(std::int64_t s) { return s < 0 && s >= -4; }
+  static bool isGridEdge(std::int64_t s) { return s <= -10; }
+
+  /// The nodes of the tetrahedron of the grid's boundary triangle (a, b, c).
+  bool boundaryTetrahedron(std::array<std::size_t, 3> t, std::array<std::size_t, 4>& nodes) const;
+  /// The grid's boundary triangles with edge (a, b), a < b, other than
+  /// `self` (sorted nodes), as the nodes of their tetrahedra.
+  std::vector<std::array<std::size_t, 4>> boundaryNeighbours(std::size_t a, std::size_t b, const std::array<std::size_t, 3>& self) const;
+  void tetrahedron(const Int3& base, int type, bool onBoundary, LayerOutput& out, Scratch& z) const;
+  /// Cuts a cell by function p (cutting function rq) into the parts on
+  /// either side (one, when p does not cross it), appended to next.
+  template <class Add, class Crossing>
+  void split(Cell& cell, std::uint32_t p, std::size_t rq, const Plane& plane, std::vector<Vertex>& pool, Add& addVertex,
+    Crossing& crossing, std::vector<Cell>& next) const;
+
+  const GridGeometry& Grid;
+  const std::vector<CsgFunction>& Values;
+  const std::vector<CsgClause>& Clauses;
+  /// Per node from Origin (Span of them), Words words: clause c's negative
+  /// literals at bits Shift[c] on of word Word[c], Bits[c] its literals.
+  UninitializedLargeVector<std::uint64_t> Masks;
+  std::size_t Words = 0;
+  std::vector<std::size_t> Word;
+  std::vector<unsigned> Shift;
+  std::vector<std::uint64_t> Bits;
+  std::size_t Origin = 0, Span = 0;
+  std::size_t Step[3] = { 1, 0, 0 }; // from a node to the next along x, y, z
+
+  std::array<Eigen::Matrix3d, 6> Inverse;
+  std::vector<double> Threshold;
+};
+}
+}
