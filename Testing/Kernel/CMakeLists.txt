@@ -12,6 +12,7 @@ add_executable(GeoSketchKernelTests
   TestCsgTetrahedra.cxx
   TestCsgTouchingSheets.cxx
   TestDocuments.cxx
+  TestEdgeGrid.cxx
   TestFaultSurface.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
@@ -32,6 +33,7 @@ add_executable(GeoSketchKernelTests
   TestRockVolumes.cxx
   TestSectionCaps.cxx
   TestSegmentPredicates.cxx
+  TestSeriesTree.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main)

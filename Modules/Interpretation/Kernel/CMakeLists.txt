@@ -1,9 +1,12 @@
 # GeoSketch interpretation kernel: contacts graph, rules, series, age order.
 geosketch_add_kernel(Interpretation
-  SOURCES AgeOrder.cxx ContactGraph.cxx MapInterpretation.cxx RockNames.cxx SymbolGroups.cxx
+  SOURCES AgeOrder.cxx ContactGraph.cxx EdgeGrid.cxx MapInterpretation.cxx RockNames.cxx SeriesLabels.cxx
+    SeriesTree.cxx SymbolGroups.cxx
   HEADERS AgeOrder.h ContactGraph.h MapInterpretation.h RockNames.h SymbolGroups.h
   PUBLIC_LINK GeoSketchCoreKernel
   PRIVATE_LINK CGAL::CGAL)
+# (ContactArrangement.h, EdgeGrid.h, SeriesLabels.h and SeriesTree.h are the
+# contacts graph's own: not installed.)
 
 # CGAL's arrangement static_casts its DCEL records (Arr_face, ...) to the
 # derived Face/Halfedge/Vertex wrapper classes that the objects never are, by

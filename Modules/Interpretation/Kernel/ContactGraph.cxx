@@ -1,16 +1,18 @@
+// The contacts graph (ContactGraph.h): the queries (a stroke's crossings,
+// point location, rays), the editing of the arrangement (splits, chains,
+// their undoing) and insertion rule by rule. The arrangement's types:
+// ContactArrangement.h; the edge grid: EdgeGrid.h; unconformities, series
+// labels and the series tree: SeriesLabels.h, SeriesTree.h.
 #include "ContactGraph.h"
 
+#include "ContactArrangement.h"
+#include "EdgeGrid.h"
 #include "SegmentPredicates.h"
-
-#include <CGAL/Arr_extended_dcel.h>
-#include <CGAL/Arr_segment_traits_2.h>
-#include <CGAL/Arrangement_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include "SeriesLabels.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <stdexcept>
 #include <set>
@@ -20,199 +22,7 @@ namespace geosketch
 {
 namespace
 {
-using K = CGAL::Exact_predicates_exact_constructions_kernel;
-using Traits = CGAL::Arr_segment_traits_2<K>;
-using EPoint = K::Point_2;
-using ESegment = K::Segment_2;
-
-struct HalfedgeInfo
-{
-  int contact = -1;     // stroke index; -1 for the map boundary
-  bool closing = false; // this halfedge faces the region its contact closed
-  std::uint32_t visit = 0;
-};
-
-struct FaceInfo
-{
-  int rock = -1;
-  int series = -1;
-};
-
-using Dcel = CGAL::Arr_extended_dcel<Traits, int, HalfedgeInfo, FaceInfo>;
-using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
-using Curve = Traits::X_monotone_curve_2;
-using Halfedge = Arrangement::Halfedge_handle;
-using Vertex = Arrangement::Vertex_handle;
-using Face = Arrangement::Face_handle;
-
-Point2 approx(const EPoint& p)
-{
-  // (From the point's interval approximation when it is tight, as
-  // to_double of a lazy number is then, without making one for each
-  // coordinate; otherwise to_double refines it.)
-  const auto& interval = CGAL::approx(p);
-  auto tight = [](const CGAL::Interval_nt<false>& i)
-  { return i.inf() == i.sup() || i.sup() - i.inf() <= 1e-9 * std::max(std::abs(i.inf()), std::abs(i.sup())); };
-  if (tight(interval.x()) && tight(interval.y()))
-    return Point2(CGAL::to_double(interval.x()), CGAL::to_double(interval.y()));
-  return Point2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-}
-
-EPoint exact(const Point2& p)
-{
-  return EPoint(p.x(), p.y());
-}
-
-ESegment segmentOf(Halfedge h)
-{
-  return ESegment(h->source()->point(), h->target()->point());
-}
-
-/// A uniform grid of the graph's edges over the map rectangle. Each edge is
-/// stored once per cell its bounding box overlaps, through one of its halfedges.
-class EdgeGrid
-{
-public:
-  explicit EdgeGrid(const Box2& box)
-    : Box(box)
-  {
-    const double larger = std::max(box.width(), box.height());
-    CellSize = larger / 256.0;
-    if (!(CellSize > 0) || !std::isfinite(CellSize))
-      throw std::invalid_argument("contacts graph: the map rectangle is empty or not finite");
-    NX = std::clamp(static_cast<int>(std::ceil(std::min(256.0, box.width() / CellSize))), 1, 256);
-    NY = std::clamp(static_cast<int>(std::ceil(std::min(256.0, box.height() / CellSize))), 1, 256);
-    Cells.resize(static_cast<std::size_t>(NX) * NY);
-  }
-
-  void insert(Halfedge h)
-  {
-    forCells(bboxOf(h), [&](std::vector<Halfedge>& cell) { cell.push_back(h); });
-  }
-
-  void remove(Halfedge h)
-  {
-    Halfedge t = h->twin();
-    forCells(bboxOf(h),
-      [&](std::vector<Halfedge>& cell)
-      {
-        for (std::size_t i = 0; i < cell.size(); ++i)
-          if (cell[i] == h || cell[i] == t)
-          {
-            cell[i] = cell.back();
-            cell.pop_back();
-            return;
-          }
-      });
-  }
-
-  /// Calls f(halfedge) once for every edge whose cells overlap the box.
-  template <typename F>
-  void visit(double x0, double y0, double x1, double y1, F&& f) const
-  {
-    const std::uint32_t stamp = ++Stamp;
-    forCells({ x0, y0, x1, y1 },
-      [&](const std::vector<Halfedge>& cell)
-      {
-        for (Halfedge h : cell)
-        {
-          if (h->data().visit == stamp)
-            continue;
-          h->data().visit = stamp;
-          f(h);
-        }
-      });
-  }
-
-  /// Walks the cells crossed by the segment from a to b in order, calling
-  /// f(cellEntries, tExit) where tExit is the parameter (0..1) at which the
-  /// segment leaves the cell. f returns false to stop.
-  template <typename F>
-  void walk(const Point2& a, const Point2& b, F&& f) const
-  {
-    double t0, t1;
-    if (!clipSegment(Box, a, b, t0, t1))
-      return;
-    const Point2 d = b - a;
-    const Point2 start = a + t0 * d;
-    int i = cellX(start.x()), j = cellY(start.y());
-    const int stepX = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
-    const int stepY = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
-    auto boundaryT = [&](int cell, int step, double origin, double delta, double lo)
-    {
-      if (step == 0)
-        return std::numeric_limits<double>::infinity();
-      const double edge = lo + (cell + (step > 0 ? 1 : 0)) * CellSize;
-      return (edge - origin) / delta;
-    };
-    double tx = boundaryT(i, stepX, a.x(), d.x(), Box.xmin);
-    double ty = boundaryT(j, stepY, a.y(), d.y(), Box.ymin);
-    const double dtx = stepX ? CellSize / std::abs(d.x()) : 0.0;
-    const double dty = stepY ? CellSize / std::abs(d.y()) : 0.0;
-    for (int guard = 0; guard < 4 * (NX + NY) + 8; ++guard)
-    {
-      const double exitT = std::min({ tx, ty, t1 });
-      if (!f(Cells[static_cast<std::size_t>(j) * NX + i], exitT) || exitT >= t1)
-        return;
-      if (tx < ty)
-      {
-        i += stepX;
-        tx += dtx;
-      }
-      else
-      {
-        j += stepY;
-        ty += dty;
-      }
-      if (i < 0 || j < 0 || i >= NX || j >= NY)
-        return;
-    }
-  }
-
-  std::uint32_t nextStamp() const { return ++Stamp; }
-
-private:
-  struct Rect
-  {
-    double x0, y0, x1, y1;
-  };
-
-  static Rect bboxOf(Halfedge h)
-  {
-    const Point2 a = approx(h->source()->point()), b = approx(h->target()->point());
-    return { std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()),
-      std::max(a.y(), b.y()) };
-  }
-
-  int cellX(double x) const
-  {
-    return std::clamp(static_cast<int>(std::floor((x - Box.xmin) / CellSize)), 0, NX - 1);
-  }
-  int cellY(double y) const
-  {
-    return std::clamp(static_cast<int>(std::floor((y - Box.ymin) / CellSize)), 0, NY - 1);
-  }
-
-  template <typename F>
-  void forCells(const Rect& r, F&& f) const
-  {
-    if (r.x1 < Box.xmin - CellSize || r.x0 > Box.xmax + CellSize || r.y1 < Box.ymin - CellSize ||
-      r.y0 > Box.ymax + CellSize)
-      return;
-    // One cell of slack on each side absorbs rounding of exact coordinates.
-    const int i0 = cellX(r.x0 - 1e-9 * CellSize), i1 = cellX(r.x1 + 1e-9 * CellSize);
-    const int j0 = cellY(r.y0 - 1e-9 * CellSize), j1 = cellY(r.y1 + 1e-9 * CellSize);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        f(const_cast<std::vector<Halfedge>&>(Cells[static_cast<std::size_t>(j) * NX + i]));
-  }
-
-  Box2 Box;
-  double CellSize = 1.0;
-  int NX = 1, NY = 1;
-  std::vector<std::vector<Halfedge>> Cells;
-  mutable std::uint32_t Stamp = 0;
-};
+using namespace contacts;
 
 /// A point where a stroke meets the graph.
 struct Hit
@@ -262,19 +72,7 @@ struct ContactGraph::Impl
   EdgeGrid Grid;
   std::vector<std::string> RockNames;
   std::unordered_map<std::string, int> RockIds;
-  std::set<int> Unconformities; // stroke indices
-  int SeriesLabels = 0;
-  // rock -> (series label -> number of faces)
-  std::unordered_map<int, std::map<int, int>> RockSeries;
-
-  struct Tree
-  {
-    bool valid = false;
-    std::vector<SeriesNode> nodes;
-    std::unordered_map<int, int> publicId; // label -> id
-    std::vector<std::string> errors;
-  };
-  mutable Tree Cache;
+  SeriesLabels Series; // unconformities, series labels, the series tree
 
   Impl(const Box2& bounds, const std::string& baseRock)
     : Bounds(bounds)
@@ -294,8 +92,7 @@ struct ContactGraph::Impl
     for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
       if (!f->is_unbounded())
         f->set_data(FaceInfo{ base, 0 });
-    SeriesLabels = 1;
-    RockSeries[base][0] = 1;
+    Series = SeriesLabels(base);
   }
 
   int rockId(const std::string& name)
@@ -308,8 +105,6 @@ struct ContactGraph::Impl
     RockIds.emplace(name, id);
     return id;
   }
-
-  bool inMap(Face f) const { return !f->is_unbounded() && f->data().rock >= 0; }
 
   // ---------------------------------------------------------------- queries
 
@@ -720,81 +515,6 @@ struct ContactGraph::Impl
     return std::abs(a);
   }
 
-  template <typename F>
-  void forBoundary(Face f, F&& fn) const
-  {
-    auto walk = [&](auto start)
-    {
-      auto c = start;
-      do
-      {
-        fn(Halfedge(c));
-      } while (++c != start);
-    };
-    if (!f->is_unbounded())
-      walk(f->outer_ccb());
-    for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h)
-      walk(*h);
-  }
-
-  /// Labels every map face with its series: faces connected without crossing
-  /// an unconformity (or leaving the map) share a label.
-  void relabelSeries()
-  {
-    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
-      if (inMap(f))
-        f->data().series = -1;
-    int next = 0;
-    std::vector<Face> stack;
-    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
-    {
-      if (!inMap(f) || f->data().series >= 0)
-        continue;
-      f->data().series = next;
-      stack.push_back(f);
-      while (!stack.empty())
-      {
-        Face g = stack.back();
-        stack.pop_back();
-        forBoundary(g,
-          [&](Halfedge h)
-          {
-            const int contact = h->data().contact;
-            if (contact < 0 || Unconformities.count(contact))
-              return;
-            Face n = h->twin()->face();
-            if (inMap(n) && n->data().series < 0)
-            {
-              n->data().series = next;
-              stack.push_back(n);
-            }
-          });
-      }
-      ++next;
-    }
-    SeriesLabels = next;
-    RockSeries.clear();
-    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
-      if (inMap(f))
-        ++RockSeries[f->data().rock][f->data().series];
-  }
-
-  /// A rock found in more than one series, if any (only `rock` when >= 0).
-  std::optional<int> rockInTwoSeries(int rock) const
-  {
-    for (const auto& [r, series] : RockSeries)
-    {
-      if (rock >= 0 && r != rock)
-        continue;
-      int present = 0;
-      for (const auto& [label, count] : series)
-        present += count > 0 ? 1 : 0;
-      if (present > 1)
-        return r;
-    }
-    return std::nullopt;
-  }
-
   /// Contacts that pass through vertex v (two of its edges belong to them).
   std::vector<int> contactsThrough(Vertex v) const
   {
@@ -1033,7 +753,7 @@ struct ContactGraph::Impl
     Face region, const FaceInfo& original, const std::set<int>& truncated,
     const std::string& rockName, const Polyline2& kept, bool loop)
   {
-    Cache.valid = false;
+    Series.invalidate();
     const int rock = rockId(rockName);
     region->data().rock = rock;
     for (Halfedge h : chain)
@@ -1047,13 +767,13 @@ struct ContactGraph::Impl
     auto undo = [&](std::vector<int> newUnconformities, bool relabelled)
     {
       for (int c : newUnconformities)
-        Unconformities.erase(c);
+        Series.unmarkUnconformity(c);
       Face restored = removeChain(chain);
       for (auto it = splits.rbegin(); it != splits.rend(); ++it)
         undoSplit(*it);
       restored->set_data(original);
       if (relabelled)
-        relabelSeries();
+        Series.relabel(Arr);
     };
 
     // Rule 3: the new region must not border its own rock.
@@ -1074,12 +794,12 @@ struct ContactGraph::Impl
 
     std::vector<int> newUnconformities;
     for (int c : truncated)
-      if (Unconformities.insert(c).second)
+      if (Series.markUnconformity(c))
         newUnconformities.push_back(c);
     if (!newUnconformities.empty())
     {
-      relabelSeries();
-      if (auto r = rockInTwoSeries(-1))
+      Series.relabel(Arr);
+      if (auto r = Series.rockInTwoSeries(-1))
       {
         const std::string name = RockNames[*r];
         undo(newUnconformities, true);
@@ -1089,10 +809,10 @@ struct ContactGraph::Impl
     }
     else
     {
-      ++RockSeries[rock][original.series];
-      if (auto r = rockInTwoSeries(rock))
+      Series.countRegion(rock, original.series, 1);
+      if (auto r = Series.rockInTwoSeries(rock))
       {
-        --RockSeries[rock][original.series];
+        Series.countRegion(rock, original.series, -1);
         undo({}, false);
         return reject(ContactRule::RockInTwoSeries,
           "rock \"" + rockName + "\" already belongs to another series");
@@ -1110,116 +830,10 @@ struct ContactGraph::Impl
     return result;
   }
 
-  // ---------------------------------------------------------------- series tree
+  // ---------------------------------------------------------------- series
 
-  const Tree& tree() const
-  {
-    if (Cache.valid)
-      return Cache;
-    Tree t;
-    const int n = SeriesLabels;
-    std::vector<std::set<int>> overlies(n);
-    std::vector<int> unconformity(n, -1);
-    for (auto e = Arr.halfedges_begin(); e != Arr.halfedges_end(); ++e)
-    {
-      const int c = e->data().contact;
-      if (c < 0 || !e->data().closing || !Unconformities.count(c))
-        continue;
-      Face young = e->face(), old = e->twin()->face();
-      if (!inMap(young) || !inMap(old))
-        continue;
-      const int y = young->data().series, o = old->data().series;
-      if (y == o)
-        continue;
-      overlies[y].insert(o);
-      if (unconformity[y] < 0 || c < unconformity[y])
-        unconformity[y] = c;
-    }
-    // depth = length of the longest chain of series below; the parent is the
-    // deepest series a series overlies. Cycles are contradictions: broken.
-    std::vector<int> depth(n, -1), state(n, 0), parent(n, -1);
-    std::function<int(int)> visit = [&](int s) -> int
-    {
-      if (state[s] == 2)
-        return depth[s];
-      state[s] = 1;
-      int best = -1;
-      for (int o : overlies[s])
-      {
-        if (state[o] == 1)
-        {
-          t.errors.push_back("contradictory unconformities: two series each overlie the other");
-          continue;
-        }
-        const int d = visit(o);
-        if (d > best || (d == best && parent[s] > o))
-        {
-          best = d;
-          parent[s] = o;
-        }
-      }
-      depth[s] = best + 1;
-      state[s] = 2;
-      return depth[s];
-    };
-    for (int s = 0; s < n; ++s)
-      visit(s);
-
-    // Rocks of each series in order of first appearance (rock ids).
-    std::vector<std::set<int>> rocks(n);
-    for (auto f = Arr.faces_begin(); f != Arr.faces_end(); ++f)
-      if (inMap(f))
-        rocks[f->data().series].insert(f->data().rock);
-
-    std::vector<std::vector<int>> children(n);
-    std::vector<int> roots;
-    for (int s = 0; s < n; ++s)
-    {
-      if (rocks[s].empty())
-        continue;
-      if (parent[s] < 0)
-        roots.push_back(s);
-      else
-        children[parent[s]].push_back(s);
-    }
-    auto firstRock = [&](int s) { return rocks[s].empty() ? 1 << 30 : *rocks[s].begin(); };
-    std::sort(roots.begin(), roots.end(), [&](int a, int b) { return firstRock(a) < firstRock(b); });
-    for (auto& c : children)
-      std::sort(c.begin(), c.end(),
-        [&](int a, int b)
-        {
-          return std::make_pair(unconformity[a], firstRock(a)) <
-            std::make_pair(unconformity[b], firstRock(b));
-        });
-    std::vector<int> order = roots;
-    for (std::size_t i = 0; i < order.size(); ++i)
-      for (int c : children[order[i]])
-        order.push_back(c);
-    for (std::size_t i = 0; i < order.size(); ++i)
-      t.publicId[order[i]] = static_cast<int>(i);
-    for (int s : order)
-    {
-      SeriesNode node;
-      node.id = t.publicId[s];
-      for (int r : rocks[s])
-        node.rocks.push_back(RockNames[r]);
-      if (parent[s] >= 0)
-        node.parent = t.publicId[parent[s]];
-      if (unconformity[s] >= 0)
-        node.unconformity = unconformity[s];
-      t.nodes.push_back(std::move(node));
-    }
-    t.valid = true;
-    Cache = std::move(t);
-    return Cache;
-  }
-
-  int publicSeries(int label) const
-  {
-    const auto& t = tree();
-    auto it = t.publicId.find(label);
-    return it == t.publicId.end() ? -1 : it->second;
-  }
+  const SeriesTree& tree() const { return Series.tree(Arr, RockNames); }
+  int publicSeries(int label) const { return Series.publicSeries(Arr, RockNames, label); }
 };
 
 ContactGraph::ContactGraph(const Box2& bounds, const std::string& baseRock)
@@ -1245,7 +859,7 @@ std::vector<MapRegion> ContactGraph::regions() const
   std::vector<MapRegion> out;
   for (auto f = D->Arr.faces_begin(); f != D->Arr.faces_end(); ++f)
   {
-    if (!D->inMap(f))
+    if (!inMap(f))
       continue;
     MapRegion region;
     region.rings.push_back(ringOf(f->outer_ccb()));
@@ -1296,7 +910,7 @@ std::vector<ContactCurve> ContactGraph::contacts() const
     }
     ContactCurve curve;
     curve.stroke = h->data().contact;
-    curve.unconformity = D->Unconformities.count(curve.stroke) > 0;
+    curve.unconformity = D->Series.isUnconformity(curve.stroke);
     curve.points.push_back(approx(start->source()->point()));
     Halfedge cur = start;
     for (std::size_t guard = 0; guard <= D->Arr.number_of_edges(); ++guard)
@@ -1326,7 +940,7 @@ std::vector<std::string> ContactGraph::seriesErrors() const
 std::optional<ContactGraph::Location> ContactGraph::locate(const Point2& p) const
 {
   Face f = D->locateFace(p);
-  if (!D->inMap(f))
+  if (!inMap(f))
     return std::nullopt;
   return Location{ D->RockNames[f->data().rock], D->publicSeries(f->data().series) };
 }
@@ -1334,7 +948,7 @@ std::optional<ContactGraph::Location> ContactGraph::locate(const Point2& p) cons
 std::optional<ContactGraph::Location> ContactGraph::locateExactly(const Point2& p) const
 {
   Face f = D->locateFaceExactly(p);
-  if (!D->inMap(f))
+  if (!inMap(f))
     return std::nullopt;
   return Location{ D->RockNames[f->data().rock], D->publicSeries(f->data().series) };
 }
@@ -1345,7 +959,7 @@ std::optional<RayCrossing> ContactGraph::firstCrossing(
   if (!D->Bounds.contains(from) || direction.norm() == 0)
     return std::nullopt;
   Face start = D->locateFace(from);
-  if (!D->inMap(start))
+  if (!inMap(start))
     return std::nullopt;
   const Point2 dir = direction.normalized();
   for (int k = 0; k < 16; ++k)
@@ -1369,12 +983,12 @@ std::optional<RayCrossing> ContactGraph::firstCrossing(
     c.stroke = h->data().contact;
     Face near = D->faceOf(h, exact(from));
     Face beyond = near == h->face() ? h->twin()->face() : h->face();
-    if (c.stroke < 0 || !D->inMap(beyond))
+    if (c.stroke < 0 || !inMap(beyond))
     {
       c.mapBoundary = true;
       return c;
     }
-    c.unconformity = D->Unconformities.count(c.stroke) > 0;
+    c.unconformity = D->Series.isUnconformity(c.stroke);
     c.rock = D->RockNames[beyond->data().rock];
     c.series = D->publicSeries(beyond->data().series);
     return c;
@@ -1389,10 +1003,10 @@ std::vector<std::pair<std::string, std::string>> ContactGraph::conformableNeighb
   for (auto e = D->Arr.edges_begin(); e != D->Arr.edges_end(); ++e)
   {
     const int c = e->data().contact;
-    if (c < 0 || D->Unconformities.count(c))
+    if (c < 0 || D->Series.isUnconformity(c))
       continue;
     Face a = e->face(), b = e->twin()->face();
-    if (!D->inMap(a) || !D->inMap(b))
+    if (!inMap(a) || !inMap(b))
       continue;
     if (D->publicSeries(a->data().series) != series || a->data().series != b->data().series)
       continue;
