@@ -3,6 +3,11 @@
 // strip south of it, and one dip-strike that orders all N+1 rocks.
 // Reports the time per map and its growth with N (Google Benchmark's
 // complexity fit).
+// BM_BuildFig14Graph / BM_CloneFig14Graph: the contacts graph of the
+// bundled Fig. 14 map built from its strokes, and copied (ContactGraph's
+// clone, as a sketch session keeps one copy per stroke for undo);
+// BM_CloneLayeredGraph: the copy of the N-stroke maps' graphs.
+#include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 
 #include <benchmark/benchmark.h>
@@ -101,7 +106,66 @@ void BM_InterpretIslands(benchmark::State& state)
   state.counters["regions"] = static_cast<double>(regions);
   state.SetComplexityN(state.range(0));
 }
+
+MapDocument fig14()
+{
+  return readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
 }
+
+std::vector<std::string> legendOf(const MapDocument& doc)
+{
+  std::vector<std::string> legend;
+  for (const auto& r : doc.rocks)
+    legend.push_back(r.name);
+  return legend;
+}
+
+void BM_BuildFig14Graph(benchmark::State& state)
+{
+  const MapDocument doc = fig14();
+  const std::vector<std::string> legend = legendOf(doc);
+  std::size_t edges = 0;
+  for (auto _ : state)
+  {
+    std::vector<StrokeOutcome> outcomes;
+    const auto graph = buildContactGraph(doc.map, doc.strokes, outcomes, legend);
+    edges = graph->edgeCount();
+    benchmark::DoNotOptimize(graph.get());
+  }
+  state.counters["graph_edges"] = static_cast<double>(edges);
+}
+
+void BM_CloneFig14Graph(benchmark::State& state)
+{
+  const MapDocument doc = fig14();
+  std::vector<StrokeOutcome> outcomes;
+  const auto graph = buildContactGraph(doc.map, doc.strokes, outcomes, legendOf(doc));
+  for (auto _ : state)
+  {
+    const auto copy = graph->clone();
+    benchmark::DoNotOptimize(copy.get());
+  }
+  state.counters["graph_edges"] = static_cast<double>(graph->edgeCount());
+}
+
+void BM_CloneLayeredGraph(benchmark::State& state)
+{
+  const MapDocument doc = layeredMap(static_cast<int>(state.range(0)), 200);
+  std::vector<StrokeOutcome> outcomes;
+  const auto graph = buildContactGraph(doc.map, doc.strokes, outcomes);
+  for (auto _ : state)
+  {
+    const auto copy = graph->clone();
+    benchmark::DoNotOptimize(copy.get());
+  }
+  state.counters["graph_edges"] = static_cast<double>(graph->edgeCount());
+  state.SetComplexityN(state.range(0));
+}
+}
+
+BENCHMARK(BM_BuildFig14Graph)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CloneFig14Graph)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CloneLayeredGraph)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Complexity();
 
 BENCHMARK(BM_InterpretIslands)
   ->Arg(100)

@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(BenchInterpret BenchInterpret.cxx)
-target_link_libraries(BenchInterpret PRIVATE GeoSketch::InterpretationKernel benchmark::benchmark)
+target_link_libraries(BenchInterpret PRIVATE GeoSketch::InterpretationKernel GeoSketch::IOKernel benchmark::benchmark)
+target_compile_definitions(BenchInterpret PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 add_executable(BenchHbrbf BenchHbrbf.cxx)
 target_link_libraries(BenchHbrbf PRIVATE GeoSketch::ImplicitKernel benchmark::benchmark)
 add_executable(BenchModel BenchModel.cxx)

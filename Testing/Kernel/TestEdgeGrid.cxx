@@ -3,11 +3,13 @@
 // the edge spans, and no edge far from it; a removed edge is gone from
 // every cell, whichever halfedge removes it; a segment's cells are walked
 // in order from its start, neighbour to neighbour, with growing exit
-// parameters, clipped to the map, stopping when asked.
+// parameters, clipped to the map, stopping when asked; the grid of a copy
+// of the arrangement lists the copy's halfedges, cell for cell.
 #include "EdgeGrid.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -41,16 +43,6 @@ std::multiset<const void*> visited(const EdgeGrid& grid, double x0, double y0, d
   std::multiset<const void*> seen;
   grid.visit(x0, y0, x1, y1, [&](Halfedge h) { seen.insert(&*h); });
   return seen;
-}
-
-/// The cell (i, j) whose list is `cell`.
-std::pair<int, int> cellOf(const EdgeGrid& grid, const std::vector<Halfedge>& cell)
-{
-  for (int j = 0; j < grid.rows(); ++j)
-    for (int i = 0; i < grid.columns(); ++i)
-      if (&grid.cell(i, j) == &cell)
-        return { i, j };
-  return { -1, -1 };
 }
 }
 
@@ -109,15 +101,16 @@ TEST(EdgeGrid, RemovedEdgesAreGoneFromEveryCell)
 
 TEST(EdgeGrid, ASegmentsCellsAreWalkedInOrder)
 {
-  const EdgeGrid grid(Map);
+  Segments s;
+  const EdgeGrid& grid = s.grid;
   const double size = grid.cellSize();
   const Point2 a(3.3, 487.1), b(871.9, 12.4);
   std::vector<std::pair<int, int>> cells;
   std::vector<double> exits;
-  grid.walk(a, b,
-    [&](const std::vector<Halfedge>& cell, double exitT)
+  grid.walkCells(a, b,
+    [&](int i, int j, double exitT)
     {
-      cells.push_back(cellOf(grid, cell));
+      cells.push_back({ i, j });
       exits.push_back(exitT);
       return true;
     });
@@ -145,8 +138,27 @@ TEST(EdgeGrid, ASegmentsCellsAreWalkedInOrder)
   }
   // Stopped after three cells when asked.
   int calls = 0;
-  grid.walk(a, b, [&](const std::vector<Halfedge>&, double) { return ++calls < 3; });
+  grid.walkCells(a, b, [&](int, int, double) { return ++calls < 3; });
   EXPECT_EQ(calls, 3);
+  // walk hands over each of those cells' lists, in the same order: an edge
+  // across the segment is in the cells about where it crosses.
+  const Halfedge across = s.add({ 430, 100 }, { 440, 400 });
+  std::vector<std::size_t> with;
+  std::size_t k = 0;
+  grid.walk(a, b,
+    [&](const std::vector<Halfedge>& cell, double exitT)
+    {
+      EXPECT_EQ(exitT, exits[k]);
+      EXPECT_EQ(&cell, &grid.cell(cells[k].first, cells[k].second));
+      if (std::find(cell.begin(), cell.end(), across) != cell.end())
+        with.push_back(k);
+      ++k;
+      return true;
+    });
+  EXPECT_EQ(k, cells.size());
+  ASSERT_FALSE(with.empty());
+  for (std::size_t w : with)
+    EXPECT_TRUE(cells[w].first * size >= 430 - size && cells[w].first * size <= 440 + size) << cells[w].first;
 }
 
 TEST(EdgeGrid, WalksAreClippedToTheMap)
@@ -156,10 +168,10 @@ TEST(EdgeGrid, WalksAreClippedToTheMap)
   std::vector<std::pair<int, int>> cells;
   // From outside, through the map, beyond it: from where it enters, to
   // where it leaves (t at the map's right side).
-  grid.walk(Point2(-100, 250.5), Point2(1100, 250.5),
-    [&](const std::vector<Halfedge>& cell, double exitT)
+  grid.walkCells(Point2(-100, 250.5), Point2(1100, 250.5),
+    [&](int i, int j, double exitT)
     {
-      cells.push_back(cellOf(grid, cell));
+      cells.push_back({ i, j });
       exits.push_back(exitT);
       return true;
     });
@@ -169,6 +181,54 @@ TEST(EdgeGrid, WalksAreClippedToTheMap)
   EXPECT_NEAR(exits.back(), 1100.0 / 1200, 1e-12);
   // Wholly outside: no cell.
   int calls = 0;
-  grid.walk(Point2(-100, -10), Point2(1100, -20), [&](const std::vector<Halfedge>&, double) { return ++calls, true; });
+  grid.walkCells(Point2(-100, -10), Point2(1100, -20), [&](int, int, double) { return ++calls, true; });
   EXPECT_EQ(calls, 0);
+}
+
+TEST(EdgeGrid, TheGridOfACopyListsTheCopysHalfedges)
+{
+  // (Crossing segments: CGAL splits them where they cross.)
+  Arrangement arrangement;
+  for (const auto& [a, b] : { std::pair<Point2, Point2>{ { 1, 1 }, { 999, 499 } }, { { 900, 10 }, { 950, 30 } }, { { 20, 400 }, { 700, 20 } } })
+    CGAL::insert(arrangement, Curve(exact(a), exact(b)));
+  ASSERT_EQ(arrangement.number_of_edges(), 5u);
+  EdgeGrid original(Map);
+  for (auto e = arrangement.edges_begin(); e != arrangement.edges_end(); ++e)
+    original.insert(e);
+  Arrangement copy(arrangement);
+  std::map<const void*, Halfedge> copyOf;
+  auto b = copy.halfedges_begin();
+  for (auto a = arrangement.halfedges_begin(); a != arrangement.halfedges_end(); ++a, ++b)
+    copyOf[&*a] = b;
+  const EdgeGrid grid = original.translated([&](Halfedge h) { return copyOf.at(&*h); });
+  ASSERT_EQ(grid.columns(), original.columns());
+  ASSERT_EQ(grid.rows(), original.rows());
+  std::size_t listed = 0;
+  for (int j = 0; j < grid.rows(); ++j)
+    for (int i = 0; i < grid.columns(); ++i)
+    {
+      const auto& was = original.cell(i, j);
+      const auto& is = grid.cell(i, j);
+      ASSERT_EQ(was.size(), is.size());
+      for (std::size_t k = 0; k < was.size(); ++k)
+      {
+        EXPECT_TRUE(is[k] == copyOf.at(&*was[k]));
+        EXPECT_EQ(approx(is[k]->source()->point()), approx(was[k]->source()->point()));
+        EXPECT_EQ(approx(is[k]->target()->point()), approx(was[k]->target()->point()));
+      }
+      listed += is.size();
+    }
+  EXPECT_GT(listed, 500u);
+  // Its queries see the copy's edges.
+  std::size_t seen = 0;
+  grid.visit(0, 0, 1000, 500,
+    [&](Halfedge h)
+    {
+      ++seen;
+      bool ours = false;
+      for (auto e = copy.halfedges_begin(); e != copy.halfedges_end(); ++e)
+        ours = ours || Halfedge(e) == h;
+      EXPECT_TRUE(ours);
+    });
+  EXPECT_EQ(seen, arrangement.number_of_edges());
 }

@@ -32,6 +32,7 @@ struct HalfedgeInfo
   int contact = -1;     // stroke index; -1 for the map boundary
   bool closing = false; // this halfedge faces the region its contact closed
   std::uint32_t visit = 0; // the last visit of the edge grid's queries (EdgeGrid.h)
+  std::uint32_t index = 0; // its place in the arrangement's list while the graph is copied
 };
 
 struct FaceInfo

@@ -95,6 +95,47 @@ struct ContactGraph::Impl
     Series = SeriesLabels(base);
   }
 
+  /// A deep copy. CGAL copies the arrangement's records in the order of
+  /// the original's lists (Arr_dcel_base::assign), so the k-th halfedge of
+  /// the copy is the copy of the k-th of the original: the grid lists the
+  /// copy's halfedges in the same cells, in the same order, and the copy
+  /// answers every query as the original does.
+  Impl(const Impl& other)
+    : Bounds(other.Bounds)
+    , Arr(other.Arr)
+    , Grid(gridOfCopy(other))
+    , RockNames(other.RockNames)
+    , RockIds(other.RockIds)
+    , Series(other.Series)
+  {
+  }
+  Impl& operator=(const Impl&) = delete;
+
+  /// The grid of `other` for this arrangement, a copy of other's: each of
+  /// other's halfedges notes its place in the list (HalfedgeInfo::index),
+  /// which names its copy.
+  EdgeGrid gridOfCopy(const Impl& other) const
+  {
+    std::vector<Halfedge> copies;
+    copies.reserve(other.Arr.number_of_halfedges());
+    auto a = other.Arr.halfedges_begin();
+    auto b = Arr.halfedges_begin();
+    for (; a != other.Arr.halfedges_end() && b != Arr.halfedges_end(); ++a, ++b)
+    {
+      a->data().index = static_cast<std::uint32_t>(copies.size());
+      copies.push_back(b);
+    }
+    if (a != other.Arr.halfedges_end() || b != Arr.halfedges_end())
+      throw std::logic_error("contacts graph: the copy of the arrangement has another number of halfedges");
+    // (The pairing is CGAL's order; it must also keep every halfedge's twin
+    // and successor.)
+    a = other.Arr.halfedges_begin();
+    for (std::size_t k = 0; k < copies.size(); ++k, ++a)
+      if (copies[a->twin()->data().index] != copies[k]->twin() || copies[a->next()->data().index] != copies[k]->next())
+        throw std::logic_error("contacts graph: the copy of the arrangement is not in the original's order");
+    return other.Grid.translated([&](Halfedge h) { return copies[h->data().index]; });
+  }
+
   int rockId(const std::string& name)
   {
     auto it = RockIds.find(name);
@@ -839,6 +880,23 @@ struct ContactGraph::Impl
 ContactGraph::ContactGraph(const Box2& bounds, const std::string& baseRock)
   : D(std::make_unique<Impl>(bounds, baseRock))
 {
+}
+
+ContactGraph::ContactGraph(const ContactGraph& other)
+  : D(std::make_unique<Impl>(*other.D))
+{
+}
+
+ContactGraph& ContactGraph::operator=(const ContactGraph& other)
+{
+  if (this != &other)
+    D = std::make_unique<Impl>(*other.D);
+  return *this;
+}
+
+std::unique_ptr<ContactGraph> ContactGraph::clone() const
+{
+  return std::make_unique<ContactGraph>(*this);
 }
 
 ContactGraph::~ContactGraph() = default;

@@ -92,8 +92,23 @@ public:
   /// A graph holding only the map boundary; the whole map is `baseRock`.
   ContactGraph(const Box2& bounds, const std::string& baseRock);
   ~ContactGraph();
-  ContactGraph(const ContactGraph&) = delete;
-  ContactGraph& operator=(const ContactGraph&) = delete;
+  /// A deep copy, independent of the original (contacts inserted into
+  /// either leave the other as it was), that answers every query as the
+  /// original does and takes the next contact with the same outcome: the
+  /// arrangement copied, its edge grid listing the copy's edges in the same
+  /// order, the names, unconformities, series and series tree copied.
+  /// Fig. 14's graph (447 edges) copies in about half the time it takes to
+  /// build from its strokes, and a copy holds about 0.8 MiB (contacts-graph.md,
+  /// "Copies"). Copies share the exact numbers of their points (CGAL's lazy
+  /// numbers, reference counted and safe across threads), so a ray's crossing
+  /// point, taken from an interval those numbers tighten once evaluated
+  /// exactly, comes out as it would from the original at that moment. Each
+  /// graph, as before, is used by one thread at a time (its queries, and
+  /// copying it, mark its edges).
+  ContactGraph(const ContactGraph& other);
+  ContactGraph& operator=(const ContactGraph& other);
+  /// A deep copy (as the copy constructor), e.g. one per stroke for undo.
+  std::unique_ptr<ContactGraph> clone() const;
 
   /// Inserts a processed contact curve (see processStroke). `rock` labels the
   /// new region; `side` chooses it (default: the smaller of the two).

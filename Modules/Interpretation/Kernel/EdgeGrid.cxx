@@ -15,20 +15,23 @@ EdgeGrid::EdgeGrid(const Box2& box)
     throw std::invalid_argument("contacts graph: the map rectangle is empty or not finite");
   NX = std::clamp(static_cast<int>(std::ceil(std::min(256.0, box.width() / CellSize))), 1, 256);
   NY = std::clamp(static_cast<int>(std::ceil(std::min(256.0, box.height() / CellSize))), 1, 256);
-  Cells.resize(static_cast<std::size_t>(NX) * NY);
+  Slot.assign(static_cast<std::size_t>(NX) * NY, 0);
 }
 
 void EdgeGrid::insert(Halfedge h)
 {
-  forCells(bboxOf(h), [&](std::vector<Halfedge>& cell) { cell.push_back(h); });
+  forCells(bboxOf(h), [&](std::size_t c) { listFor(c).push_back(h); });
 }
 
 void EdgeGrid::remove(Halfedge h)
 {
   Halfedge t = h->twin();
   forCells(bboxOf(h),
-    [&](std::vector<Halfedge>& cell)
+    [&](std::size_t c)
     {
+      if (Slot[c] == 0)
+        return;
+      std::vector<Halfedge>& cell = Lists[Slot[c] - 1];
       for (std::size_t i = 0; i < cell.size(); ++i)
         if (cell[i] == h || cell[i] == t)
         {
