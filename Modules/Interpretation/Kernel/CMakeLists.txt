@@ -1,8 +1,8 @@
 # GeoSketch interpretation kernel: contacts graph, rules, series, age order.
 geosketch_add_kernel(Interpretation
-  SOURCES AgeOrder.cxx ContactGraph.cxx EdgeGrid.cxx MapInterpretation.cxx RockNames.cxx SeriesLabels.cxx
+  SOURCES AgeOrder.cxx ContactGraph.cxx EdgeGrid.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
     SeriesTree.cxx SymbolGroups.cxx
-  HEADERS AgeOrder.h ContactGraph.h MapInterpretation.h RockNames.h SymbolGroups.h
+  HEADERS AgeOrder.h ContactGraph.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolGroups.h
   PUBLIC_LINK GeoSketchCoreKernel
   PRIVATE_LINK CGAL::CGAL)
 # (ContactArrangement.h, EdgeGrid.h, SeriesLabels.h and SeriesTree.h are the

@@ -175,13 +175,28 @@ std::shared_ptr<ContactGraph> buildContactGraph(const MapFrame& map,
   return graph;
 }
 
-MapInterpretation interpretMap(const MapDocument& doc)
+std::vector<std::string> madeRockNames(const MapDocument& doc)
+{
+  RockNamer namer;
+  namer.reserve(doc.map.baseRock);
+  for (const auto& r : doc.rocks)
+    namer.reserve(r.name);
+  for (const auto& s : doc.strokes)
+    if (s.rock)
+      namer.reserve(*s.rock);
+  std::vector<std::string> names(doc.strokes.size());
+  for (std::size_t i = 0; i < doc.strokes.size(); ++i)
+    if (doc.strokes[i].pen == Pen::Contact && !doc.strokes[i].rock)
+      names[i] = namer.next();
+  return names;
+}
+
+MapInterpretation interpretWithGraph(const MapDocument& doc, std::vector<StrokeOutcome> outcomes,
+  std::shared_ptr<ContactGraph> graphPointer)
 {
   MapInterpretation out;
-  std::vector<std::string> legend;
-  for (const auto& r : doc.rocks)
-    legend.push_back(r.name);
-  out.graph = buildContactGraph(doc.map, doc.strokes, out.strokes, legend);
+  out.strokes = std::move(outcomes);
+  out.graph = std::move(graphPointer);
   ContactGraph& graph = *out.graph;
   for (const auto& s : out.strokes)
     if (!s.accepted)

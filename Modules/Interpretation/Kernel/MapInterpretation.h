@@ -91,9 +91,20 @@ std::shared_ptr<ContactGraph> buildContactGraph(const MapFrame& map,
   const std::vector<Stroke>& strokes, std::vector<StrokeOutcome>& outcomes,
   const std::vector<std::string>& reservedNames = {});
 
-/// Interprets the document. Never throws for rule violations: they become
-/// rejected strokes and errors; the rest of the map is still interpreted.
+/// Interprets the document (a MapInterpreter that keeps nothing). Never
+/// throws for rule violations: they become rejected strokes and errors; the
+/// rest of the map is still interpreted.
 MapInterpretation interpretMap(const MapDocument& document);
+
+/// The names of the rocks of unnamed contact strokes, per stroke (empty
+/// for other strokes and named contacts): the sequence A, B, ... past every
+/// name the legend, the base rock and the strokes use.
+std::vector<std::string> madeRockNames(const MapDocument& document);
+
+/// The interpretation of a document whose contacts graph is made: its
+/// strokes' outcomes (one per stroke) and the graph after all of them.
+MapInterpretation interpretWithGraph(const MapDocument& document, std::vector<StrokeOutcome> outcomes,
+  std::shared_ptr<ContactGraph> graph);
 
 /// The report of cli.md ("interpret report"), plus a "warnings" array.
 nlohmann::json interpretationReport(const MapInterpretation& interpretation);
