@@ -45,6 +45,7 @@ add_subdirectory(Modules/Implicit/Kernel)
 add_subdirectory(Modules/Meshing/Kernel)
 add_subdirectory(Modules/IO/Kernel)
 add_subdirectory(Modules/LayerCake/Kernel)
+add_subdirectory(Modules/Session/Kernel)
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   find_package(VTK 9.1 REQUIRED COMPONENTS

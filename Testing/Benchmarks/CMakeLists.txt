@@ -15,3 +15,6 @@ target_compile_definitions(BenchSolids PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURC
 add_executable(BenchLayerCake BenchLayerCake.cxx)
 target_link_libraries(BenchLayerCake PRIVATE GeoSketch::LayerCakeKernel GeoSketch::Core VTK::CommonCore benchmark::benchmark)
 target_compile_definitions(BenchLayerCake PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+add_executable(BenchReplay BenchReplay.cxx)
+target_link_libraries(BenchReplay PRIVATE GeoSketch::SessionKernel GeoSketch::Core VTK::CommonCore benchmark::benchmark)
+target_compile_definitions(BenchReplay PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
