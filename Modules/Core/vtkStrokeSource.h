@@ -1,19 +1,25 @@
 /**
  * @class   vtkStrokeSource
- * @brief   the strokes of a geosketch-map/1 document as polylines
+ * @brief   a geosketch-map/1 document as stroke polydata
  *
- * vtkStrokeSource reads a map sketch document (FileName) and produces one
- * polyline cell per stroke, in drawing order, at the elevation of the map
- * surface (`map.top`). Cell data: `Pen` (string: contact, symbol, base,
- * angle, cut), `Rock` (string, empty when the stroke names none), `Side`
- * (string: left, right or empty), `Zoom` (double, NaN when absent) and
- * `Order` (int, the stroke's index in the document). Point data: `Time`
- * (seconds, NaN when the stroke has no times). Field data describe the map:
- * `MapBounds` (xmin, ymin, xmax, ymax), `MapTop`, `MapBottom` and `BaseRock`,
- * and the legend: `LegendRocks`, `LegendColors` ("#rrggbb" or "") and
- * `LegendPatterns` (a lithology name or ""), one value per legend entry.
- * The output can be written to .vtp and read back; vtkContactGraphFilter
- * takes either.
+ * vtkStrokeSource reads a map sketch document (FileName, or DocumentText
+ * with FileName naming it in errors) and produces the polydata the map
+ * pipeline carries a document in (StrokePolyData.h): one polyline cell per
+ * stroke, in drawing order, at the elevation of the map surface
+ * (`map.top`), with cell data `Pen` (contact, symbol, base, angle, cut),
+ * `Rock` and `Side` (strings, empty when absent), `Zoom` and `Group` (NaN
+ * when absent) and `Order` (the stroke's index in the document), point
+ * data `Time` (NaN when the stroke has no times); field data `MapBounds`
+ * (xmin, ymin, xmax, ymax), `MapTop`, `MapBottom` and `BaseRock`, the
+ * legend (`LegendRocks`, `LegendColors`, `LegendPatterns`,
+ * `LegendThicknesses`), the structures (`Structures`, one JSON object
+ * each), the column (`Column`) and the field data (`ContactObservations`,
+ * `OrientationObservations` with their rocks).
+ *
+ * The output is the whole document: vtkContactGraphFilter and the model
+ * downstream read everything from it, so it can be edited in place (a
+ * stroke appended to a copy given to the next filter with SetInputData, a
+ * point moved) or written to .vtp and read back.
  *
  * A document that breaks the specification makes the request fail with an
  * error naming the file and the JSON pointer (see GetLastError()).
@@ -41,6 +47,15 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * The document itself, as JSON text (read instead of the file when set;
+   * FileName then only names it in messages).
+   */
+  vtkSetStdStringFromCharMacro(DocumentText);
+  vtkGetCharFromStdStringMacro(DocumentText);
+  ///@}
+
   /**
    * The message of the last failure ("" after a successful update).
    */
@@ -53,6 +68,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  std::string DocumentText;
   std::string LastError;
 
 private:

@@ -361,7 +361,12 @@ MapDocument parseMapDocument(
   const std::string& text, const std::string& name, std::vector<std::string>* warnings)
 {
   JsonFields f(name, warnings);
-  const json root = f.parse(text);
+  return parseMapDocumentJson(f.parse(text), name, warnings);
+}
+
+MapDocument parseMapDocumentJson(const json& root, const std::string& name, std::vector<std::string>* warnings)
+{
+  JsonFields f(name, warnings);
   f.object(root, "");
   const std::string format = f.string(f.required(root, "", "format"), "/format");
   if (format != Format)
@@ -399,7 +404,49 @@ json polylineJson(const Polyline2& points)
 }
 }
 
-std::string formatMapDocument(const MapDocument& doc)
+json structureJson(const Structure& s)
+{
+  json st = { { "type", structureTypeName(s.type) } };
+  switch (s.type)
+  {
+    case StructureType::DipStrike:
+      st["at"] = pointJson(s.at);
+      st["dip"] = s.dip;
+      st["dip_direction"] = s.dipDirection;
+      if (s.strike)
+        st["strike"] = *s.strike;
+      break;
+    case StructureType::Anticline:
+    case StructureType::Syncline:
+      st["trace"] = polylineJson(s.trace);
+      st["limb_dip"] = s.limbDip;
+      break;
+    case StructureType::Dome:
+    case StructureType::Basin:
+      st["at"] = pointJson(s.at);
+      st["limb_dip"] = s.limbDip;
+      break;
+    case StructureType::NormalFault:
+    case StructureType::ReverseFault:
+      st["trace"] = polylineJson(s.trace);
+      st["dip"] = s.dip;
+      st["hanging_wall"] = sideName(s.hangingWall);
+      if (s.throwValue)
+        st["throw"] = *s.throwValue;
+      break;
+  }
+  return st;
+}
+
+json columnSeriesJson(const ColumnSeries& c)
+{
+  json series = { { "series", c.series }, { "rocks", c.rocks } };
+  if (c.overlies)
+    series["overlies"] = *c.overlies;
+  return series;
+}
+
+json mapDocumentJson(const MapDocument& doc)
 {
   json root;
   root["format"] = Format;
@@ -441,49 +488,13 @@ std::string formatMapDocument(const MapDocument& doc)
   root["strokes"] = strokes;
   json structures = json::array();
   for (const auto& s : doc.structures)
-  {
-    json st = { { "type", structureTypeName(s.type) } };
-    switch (s.type)
-    {
-      case StructureType::DipStrike:
-        st["at"] = pointJson(s.at);
-        st["dip"] = s.dip;
-        st["dip_direction"] = s.dipDirection;
-        if (s.strike)
-          st["strike"] = *s.strike;
-        break;
-      case StructureType::Anticline:
-      case StructureType::Syncline:
-        st["trace"] = polylineJson(s.trace);
-        st["limb_dip"] = s.limbDip;
-        break;
-      case StructureType::Dome:
-      case StructureType::Basin:
-        st["at"] = pointJson(s.at);
-        st["limb_dip"] = s.limbDip;
-        break;
-      case StructureType::NormalFault:
-      case StructureType::ReverseFault:
-        st["trace"] = polylineJson(s.trace);
-        st["dip"] = s.dip;
-        st["hanging_wall"] = sideName(s.hangingWall);
-        if (s.throwValue)
-          st["throw"] = *s.throwValue;
-        break;
-    }
-    structures.push_back(st);
-  }
+    structures.push_back(structureJson(s));
   root["structures"] = structures;
   if (!doc.column.empty())
   {
     json column = json::array();
     for (const auto& c : doc.column)
-    {
-      json series = { { "series", c.series }, { "rocks", c.rocks } };
-      if (c.overlies)
-        series["overlies"] = *c.overlies;
-      column.push_back(series);
-    }
+      column.push_back(columnSeriesJson(c));
     root["column"] = column;
   }
   if (!doc.contactObservations.empty() || !doc.orientationObservations.empty())
@@ -496,7 +507,12 @@ std::string formatMapDocument(const MapDocument& doc)
         { o.position.x(), o.position.y(), o.position.z(), o.dip, o.dipDirection, o.rock });
     root["observations"] = { { "contacts", contacts }, { "orientations", orientations } };
   }
-  return root.dump(1) + "\n";
+  return root;
+}
+
+std::string formatMapDocument(const MapDocument& doc)
+{
+  return mapDocumentJson(doc).dump(1) + "\n";
 }
 
 void writeMapDocument(const MapDocument& document, const std::string& path)

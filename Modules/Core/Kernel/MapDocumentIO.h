@@ -5,6 +5,8 @@
 
 #include "MapDocument.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 #include <vector>
 
@@ -15,8 +17,17 @@ MapDocument parseMapDocument(
   const std::string& text, const std::string& name, std::vector<std::string>* warnings = nullptr);
 /// Reads and parses a file.
 MapDocument readMapDocument(const std::string& path, std::vector<std::string>* warnings = nullptr);
-/// The document as JSON text (pretty printed).
+/// Parses a document given as JSON (what parseMapDocument does after
+/// parsing the text).
+MapDocument parseMapDocumentJson(
+  const nlohmann::json& root, const std::string& name, std::vector<std::string>* warnings = nullptr);
+
+/// The document as JSON, and as JSON text (pretty printed).
+nlohmann::json mapDocumentJson(const MapDocument& document);
 std::string formatMapDocument(const MapDocument& document);
+/// One structure, and one series of the column, as the document writes them.
+nlohmann::json structureJson(const Structure& structure);
+nlohmann::json columnSeriesJson(const ColumnSeries& series);
 /// Writes the document atomically (temporary file, then rename).
 void writeMapDocument(const MapDocument& document, const std::string& path);
 }
