@@ -7,94 +7,20 @@
 #include "CommandLine.h"
 #include "MapModel.h"
 #include "OutputFiles.h"
+#include "RockSolidFiles.h"
 
 #include "DocumentError.h"
-#include "RockColors.h"
-#include "SurfaceFiles.h"
-#include "TextFile.h"
 
-#include "vtkCellArray.h"
-#include "vtkCompositeDataSet.h"
-#include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkNew.h"
-#include "vtkPolyData.h"
-#include "vtkUnstructuredGrid.h"
-#include "vtkXMLMultiBlockDataWriter.h"
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <array>
-#include <cstdio>
-#include <filesystem>
+#include <iostream>
 #include <memory>
-#include <unistd.h>
 
 namespace geosketch::cli
 {
-namespace
-{
-/// The points of `set` into `points`, and its cells of N points (of
-/// `cells`) into `out`.
-template <std::size_t N, class Points, class Cells>
-void copyCells(vtkPointSet* set, vtkCellArray* cells, Points& points, Cells& out)
-{
-  points.resize(static_cast<std::size_t>(set->GetNumberOfPoints()));
-  for (vtkIdType p = 0; p < set->GetNumberOfPoints(); ++p)
-    set->GetPoint(p, points[static_cast<std::size_t>(p)].data());
-  vtkIdType n;
-  const vtkIdType* ids;
-  for (cells->InitTraversal(); cells->GetNextCell(n, ids);)
-    if (n == static_cast<vtkIdType>(N))
-    {
-      std::array<std::int64_t, N> cell;
-      std::copy(ids, ids + N, cell.begin());
-      out.push_back(cell);
-    }
-}
-
-/// The solids of a vtkSeriesCSG output as kernel meshes with names.
-std::vector<TriangleMesh> meshesOf(vtkMultiBlockDataSet* blocks, std::vector<std::string>& names)
-{
-  std::vector<TriangleMesh> meshes;
-  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
-  {
-    auto* surface = vtkPolyData::SafeDownCast(blocks->GetBlock(b));
-    if (!surface)
-      continue;
-    names.push_back(blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
-    TriangleMesh mesh;
-    copyCells<3>(surface, surface->GetPolys(), mesh.points, mesh.triangles);
-    meshes.push_back(std::move(mesh));
-  }
-  return meshes;
-}
-
-/// The tetrahedral solids of a vtkSeriesCSG output (its vtkUnstructuredGrid
-/// blocks, all VTK_TETRA), named by their rock.
-std::vector<TetrahedralMesh> solidsOf(vtkMultiBlockDataSet* blocks, std::vector<std::string>& names)
-{
-  std::vector<TetrahedralMesh> solids;
-  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
-  {
-    auto* grid = vtkUnstructuredGrid::SafeDownCast(blocks->GetBlock(b));
-    if (!grid)
-      continue;
-    std::string name = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
-    const std::string suffix = " (volume)";
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-      name.resize(name.size() - suffix.size());
-    names.push_back(name);
-    TetrahedralMesh mesh;
-    copyCells<4>(grid, grid->GetCells(), mesh.points, mesh.tetrahedra);
-    solids.push_back(std::move(mesh));
-  }
-  return solids;
-}
-
-}
-
 void addBuildCommand(CLI::App& app, std::function<int()>& run)
 {
   struct Options
@@ -131,28 +57,7 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
           return NothingBuilt;
         }
         const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map, nullptr, o->volume);
-        vtkMultiBlockDataSet* blocks = solids;
-        if (ext == ".vtm")
-          writeMultiBlock(blocks, o->output);
-        else
-        {
-          std::vector<std::string> names;
-          const std::vector<TriangleMesh> meshes = meshesOf(blocks, names);
-          std::vector<NamedSurface> surfaces;
-          for (std::size_t k = 0; k < meshes.size(); ++k)
-            surfaces.push_back({ names[k], rockColor(m.document, names[k], m.model.rockIndex(names[k])), &meshes[k] });
-          if (ext == ".obj")
-            writeTextFileAtomically(o->output, formatObj(surfaces));
-          else
-          {
-            std::vector<std::string> solidNames;
-            const std::vector<TetrahedralMesh> volumes = solidsOf(blocks, solidNames);
-            std::vector<NamedSolid> solids;
-            for (std::size_t k = 0; k < volumes.size(); ++k)
-              solids.push_back({ solidNames[k], rockColor(m.document, solidNames[k], m.model.rockIndex(solidNames[k])), &volumes[k] });
-            writeTextFileAtomically(o->output, formatGocad(surfaces, solids));
-          }
-        }
+        writeRockSolids(solids, o->output);
         return Done;
       };
     });

@@ -10,11 +10,14 @@ add_executable(geosketch
   Progress.cxx
   QueryCommand.cxx
   RenderCommand.cxx
+  ReplayCommand.cxx
+  RockSolidFiles.cxx
   SectionCommand.cxx
   ViewCommand.cxx
   main.cxx)
 target_link_libraries(geosketch PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::Meshing GeoSketch::LayerCake GeoSketch::Rendering VTK::CommonCore VTK::CommonExecutionModel VTK::IOXML VTK::IOImage
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::SessionKernel GeoSketch::Core
+  GeoSketch::Interpretation GeoSketch::Meshing GeoSketch::LayerCake GeoSketch::Rendering VTK::CommonCore VTK::CommonExecutionModel VTK::IOXML VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType CLI11::CLI11
   VTK::InteractionStyle VTK::InteractionWidgets)
 vtk_module_autoinit(TARGETS geosketch MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::IOXML

@@ -46,4 +46,5 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run);
 void addRenderCommand(CLI::App& app, std::function<int()>& run);
 void addViewCommand(CLI::App& app, std::function<int()>& run);
 void addSectionCommand(CLI::App& app, std::function<int()>& run);
+void addReplayCommand(CLI::App& app, std::function<int()>& run);
 }

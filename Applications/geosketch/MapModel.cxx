@@ -5,14 +5,19 @@
 #include "Progress.h"
 
 #include "DocumentError.h"
+#include "StrokePolyData.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkContactGraphFilter.h"
+#include "vtkGeologicModelFilter.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSampledModel.h"
 #include "vtkSeriesCSG.h"
 #include "vtkXMLMultiBlockDataReader.h"
 
-#include <vtkSMPTools.h>
+#include "vtkImageData.h"
 
 #include <filesystem>
 #include <iostream>
@@ -20,49 +25,73 @@
 
 namespace geosketch::cli
 {
-bool MapModel::anythingBuilt() const
+namespace
 {
-  for (const auto& s : report.series)
-    if (s.built)
-      return true;
-  return false;
+/// Moves a progress bar with an algorithm's ProgressEvent while it lives.
+class Following
+{
+public:
+  Following(vtkAlgorithm* algorithm, Progress& progress)
+    : Algorithm(algorithm)
+  {
+    vtkNew<vtkCallbackCommand> onProgress;
+    onProgress->SetClientData(&progress);
+    onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
+      { static_cast<Progress*>(client)->update(static_cast<vtkAlgorithm*>(caller)->GetProgress()); });
+    Tag = algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  }
+  ~Following() { Algorithm->RemoveObserver(Tag); }
+  Following(const Following&) = delete;
+  Following& operator=(const Following&) = delete;
+
+private:
+  vtkAlgorithm* Algorithm;
+  unsigned long Tag = 0;
+};
+
+/// The model the model stage made, after it updated.
+std::shared_ptr<const geosketch::MapModel> modelOf(vtkGeologicModelFilter* model)
+{
+  if (*model->GetLastError())
+    throw std::runtime_error(model->GetLastError());
+  vtkSampledModel* carried = vtkSampledModel::GetFrom(model->GetOutput());
+  if (!carried || !carried->Model)
+    throw std::runtime_error("the model stage made no model");
+  return carried->Model;
+}
 }
 
-MapModel loadMapModel(const std::string& path)
+bool MapModel::anythingBuilt() const
+{
+  return map && map->anythingBuilt();
+}
+
+MapModel loadMapModel(const std::string& path, const std::array<int, 3>& resolution)
 {
   MapModel m;
   std::vector<std::string> warnings;
   m.document = readMapDocument(path, &warnings);
+  m.strokes = vtkSmartPointer<vtkPolyData>::New();
+  mapDocumentToPolyData(m.document, m.strokes);
+  m.contacts = vtkSmartPointer<vtkContactGraphFilter>::New();
+  m.contacts->SetInputData(m.strokes);
+  m.model = vtkSmartPointer<vtkGeologicModelFilter>::New();
+  m.model->SetInputConnection(m.contacts->GetOutputPort(0));
+  m.model->SetResolution(resolution[0], resolution[1], resolution[2]);
   {
     Progress progress("modelling " + path);
-    m.interpretation = interpretMap(m.document);
-    progress.update(0.2);
-    m.model = GeologicModel::build(m.document, m.interpretation, &m.report);
-    progress.update(1.0);
+    const Following following(m.model, progress);
+    m.model->Update();
+    progress.finish();
   }
+  if (*m.contacts->GetLastError())
+    throw DocumentError(path, "", m.contacts->GetLastError());
+  m.map = modelOf(m.model);
   printWarnings(warnings);
-  printWarnings(m.interpretation.warnings);
-  printWarnings(m.report.warnings);
-  printWarnings(m.report.errors);
+  printWarnings(m.map->interpretation->warnings);
+  printWarnings(m.map->report->warnings);
+  printWarnings(m.map->report->errors);
   return m;
-}
-
-void classifyPoints(const GeologicModel& model, const std::vector<Point3>& points, std::vector<int>& rocks)
-{
-  rocks.assign(points.size(), GeologicModel::Undecided);
-  // In 50 parallel pieces, so the progress bar moves.
-  Progress progress("classifying " + std::to_string(points.size()) + " points");
-  const std::size_t pieces = 50, n = points.size();
-  for (std::size_t k = 0; k < pieces; ++k)
-  {
-    const vtkIdType from = static_cast<vtkIdType>(n * k / pieces), to = static_cast<vtkIdType>(n * (k + 1) / pieces);
-    vtkSMPTools::For(from, to, 256,
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        model.classify(points.data() + begin, static_cast<std::size_t>(end - begin), rocks.data() + begin);
-      });
-    progress.update(double(k + 1) / pieces);
-  }
 }
 
 std::array<int, 3> parseResolution(const std::string& text)
@@ -82,33 +111,34 @@ std::array<int, 3> parseResolution(const std::string& text)
   return r;
 }
 
-vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(const MapModel& m, const std::array<int, 3>& resolution,
+vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(MapModel& m, const std::array<int, 3>& resolution,
   const std::string& label, vtkImplicitFunction* cut, bool volume)
 {
-  std::vector<int> ids;
-  for (const auto& s : m.interpretation.series)
-    ids.push_back(s.id);
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetModel(std::make_shared<GeologicModel>(m.model), ids);
-  csg->SetResolution(resolution[0], resolution[1], resolution[2]);
-  csg->SetCutFunction(cut);
-  csg->SetVolume(volume);
-  Progress progress("meshing " + label);
-  vtkNew<vtkCallbackCommand> onProgress;
-  onProgress->SetClientData(&progress);
-  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void*)
-    { static_cast<Progress*>(client)->update(static_cast<vtkAlgorithm*>(caller)->GetProgress()); });
-  csg->AddObserver(vtkCommand::ProgressEvent, onProgress);
-  csg->Update();
-  progress.finish();
-  if (*csg->GetLastError())
-    throw std::runtime_error(csg->GetLastError());
-  return csg->GetOutput();
+  m.model->SetResolution(resolution[0], resolution[1], resolution[2]);
+  if (!m.solids)
+  {
+    m.solids = vtkSmartPointer<vtkSeriesCSG>::New();
+    m.solids->SetInputConnection(m.model->GetOutputPort());
+  }
+  m.solids->SetCutFunction(cut);
+  m.solids->SetVolume(volume);
+  {
+    Progress progress("meshing " + label);
+    const Following following(m.solids, progress);
+    m.solids->Update();
+    progress.finish();
+  }
+  m.map = modelOf(m.model);
+  if (*m.solids->GetLastError())
+    throw std::runtime_error(m.solids->GetLastError());
+  return m.solids->GetOutput();
 }
 
 vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
   const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap)
 {
+  if (colorsFromMap)
+    colorsFromMap->clear();
   const bool vtm = input.size() >= 4 && input.compare(input.size() - 4, 4, ".vtm") == 0;
   if (vtm)
   {
@@ -128,8 +158,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
     std::cerr << "error: " << input << ": no series of the map could be modelled\n";
     return nullptr;
   }
-  if (colorsFromMap)
-    *colorsFromMap = input;
   return meshRockSolids(m, resolution, input);
 }
 }

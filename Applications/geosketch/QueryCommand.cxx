@@ -3,9 +3,13 @@
 // per line out; "-" outside the model box, "?" where the series the point
 // lies in could not be built (unordered, or no solution).
 #include "CommandLine.h"
-#include "MapModel.h"
+#include "Progress.h"
 
 #include "DocumentError.h"
+#include "MapDocumentIO.h"
+#include "MapModeller.h"
+
+#include <vtkSMPTools.h>
 
 #include <CLI/CLI.hpp>
 
@@ -25,6 +29,25 @@ std::vector<Point3> readPoints(std::istream& in, const std::string& name)
   for (const std::vector<double>& row : readNumberRows(in, name, 3, "\"x y z\""))
     points.emplace_back(row[0], row[1], row[2]);
   return points;
+}
+
+/// rockAt for many points, in parallel (vtkSMPTools), in 50 pieces so that
+/// the progress bar moves.
+void classifyPoints(const GeologicModel& model, const std::vector<Point3>& points, std::vector<int>& rocks)
+{
+  rocks.assign(points.size(), GeologicModel::Undecided);
+  Progress progress("classifying " + std::to_string(points.size()) + " points");
+  const std::size_t pieces = 50, n = points.size();
+  for (std::size_t k = 0; k < pieces; ++k)
+  {
+    const vtkIdType from = static_cast<vtkIdType>(n * k / pieces), to = static_cast<vtkIdType>(n * (k + 1) / pieces);
+    vtkSMPTools::For(from, to, 256,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        model.classify(points.data() + begin, static_cast<std::size_t>(end - begin), rocks.data() + begin);
+      });
+    progress.update(double(k + 1) / pieces);
+  }
 }
 }
 
@@ -53,14 +76,25 @@ void addQueryCommand(CLI::App& app, std::function<int()>& run)
             throw DocumentError(*pointsPath, "", "cannot be opened");
           points = readPoints(file, *pointsPath);
         }
-        const MapModel m = loadMapModel(*path);
+        std::vector<std::string> warnings;
+        MapDocument document = readMapDocument(*path, &warnings);
+        geosketch::MapModel m;
+        {
+          Progress progress("modelling " + *path);
+          m = modelMap(std::move(document));
+          progress.finish();
+        }
+        printWarnings(warnings);
+        printWarnings(m.interpretation->warnings);
+        printWarnings(m.report->warnings);
+        printWarnings(m.report->errors);
         if (!m.anythingBuilt())
         {
           std::cerr << "error: " << *path << ": no series of the map could be modelled\n";
           return NothingBuilt;
         }
         std::vector<int> rocks;
-        classifyPoints(m.model, points, rocks);
+        classifyPoints(*m.model, points, rocks);
         std::string out;
         for (int r : rocks)
         {
@@ -69,7 +103,7 @@ void addQueryCommand(CLI::App& app, std::function<int()>& run)
           else if (r == GeologicModel::Undecided)
             out += "?";
           else
-            out += m.model.rockNames()[static_cast<std::size_t>(r)];
+            out += m.model->rockNames()[static_cast<std::size_t>(r)];
           out += '\n';
         }
         std::cout << out << std::flush;

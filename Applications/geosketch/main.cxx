@@ -20,6 +20,7 @@ int main(int argc, char** argv)
   addQueryCommand(app, run);
   addBuildCommand(app, run);
   addRenderCommand(app, run);
+  addReplayCommand(app, run);
   addViewCommand(app, run);
   addImportCommand(app, run);
   addSectionCommand(app, run);

@@ -1,5 +1,4 @@
 set(classes
-  vtkGeologicFieldImplicit
   vtkHBRBFImplicit)
 vtk_module_add_module(GeoSketch::Implicit
   CLASSES ${classes})

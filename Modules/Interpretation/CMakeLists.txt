@@ -1,5 +1,6 @@
 set(classes
-  vtkContactGraphFilter)
+  vtkContactGraphFilter
+  vtkMapInterpretation)
 vtk_module_add_module(GeoSketch::Interpretation
   CLASSES ${classes})
-vtk_module_link(GeoSketch::Interpretation PRIVATE GeoSketch::InterpretationKernel)
+vtk_module_link(GeoSketch::Interpretation PUBLIC GeoSketch::InterpretationKernel)

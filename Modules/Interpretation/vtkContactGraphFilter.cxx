@@ -2,6 +2,9 @@
 
 #include "ContactGraph.h"
 #include "MapInterpretation.h"
+#include "MapInterpreter.h"
+#include "StrokePolyData.h"
+#include "vtkMapInterpretation.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -24,20 +27,20 @@
 
 vtkStandardNewMacro(vtkContactGraphFilter);
 
+struct vtkContactGraphFilter::Internals
+{
+  geosketch::MapInterpreter Interpreter;
+};
+
 vtkContactGraphFilter::vtkContactGraphFilter()
+  : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(2);
 }
 
-namespace
-{
-std::string stringValue(vtkAbstractArray* array, vtkIdType i)
-{
-  auto* s = vtkStringArray::SafeDownCast(array);
-  return s && i < s->GetNumberOfValues() ? s->GetValue(i) : std::string();
-}
-}
+
+vtkContactGraphFilter::~vtkContactGraphFilter() = default;
 
 int vtkContactGraphFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -46,105 +49,41 @@ int vtkContactGraphFilter::RequestData(
   vtkPolyData* regionsOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* contactsOut = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfRejectedStrokes = 0;
-  if (!input)
-    return 0;
-
-  vtkDataArray* boundsArray = input->GetFieldData()->GetArray("MapBounds");
-  if (!boundsArray || boundsArray->GetNumberOfTuples() * boundsArray->GetNumberOfComponents() < 4)
+  this->NumberOfContactsInserted = this->NumberOfContactsKept = 0;
+  this->LastError.clear();
+  vtkMapInterpretation::SetOn(regionsOut, nullptr);
+  vtkMapInterpretation::SetOn(contactsOut, nullptr);
+  vtkNew<vtkMapInterpretation> carried;
+  try
   {
-    vtkErrorMacro(<< "the input has no MapBounds field data (use vtkStrokeSource)");
-    return 0;
+    carried->Document = std::make_shared<const geosketch::MapDocument>(geosketch::mapDocumentFromPolyData(input, "strokes"));
+    carried->Interpretation =
+      std::make_shared<const geosketch::MapInterpretation>(this->Internal->Interpreter.interpret(*carried->Document));
   }
-  // Four values, as one tuple of four components or four tuples of one.
-  auto value = [&](int i)
+  catch (const std::exception& e)
   {
-    return boundsArray->GetNumberOfComponents() >= 4 ? boundsArray->GetComponent(0, i)
-                                                     : boundsArray->GetComponent(i, 0);
-  };
-  const geosketch::Box2 box{ value(0), value(1), value(2), value(3) };
-  if (!(box.xmin < box.xmax && box.ymin < box.ymax))
-  {
-    vtkErrorMacro(<< "MapBounds are empty or inverted");
+    this->LastError = e.what();
+    vtkErrorMacro(<< this->LastError);
     return 0;
   }
-  double top = 0.0;
-  if (vtkDataArray* t = input->GetFieldData()->GetArray("MapTop"))
-    top = t->GetComponent(0, 0);
-  std::string baseRock = "A";
-  if (auto* b = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BaseRock")))
-    if (b->GetNumberOfValues() > 0)
-      baseRock = b->GetValue(0);
-
-  vtkCellData* cd = input->GetCellData();
-  vtkAbstractArray* pens = cd->GetAbstractArray("Pen");
-  vtkAbstractArray* rocks = cd->GetAbstractArray("Rock");
-  vtkAbstractArray* sides = cd->GetAbstractArray("Side");
-  vtkDataArray* zooms = cd->GetArray("Zoom");
-  vtkDataArray* orders = cd->GetArray("Order");
-  if (!pens)
-  {
-    vtkErrorMacro(<< "the input has no Pen cell data (use vtkStrokeSource)");
-    return 0;
-  }
-
-  // Strokes in drawing order.
-  const vtkIdType n = input->GetNumberOfCells();
-  std::vector<vtkIdType> cells(static_cast<std::size_t>(n));
-  std::iota(cells.begin(), cells.end(), 0);
-  if (orders)
-    std::stable_sort(cells.begin(), cells.end(),
-      [&](vtkIdType a, vtkIdType b) { return orders->GetComponent(a, 0) < orders->GetComponent(b, 0); });
-
-  std::vector<geosketch::Stroke> strokes;
-  std::vector<int> orderOf;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c : cells)
-  {
-    geosketch::Stroke s;
-    const std::string pen = stringValue(pens, c);
-    s.pen = pen == "contact" ? geosketch::Pen::Contact
-      : pen == "symbol"      ? geosketch::Pen::Symbol
-      : pen == "base"        ? geosketch::Pen::Base
-      : pen == "angle"       ? geosketch::Pen::Angle
-                             : geosketch::Pen::Cut;
-    input->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      double p[3];
-      input->GetPoint(ids->GetId(k), p);
-      s.points.emplace_back(p[0], p[1]);
-    }
-    if (rocks && !stringValue(rocks, c).empty())
-      s.rock = stringValue(rocks, c);
-    const std::string side = sides ? stringValue(sides, c) : std::string();
-    s.side = side == "left" ? geosketch::Side::Left
-      : side == "right"     ? geosketch::Side::Right
-                            : geosketch::Side::Unspecified;
-    if (zooms && std::isfinite(zooms->GetComponent(c, 0)) && zooms->GetComponent(c, 0) > 0)
-      s.zoom = zooms->GetComponent(c, 0);
-    strokes.push_back(std::move(s));
-    orderOf.push_back(orders ? static_cast<int>(orders->GetComponent(c, 0)) : static_cast<int>(c));
-  }
-  geosketch::MapFrame frame;
-  frame.bounds = box;
-  frame.top = top;
-  frame.baseRock = baseRock;
-  std::vector<geosketch::StrokeOutcome> outcomes;
-  const auto graphPointer = geosketch::buildContactGraph(frame, strokes, outcomes);
-  const geosketch::ContactGraph& graph = *graphPointer;
+  this->NumberOfContactsInserted = static_cast<int>(this->Internal->Interpreter.lastInterpretation().contactsInserted);
+  this->NumberOfContactsKept = static_cast<int>(this->Internal->Interpreter.lastInterpretation().contactsKept);
+  const geosketch::MapDocument& document = *carried->Document;
+  const geosketch::MapInterpretation& interpretation = *carried->Interpretation;
+  const geosketch::ContactGraph& graph = *interpretation.graph;
+  const double top = document.map.top;
 
   vtkNew<vtkIntArray> rejected;
   rejected->SetName("RejectedStrokes");
   vtkNew<vtkStringArray> rejectedRules;
   rejectedRules->SetName("RejectedRules");
-  for (const auto& outcome : outcomes)
+  for (const auto& outcome : interpretation.strokes)
     if (!outcome.accepted)
     {
       ++this->NumberOfRejectedStrokes;
-      rejected->InsertNextValue(orderOf[outcome.index]);
+      rejected->InsertNextValue(outcome.index);
       rejectedRules->InsertNextValue(outcome.rule);
-      vtkWarningMacro(<< "stroke " << orderOf[outcome.index] << " rejected (" << outcome.rule
-                      << "): " << outcome.message);
+      vtkWarningMacro(<< "stroke " << outcome.index << " rejected (" << outcome.rule << "): " << outcome.message);
     }
 
   // Regions: each face triangulated with its holes.
@@ -212,7 +151,7 @@ int vtkContactGraphFilter::RequestData(
     for (const auto& p : contact.points)
       lines->InsertCellPoint(contactPoints->InsertNextPoint(p.x(), p.y(), top));
     unconformity->InsertNextValue(contact.unconformity ? 1 : 0);
-    strokeArray->InsertNextValue(orderOf[contact.stroke]);
+    strokeArray->InsertNextValue(contact.stroke);
   }
   contactsOut->SetPoints(contactPoints);
   contactsOut->SetLines(lines);
@@ -220,6 +159,8 @@ int vtkContactGraphFilter::RequestData(
   contactsOut->GetCellData()->AddArray(strokeArray);
   contactsOut->GetFieldData()->AddArray(rejected);
   contactsOut->GetFieldData()->AddArray(rejectedRules);
+  vtkMapInterpretation::SetOn(regionsOut, carried);
+  vtkMapInterpretation::SetOn(contactsOut, carried);
   return 1;
 }
 

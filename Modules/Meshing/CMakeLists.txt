@@ -1,7 +1,12 @@
 set(classes
+  vtkGeologicFieldImplicit
+  vtkGeologicModelFilter
   vtkMarchingTetrahedra
   vtkPolylineCutFunction
+  vtkSampledModel
   vtkSeriesCSG)
 vtk_module_add_module(GeoSketch::Meshing
-  CLASSES ${classes})
-vtk_module_link(GeoSketch::Meshing PRIVATE GeoSketch::MeshingKernel)
+  CLASSES ${classes}
+  SOURCES RockSolidBlocks.cxx
+  NOWRAP_HEADERS RockSolidBlocks.h)
+vtk_module_link(GeoSketch::Meshing PUBLIC GeoSketch::MeshingKernel)

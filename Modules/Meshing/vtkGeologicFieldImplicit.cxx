@@ -1,11 +1,12 @@
 #include "vtkGeologicFieldImplicit.h"
 
 #include "GeologicModel.h"
-#include "MapDocumentIO.h"
-#include "MapInterpretation.h"
+#include "MapModeller.h"
+#include "vtkSampledModel.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDataObject.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
 
@@ -16,7 +17,7 @@ vtkStandardNewMacro(vtkGeologicFieldImplicit);
 
 struct vtkGeologicFieldImplicit::State
 {
-  geosketch::GeologicModel Model;
+  std::shared_ptr<const geosketch::GeologicModel> Model = std::make_shared<const geosketch::GeologicModel>();
   int SeriesIndex = -1; // into the interpretation; -1: evaluate nothing (0)
   int FaultStructure = -1;
   std::vector<std::string> Rocks;
@@ -26,6 +27,28 @@ struct vtkGeologicFieldImplicit::State
 
 vtkGeologicFieldImplicit::vtkGeologicFieldImplicit() = default;
 vtkGeologicFieldImplicit::~vtkGeologicFieldImplicit() = default;
+
+void vtkGeologicFieldImplicit::SetModelData(vtkDataObject* data)
+{
+  if (this->ModelData != data)
+  {
+    this->ModelData = data;
+    this->Modified();
+  }
+}
+
+vtkDataObject* vtkGeologicFieldImplicit::GetModelData()
+{
+  return this->ModelData;
+}
+
+vtkMTimeType vtkGeologicFieldImplicit::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ModelData)
+    t = std::max(t, this->ModelData->GetMTime());
+  return t;
+}
 
 void vtkGeologicFieldImplicit::SetSeries(int s)
 {
@@ -52,11 +75,14 @@ bool vtkGeologicFieldImplicit::Update()
   this->LastError.clear();
   try
   {
-    const geosketch::MapDocument doc = geosketch::readMapDocument(this->FileName);
-    const geosketch::MapInterpretation in = geosketch::interpretMap(doc);
-    geosketch::GeologicModelReport report;
-    state->Model = geosketch::GeologicModel::build(doc, in, &report);
-    const auto& box = state->Model.box();
+    vtkSampledModel* carried = vtkSampledModel::GetFrom(this->ModelData);
+    if (!carried || !carried->Model)
+      throw std::runtime_error(this->ModelData ? "the model data carries no geologic model (the output of a vtkGeologicModelFilter, updated)"
+                                               : "no model data: SetModelData(the output of a vtkGeologicModelFilter)");
+    const geosketch::GeologicModelReport& report = *carried->Model->report;
+    const geosketch::MapInterpretation& in = *carried->Model->interpretation;
+    state->Model = carried->Model->model;
+    const auto& box = state->Model->box();
     const double b[6] = { box.min.x(), box.max.x(), box.min.y(), box.max.y(), box.min.z(), box.max.z() };
     std::copy(b, b + 6, state->Bounds);
     if (this->Fault >= 0)
@@ -138,7 +164,7 @@ double evaluate(const geosketch::GeologicModel& model, int series, int fault, co
 double vtkGeologicFieldImplicit::EvaluateFunction(double x[3])
 {
   const auto s = this->Built();
-  return evaluate(s->Model, s->SeriesIndex, s->FaultStructure, geosketch::Point3(x[0], x[1], x[2]));
+  return evaluate(*s->Model, s->SeriesIndex, s->FaultStructure, geosketch::Point3(x[0], x[1], x[2]));
 }
 
 void vtkGeologicFieldImplicit::EvaluateGradient(double x[3], double g[3])
@@ -147,9 +173,9 @@ void vtkGeologicFieldImplicit::EvaluateGradient(double x[3], double g[3])
   const geosketch::Point3 p(x[0], x[1], x[2]);
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
   if (s->FaultStructure >= 0)
-    gradient = s->Model.faultGradient(s->FaultStructure, p);
+    gradient = s->Model->faultGradient(s->FaultStructure, p);
   else if (s->SeriesIndex >= 0)
-    gradient = s->Model.seriesGradient(s->SeriesIndex, p);
+    gradient = s->Model->seriesGradient(s->SeriesIndex, p);
   g[0] = gradient.x();
   g[1] = gradient.y();
   g[2] = gradient.z();
@@ -173,7 +199,7 @@ void vtkGeologicFieldImplicit::FunctionValue(vtkDataArray* input, vtkDataArray* 
       auto out = vtk::DataArrayValueRange<1>(output, begin, end);
       auto o = out.begin();
       for (const auto tuple : in)
-        *o++ = evaluate(s->Model, s->SeriesIndex, s->FaultStructure, geosketch::Point3(tuple[0], tuple[1], tuple[2]));
+        *o++ = evaluate(*s->Model, s->SeriesIndex, s->FaultStructure, geosketch::Point3(tuple[0], tuple[1], tuple[2]));
     });
 }
 
@@ -207,7 +233,7 @@ void vtkGeologicFieldImplicit::GetModelBounds(double bounds[6])
 void vtkGeologicFieldImplicit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "ModelData: " << this->ModelData.Get() << "\n";
   os << indent << "Series: " << this->Series << "\n";
   os << indent << "Fault: " << this->Fault << "\n";
   os << indent << "LastError: " << this->LastError << "\n";

@@ -2,26 +2,27 @@
  * @class   vtkGeologicFieldImplicit
  * @brief   one series' or one fault's function of a map's geologic model
  *
- * Reads a geosketch-map/1 document (SetFileName), interprets it and builds
- * its geologic model (Documentation/implicit-model.md), then evaluates one of
- * its functions:
+ * One function of the geologic model a vtkGeologicModelFilter made
+ * (SetModelData: its output, which carries the model; see
+ * Documentation/implicit-model.md), evaluated exactly, not from the grid:
  * - SetSeries(s): the HBRBF of series s at the point carried back through
  *   the faults that displace the series. The base of the series' rock of age
  *   a is the iso-surface GetSurfaceValue(a): contour there with
  *   vtkContourFilter after vtkSampleFunction, or clip with it.
  * - SetFault(k): the function of the fault given by structure index k (0 on
  *   the fault surface, positive on the hanging wall).
- * The model is built when the function is first evaluated after a change.
+ * The function follows the model: evaluated after the model data changed
+ * (the pipeline updated it), it takes the model as it is then.
  * EvaluateGradient gives the gradient of the series (or fault) HBRBF at the
- * restored point. A document that cannot be read, or a series or fault that
- * could not be built, reports an error naming it; the function is then 0
+ * restored point. Data without a model, or a series or fault that could not
+ * be built, reports an error naming it; the function is then 0
  * everywhere and GetLastError() says why. FunctionValue over a whole array
  * runs in parallel (vtkSMPTools).
  */
 #ifndef vtkGeologicFieldImplicit_h
 #define vtkGeologicFieldImplicit_h
 
-#include "GeoSketchImplicitModule.h" // For export macro
+#include "GeoSketchMeshingModule.h" // For export macro
 #include "vtkImplicitFunction.h"
 
 #include <atomic> // For std::atomic
@@ -29,12 +30,11 @@
 #include <mutex>  // For std::mutex
 #include <string> // For std::string
 
-namespace geosketch
-{
-class GeologicModel;
-}
+#include "vtkSmartPointer.h" // For vtkSmartPointer
 
-class GEOSKETCHIMPLICIT_EXPORT vtkGeologicFieldImplicit : public vtkImplicitFunction
+class vtkDataObject;
+
+class GEOSKETCHMESHING_EXPORT vtkGeologicFieldImplicit : public vtkImplicitFunction
 {
 public:
   static vtkGeologicFieldImplicit* New();
@@ -48,10 +48,16 @@ public:
   void FunctionValue(vtkDataArray* input, vtkDataArray* output) override;
 
   ///@{
-  /** The map document. */
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
+  /**
+   * The output of a vtkGeologicModelFilter (it carries the model,
+   * vtkSampledModel). Update the filter before evaluating.
+   */
+  void SetModelData(vtkDataObject* data);
+  vtkDataObject* GetModelData();
   ///@}
+
+  /** Includes the model data's modification time. */
+  vtkMTimeType GetMTime() override;
 
   /** Evaluate series `s` (an id of the interpret report). Default 0. */
   void SetSeries(int s);
@@ -85,7 +91,7 @@ protected:
   struct State;
   std::shared_ptr<const State> Built();
 
-  std::string FileName;
+  vtkSmartPointer<vtkDataObject> ModelData;
   int Series = 0;
   int Fault = -1;
   std::string LastError;

@@ -1,6 +1,5 @@
 #include "vtkGeologicBlockScene.h"
 
-#include "MapDocumentIO.h"
 #include "RockColors.h"
 
 #include "vtkActor.h"
@@ -8,6 +7,7 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkActor2D.h"
 #include "vtkCellArray.h"
@@ -46,18 +46,6 @@ std::vector<vtkGeologicBlockScene::Rock> vtkGeologicBlockScene::Rocks()
   std::vector<Rock> rocks;
   if (!this->Solids)
     return rocks;
-  geosketch::MapDocument doc;
-  if (!this->ColorsFromMap.empty())
-  {
-    try
-    {
-      doc = geosketch::readMapDocument(this->ColorsFromMap);
-    }
-    catch (const std::exception& e)
-    {
-      vtkWarningMacro(<< "legend colours not read: " << e.what());
-    }
-  }
   for (unsigned int b = 0; b < this->Solids->GetNumberOfBlocks(); ++b)
   {
     auto* surface = vtkPolyData::SafeDownCast(this->Solids->GetBlock(b));
@@ -69,9 +57,18 @@ std::vector<vtkGeologicBlockScene::Rock> vtkGeologicBlockScene::Rocks()
     r.name = name ? name : "rock " + std::to_string(b);
     vtkDataArray* series = surface->GetCellData()->GetArray("series");
     r.series = series ? static_cast<int>(series->GetTuple1(0)) : 0;
-    const geosketch::Rgb color = geosketch::rockColor(doc, r.name, static_cast<int>(b));
-    for (int c = 0; c < 3; ++c)
-      r.color[c] = color[c];
+    vtkDataArray* rank = surface->GetFieldData()->GetArray("AgeRank");
+    r.ageRank = rank && rank->GetNumberOfTuples() > 0 ? static_cast<int>(rank->GetTuple1(0)) : static_cast<int>(b);
+    // The rock's colour, as the model's legend decided it (RockSolidBlocks.h);
+    // blocks without one (a file from elsewhere) take the palette.
+    vtkDataArray* color = surface->GetFieldData()->GetArray("Color");
+    if (color && color->GetNumberOfComponents() == 3 && color->GetNumberOfTuples() > 0)
+      color->GetTuple(0, r.color);
+    else
+    {
+      const geosketch::Rgb c = geosketch::rockColor(geosketch::MapDocument(), r.name, static_cast<int>(b));
+      std::copy(c.begin(), c.end(), r.color);
+    }
     rocks.push_back(r);
   }
   return rocks;
@@ -137,10 +134,10 @@ void vtkGeologicBlockScene::AddLegend(vtkRenderer* renderer)
   const std::vector<Rock> rocks = this->Rocks();
   if (!renderer || rocks.empty())
     return;
-  // Youngest at the top: the blocks come series by series, oldest first;
-  // younger series later. A colour swatch and the name in dark text.
+  // Youngest at the top (the age order of the whole model), a gap between
+  // series. A colour swatch and the name in dark text.
   std::vector<Rock> order(rocks.rbegin(), rocks.rend());
-  std::stable_sort(order.begin(), order.end(), [](const Rock& a, const Rock& b) { return a.series > b.series; });
+  std::stable_sort(order.begin(), order.end(), [](const Rock& a, const Rock& b) { return a.ageRank > b.ageRank; });
   const double x0 = 0.80, top = 0.95, step = 0.045, size = 0.03;
   int previousSeries = order.front().series;
   double y = top;
@@ -211,7 +208,6 @@ void vtkGeologicBlockScene::PlaceCamera(vtkRenderer* renderer, const double boun
 void vtkGeologicBlockScene::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ColorsFromMap: " << this->ColorsFromMap << "\n";
   os << indent << "ZScale: " << this->ZScale << "\n";
   os << indent << "View: " << this->View << "\n";
   os << indent << "Legend: " << (this->Legend ? "On" : "Off") << "\n";

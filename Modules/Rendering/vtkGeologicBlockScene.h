@@ -6,8 +6,10 @@
  * vtkSeriesCSG makes them (one closed vtkPolyData per rock, blocks named by
  * rock, cell data `series`): one actor per rock in its colour, a legend with
  * the rock names in age order (youngest at the top) grouped by series, and a
- * camera for the chosen view. Colours come from a map document's legend
- * (SetColorsFromMap), or from a fixed palette. ZScale exaggerates z.
+ * camera for the chosen view. Each rock's colour is its block's field data
+ * `Color` (the model's legend decided it, RockSolidBlocks.h), and the
+ * legend's order its `AgeRank`; blocks without them (a file from elsewhere)
+ * take a fixed palette in block order. ZScale exaggerates z.
  */
 #ifndef vtkGeologicBlockScene_h
 #define vtkGeologicBlockScene_h
@@ -70,8 +72,8 @@ public:
 
   /**
    * The parts of Populate for scenes that draw the rocks themselves
-   * (vtkCutBlockScene): the colour of block `block` of the solids (legend,
-   * else palette), the legend alone, and the camera of View aimed at
+   * (vtkCutBlockScene): the colour of block `block` of the solids (its
+   * `Color`, else the palette), the legend alone, and the camera of View aimed at
    * `bounds` (xmin, xmax, ymin, ymax, zmin, zmax) with the renderer's
    * background.
    */
@@ -89,6 +91,7 @@ protected:
     unsigned int block;
     std::string name;
     int series;
+    int ageRank;
     double color[3];
   };
   /** The non-empty blocks of the solids as legend entries, in block order. */

@@ -5,7 +5,7 @@
 // age order.
 #include "TestArguments.h"
 #include "vtkGeologicBlockScene.h"
-#include "vtkSeriesCSG.h"
+#include "MapPipeline.h"
 
 #include "vtkNew.h"
 #include "vtkRegressionTestImage.h"
@@ -16,13 +16,11 @@ int TestBlockRender(int argc, char* argv[])
 {
   const TestArguments args(argc, argv);
   const std::string map = args.data + "/maps/fig14-complex.json";
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetFileName(map.c_str());
-  csg->SetResolution(100, 100, 36); // the default of `build`
+  MapPipeline pipeline(map.c_str(), 100, 100, 36); // the default of `build`
+  vtkSeriesCSG* csg = pipeline.solids;
   csg->Update();
   vtkNew<vtkGeologicBlockScene> scene;
   scene->SetSolids(csg->GetOutput());
-  scene->SetColorsFromMap(map.c_str());
   scene->SetZScale(1.5);
   vtkNew<vtkRenderer> renderer;
   scene->Populate(renderer);

@@ -7,7 +7,7 @@
 #include "OpenEdges.h"
 #include "TestArguments.h"
 #include "vtkCutBlockScene.h"
-#include "vtkSeriesCSG.h"
+#include "MapPipeline.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -26,13 +26,11 @@ int TestCutRender(int argc, char* argv[])
 {
   const TestArguments args(argc, argv);
   const std::string map = args.data + "/maps/fig14-complex.json";
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetFileName(map.c_str());
-  csg->SetResolution(80, 80, 30);
+  MapPipeline pipeline(map.c_str(), 80, 80, 30);
+  vtkSeriesCSG* csg = pipeline.solids;
   csg->Update();
   vtkNew<vtkCutBlockScene> scene;
   scene->SetSolids(csg->GetOutput());
-  scene->SetColorsFromMap(map.c_str());
   scene->SetZScale(1.5);
   // A vertical plane through (500, 250) running east-south-east, from
   // (0, 395.8) to (1000, 104.2): 1000 / 0.96 long in the map, across the

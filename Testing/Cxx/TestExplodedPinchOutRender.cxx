@@ -5,7 +5,7 @@
 #include "TestArguments.h"
 #include "vtkExplodeRocks.h"
 #include "vtkGeologicBlockScene.h"
-#include "vtkSeriesCSG.h"
+#include "MapPipeline.h"
 
 #include "vtkCamera.h"
 #include "vtkMultiBlockDataSet.h"
@@ -21,9 +21,8 @@ int TestExplodedPinchOutRender(int argc, char* argv[])
 {
   const TestArguments args(argc, argv);
   const std::string map = args.data + "/maps/fig11-unconformity-step3.json";
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetFileName(map.c_str());
-  csg->SetResolution(60, 60, 22);
+  MapPipeline pipeline(map.c_str(), 60, 60, 22);
+  vtkSeriesCSG* csg = pipeline.solids;
   vtkNew<vtkExplodeRocks> explode;
   explode->SetInputConnection(csg->GetOutputPort());
   explode->SetGap(80);
@@ -35,7 +34,6 @@ int TestExplodedPinchOutRender(int argc, char* argv[])
   }
   vtkNew<vtkGeologicBlockScene> scene;
   scene->SetSolids(explode->GetOutput());
-  scene->SetColorsFromMap(map.c_str());
   vtkNew<vtkRenderer> renderer;
   scene->Populate(renderer);
   vtkNew<vtkRenderWindow> window;

@@ -5,7 +5,7 @@
 #include "TestArguments.h"
 #include "vtkExplodeRocks.h"
 #include "vtkGeologicBlockScene.h"
-#include "vtkSeriesCSG.h"
+#include "MapPipeline.h"
 
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -20,9 +20,8 @@ int TestExplodedRender(int argc, char* argv[])
 {
   const TestArguments args(argc, argv);
   const std::string map = args.data + "/maps/fig14-complex.json";
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetFileName(map.c_str());
-  csg->SetResolution(80, 80, 30);
+  MapPipeline pipeline(map.c_str(), 80, 80, 30);
+  vtkSeriesCSG* csg = pipeline.solids;
   vtkNew<vtkExplodeRocks> explode;
   explode->SetInputConnection(csg->GetOutputPort());
   explode->SetGap(220);
@@ -38,7 +37,6 @@ int TestExplodedRender(int argc, char* argv[])
   }
   vtkNew<vtkGeologicBlockScene> scene;
   scene->SetSolids(explode->GetOutput());
-  scene->SetColorsFromMap(map.c_str());
   vtkNew<vtkRenderer> renderer;
   scene->Populate(renderer);
   vtkNew<vtkRenderWindow> window;

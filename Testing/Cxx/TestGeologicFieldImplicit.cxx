@@ -1,9 +1,12 @@
 // vtkGeologicFieldImplicit in a pipeline: the series function of the Fig. 10
-// normal-fault map drives vtkSampleFunction and vtkContourFilter; the
+// normal-fault map, taken from the model stage of the map pipeline
+// (vtkGeologicModelFilter's output), drives vtkSampleFunction and
+// vtkContourFilter; the
 // contour at the base of Siltstone is the model's surface (checked against
 // the kernel model), and it is offset by the fault's throw. The fault's own
 // function contours to the fault plane through its trace.
 #include "TestArguments.h"
+#include "MapPipeline.h"
 #include "vtkGeologicFieldImplicit.h"
 
 #include "GeologicModel.h"
@@ -12,6 +15,7 @@
 
 #include "vtkContourFilter.h"
 #include "vtkDoubleArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -37,8 +41,10 @@ int TestGeologicFieldImplicit(int argc, char* argv[])
   const std::string file = args.data + "/maps/fig10-normal-fault.json";
   int failures = 0;
 
+  MapPipeline pipeline(file, 10, 10, 5);
+  pipeline.model->Update();
   vtkNew<vtkGeologicFieldImplicit> field;
-  field->SetFileName(file.c_str());
+  field->SetModelData(pipeline.model->GetOutput());
   field->SetSeries(0);
   failures += check(field->Update(), std::string("update: ") + field->GetLastError());
   failures += check(field->GetNumberOfRocks() == 4, "four rocks");
@@ -99,23 +105,40 @@ int TestGeologicFieldImplicit(int argc, char* argv[])
 
   // The fault: its function is 0 on the trace at the map surface.
   vtkNew<vtkGeologicFieldImplicit> fault;
-  fault->SetFileName(file.c_str());
+  fault->SetModelData(pipeline.model->GetOutput());
   fault->SetFault(2);
   double onTrace[3] = { 500, 500, 0 }, north[3] = { 500, 700, -10 }, south[3] = { 500, 300, -10 };
   failures += check(std::abs(fault->EvaluateFunction(onTrace)) < 1e-6, "fault function 0 on the trace");
   failures += check(fault->EvaluateFunction(north) > 0 && fault->EvaluateFunction(south) < 0,
     "hanging wall (north) positive");
 
+  // The function follows the model: the map changed upstream (the fault's
+  // throw doubled), the function is the new model's.
+  {
+    geosketch::MapDocument doubled = doc;
+    doubled.structures[2].throwValue = 2 * (doc.structures[2].throwValue ? *doc.structures[2].throwValue : doc.defaultThrow());
+    pipeline.strokes->SetDocumentText(geosketch::formatMapDocument(doubled).c_str());
+    pipeline.model->Update();
+    const geosketch::GeologicModel changed = geosketch::GeologicModel::build(doubled, geosketch::interpretMap(doubled));
+    double x[3] = { 600, 800, -200 };
+    failures += check(field->EvaluateFunction(x) == changed.seriesValue(0, geosketch::Point3(x[0], x[1], x[2])) &&
+        field->EvaluateFunction(x) != model.seriesValue(0, geosketch::Point3(x[0], x[1], x[2])),
+      "the function follows the model upstream");
+  }
+
   // Bad input: an error naming the problem, the function 0.
   vtkNew<vtkGeologicFieldImplicit> bad;
-  bad->SetFileName((args.temporary + "/no-such-map.json").c_str());
   bad->GlobalWarningDisplayOff();
-  failures += check(!bad->Update(), "a missing file fails");
-  failures += check(std::string(bad->GetLastError()).find("no-such-map.json") != std::string::npos,
-    "the error names the file");
+  failures += check(!bad->Update(), "no model data fails");
+  failures += check(std::string(bad->GetLastError()).find("vtkGeologicModelFilter") != std::string::npos,
+    "the error says what to connect");
   failures += check(bad->EvaluateFunction(onTrace) == 0.0, "a failed model is 0");
+  vtkNew<vtkPolyData> plain;
+  bad->SetModelData(plain);
+  failures += check(!bad->Update() && std::string(bad->GetLastError()).find("carries no geologic model") != std::string::npos,
+    "data without a model fails");
   vtkNew<vtkGeologicFieldImplicit> noFault;
-  noFault->SetFileName(file.c_str());
+  noFault->SetModelData(pipeline.model->GetOutput());
   noFault->SetFault(0); // a dip-strike
   failures += check(!noFault->Update() && std::string(noFault->GetLastError()).find("not a fault") != std::string::npos,
     "structure 0 is not a fault");

@@ -12,7 +12,7 @@
 #include "TestArguments.h"
 #include "vtkGeologicBlockScene.h"
 #include "vtkPolylineCutFunction.h"
-#include "vtkSeriesCSG.h"
+#include "MapPipeline.h"
 
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -40,9 +40,8 @@ int TestPolylineCutRender(int argc, char* argv[])
     points->InsertNextPoint(p.x(), p.y(), 0.0);
   vtkNew<vtkPolylineCutFunction> cut;
   cut->SetPoints(points);
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetFileName(map.c_str());
-  csg->SetResolution(100, 100, 36); // the default of `build`
+  MapPipeline pipeline(map.c_str(), 100, 100, 36); // the default of `build`
+  vtkSeriesCSG* csg = pipeline.solids;
   csg->SetCutFunction(cut);
   csg->Update();
   vtkMultiBlockDataSet* solids = csg->GetOutput();
@@ -79,7 +78,6 @@ int TestPolylineCutRender(int argc, char* argv[])
   }
   vtkNew<vtkGeologicBlockScene> scene;
   scene->SetSolids(solids);
-  scene->SetColorsFromMap(map.c_str());
   scene->SetZScale(1.5);
   vtkNew<vtkRenderer> renderer;
   scene->Populate(renderer);

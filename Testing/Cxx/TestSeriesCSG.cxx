@@ -4,7 +4,9 @@
 // file for a missing map.
 #include "OpenEdges.h"
 #include "TestArguments.h"
-#include "vtkSeriesCSG.h"
+#include "MapPipeline.h"
+
+#include "vtkImageData.h"
 
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
@@ -34,9 +36,8 @@ int TestSeriesCSG(int argc, char* argv[])
 {
   const TestArguments args(argc, argv);
   int failures = 0;
-  vtkNew<vtkSeriesCSG> csg;
-  csg->SetFileName((args.data + "/maps/fig14-complex.json").c_str());
-  csg->SetResolution(50, 50, 18);
+  MapPipeline pipeline((args.data + "/maps/fig14-complex.json").c_str(), 50, 50, 18);
+  vtkSeriesCSG* csg = pipeline.solids;
   csg->Update();
   failures += check(std::string(csg->GetLastError()).empty(), csg->GetLastError());
   vtkMultiBlockDataSet* blocks = csg->GetOutput();
@@ -66,11 +67,20 @@ int TestSeriesCSG(int argc, char* argv[])
   // the rocks tile the box to rounding.
   failures += check(std::abs(total - 4e8) < 1e-9 * 4e8, "the volumes tile the box: " + std::to_string(total));
 
-  vtkNew<vtkSeriesCSG> missing;
-  missing->SetFileName((args.temporary + "/no-such-map.json").c_str());
-  missing->GlobalWarningDisplayOff();
-  missing->Update();
-  failures += check(std::string(missing->GetLastError()).find("no-such-map.json") != std::string::npos,
+  // A missing map fails at the source, which names it; solids without a
+  // model upstream say what to connect.
+  MapPipeline missing((args.temporary + "/no-such-map.json").c_str(), 10, 10, 5);
+  for (vtkObject* stage : std::initializer_list<vtkObject*>{ missing.strokes, missing.contacts, missing.model, missing.solids })
+    stage->GlobalWarningDisplayOff();
+  missing.solids->Update();
+  failures += check(std::string(missing.strokes->GetLastError()).find("no-such-map.json") != std::string::npos,
     "a missing map is named");
+  vtkNew<vtkImageData> bare;
+  bare->SetDimensions(2, 2, 2);
+  vtkNew<vtkSeriesCSG> unconnected;
+  unconnected->SetInputData(bare);
+  unconnected->Update();
+  failures += check(std::string(unconnected->GetLastError()).find("vtkGeologicModelFilter") != std::string::npos,
+    std::string("solids without a model say what to connect: ") + unconnected->GetLastError());
   return failures == 0 ? 0 : 1;
 }

@@ -16,3 +16,13 @@ add_test(NAME GeoSketch.PythonImportInstalled
     -P ${CMAKE_CURRENT_SOURCE_DIR}/TestInstalled.cmake)
 set_tests_properties(GeoSketch.PythonImportBuildTree GeoSketch.PythonImportInstalled
   PROPERTIES LABELS python)
+
+# The documented Python example: the map pipeline by ports, a stroke
+# appended, the picture made again (rendering: under xvfb-run).
+add_test(NAME GeoSketch.PythonMapPipelineExample
+  COMMAND ${CMAKE_COMMAND} -E env
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${GEOSKETCH_PYTHON_DESTINATION}"
+    ${GEOSKETCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestMapPipelineExample.py
+    "${CMAKE_SOURCE_DIR}/Documentation/examples/map_pipeline.py" "${GEOSKETCH_DATA_DIR}"
+    "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/MapPipelineExample.png")
+set_tests_properties(GeoSketch.PythonMapPipelineExample PROPERTIES LABELS "python;render")

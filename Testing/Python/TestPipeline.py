@@ -22,8 +22,16 @@ assert any(flags.GetValue(i) == 1 for i in range(flags.GetNumberOfTuples()))
 from vtkmodules.vtkImagingHybrid import vtkSampleFunction
 from vtkmodules.vtkFiltersCore import vtkContourFilter
 
+model = geosketch.vtkGeologicModelFilter()
+model.SetInputConnection(graph.GetOutputPort(0))
+model.SetResolution(20, 20, 8)
+model.Update()
+assert model.GetLastError() == "", model.GetLastError()
+grid = model.GetOutput()
+assert grid.GetDimensions() == (20, 20, 8)
+assert grid.GetPointData().GetArray("rock") is not None and grid.GetPointData().GetArray("series0") is not None
 field = geosketch.vtkGeologicFieldImplicit()
-field.SetFileName(shared + "/examples/unconformity.json")
+field.SetModelData(grid)
 field.SetSeries(0)
 assert field.Update(), field.GetLastError()
 bounds = [0.0] * 6
