@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(GeoSketchCliTests TestBuildCommand.cxx TestImportCommand.cxx TestInterpretCommand.cxx TestQueryCommand.cxx
-  TestRenderCommand.cxx TestSectionCommand.cxx TestViewCommand.cxx)
+  TestRenderCommand.cxx TestReplayCommand.cxx TestSectionCommand.cxx TestViewCommand.cxx)
 target_link_libraries(GeoSketchCliTests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML)
 add_dependencies(GeoSketchCliTests geosketch)

@@ -7,9 +7,11 @@ set(geosketch_cxx_tests
   TestMarchingTetrahedra.cxx
   TestPolylineCutFunction.cxx
   TestSeriesCSG.cxx
+  TestStrokePolyData.cxx
   TestStrokeSource.cxx)
 # Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).
 set(geosketch_image_tests
+  TestMapPipeline.cxx
   TestBlockRender.cxx
   TestCutRender.cxx
   TestPolylineCutRender.cxx
