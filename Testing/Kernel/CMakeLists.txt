@@ -17,6 +17,7 @@ add_executable(GeoSketchKernelTests
   TestFaultSurface.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
+  TestGeologicModeller.cxx
   TestHbrbf.cxx
   TestImportTables.cxx
   TestKuhnTetrahedra.cxx
@@ -25,19 +26,22 @@ add_executable(GeoSketchKernelTests
   TestLargeBuffer.cxx
   TestMapConstraints.cxx
   TestMapInterpretation.cxx
+  TestMapInterpreter.cxx
   TestMarchingTetrahedra.cxx
   TestNarrowBandSampling.cxx
   TestPeerModels.cxx
   TestPolylineCut.cxx
   TestPolylineFilters.cxx
+  TestRockMesher.cxx
   TestRockSolids.cxx
   TestRockVolumes.cxx
   TestSectionCaps.cxx
   TestSegmentPredicates.cxx
+  TestSketchSession.cxx
   TestSeriesTree.cxx
   TestSymbolGroups.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::SessionKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"
