@@ -9,6 +9,7 @@
 #include "MapModel.h"
 
 #include "DocumentError.h"
+#include "MapDocumentIO.h"
 
 #include "PolylineCut.h"
 
@@ -105,6 +106,8 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
     {
       run = [o]()
       {
+        // Everything about the input is checked before the display is looked
+        // for: an unusable input is exit 2 with or without a display.
         if (!endsWith(o->png, ".png"))
           throw DocumentError(o->png, "", "the picture must end in .png");
         const std::array<int, 2> size = parseWindowSize(o->size);
@@ -112,19 +115,13 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
         std::optional<Polyline2> cutLine;
         if (!o->cut.empty())
           cutLine = parseCutLine(o->cut);
-        const char* display = std::getenv("DISPLAY");
-        if (!display || !*display)
-        {
-          std::cerr << "error: render needs an X display (DISPLAY is not set); run it under xvfb-run\n";
-          return NothingBuilt;
-        }
         vtkSmartPointer<vtkMultiBlockDataSet> solids;
-        std::string colors;
-        if (endsWith(o->input, ".vtm"))
+        const bool vtm = endsWith(o->input, ".vtm");
+        if (vtm)
         {
           if (cutLine)
             throw DocumentError("--cut", "", "cutting needs the map (MAP.json): a MODEL.vtm holds only the surfaces");
-          if (!std::filesystem::exists(o->input))
+          if (!std::filesystem::is_regular_file(o->input))
             throw DocumentError(o->input, "", "cannot be opened");
           vtkNew<vtkXMLMultiBlockDataReader> reader;
           reader->SetFileName(o->input.c_str());
@@ -133,7 +130,23 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
           if (!solids || solids->GetNumberOfBlocks() == 0)
             throw DocumentError(o->input, "", "is not a multiblock of rock solids");
         }
+        else if (!cutLine)
+        {
+          // The document's cut stroke, when there is one: a bad one is an
+          // input error (named by its stroke).
+          if (const auto fromDocument = documentCut(readMapDocument(o->input), o->input))
+            cutLine = fromDocument->points();
+        }
         else
+          readMapDocument(o->input);
+        const char* display = std::getenv("DISPLAY");
+        if (!display || !*display)
+        {
+          std::cerr << "error: render needs an X display (DISPLAY is not set); run it under xvfb-run\n";
+          return NothingBuilt;
+        }
+        std::string colors;
+        if (!vtm)
         {
           MapModel m = loadMapModel(o->input);
           if (!m.anythingBuilt())
@@ -141,9 +154,6 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
             std::cerr << "error: " << o->input << ": no series of the map could be modelled\n";
             return NothingBuilt;
           }
-          if (!cutLine)
-            if (const auto fromDocument = documentCut(m.document, o->input))
-              cutLine = fromDocument->points();
           vtkNew<vtkPolylineCutFunction> cut;
           if (cutLine)
           {

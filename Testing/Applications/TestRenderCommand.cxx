@@ -1,6 +1,9 @@
-// `geosketch render` as a user runs it (under xvfb-run, as ctest runs here):
-// a PNG of the requested size from a map or from a built .vtm; bad sizes and
-// views are input errors; without a display it says so and exits 1.
+// `geosketch render` as a user runs it (under xvfb-run, as ctest runs here;
+// the tests that draw fail without a display): a PNG of the requested size
+// from a map or from a built .vtm; an unusable input or option is exit 2
+// with or without a display (the input is checked before the display is
+// looked for); a usable one without a display is exit 1. What the pictures
+// show: TestRenderPictures.
 #include "CliRun.h"
 
 #include <gtest/gtest.h>
@@ -28,8 +31,9 @@ std::pair<int, int> pngSize(const std::string& path)
 
 TEST(RenderCommand, PicturesOfAMapAndOfABuiltModel)
 {
-  if (!std::getenv("DISPLAY"))
-    GTEST_SKIP() << "no X display (ctest runs under xvfb-run in CI)";
+  const char* display = std::getenv("DISPLAY");
+  ASSERT_TRUE(display && *display) << "no X display: render needs one (run ctest under xvfb-run -a -s \"-screen 0 "
+                                      "1280x1024x24\")";
   const std::string png = tempPath("fig10.png");
   const Outcome r = run("render " + Fig10 + " --png " + png + " --size 320x240 --view north --zscale 2 --resolution 40x40x15");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -51,18 +55,52 @@ TEST(RenderCommand, BadOptionsAndNoDisplay)
 {
   const std::string png = tempPath("never.png");
   std::remove(png.c_str());
-  for (const std::string& args : { " --png " + png + " --size 10", " --png " + png + " --view up",
-         " --png " + tempPath("x.jpg"), " --png " + png + " --zscale 0",
-         // A cut line with fewer than two distinct points, or not numbers.
-         " --png " + png + " --cut 100,100", " --png " + png + " --cut 100,100,100,100",
-         " --png " + png + " --cut 1,2,3", " --png " + png + " --cut a,b,c,d" })
-    EXPECT_EQ(run("render " + Fig10 + args).code, 2) << args;
-  EXPECT_EQ(run("render /nonexistent/model.vtm --png " + png).code, 2);
-  EXPECT_NE(run("render " + Fig10 + " --png " + png + " --cut 100,100,100,100").err.find("--cut"), std::string::npos);
-  EXPECT_FALSE(exists(png));
-  // Without a display: exit 1 and a message, no picture.
-  const Outcome headless = run("render " + Fig10 + " --png " + png + " --resolution 20x20x8", "env -u DISPLAY ");
-  EXPECT_EQ(headless.code, 1);
-  EXPECT_NE(headless.err.find("display"), std::string::npos) << headless.err;
-  EXPECT_FALSE(exists(png));
+  const std::string vtm = tempPath("model.vtm");
+  ASSERT_EQ(run("build " + Fig10 + " -o " + vtm + " --resolution 12x12x6").code, 0);
+  const std::string notJson = writeTemp("not-json.json", "{ \"format\": ");
+  const std::string wrongFormat = writeTemp("wrong-format.json", R"({"format": "geosketch-section/1"})");
+  const std::string notVtm = writeTemp("not-a-model.vtm", "not XML\n");
+  // A cut stroke of one point: the document cannot be used.
+  const std::string badCut = writeTemp("bad-cut.json", R"({"format": "geosketch-map/1",
+    "map": {"bounds": [0, 0, 1000, 1000], "top": 0, "bottom": -400, "base_rock": "A"},
+    "rocks": [{"name": "A"}], "strokes": [{"pen": "cut", "points": [[100, 100], [100, 100]]}]})");
+  // Each unusable: exit 2 whether there is a display or not, no picture,
+  // and the message names what is wrong.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { Fig10 + " --png " + png + " --size 10", "--size" },
+    { Fig10 + " --png " + png + " --view up", "--view" },
+    { Fig10 + " --png " + tempPath("x.jpg"), "x.jpg" },
+    { Fig10 + " --png " + png + " --zscale 0", "--zscale" },
+    { Fig10 + " --png " + png + " --resolution 10x10", "--resolution" },
+    { Fig10 + " --png " + png + " --exploded -1", "--exploded" },
+    // A cut line with fewer than two distinct points, or not numbers.
+    { Fig10 + " --png " + png + " --cut 100,100", "--cut" },
+    { Fig10 + " --png " + png + " --cut 100,100,100,100", "--cut" },
+    { Fig10 + " --png " + png + " --cut 1,2,3", "--cut" },
+    { Fig10 + " --png " + png + " --cut a,b,c,d", "--cut" },
+    { vtm + " --png " + png + " --cut 0,300,1000,700", "--cut" },
+    { "/nonexistent/model.vtm --png " + png, "/nonexistent/model.vtm" },
+    { "/nonexistent/map.json --png " + png, "/nonexistent/map.json" },
+    { notJson + " --png " + png, notJson },
+    { wrongFormat + " --png " + png, wrongFormat },
+    { notVtm + " --png " + png, notVtm },
+    { badCut + " --png " + png, "/strokes/0" },
+  };
+  for (const std::string& prefix : { std::string(), std::string("env -u DISPLAY ") })
+    for (const auto& [args, named] : cases)
+    {
+      const Outcome r = run("render " + args, prefix);
+      EXPECT_EQ(r.code, 2) << prefix << args << "\n" << r.err;
+      EXPECT_NE(r.err.find(named), std::string::npos) << prefix << args << ": the message names " << named << ":\n"
+                                                     << r.err;
+      EXPECT_FALSE(exists(png)) << prefix << args;
+    }
+  // A usable input without a display: exit 1 and a message, no picture.
+  for (const std::string& input : { Fig10, vtm, std::string(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json") })
+  {
+    const Outcome headless = run("render " + input + " --png " + png + " --resolution 20x20x8", "env -u DISPLAY ");
+    EXPECT_EQ(headless.code, 1) << input << "\n" << headless.err;
+    EXPECT_NE(headless.err.find("display"), std::string::npos) << headless.err;
+    EXPECT_FALSE(exists(png));
+  }
 }
