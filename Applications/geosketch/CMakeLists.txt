@@ -14,6 +14,7 @@ add_executable(geosketch
   RockSolidFiles.cxx
   SectionCommand.cxx
   ViewCommand.cxx
+  ViewWindow.cxx
   main.cxx)
 target_link_libraries(geosketch PRIVATE
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::SessionKernel GeoSketch::Core

@@ -1,6 +1,8 @@
-// `geosketch view` as a user runs it: --help, unusable input (exit 2, with or
-// without a display), no display (exit 1), and under a display the window
-// opens and waits for the user (stopped by timeout, exit 124 of timeout).
+// `geosketch view` as a user runs it: --help, unusable input or options
+// (exit 2, with or without a display), no display (exit 1), and under a
+// display (these tests fail without one) the window opens and waits for the
+// user (stopped by timeout, exit 124 of timeout). Sessions played back into
+// the window and its pictures: TestViewPlayback.
 #include "CliRun.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +20,8 @@ TEST(ViewCommand, Help)
 {
   const Outcome r = run("view --help");
   EXPECT_EQ(r.code, 0) << r.err;
-  for (const char* word : { "INPUT", "--zscale", "--resolution", "cut plane", "gap" })
+  for (const char* word : { "INPUT", "--zscale", "--resolution", "cut plane", "gap", "--record", "--play",
+         "--screenshot" })
     EXPECT_NE(r.out.find(word), std::string::npos) << word << " missing from:\n" << r.out;
 }
 
@@ -40,6 +43,39 @@ TEST(ViewCommand, UnusableInput)
   }
 }
 
+TEST(ViewCommand, UnusableSessionOptions)
+{
+  const std::string png = tempPath("never.png");
+  std::remove(png.c_str());
+  const std::string notEvents = writeTemp("not-events.log", "# StreamVersion 1.1\nMouseMoveEvent 10 20 0 0 0 0\nhello world\n");
+  const std::string shortEvent = writeTemp("short-event.log", "LeftButtonPressEvent 10\n");
+  const std::string events = writeTemp("events.log", "# StreamVersion 1.1\nMouseMoveEvent 10 20 0 0 0 0\n");
+  // Each: the arguments, and what the message names (the file, the line).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+    { " --play /nonexistent/events.log --screenshot " + png, { "/nonexistent/events.log" } },
+    { " --play " + notEvents + " --screenshot " + png, { notEvents, "line 3", "hello world" } },
+    { " --play " + shortEvent, { shortEvent, "line 1" } },
+    { " --play " + events + " --screenshot " + tempPath("x.jpg"), { "x.jpg" } },
+    { " --record " + tempPath("r.log") + " --play " + events, { "--record" } },
+    { " --record " + tempPath("r.log") + " --screenshot " + png, { "--record" } },
+    { " --record /nonexistent/folder/r.log", { "/nonexistent/folder/r.log" } },
+  };
+  for (const std::string& prefix : { std::string(), std::string("env -u DISPLAY ") })
+    for (const auto& [args, named] : cases)
+    {
+      const Outcome r = run("view " + Fig10 + " --resolution 20x20x8" + args, prefix);
+      EXPECT_EQ(r.code, 2) << prefix << args << "\n" << r.err;
+      for (const std::string& word : named)
+        EXPECT_NE(r.err.find(word), std::string::npos) << "the message names " << word << ":\n" << r.err;
+      EXPECT_FALSE(exists(png));
+    }
+  // Usable, but no display: exit 1, no picture.
+  const Outcome headless = run("view " + Fig10 + " --resolution 20x20x8 --play " + events + " --screenshot " + png,
+    "env -u DISPLAY ");
+  EXPECT_EQ(headless.code, 1) << headless.err;
+  EXPECT_FALSE(exists(png));
+}
+
 TEST(ViewCommand, NoDisplay)
 {
   const Outcome r = run("view " + Fig10 + " --resolution 20x20x8", "env -u DISPLAY ");
@@ -49,8 +85,9 @@ TEST(ViewCommand, NoDisplay)
 
 TEST(ViewCommand, OpensAWindowAndWaits)
 {
-  if (!std::getenv("DISPLAY"))
-    GTEST_SKIP() << "no X display (ctest runs under xvfb-run in CI)";
+  const char* display = std::getenv("DISPLAY");
+  ASSERT_TRUE(display && *display) << "no X display: view needs one (run ctest under xvfb-run -a -s \"-screen 0 "
+                                      "1280x1024x24\")";
   const Outcome r = run("view " + Fig10 + " --resolution 20x20x8 --zscale 2", "timeout 10 ");
   EXPECT_EQ(r.code, 124) << "view should still be waiting for the user after 10 s:\n" << r.err;
   EXPECT_NE(r.err.find("window open"), std::string::npos) << r.err;
