@@ -10,3 +10,25 @@ target_compile_definitions(GeoSketchCliTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}")
 gtest_discover_tests(GeoSketchCliTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
+
+# The pictures of `render` and `view` (which need an X display and fail
+# without one): compared with Testing/Data/Baseline/ and checked by content.
+add_executable(GeoSketchCliPictureTests TestRenderPictures.cxx)
+target_link_libraries(GeoSketchCliPictureTests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  GeoSketch::CoreKernel GeoSketch::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::TestingRendering)
+vtk_module_autoinit(TARGETS GeoSketchCliPictureTests MODULES VTK::RenderingOpenGL2)
+add_dependencies(GeoSketchCliPictureTests geosketch)
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+target_compile_definitions(GeoSketchCliPictureTests PRIVATE
+  GEOSKETCH_EXECUTABLE="$<TARGET_FILE:geosketch>"
+  GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
+  GEOSKETCH_BASELINE_DIR="${CMAKE_SOURCE_DIR}/Testing/Data/Baseline"
+  GEOSKETCH_VIEW_EVENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ViewEvents"
+  GEOSKETCH_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+# Labelled `cli`, `image` and `render` by a script ctest reads after the
+# discovered tests (gtest_discover_tests would split a list of labels).
+gtest_discover_tests(GeoSketchCliPictureTests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/PictureLabels.cmake"
+  "set_tests_properties(\${GeoSketchCliPictureTests_TESTS} PROPERTIES LABELS \"cli;image;render\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/PictureLabels.cmake")
