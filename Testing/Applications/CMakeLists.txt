@@ -13,7 +13,7 @@ gtest_discover_tests(GeoSketchCliTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 
 # The pictures of `render` and `view` (which need an X display and fail
 # without one): compared with Testing/Data/Baseline/ and checked by content.
-add_executable(GeoSketchCliPictureTests TestRenderPictures.cxx)
+add_executable(GeoSketchCliPictureTests TestRenderPictures.cxx TestViewPlayback.cxx)
 target_link_libraries(GeoSketchCliPictureTests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   GeoSketch::CoreKernel GeoSketch::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::TestingRendering)
