@@ -17,6 +17,11 @@ Extractor::Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& v
   , Clauses(clauses)
 {
   Origin = layout.origin;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    NodeOrigin[a] = layout.node[a];
+    ValuesSize[a] = layout.valuesSize[a];
+  }
   Step[0] = 1;
   Step[1] = layout.rowStride != 0 ? layout.rowStride : static_cast<std::size_t>(grid.nx);
   Step[2] = layout.layerStride != 0 ? layout.layerStride : Step[1] * static_cast<std::size_t>(grid.ny);
@@ -93,32 +98,214 @@ void Extractor::computeMasks(const ParallelFor& parallel)
     used += size;
   }
   Masks.resize(Words * Span); // (every node's words written below)
+
+  // Bricks (CsgBrickSize voxels a side of the values' grid) where a clause
+  // cannot hold: a literal false at every node of the brick, by the
+  // least and greatest values its function is given there (with a margin
+  // for the rounding of the tilt, so that only values clear of the
+  // literal's zero decide). At a node whose every brick is such, the
+  // clause's literals are all set false without being evaluated: a
+  // tetrahedron there lies in one of those bricks, where that literal is
+  // false at its four corners either way, so the clause holds in none of
+  // them, as evaluated it would not.
+  const int B = CsgBrickSize;
+  // (Only the grid's own voxels are extracted: the bricks of those.)
+  int brickLo[3], brickCount[3], firstVoxel[3], lastVoxel[3];
+  bool bricked = false;
+  for (const CsgFunction& f : Values)
+    bricked = bricked || f.bricks.least != nullptr;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    const int size = a == 0 ? Grid.nx : a == 1 ? Grid.ny : Grid.nz;
+    firstVoxel[a] = NodeOrigin[a];
+    lastVoxel[a] = NodeOrigin[a] + size - 2;
+    brickLo[a] = firstVoxel[a] / B;
+    brickCount[a] = lastVoxel[a] / B - brickLo[a] + 1;
+    bricked = bricked && ValuesSize[a] >= NodeOrigin[a] + size && size >= 2;
+  }
+  // dead[c][brick], the bricks meeting this grid, x fastest.
+  std::vector<std::vector<char>> dead;
+  if (bricked)
+  {
+    const std::size_t brickTotal = static_cast<std::size_t>(brickCount[0]) * brickCount[1] * brickCount[2];
+    dead.assign(Clauses.size(), std::vector<char>());
+    auto literalDead = [&](const CsgLiteral& l, int bx, int by, int bz)
+    {
+      const CsgFunction& f = Values[l.function];
+      const CsgBricks& b = f.bricks;
+      if (!b.least)
+        return false;
+      const int at[3] = { std::clamp(bx, b.lo[0], b.hi[0]), std::clamp(by, b.lo[1], b.hi[1]), std::clamp(bz, b.lo[2], b.hi[2]) };
+      const std::size_t k = static_cast<std::size_t>(at[0] - b.lo[0]) +
+        static_cast<std::size_t>(b.hi[0] - b.lo[0] + 1) *
+          (static_cast<std::size_t>(at[1] - b.lo[1]) + static_cast<std::size_t>(b.hi[1] - b.lo[1] + 1) * static_cast<std::size_t>(at[2] - b.lo[2]));
+      double least = b.least[k], greatest = b.greatest[k];
+      // The tilt over the brick's nodes (linear: its ends).
+      const int index[3] = { bx, by, bz };
+      for (std::size_t a = 0; a < 3; ++a)
+        if (f.tilt[a] != 0)
+        {
+          const int first = B * index[a], last = std::min(B * index[a] + B, ValuesSize[a] - 1);
+          const double t0 = f.tilt[a] * (first * f.step[a] - 1.0), t1 = f.tilt[a] * (last * f.step[a] - 1.0);
+          least += std::min(t0, t1);
+          greatest += std::max(t0, t1);
+        }
+      const double margin = 1e-9 * (std::abs(least) + std::abs(greatest) + std::abs(f.shift)) + 1e-300;
+      // Scaled values: scale * (v - shift) over [least, greatest].
+      double low = f.scale * (least - f.shift), high = f.scale * (greatest - f.shift);
+      if (low > high)
+        std::swap(low, high);
+      // A literal is false where scale * (v - shift) < 0 (negated: >= 0).
+      return l.negated ? low > margin : high < -margin;
+    };
+    parallel(Clauses.size(),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t c = from; c < to; ++c)
+        {
+          bool any = false;
+          for (const CsgLiteral& l : Clauses[c])
+            any = any || Values[l.function].bricks.least != nullptr;
+          if (!any)
+            continue; // (empty: never dead by brick)
+          std::vector<char>& d = dead[c];
+          d.assign(brickTotal, 0);
+          for (int bz = 0; bz < brickCount[2]; ++bz)
+            for (int by = 0; by < brickCount[1]; ++by)
+              for (int bx = 0; bx < brickCount[0]; ++bx)
+              {
+                char isDead = 0;
+                for (const CsgLiteral& l : Clauses[c])
+                  if (literalDead(l, brickLo[0] + bx, brickLo[1] + by, brickLo[2] + bz))
+                  {
+                    isDead = 1;
+                    break;
+                  }
+                d[static_cast<std::size_t>(bx) + static_cast<std::size_t>(brickCount[0]) * (static_cast<std::size_t>(by) + static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(bz))] = isDead;
+              }
+        }
+      });
+  }
+  // The bricks a node of the values' grid touches along one axis (those
+  // of the voxels on either side of it), as local brick indices (-1: none).
+  auto bricksOfNode = [&](std::size_t a, int g, int out[2])
+  {
+    out[0] = out[1] = -1;
+    int k = 0;
+    for (int voxel : { g - 1, g })
+      if (voxel >= firstVoxel[a] && voxel <= lastVoxel[a])
+      {
+        const int b = voxel / B - brickLo[a];
+        if (k == 0 || out[0] != b)
+          out[k++] = b;
+      }
+  };
+
   parallel(rows,
     [&](std::size_t firstRow, std::size_t lastRow)
     {
+      // The row's live runs of nodes [first, last) per clause.
+      std::vector<std::pair<std::size_t, std::size_t>> runs;
+      std::vector<char> liveBrick(static_cast<std::size_t>(bricked ? brickCount[0] : 0));
       for (std::size_t row = firstRow; row < lastRow; ++row)
       {
+        const int j = static_cast<int>(row % static_cast<std::size_t>(Grid.ny)), k = static_cast<int>(row / static_cast<std::size_t>(Grid.ny));
         const std::size_t begin = rowStart(row), end = begin + nx;
         for (std::size_t w = 0; w < Words; ++w)
           for (std::size_t p = begin; p < end; ++p)
             Masks[(p - Origin) * Words + w] = 0;
+        int byOf[2] = { -1, -1 }, bzOf[2] = { -1, -1 };
+        if (bricked)
+        {
+          bricksOfNode(1, NodeOrigin[1] + j, byOf);
+          bricksOfNode(2, NodeOrigin[2] + k, bzOf);
+        }
         // (A literal at a time along the row: each function read in order.)
         for (std::size_t c = 0; c < Clauses.size(); ++c)
         {
           std::uint64_t* out = Masks.data() + Word[c];
           const std::size_t stride = Words;
+          runs.assign(1, { std::size_t(0), nx });
+          if (bricked && !dead[c].empty())
+          {
+            // The x bricks where the clause may hold in one of the row's
+            // bricks along y and z; a node is live when a brick on either
+            // side of it is.
+            for (int bx = 0; bx < brickCount[0]; ++bx)
+            {
+              char l = 0;
+              for (int by : byOf)
+                for (int bz : bzOf)
+                  if (by >= 0 && bz >= 0 &&
+                    !dead[c][static_cast<std::size_t>(bx) + static_cast<std::size_t>(brickCount[0]) *
+                        (static_cast<std::size_t>(by) + static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(bz))])
+                    l = 1;
+              liveBrick[static_cast<std::size_t>(bx)] = l;
+            }
+            runs.clear();
+            for (int bx = 0; bx < brickCount[0]; ++bx)
+            {
+              if (!liveBrick[static_cast<std::size_t>(bx)])
+                continue;
+              // The brick's voxels' nodes, within the row.
+              const int g0 = std::max(B * (brickLo[0] + bx), firstVoxel[0]);
+              const int g1 = std::min(B * (brickLo[0] + bx) + B, lastVoxel[0] + 1); // (a voxel's far node)
+              const std::size_t first = static_cast<std::size_t>(g0 - NodeOrigin[0]), last = static_cast<std::size_t>(g1 - NodeOrigin[0]) + 1;
+              if (!runs.empty() && runs.back().second >= first)
+                runs.back().second = std::max(runs.back().second, last);
+              else
+                runs.emplace_back(first, last);
+            }
+            // Every literal false between the runs.
+            const std::uint64_t all = Bits[c] << Shift[c];
+            std::size_t at = 0;
+            for (const auto& [first, last] : runs)
+            {
+              for (std::size_t i = at; i < first; ++i)
+                out[(begin + i - Origin) * stride] |= all;
+              at = last;
+            }
+            for (std::size_t i = at; i < nx; ++i)
+              out[(begin + i - Origin) * stride] |= all;
+          }
           for (std::size_t l = 0; l < Clauses[c].size(); ++l)
           {
             const CsgFunction& f = Values[Clauses[c][l].function];
-            const double* v = f.values;
             const double scale = f.scale, shift = f.shift;
             const std::uint64_t bit = std::uint64_t(1) << (Shift[c] + l);
-            if (Clauses[c][l].negated)
-              for (std::size_t p = begin; p < end; ++p)
-                out[(p - Origin) * stride] |= scale * (v[p] - shift) >= 0 ? bit : 0;
-            else
-              for (std::size_t p = begin; p < end; ++p)
-                out[(p - Origin) * stride] |= scale * (v[p] - shift) >= 0 ? 0 : bit;
+            const bool negated = Clauses[c][l].negated;
+            if (!f.boxed)
+            {
+              const double* v = f.values + begin;
+              for (const auto& [first, last] : runs)
+              {
+                if (negated)
+                  for (std::size_t i = first; i < last; ++i)
+                    out[(begin + i - Origin) * stride] |= scale * (v[i] - shift) >= 0 ? bit : 0;
+                else
+                  for (std::size_t i = first; i < last; ++i)
+                    out[(begin + i - Origin) * stride] |= scale * (v[i] - shift) >= 0 ? 0 : bit;
+              }
+              continue;
+            }
+            // A boxed function: its row clamped into the box, the tilt added.
+            const int gj = NodeOrigin[1] + j, gk = NodeOrigin[2] + k;
+            const int qj = std::clamp(gj, f.lo[1], f.hi[1]), qk = std::clamp(gk, f.lo[2], f.hi[2]);
+            const std::size_t rowLength = static_cast<std::size_t>(f.hi[0] - f.lo[0] + 1);
+            const double* boxRow = f.values +
+              rowLength * (static_cast<std::size_t>(qj - f.lo[1]) + static_cast<std::size_t>(f.hi[1] - f.lo[1] + 1) * static_cast<std::size_t>(qk - f.lo[2]));
+            const bool tilted = f.tilt[0] != 0 || f.tilt[1] != 0 || f.tilt[2] != 0;
+            const double base = tilted ? f.tilt[1] * (gj * f.step[1] - 1.0) + f.tilt[2] * (gk * f.step[2] - 1.0) : 0.0;
+            for (const auto& [first, last] : runs)
+              for (std::size_t i = first; i < last; ++i)
+              {
+                const int gi = NodeOrigin[0] + static_cast<int>(i);
+                double v = boxRow[std::clamp(gi, f.lo[0], f.hi[0]) - f.lo[0]];
+                if (tilted)
+                  v += base + f.tilt[0] * (gi * f.step[0] - 1.0);
+                const bool nonNegative = scale * (v - shift) >= 0;
+                out[(begin + i - Origin) * stride] |= (negated ? nonNegative : !nonNegative) ? bit : 0;
+              }
           }
         }
       }

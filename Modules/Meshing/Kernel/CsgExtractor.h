@@ -181,7 +181,27 @@ public:
   double sampled(std::uint32_t f, std::size_t n) const
   {
     const CsgFunction& function = Values[f];
-    return function.scale * (function.values[n] - function.shift);
+    if (!function.boxed)
+      return function.scale * (function.values[n] - function.shift);
+    return function.scale * (boxedValue(function, coordsOf(n)) - function.shift);
+  }
+  /// A boxed function's value at node c of the grid (CsgFunction::boxed).
+  double boxedValue(const CsgFunction& function, const Int3& c) const
+  {
+    int g[3], q[3];
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      g[a] = c[a] + NodeOrigin[a];
+      q[a] = std::min(std::max(g[a], function.lo[a]), function.hi[a]);
+    }
+    const std::size_t row = static_cast<std::size_t>(function.hi[0] - function.lo[0] + 1);
+    const std::size_t layer = row * static_cast<std::size_t>(function.hi[1] - function.lo[1] + 1);
+    double v = function.values[static_cast<std::size_t>(q[0] - function.lo[0]) + row * static_cast<std::size_t>(q[1] - function.lo[1]) +
+      layer * static_cast<std::size_t>(q[2] - function.lo[2])];
+    if (function.tilt[0] != 0 || function.tilt[1] != 0 || function.tilt[2] != 0)
+      v += function.tilt[1] * (g[1] * function.step[1] - 1.0) + function.tilt[2] * (g[2] * function.step[2] - 1.0) +
+        function.tilt[0] * (g[0] * function.step[0] - 1.0);
+    return v;
   }
   /// Function f at node n, kept off 0 (Keep).
   double value(std::uint32_t f, std::size_t n) const
@@ -346,6 +366,9 @@ private:
   std::vector<std::uint64_t> Bits;
   std::size_t Origin = 0, Span = 0;
   std::size_t Step[3] = { 1, 0, 0 }; // from a node to the next along x, y, z
+  /// The grid's first node in the values' grid, and that grid's size (CsgLayout).
+  int NodeOrigin[3] = { 0, 0, 0 };
+  int ValuesSize[3] = { 0, 0, 0 };
 
   std::array<Eigen::Matrix3d, 6> Inverse;
   std::vector<double> Threshold;

@@ -117,6 +117,23 @@ enum class CsgPath
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<const double*>& values,
   const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor, CsgPath path = CsgPath::Fastest);
 
+/// Bricks of BrickSize voxels a side (their nodes included) of the grid a
+/// function's values are given on: what a function's least and greatest
+/// values are given for (CsgFunction::bricks), so that the clauses that
+/// cannot hold in a brick are not evaluated there.
+constexpr int CsgBrickSize = 4;
+
+/// A function's least and greatest value per brick, for the bricks
+/// lo..hi (inclusive, brick coordinates); a brick outside them takes the
+/// nearest one's (a function given over a box: the bricks that meet the
+/// box; its values beyond are those of the box's nearest node).
+struct CsgBricks
+{
+  const double* least = nullptr;
+  const double* greatest = nullptr;
+  std::array<int, 3> lo{ { 0, 0, 0 } }, hi{ { -1, -1, -1 } };
+};
+
 /// A function as scale * (values[n] - shift) at node n: many functions
 /// may share one array of samples (a series' values, with each rock's
 /// iso-value as its shift).
@@ -130,16 +147,34 @@ struct CsgFunction
   /// caller knows it and that every value is finite; below 0: measured
   /// (and the values checked) by csgTetrahedra.
   double spread = -1;
+  /// Values given over a box of the values' grid only (a layout with the
+  /// grid's node coordinates, CsgLayout::node): `values` holds the box's
+  /// nodes, x fastest, and a node outside the box takes the value of the
+  /// box's node nearest to it (each coordinate clamped into the box), so
+  /// a large grid's function needs memory only where it is known. Then a
+  /// linear term is added at every node (i, j, k) of the values' grid:
+  /// (tilt[1] (j step[1] - 1) + tilt[2] (k step[2] - 1)) + tilt[0] (i step[0] - 1).
+  bool boxed = false;
+  std::array<int, 3> lo{ { 0, 0, 0 } }, hi{ { 0, 0, 0 } };
+  std::array<double, 3> tilt{ { 0, 0, 0 } }, step{ { 0, 0, 0 } };
+  /// Per brick, the least and greatest value (the tilt not included; null
+  /// when not known): a clause with a literal false at every node of a
+  /// brick is not evaluated there.
+  CsgBricks bricks;
 };
 /// Where node (i, j, k) of the grid is in every function's values:
 /// origin + i + rowStride * j + layerStride * k (a stride of 0: the
 /// grid's own, nx and nx * ny), so that the grid may be a box of the one
-/// the values were sampled on.
+/// the values were sampled on. For boxed functions and bricks, also where
+/// the grid's first node is in the values' grid (node, its coordinates)
+/// and the values' grid's size (nodes along each axis).
 struct CsgLayout
 {
   std::size_t origin = 0;
   std::size_t rowStride = 0;
   std::size_t layerStride = 0;
+  std::array<int, 3> node{ { 0, 0, 0 } };
+  std::array<int, 3> valuesSize{ { 0, 0, 0 } };
 };
 CsgSurface csgTetrahedra(const GridGeometry& grid, const std::vector<CsgFunction>& functions,
   const std::vector<CsgClause>& clauses, const ParallelFor& parallel = sequentialFor, CsgPath path = CsgPath::Fastest,

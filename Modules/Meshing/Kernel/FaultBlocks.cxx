@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <stdexcept>
 
 namespace geosketch
@@ -228,6 +229,51 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
   out.ghostSlots.resize(blockCount);
   for (std::size_t b = 0; b < blockCount; ++b)
     out.ghostSlots[b] = NodeSlots(out.ghosts[b]);
+
+  // Each block's box of nodes (its own and its ghosts).
+  {
+    const std::array<int, 6> none{ { grid.n[0], grid.n[1], grid.n[2], -1, -1, -1 } };
+    out.boxes.assign(blockCount, none);
+    auto include = [](std::array<int, 6>& box, const int c[3])
+    {
+      for (std::size_t a = 0; a < 3; ++a)
+      {
+        box[a] = std::min(box[a], c[a]);
+        box[a + 3] = std::max(box[a + 3], c[a]);
+      }
+    };
+    std::mutex merging;
+    parallel(static_cast<std::size_t>(grid.n[2]),
+      [&](std::size_t from, std::size_t to)
+      {
+        std::vector<std::array<int, 6>> mine(blockCount, none);
+        for (std::size_t layer = from; layer < to; ++layer)
+          for (int j = 0; j < grid.n[1]; ++j)
+          {
+            const std::size_t p0 = grid.index(0, j, static_cast<int>(layer));
+            for (int i = 0; i < grid.n[0]; ++i)
+            {
+              const int c[3] = { i, j, static_cast<int>(layer) };
+              include(mine[out.blockOfNode[p0 + static_cast<std::size_t>(i)]], c);
+            }
+          }
+        const std::lock_guard<std::mutex> lock(merging);
+        for (std::size_t b = 0; b < blockCount; ++b)
+          if (mine[b][3] >= 0)
+          {
+            const int lo[3] = { mine[b][0], mine[b][1], mine[b][2] }, hi[3] = { mine[b][3], mine[b][4], mine[b][5] };
+            include(out.boxes[b], lo);
+            include(out.boxes[b], hi);
+          }
+      });
+    for (std::size_t b = 0; b < blockCount; ++b)
+      for (const std::size_t g : out.ghosts[b])
+      {
+        int c[3];
+        grid.coordinates(g, c);
+        include(out.boxes[b], c);
+      }
+  }
 
   // The faults at the ghosts, as in each block (few nodes: exactly).
   out.faultAtGhosts.assign(blockCount, {});

@@ -19,6 +19,7 @@
 #include "NodeSlots.h"
 #include "ParallelFor.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,9 @@ struct FaultBlocks
   std::vector<NodeSlots> ghostSlots;
   /// Per block and fault, the fault's value at each ghost as in the block.
   std::vector<std::vector<std::vector<double>>> faultAtGhosts;
+  /// Per block, the box of its own nodes and ghosts: lowest i, j, k, then
+  /// highest (the highest -1 for a block with no node).
+  std::vector<std::array<int, 6>> boxes;
   NarrowBandStatistics statistics;
 
   std::size_t blockIndex(std::uint64_t m) const;

@@ -102,29 +102,73 @@ void fillUnknown(UninitializedLargeVector<double>& v, const GridGeometry& g, dou
   }
 }
 
+CsgFunction FunctionClass::function(double scale, double shift) const
+{
+  CsgFunction f;
+  f.values = values.data();
+  f.scale = scale;
+  f.shift = shift;
+  f.spread = values.empty() ? -1.0 : spread;
+  f.boxed = true;
+  f.lo = lo;
+  f.hi = hi;
+  f.tilt = tilt;
+  f.step = step;
+  if (!brickLeast.empty())
+  {
+    f.bricks.least = brickLeast.data();
+    f.bricks.greatest = brickGreatest.data();
+    f.bricks.lo = brickLo;
+    f.bricks.hi = brickHi;
+  }
+  return f;
+}
+
 FunctionClass makeFunctionClass(const ModelGrid& grid, const FaultBlocks& blocks, const FunctionSource& source,
   std::uint64_t depends, std::uint64_t classMask, int sibling, const ParallelFor& parallel)
 {
   FunctionClass out;
   const GridGeometry& inner = grid.boxNodes;
-  // The blocks of the class.
+  const int size[3] = { inner.nx, inner.ny, inner.nz };
+  // The blocks of the class, and the box of the nodes where it is known
+  // (their own nodes and ghosts; everywhere for a function without blocks).
   std::vector<std::size_t> sameFunction;
   for (std::size_t c = 0; c < blocks.blocks.size(); ++c)
     if ((blocks.blocks[c] & depends) == classMask)
       sameFunction.push_back(c);
   const bool everywhere = source.atGhosts.empty(); // (the cut: one class, no blocks)
-  UninitializedLargeVector<double> v(inner.size());
+  int lo[3] = { size[0], size[1], size[2] }, hi[3] = { -1, -1, -1 };
+  if (everywhere)
+    for (int a = 0; a < 3; ++a)
+      lo[a] = 0, hi[a] = size[a] - 1;
+  else
+    for (std::size_t c : sameFunction)
+      for (int a = 0; a < 3; ++a)
+        if (blocks.boxes[c][static_cast<std::size_t>(a + 3)] >= 0)
+        {
+          // (Full-grid coordinates to the box's nodes'.)
+          lo[a] = std::min(lo[a], std::max(blocks.boxes[c][static_cast<std::size_t>(a)] - 1, 0));
+          hi[a] = std::max(hi[a], std::min(blocks.boxes[c][static_cast<std::size_t>(a + 3)] - 1, size[a] - 1));
+        }
+  if (hi[0] < lo[0] || hi[1] < lo[1] || hi[2] < lo[2])
+    return out;
+  GridGeometry box;
+  box.origin = inner.point(lo[0], lo[1], lo[2]);
+  box.spacing = inner.spacing;
+  box.nx = hi[0] - lo[0] + 1, box.ny = hi[1] - lo[1] + 1, box.nz = hi[2] - lo[2] + 1;
+  UninitializedLargeVector<double> v(box.size());
   std::atomic<bool> known{ false };
-  const std::size_t innerRows = static_cast<std::size_t>(inner.ny) * static_cast<std::size_t>(inner.nz);
-  parallel(innerRows,
+  const std::size_t boxRows = static_cast<std::size_t>(box.ny) * static_cast<std::size_t>(box.nz);
+  parallel(boxRows,
     [&](std::size_t from, std::size_t to)
     {
       bool any = false;
       for (std::size_t row = from; row < to; ++row)
       {
-        const int cj = static_cast<int>(row % static_cast<std::size_t>(inner.ny)), ck = static_cast<int>(row / static_cast<std::size_t>(inner.ny));
-        const std::size_t p0 = grid.index(1, 1 + cj, 1 + ck), q0 = row * static_cast<std::size_t>(inner.nx);
-        for (int ci = 0; ci < inner.nx; ++ci)
+        const int cj = lo[1] + static_cast<int>(row % static_cast<std::size_t>(box.ny)),
+                  ck = lo[2] + static_cast<int>(row / static_cast<std::size_t>(box.ny));
+        const std::size_t p0 = grid.index(1 + lo[0], 1 + cj, 1 + ck), q0 = row * static_cast<std::size_t>(box.nx);
+        for (int ci = 0; ci < box.nx; ++ci)
         {
           const std::size_t p = p0 + static_cast<std::size_t>(ci);
           double raw = std::numeric_limits<double>::quiet_NaN();
@@ -149,32 +193,73 @@ FunctionClass makeFunctionClass(const ModelGrid& grid, const FaultBlocks& blocks
     });
   if (!known)
     return out;
-  fillUnknown(v, inner, 0.0, parallel);
+  // (The filling of the box is the whole grid's there: every node known
+  // lies in it, and beyond it the filling takes the box's nearest node.)
+  fillUnknown(v, box, 0.0, parallel);
   const auto [low, high] = std::minmax_element(v.begin(), v.end());
   if (!std::isfinite(*low) || !std::isfinite(*high))
     throw std::runtime_error("rock solids: the model has values that are not finite");
   out.spread = *high - *low;
+  for (int a = 0; a < 3; ++a)
+  {
+    out.lo[static_cast<std::size_t>(a)] = lo[a];
+    out.hi[static_cast<std::size_t>(a)] = hi[a];
+  }
   if (sibling >= 0)
   {
     const double golden = 2.399963229728653; // (the golden angle: directions spread apart)
     const double z = 1.0 - 2.0 * (static_cast<double>(sibling % 97) + 0.5) / 97.0, r = std::sqrt(1.0 - z * z);
     const Eigen::Vector3d tilt = 1e-8 * out.spread *
       Eigen::Vector3d(r * std::cos(golden * static_cast<double>(sibling)), r * std::sin(golden * static_cast<double>(sibling)), z);
-    const Eigen::Vector3d step(2.0 / std::max(inner.nx - 1, 1), 2.0 / std::max(inner.ny - 1, 1), 2.0 / std::max(inner.nz - 1, 1));
-    parallel(innerRows,
-      [&](std::size_t from, std::size_t to)
-      {
-        for (std::size_t row = from; row < to; ++row)
-        {
-          const double cj = static_cast<double>(row % static_cast<std::size_t>(inner.ny)),
-                       ck = static_cast<double>(row / static_cast<std::size_t>(inner.ny));
-          const double base = tilt.y() * (cj * step.y() - 1.0) + tilt.z() * (ck * step.z() - 1.0);
-          double* line = v.data() + row * static_cast<std::size_t>(inner.nx);
-          for (int ci = 0; ci < inner.nx; ++ci)
-            line[ci] += base + tilt.x() * (ci * step.x() - 1.0);
-        }
-      });
+    for (int a = 0; a < 3; ++a)
+    {
+      out.tilt[static_cast<std::size_t>(a)] = tilt(a);
+      out.step[static_cast<std::size_t>(a)] = 2.0 / std::max(size[a] - 1, 1);
+    }
   }
+  // The least and greatest value per brick meeting the box, over the
+  // brick's nodes within it (a brick beyond takes the nearest of these,
+  // whose nodes hold those it clamps to).
+  const int B = CsgBrickSize;
+  std::size_t bricks = 1;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    out.brickLo[a] = std::max(0, (lo[a] - 1) / B);
+    out.brickHi[a] = std::max(out.brickLo[a], std::min(hi[a], size[static_cast<int>(a)] - 2) / B);
+    bricks *= static_cast<std::size_t>(out.brickHi[a] - out.brickLo[a] + 1);
+  }
+  out.brickLeast.assign(bricks, 0.0);
+  out.brickGreatest.assign(bricks, 0.0);
+  const int nbx = out.brickHi[0] - out.brickLo[0] + 1, nby = out.brickHi[1] - out.brickLo[1] + 1;
+  parallel(bricks,
+    [&](std::size_t from, std::size_t to)
+    {
+      for (std::size_t b = from; b < to; ++b)
+      {
+        const int index[3] = { out.brickLo[0] + static_cast<int>(b % static_cast<std::size_t>(nbx)),
+          out.brickLo[1] + static_cast<int>((b / static_cast<std::size_t>(nbx)) % static_cast<std::size_t>(nby)),
+          out.brickLo[2] + static_cast<int>(b / (static_cast<std::size_t>(nbx) * static_cast<std::size_t>(nby))) };
+        int from3[3], to3[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          from3[a] = std::clamp(B * index[a], lo[a], hi[a]) - lo[a];
+          to3[a] = std::clamp(B * index[a] + B, lo[a], hi[a]) - lo[a];
+        }
+        double least = std::numeric_limits<double>::infinity(), greatest = -least;
+        for (int k = from3[2]; k <= to3[2]; ++k)
+          for (int j = from3[1]; j <= to3[1]; ++j)
+          {
+            const double* line = v.data() + (static_cast<std::size_t>(k) * static_cast<std::size_t>(box.ny) + static_cast<std::size_t>(j)) * static_cast<std::size_t>(box.nx);
+            for (int i = from3[0]; i <= to3[0]; ++i)
+            {
+              least = std::min(least, line[i]);
+              greatest = std::max(greatest, line[i]);
+            }
+          }
+        out.brickLeast[b] = least;
+        out.brickGreatest[b] = greatest;
+      }
+    });
   out.values = std::move(v);
   return out;
 }

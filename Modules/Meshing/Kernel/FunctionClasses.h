@@ -14,6 +14,11 @@
 // move their surfaces; another function's values there would put two zero
 // sets on one another).
 //
+// A class is kept on the bounding box of the nodes where it is known (its
+// blocks' nodes and their ghosts), the filling beyond it left to the
+// reader (a clamped coordinate): most classes of a map with several faults
+// cover a part of the grid (Hamersley's 44 classes: 12 grids' worth).
+//
 // Classes of one function may have the same values over a region (a fault
 // that does not displace the function there, or values filled from the same
 // ones): their zero sets would lie on one another, which no exact set can
@@ -26,8 +31,10 @@
 #include "FaultBlocks.h"
 #include "LargeBuffer.h"
 #include "ModelGrid.h"
+#include "CsgTetrahedra.h"
 #include "ParallelFor.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,11 +42,25 @@ namespace geosketch
 {
 struct FunctionClass
 {
-  /// On the box's nodes (x fastest); empty when the class is known nowhere
-  /// on the box (no block of it is there).
+  /// On a box of the box's nodes only (lo..hi, inclusive, in the box's
+  /// node coordinates, x fastest): the bounding box of the nodes where the
+  /// class is known; a node beyond takes the value of the box's nearest
+  /// node (every coordinate clamped), which is what filling beyond it gives
+  /// (CsgFunction::boxed). Empty when the class is known nowhere on the
+  /// box (no block of it is there).
   UninitializedLargeVector<double> values;
+  std::array<int, 3> lo{ { 0, 0, 0 } }, hi{ { -1, -1, -1 } };
+  /// The tilt, added where the values are read (CsgFunction::tilt, step).
+  std::array<double, 3> tilt{ { 0, 0, 0 } }, step{ { 0, 0, 0 } };
   double spread = -1.0; // the largest value less the smallest
+  /// The least and greatest value per brick (CsgBricks), for the bricks
+  /// that meet the box.
+  std::vector<double> brickLeast, brickGreatest;
+  std::array<int, 3> brickLo{ { 0, 0, 0 } }, brickHi{ { -1, -1, -1 } };
   std::uint64_t uid = 0; // its identity (RockMesher)
+
+  /// As csgTetrahedra reads it, with this scale and shift.
+  CsgFunction function(double scale, double shift) const;
 };
 
 /// Where a function's values come from: at every node as in the node's

@@ -222,6 +222,8 @@ std::vector<RockSolid> RockMesher::mesh(const GeologicModel& model, const ModelS
     w.layout.layerStride = static_cast<std::size_t>(inner.nx) * static_cast<std::size_t>(inner.ny);
     w.layout.origin = static_cast<std::size_t>(lo[0] - 1) + w.layout.rowStride * static_cast<std::size_t>(lo[1] - 1) +
       w.layout.layerStride * static_cast<std::size_t>(lo[2] - 1);
+    w.layout.node = { lo[0] - 1, lo[1] - 1, lo[2] - 1 };
+    w.layout.valuesSize = { inner.nx, inner.ny, inner.nz };
     w.key.box = { lo[0], lo[1], lo[2], w.sub.nx, w.sub.ny, w.sub.nz };
     std::map<std::tuple<int, int, double, double, std::uint64_t>, std::uint32_t> functionOf;
     for (std::size_t b = 0; b < blockCount; ++b)
@@ -252,7 +254,7 @@ std::vector<RockSolid> RockMesher::mesh(const GeologicModel& model, const ModelS
         if (isNew)
         {
           const double spread = absent ? -1.0 : samplesOf.spread;
-          w.functions.push_back({ samplesOf.values.data(), sign, t.offset, spread });
+          w.functions.push_back(samplesOf.function(sign, t.offset));
           w.key.classes.push_back(samplesOf.uid);
           w.key.numbers.insert(w.key.numbers.end(), { sign, t.offset, spread });
         }
