@@ -25,6 +25,8 @@ Extractor::Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& v
   Step[0] = 1;
   Step[1] = layout.rowStride != 0 ? layout.rowStride : static_cast<std::size_t>(grid.nx);
   Step[2] = layout.layerStride != 0 ? layout.layerStride : Step[1] * static_cast<std::size_t>(grid.ny);
+  for (std::size_t a = 0; a < 3; ++a)
+    InverseStep[a] = 1.0 / static_cast<double>(Step[a]);
   Span = nodeIndex({ grid.nx - 1, grid.ny - 1, grid.nz - 1 }) + 1 - Origin;
   // Per kind of tetrahedron, the inverse of its edges from corner 0 (the
   // gradient of an interpolant from its corner differences).
@@ -158,31 +160,51 @@ void Extractor::computeMasks(const ParallelFor& parallel)
       // A literal is false where scale * (v - shift) < 0 (negated: >= 0).
       return l.negated ? low > margin : high < -margin;
     };
+    // Per literal (a function, negated or not) the bricks where it is
+    // false throughout, then per clause the bricks where one of its
+    // literals is.
+    std::vector<std::pair<std::uint32_t, bool>> literals;
+    for (const CsgClause& clause : Clauses)
+      for (const CsgLiteral& l : clause)
+        if (Values[l.function].bricks.least)
+          literals.emplace_back(l.function, l.negated);
+    std::sort(literals.begin(), literals.end());
+    literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
+    std::vector<std::vector<char>> literalDeadIn(literals.size());
+    parallel(literals.size(),
+      [&](std::size_t from, std::size_t to)
+      {
+        for (std::size_t k = from; k < to; ++k)
+        {
+          const CsgLiteral l{ literals[k].first, literals[k].second };
+          std::vector<char>& d = literalDeadIn[k];
+          d.resize(brickTotal);
+          std::size_t at = 0;
+          for (int bz = 0; bz < brickCount[2]; ++bz)
+            for (int by = 0; by < brickCount[1]; ++by)
+              for (int bx = 0; bx < brickCount[0]; ++bx)
+                d[at++] = literalDead(l, brickLo[0] + bx, brickLo[1] + by, brickLo[2] + bz);
+        }
+      });
     parallel(Clauses.size(),
       [&](std::size_t from, std::size_t to)
       {
         for (std::size_t c = from; c < to; ++c)
         {
-          bool any = false;
+          std::vector<const char*> mine;
           for (const CsgLiteral& l : Clauses[c])
-            any = any || Values[l.function].bricks.least != nullptr;
-          if (!any)
+          {
+            const auto it = std::lower_bound(literals.begin(), literals.end(), std::make_pair(l.function, l.negated));
+            if (it != literals.end() && *it == std::make_pair(l.function, l.negated))
+              mine.push_back(literalDeadIn[static_cast<std::size_t>(it - literals.begin())].data());
+          }
+          if (mine.empty())
             continue; // (empty: never dead by brick)
           std::vector<char>& d = dead[c];
           d.assign(brickTotal, 0);
-          for (int bz = 0; bz < brickCount[2]; ++bz)
-            for (int by = 0; by < brickCount[1]; ++by)
-              for (int bx = 0; bx < brickCount[0]; ++bx)
-              {
-                char isDead = 0;
-                for (const CsgLiteral& l : Clauses[c])
-                  if (literalDead(l, brickLo[0] + bx, brickLo[1] + by, brickLo[2] + bz))
-                  {
-                    isDead = 1;
-                    break;
-                  }
-                d[static_cast<std::size_t>(bx) + static_cast<std::size_t>(brickCount[0]) * (static_cast<std::size_t>(by) + static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(bz))] = isDead;
-              }
+          for (const char* literal : mine)
+            for (std::size_t b = 0; b < brickTotal; ++b)
+              d[b] |= literal[b];
         }
       });
   }

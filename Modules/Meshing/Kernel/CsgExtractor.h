@@ -170,8 +170,21 @@ public:
   }
   Int3 coordsOf(std::size_t n) const
   {
-    const std::size_t m = n - Origin, inLayer = m % Step[2];
-    return { static_cast<int>(inLayer % Step[1]), static_cast<int>(inLayer / Step[1]), static_cast<int>(m / Step[2]) };
+    // (Divisions by the strides through their reciprocals, corrected:
+    // exact for indices below 2^52, and a tenth of the time.)
+    const std::size_t m = n - Origin;
+    const std::size_t k = quotient(m, Step[2], InverseStep[2]), inLayer = m - k * Step[2];
+    const std::size_t j = quotient(inLayer, Step[1], InverseStep[1]);
+    return { static_cast<int>(inLayer - j * Step[1]), static_cast<int>(j), static_cast<int>(k) };
+  }
+  static std::size_t quotient(std::size_t a, std::size_t d, double inverse)
+  {
+    std::size_t q = static_cast<std::size_t>(static_cast<double>(a) * inverse);
+    if (q * d > a)
+      --q;
+    else if ((q + 1) * d <= a)
+      ++q;
+    return q;
   }
   bool inGrid(const Int3& c) const
   {
@@ -206,6 +219,9 @@ public:
   /// Function f at node n, kept off 0 (Keep).
   double value(std::uint32_t f, std::size_t n) const
   {
+    const CsgFunction& function = Values[f];
+    if (function.boxed)
+      return boxedKept(f, function, coordsOf(n));
     const double v = sampled(f, n);
     if (std::abs(v) >= Threshold[f])
       return v;
@@ -220,6 +236,27 @@ public:
       if (c[axis] + 1 < size[axis])
         largest = std::max(largest, std::abs(sampled(f, n + step[axis]) - v));
     }
+    const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
+    return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
+  }
+  /// The same for a boxed function at node c (its neighbours read by
+  /// their coordinates).
+  double boxedKept(std::uint32_t f, const CsgFunction& function, const Int3& c) const
+  {
+    const double v = function.scale * (boxedValue(function, c) - function.shift);
+    if (std::abs(v) >= Threshold[f])
+      return v;
+    const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
+    double largest = 0;
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      for (int d : { -1, 1 })
+      {
+        Int3 b = c;
+        b[axis] += d;
+        if (b[axis] < 0 || b[axis] >= size[axis])
+          continue;
+        largest = std::max(largest, std::abs(function.scale * (boxedValue(function, b) - function.shift) - v));
+      }
     const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
     return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
   }
@@ -366,6 +403,7 @@ private:
   std::vector<std::uint64_t> Bits;
   std::size_t Origin = 0, Span = 0;
   std::size_t Step[3] = { 1, 0, 0 }; // from a node to the next along x, y, z
+  double InverseStep[3] = { 1, 0, 0 };
   /// The grid's first node in the values' grid, and that grid's size (CsgLayout).
   int NodeOrigin[3] = { 0, 0, 0 };
   int ValuesSize[3] = { 0, 0, 0 };

@@ -109,7 +109,7 @@ CsgFunction FunctionClass::function(double scale, double shift) const
   f.scale = scale;
   f.shift = shift;
   f.spread = values.empty() ? -1.0 : spread;
-  f.boxed = true;
+  f.boxed = !dense;
   f.lo = lo;
   f.hi = hi;
   f.tilt = tilt;
@@ -205,17 +205,35 @@ FunctionClass makeFunctionClass(const ModelGrid& grid, const FaultBlocks& blocks
     out.lo[static_cast<std::size_t>(a)] = lo[a];
     out.hi[static_cast<std::size_t>(a)] = hi[a];
   }
+  out.dense = lo[0] == 0 && lo[1] == 0 && lo[2] == 0 && hi[0] == size[0] - 1 && hi[1] == size[1] - 1 && hi[2] == size[2] - 1;
   if (sibling >= 0)
   {
     const double golden = 2.399963229728653; // (the golden angle: directions spread apart)
     const double z = 1.0 - 2.0 * (static_cast<double>(sibling % 97) + 0.5) / 97.0, r = std::sqrt(1.0 - z * z);
     const Eigen::Vector3d tilt = 1e-8 * out.spread *
       Eigen::Vector3d(r * std::cos(golden * static_cast<double>(sibling)), r * std::sin(golden * static_cast<double>(sibling)), z);
-    for (int a = 0; a < 3; ++a)
-    {
-      out.tilt[static_cast<std::size_t>(a)] = tilt(a);
-      out.step[static_cast<std::size_t>(a)] = 2.0 / std::max(size[a] - 1, 1);
-    }
+    const Eigen::Vector3d step(2.0 / std::max(size[0] - 1, 1), 2.0 / std::max(size[1] - 1, 1), 2.0 / std::max(size[2] - 1, 1));
+    if (out.dense)
+      // Known over the whole box: the tilt in the values themselves.
+      parallel(boxRows,
+        [&](std::size_t from, std::size_t to)
+        {
+          for (std::size_t row = from; row < to; ++row)
+          {
+            const double cj = static_cast<double>(row % static_cast<std::size_t>(box.ny)),
+                         ck = static_cast<double>(row / static_cast<std::size_t>(box.ny));
+            const double base = tilt.y() * (cj * step.y() - 1.0) + tilt.z() * (ck * step.z() - 1.0);
+            double* line = v.data() + row * static_cast<std::size_t>(box.nx);
+            for (int ci = 0; ci < box.nx; ++ci)
+              line[ci] += base + tilt.x() * (ci * step.x() - 1.0);
+          }
+        });
+    else
+      for (int a = 0; a < 3; ++a)
+      {
+        out.tilt[static_cast<std::size_t>(a)] = tilt(a);
+        out.step[static_cast<std::size_t>(a)] = step(a);
+      }
   }
   // The least and greatest value per brick meeting the box, over the
   // brick's nodes within it (a brick beyond takes the nearest of these,

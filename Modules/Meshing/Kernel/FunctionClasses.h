@@ -50,8 +50,11 @@ struct FunctionClass
   /// box (no block of it is there).
   UninitializedLargeVector<double> values;
   std::array<int, 3> lo{ { 0, 0, 0 } }, hi{ { -1, -1, -1 } };
-  /// The tilt, added where the values are read (CsgFunction::tilt, step).
+  /// The tilt, added where the values are read (CsgFunction::tilt, step);
+  /// a class known over the whole box (dense) has it in its values, and
+  /// is read as it is.
   std::array<double, 3> tilt{ { 0, 0, 0 } }, step{ { 0, 0, 0 } };
+  bool dense = false;
   double spread = -1.0; // the largest value less the smallest
   /// The least and greatest value per brick (CsgBricks), for the bricks
   /// that meet the box.
