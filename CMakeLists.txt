@@ -13,6 +13,10 @@ option(GEOSKETCH_KERNEL_ONLY
   "Build only the plain C++ kernel and its unit tests (no VTK), e.g. for sanitizer builds" OFF)
 option(GEOSKETCH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GEOSKETCH_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Off in the sanitizer build: Debian's python3 is not instrumented, and a
+# sanitized extension module loads into it only with the sanitizer runtime
+# preloaded (LD_PRELOAD), which then reports on Python itself.
+option(GEOSKETCH_WRAP_PYTHON "Wrap the VTK adapters for Python (package geosketch) and test the wrapping" ON)
 set(GEOSKETCH_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined")
 
 include(GNUInstallDirs)
@@ -48,10 +52,13 @@ add_subdirectory(Modules/LayerCake/Kernel)
 add_subdirectory(Modules/Session/Kernel)
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
-  find_package(VTK 9.1 REQUIRED COMPONENTS
+  set(geosketch_vtk_components
     CommonCore CommonDataModel CommonExecutionModel IOXML FiltersCore FiltersGeneral FiltersGeometry ImagingHybrid
-    InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation CommonTransforms IOImage TestingRendering
-    WrappingPythonCore Python)
+    InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation CommonTransforms IOImage TestingRendering)
+  if (GEOSKETCH_WRAP_PYTHON)
+    list(APPEND geosketch_vtk_components WrappingPythonCore Python)
+  endif ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${geosketch_vtk_components})
   find_package(CLI11 REQUIRED)
 
   # The VTK adapters: one VTK module per kernel module.
@@ -70,20 +77,22 @@ if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
     VERSION "${PROJECT_VERSION}")
 
   # Python: `import geosketch` from the build tree (PYTHONPATH) and once installed.
-  set(GEOSKETCH_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
-  vtk_module_wrap_python(
-    MODULES ${geosketch_modules}
-    TARGET GeoSketch::Python
-    PYTHON_PACKAGE geosketch
-    MODULE_DESTINATION "${GEOSKETCH_PYTHON_DESTINATION}"
-    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/geosketch"
-    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-    INSTALL_HEADERS OFF
-    BUILD_STATIC OFF)
-  configure_file(Wrapping/Python/geosketch/__init__.py
-    "${CMAKE_BINARY_DIR}/${GEOSKETCH_PYTHON_DESTINATION}/geosketch/__init__.py" COPYONLY)
-  install(FILES Wrapping/Python/geosketch/__init__.py
-    DESTINATION "${GEOSKETCH_PYTHON_DESTINATION}/geosketch")
+  if (GEOSKETCH_WRAP_PYTHON)
+    set(GEOSKETCH_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+    vtk_module_wrap_python(
+      MODULES ${geosketch_modules}
+      TARGET GeoSketch::Python
+      PYTHON_PACKAGE geosketch
+      MODULE_DESTINATION "${GEOSKETCH_PYTHON_DESTINATION}"
+      CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/geosketch"
+      LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+      INSTALL_HEADERS OFF
+      BUILD_STATIC OFF)
+    configure_file(Wrapping/Python/geosketch/__init__.py
+      "${CMAKE_BINARY_DIR}/${GEOSKETCH_PYTHON_DESTINATION}/geosketch/__init__.py" COPYONLY)
+    install(FILES Wrapping/Python/geosketch/__init__.py
+      DESTINATION "${GEOSKETCH_PYTHON_DESTINATION}/geosketch")
+  endif ()
 
   add_subdirectory(Applications)
 endif ()

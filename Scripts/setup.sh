@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # GeoSketch on a fresh Debian 12 machine: installs what is missing, builds,
 # and then either runs the main job on a bundled sample (`sample`) or runs
-# the whole test suite (`test`): the kernel under AddressSanitizer and
-# UndefinedBehaviorSanitizer, the document fuzzers for a bounded time, and
-# every unit, pipeline, Python and rendering test under xvfb-run.
+# the whole test suite (`test`): every test that draws nothing under
+# AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzers for a bounded
+# time, and every unit, pipeline, Python and rendering test under xvfb-run.
 set -euo pipefail
 
 mode="${1:-sample}"
@@ -48,17 +48,24 @@ case "$mode" in
       "$top/build/bin/geosketch" section "$top/Data/sections/fig14-illustrative.json" --query
     ;;
   test)
-    echo "== kernel unit tests with AddressSanitizer and UndefinedBehaviorSanitizer"
-    # (Line tables only, -g1: enough for the sanitizers' reports, and a
-    # third less compile time for the CGAL units, RockVolumes.cxx alone
-    # 7 minutes of a core with -g.)
+    echo "== kernel, VTK adapters and command line with AddressSanitizer and UndefinedBehaviorSanitizer"
+    # Everything but the Python wrapping (Debian's python3 is not
+    # instrumented) and the benchmarks; every test but those labelled
+    # `render` (they open a window), with no display. (Line tables only,
+    # -g1: enough for the sanitizers' reports, and a third less compile time
+    # for the CGAL units, RockVolumes.cxx alone 7 minutes of a core with -g.)
+    # A sanitizer's report ends the program with exit code 86, which no
+    # command-line test takes for an expected exit code (1 and 2 are).
     cmake -S "$top" -B "$top/build-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-      -DGEOSKETCH_KERNEL_ONLY=ON -DGEOSKETCH_SANITIZE=address,undefined
+      -DGEOSKETCH_KERNEL_ONLY=OFF -DGEOSKETCH_SANITIZE=address,undefined -DGEOSKETCH_WRAP_PYTHON=OFF \
+      -DGEOSKETCH_BENCHMARKS=OFF
     cmake --build "$top/build-sanitize" -j "$jobs"
-    (cd "$top/build-sanitize" && ctest --output-on-failure -j "$jobs")
+    (cd "$top/build-sanitize" &&
+      env -u DISPLAY ASAN_OPTIONS=exitcode=86 UBSAN_OPTIONS=exitcode=86:print_stacktrace=1 \
+        ctest --output-on-failure -j "$jobs" -LE render)
 
-    echo "== document and interpretation fuzzers (libFuzzer, bounded time)"
+    echo "== document, interpretation and meshing fuzzers (libFuzzer, bounded time)"
     CC=clang CXX=clang++ cmake -S "$top" -B "$top/build-fuzz" -G Ninja \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
       -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined

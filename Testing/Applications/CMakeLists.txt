@@ -10,6 +10,18 @@ target_compile_definitions(GeoSketchCliTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}")
 gtest_discover_tests(GeoSketchCliTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
+# The tests that open a window (a picture, the viewer) also carry the label
+# `render`: the sanitizer build runs everything else, with no display
+# (`ctest -LE render`). (Set after the discovery, by a script ctest reads
+# after the discovered tests: gtest_discover_tests splits a list of labels.)
+set(geosketch_cli_render_tests
+  RenderCommand.PicturesOfAMapAndOfABuiltModel
+  SectionCommand.DrawsAPicture
+  ViewCommand.OpensAWindowAndWaits)
+string(REPLACE ";" " " geosketch_cli_render_tests "${geosketch_cli_render_tests}")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/RenderLabels.cmake"
+  "set_tests_properties(${geosketch_cli_render_tests} PROPERTIES LABELS \"cli;render\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/RenderLabels.cmake")
 
 # The pictures of `render` and `view` (which need an X display and fail
 # without one): compared with Testing/Data/Baseline/ and checked by content.

@@ -10,6 +10,8 @@ set(geosketch_cxx_tests
   TestStrokePolyData.cxx
   TestStrokeSource.cxx)
 # Image tests compare with Testing/Data/Baseline/<name>.png (or <name>_1.png).
+# They open a render window: labelled `render` (the sanitizer build, with no
+# display, runs `ctest -LE render`).
 set(geosketch_image_tests
   TestMapPipeline.cxx
   TestBlockRender.cxx
@@ -47,7 +49,7 @@ foreach (test IN LISTS geosketch_image_tests)
     COMMAND GeoSketchCxxTests ${name}
       -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
-  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image")
+  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image;render")
 endforeach ()
 foreach (render IN LISTS geosketch_section_renders)
   string(REPLACE ":" ";" parts "${render}")
@@ -59,6 +61,6 @@ foreach (render IN LISTS geosketch_section_renders)
       -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
       -F "${section}.json" -W "${view}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
-  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image")
+  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image;render")
 endforeach ()
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")

@@ -48,3 +48,11 @@ target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_TESTING_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(GeoSketchKernelTests DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS kernel)
+# CGAL's arrangement and UBSan's vptr check (Modules/Interpretation/Kernel/
+# CMakeLists.txt): the tests of the contacts graph's pieces (TestEdgeGrid)
+# instantiate the arrangement's templates here too, and the dynamic linker
+# binds the kernel library's calls of those inline functions to this
+# executable's instrumented copies; so the check is off here as well.
+if (GEOSKETCH_SANITIZE MATCHES "undefined|vptr")
+  target_compile_options(GeoSketchKernelTests PRIVATE -fno-sanitize=vptr)
+endif ()
