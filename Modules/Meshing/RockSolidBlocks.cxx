@@ -115,14 +115,14 @@ void addRockArrays(vtkDataSet* block, const LegendRock& legend, double volume)
   fd->AddArray(pattern);
 }
 
-void rockSolidBlocks(const std::vector<RockSolid>& solids, const std::vector<LegendRock>& legend,
+void rockSolidBlocks(const SharedRockSolids& solids, const std::vector<LegendRock>& legend,
   vtkMultiBlockDataSet* output, const std::vector<TetrahedralMesh>* volumes)
 {
   const std::size_t rocks = solids.size();
   output->SetNumberOfBlocks(static_cast<unsigned int>(volumes ? 2 * rocks : rocks));
   for (std::size_t b = 0; b < rocks; ++b)
   {
-    const RockSolid& solid = solids[b];
+    const RockSolid& solid = *solids[b];
     const LegendRock& rock = legend.at(static_cast<std::size_t>(solid.rock));
     vtkNew<vtkPolyData> surface;
     surface->SetPoints(pointsOf(solid.mesh.points));

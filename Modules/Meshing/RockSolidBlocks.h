@@ -25,7 +25,7 @@ namespace geosketch
 /// The blocks of `solids` (their rocks indices into `legend`) into
 /// `output`, then, when `volumes` is not null, one "<rock> (volume)"
 /// vtkUnstructuredGrid block of VTK_TETRA cells per rock in the same order.
-GEOSKETCHMESHING_EXPORT void rockSolidBlocks(const std::vector<RockSolid>& solids, const std::vector<LegendRock>& legend,
+GEOSKETCHMESHING_EXPORT void rockSolidBlocks(const SharedRockSolids& solids, const std::vector<LegendRock>& legend,
   vtkMultiBlockDataSet* output, const std::vector<TetrahedralMesh>* volumes = nullptr);
 
 /// The legend arrays of a rock on a block (cell data `rock`, `series`, `color`;

@@ -87,7 +87,7 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector** inputVecto
     // loops within each rock too, so one large rock does not run on one
     // thread while the others wait. The thread count and backend stay the
     // caller's.)
-    std::vector<geosketch::RockSolid> solids;
+    geosketch::SharedRockSolids solids;
     geosketch::RockSolidsReport report;
     vtkSMPTools::LocalScope(
       vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
@@ -108,7 +108,7 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector** inputVecto
       for (std::size_t b = 0; b < rocks; ++b)
         order[b] = b;
       std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y)
-        { return solids[x].mesh.triangles.size() > solids[y].mesh.triangles.size(); });
+        { return solids[x]->mesh.triangles.size() > solids[y]->mesh.triangles.size(); });
       volumes.resize(rocks);
       std::vector<std::string> errors(rocks);
       vtkSMPTools::For(0, static_cast<vtkIdType>(rocks), 1, [&](vtkIdType begin, vtkIdType end)
@@ -118,7 +118,7 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector** inputVecto
             const std::size_t b = order[static_cast<std::size_t>(k)];
             try
             {
-              volumes[b] = geosketch::tetrahedralize(solids[b].mesh, volumeOptions);
+              volumes[b] = geosketch::tetrahedralize(solids[b]->mesh, volumeOptions);
             }
             catch (const std::exception& e)
             {
@@ -128,7 +128,7 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector** inputVecto
         });
       for (std::size_t b = 0; b < rocks; ++b)
         if (!errors[b].empty())
-          throw std::runtime_error("rock " + model.rockNames()[static_cast<std::size_t>(solids[b].rock)] + ": " + errors[b]);
+          throw std::runtime_error("rock " + model.rockNames()[static_cast<std::size_t>(solids[b]->rock)] + ": " + errors[b]);
     }
     geosketch::rockSolidBlocks(solids, *carried->Legend, output, this->Volume ? &volumes : nullptr);
   }

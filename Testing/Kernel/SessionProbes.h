@@ -73,7 +73,25 @@ inline ::testing::AssertionResult sameModel(const GeologicModel& a, const Geolog
   return ::testing::AssertionSuccess();
 }
 
+/// The solids as values.
+inline std::vector<RockSolid> valuesOf(const SharedRockSolids& shared)
+{
+  std::vector<RockSolid> out;
+  for (const auto& s : shared)
+    out.push_back(*s);
+  return out;
+}
+
 /// The solids are the same, point for point and triangle for triangle.
+inline ::testing::AssertionResult sameSolids(const std::vector<RockSolid>& a, const std::vector<RockSolid>& b);
+inline ::testing::AssertionResult sameSolids(const SharedRockSolids& a, const std::vector<RockSolid>& b)
+{
+  return sameSolids(valuesOf(a), b);
+}
+inline ::testing::AssertionResult sameSolids(const SharedRockSolids& a, const SharedRockSolids& b)
+{
+  return sameSolids(valuesOf(a), valuesOf(b));
+}
 inline ::testing::AssertionResult sameSolids(const std::vector<RockSolid>& a, const std::vector<RockSolid>& b)
 {
   if (a.size() != b.size())

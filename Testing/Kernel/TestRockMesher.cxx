@@ -19,7 +19,7 @@ struct Stages
   ModelSampler sampler;
   RockMesher mesher;
   GeologicModel model;
-  std::vector<RockSolid> solids;
+  SharedRockSolids solids;
   RockSolidsReport report;
 
   void run(const MapDocument& doc, int n = 24, const RockSolidsOptions& options = {})
@@ -45,7 +45,7 @@ TEST(RockMesher, TheSameModelAgainMeshesNothing)
   Stages s;
   const MapDocument doc = bundledMap("fig14-complex");
   s.run(doc);
-  const std::vector<RockSolid> first = s.solids;
+  const SharedRockSolids first = s.solids;
   s.run(doc);
   EXPECT_TRUE(s.sampler.lastSampling().blocksKept);
   EXPECT_EQ(s.sampler.lastSampling().seriesSampled, 0u);
@@ -110,7 +110,7 @@ TEST(RockMesher, ACutIsKeptByItsIdAndMeshedAgainWithANewOne)
   };
   cut.cutId = 1;
   s.run(doc, 24, cut);
-  const std::vector<RockSolid> first = s.solids;
+  const SharedRockSolids first = s.solids;
   s.run(doc, 24, cut);
   EXPECT_TRUE(s.report.meshedRocks.empty()) << "the same cut id: every rock kept";
   EXPECT_TRUE(sameSolids(s.solids, first));

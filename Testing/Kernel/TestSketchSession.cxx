@@ -83,7 +83,7 @@ TEST(SketchSession, UndoAndRedoWalkTheHistory)
   SketchSession session(start, withSolids());
   for (const Stroke& s : doc.strokes)
     session.addStroke(s);
-  const std::vector<RockSolid> final = session.solids();
+  const SharedRockSolids final = session.solids();
   int undone = 0;
   while (session.canUndo())
   {
@@ -142,7 +142,7 @@ TEST(SketchSession, ARejectedStrokeSaysItsRuleAndChangesNothing)
 {
   const MapDocument doc = bundledMap("fig10-normal-fault");
   SketchSession session(doc, withSolids());
-  const std::vector<RockSolid> before = session.solids();
+  const SharedRockSolids before = session.solids();
   // A contact that crosses itself.
   const SketchChange change =
     session.addStroke(contact("Chalk", { Point2(100, 100), Point2(300, 300), Point2(300, 100), Point2(100, 300) }));

@@ -47,7 +47,7 @@ void RockMesher::clear()
   CutSamplesUid = CutId = 0;
 }
 
-std::vector<RockSolid> RockMesher::mesh(const GeologicModel& model, const ModelSamples& samples,
+SharedRockSolids RockMesher::mesh(const GeologicModel& model, const ModelSamples& samples,
   const RockSolidsOptions& options, const ParallelFor& parallel, RockSolidsReport* report)
 {
   using Clock = std::chrono::steady_clock;
@@ -297,33 +297,41 @@ std::vector<RockSolid> RockMesher::mesh(const GeologicModel& model, const ModelS
         snapToBox(meshes[toMesh[k]].points, box, grid.spacing, parallel);
       }
     });
-  std::vector<RockSolid> out;
+  SharedRockSolids out;
   for (std::size_t w = 0; w < work.size(); ++w)
   {
-    RockSolid solid;
-    solid.rock = work[w].rock;
-    solid.series = model.seriesOfRock(work[w].rock);
+    std::shared_ptr<const RockSolid> solid;
     if (work[w].found)
     {
-      solid.mesh = work[w].found->mesh;
-      solid.volume = work[w].found->volume;
+      // (A rock kept: its series' place may have moved.)
+      solid = work[w].found->solid;
+      if (solid->series != model.seriesOfRock(work[w].rock) || solid->rock != work[w].rock)
+      {
+        auto moved = std::make_shared<RockSolid>(*solid);
+        moved->rock = work[w].rock;
+        moved->series = model.seriesOfRock(work[w].rock);
+        solid = std::move(moved);
+      }
       ++made.rocksKept;
     }
     else
     {
-      solid.mesh = std::move(meshes[w]);
-      solid.volume = enclosedVolume(solid.mesh);
-      made.meshedRocks.push_back(solid.rock);
+      auto fresh = std::make_shared<RockSolid>();
+      fresh->rock = work[w].rock;
+      fresh->series = model.seriesOfRock(work[w].rock);
+      fresh->mesh = std::move(meshes[w]);
+      fresh->volume = enclosedVolume(fresh->mesh);
+      made.meshedRocks.push_back(fresh->rock);
+      solid = std::move(fresh);
       if (Keep)
       {
         KeptRock entry = std::move(work[w].key);
-        entry.mesh = solid.mesh;
-        entry.volume = solid.volume;
+        entry.solid = solid;
         entry.usedBy = Meshings;
-        Rocks.emplace(model.rockNames()[static_cast<std::size_t>(solid.rock)], std::move(entry));
+        Rocks.emplace(model.rockNames()[static_cast<std::size_t>(solid->rock)], std::move(entry));
       }
     }
-    if (!solid.mesh.triangles.empty())
+    if (!solid->mesh.triangles.empty())
       out.push_back(std::move(solid));
   }
   // Kept: the rocks of the last two meshings (an undo finds its rocks).

@@ -40,7 +40,7 @@ public:
   /// samples are kept), 0 that it is new. options.nx, ny, nz and
   /// coarseStep are the samples' own and are not read here. Throws
   /// std::invalid_argument for a rock of more than 64 terms in a block.
-  std::vector<RockSolid> mesh(const GeologicModel& model, const ModelSamples& samples, const RockSolidsOptions& options,
+  SharedRockSolids mesh(const GeologicModel& model, const ModelSamples& samples, const RockSolidsOptions& options,
     const ParallelFor& parallel, RockSolidsReport* report = nullptr);
 
   /// Forgets everything kept.
@@ -54,8 +54,7 @@ private:
     std::vector<std::uint64_t> classes; // per function: its class's uid
     std::vector<double> numbers;        // per function: sign, shift, spread
     std::vector<std::vector<std::pair<std::uint32_t, bool>>> clauses;
-    TriangleMesh mesh;
-    double volume = 0.0;
+    std::shared_ptr<const RockSolid> solid;
     long long usedBy = 0;
   };
   std::map<ClassKey, std::shared_ptr<const FunctionClass>> Classes;

@@ -29,9 +29,14 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
   made.exact = sampler.lastSampling().evaluations;
   made.sampling = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RockMesher mesher(false);
-  std::vector<RockSolid> solids = mesher.mesh(model, *samples, options, parallel, &made);
+  SharedRockSolids shared = mesher.mesh(model, *samples, options, parallel, &made);
   if (report)
     *report = std::move(made);
+  // (A mesher that keeps nothing hands out its own solids only: moved out.)
+  std::vector<RockSolid> solids;
+  solids.reserve(shared.size());
+  for (auto& s : shared)
+    solids.push_back(shared.size() && s.use_count() == 1 ? std::move(const_cast<RockSolid&>(*s)) : *s);
   return solids;
 }
 }

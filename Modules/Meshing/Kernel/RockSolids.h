@@ -35,6 +35,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace geosketch
@@ -46,6 +47,10 @@ struct RockSolid
   TriangleMesh mesh;
   double volume = 0.0; // enclosed by the surface (divergence theorem)
 };
+
+/// Solids shared read-only: what a RockMesher keeps and hands out (a rock
+/// kept from the last meshing is the same object).
+using SharedRockSolids = std::vector<std::shared_ptr<const RockSolid>>;
 
 struct RockSolidsOptions
 {

@@ -40,8 +40,8 @@ void SketchSession::rebuild(MapDocument document, SketchChange* change)
       faultsBefore.insert(Current.model->faultFunctionId(static_cast<int>(f)));
   }
   std::set<std::string> rocksBefore;
-  for (const RockSolid& s : Solids)
-    rocksBefore.insert(Current.model->rockNames()[static_cast<std::size_t>(s.rock)]);
+  for (const auto& s : Solids)
+    rocksBefore.insert(Current.model->rockNames()[static_cast<std::size_t>(s->rock)]);
 
   using Clock = std::chrono::steady_clock;
   const auto ms = [](Clock::time_point from, Clock::time_point to)
@@ -83,11 +83,11 @@ void SketchSession::rebuild(MapDocument document, SketchChange* change)
       change->faultsSolved.push_back(model.faultStructures()[f]);
   std::set<int> rebuilt(meshed.meshedRocks.begin(), meshed.meshedRocks.end());
   std::set<std::string> rocksAfter;
-  for (const RockSolid& s : Solids)
+  for (const auto& s : Solids)
   {
-    const std::string& name = model.rockNames()[static_cast<std::size_t>(s.rock)];
+    const std::string& name = model.rockNames()[static_cast<std::size_t>(s->rock)];
     rocksAfter.insert(name);
-    (rebuilt.count(s.rock) ? change->rocksRebuilt : change->rocksKept).push_back(name);
+    (rebuilt.count(s->rock) ? change->rocksRebuilt : change->rocksKept).push_back(name);
   }
   for (const std::string& name : rocksBefore)
     if (!rocksAfter.count(name))

@@ -95,7 +95,7 @@ public:
   const MapModel& current() const { return Current; }
   /// The rock solids at the resolution set (empty without one), and the
   /// samples they were made from (null without one).
-  const std::vector<RockSolid>& solids() const { return Solids; }
+  const SharedRockSolids& solids() const { return Solids; }
   std::shared_ptr<const ModelSamples> samples() const { return Samples; }
 
   ///@{
@@ -144,7 +144,7 @@ private:
   RockMesher Mesher;
   MapModel Current;
   std::shared_ptr<const ModelSamples> Samples;
-  std::vector<RockSolid> Solids;
+  SharedRockSolids Solids;
   std::vector<Edit> History;
   std::size_t Done = 0; // History[0, Done) is applied
 };
