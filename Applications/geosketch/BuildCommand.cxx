@@ -1,23 +1,35 @@
 // `geosketch build MAP.json -o MODEL.vtm|MODEL.ts|MODEL.obj [--resolution NXxNYxNZ] [--volume]`
 // (cli.md): the rock solids of the map's geologic model, written to a
 // temporary name and renamed. --volume adds the tetrahedral solids
-// (vtkSeriesCSG::Volume): "ROCK (volume)" blocks in .vtm, GOCAD TSolid
-// objects after the TSurf ones in .ts; OBJ has no volumes (exit 2, before
-// any work).
+// (RockVolumes.h): "ROCK (volume)" blocks in .vtm, GOCAD TSolid objects
+// after the TSurf ones in .ts; OBJ has no volumes (exit 2, before any
+// work). The map is modelled by the one way from a document to its model
+// (MapModeller.h) and its rocks are meshed and written one by one as they
+// are made (rockSolids with a sink, RockSolidsWriter), the same blocks as
+// vtkSeriesCSG's: a large model's solids are never all in memory.
 #include "CommandLine.h"
 #include "MapModel.h"
 #include "OutputFiles.h"
+#include "Progress.h"
 #include "RockSolidFiles.h"
 
 #include "DocumentError.h"
+#include "MapDocumentIO.h"
+#include "MapModeller.h"
+#include "ModelLegend.h"
+#include "RockSolids.h"
+#include "RockVolumes.h"
+#include "SMPParallelFor.h"
 
-#include "vtkMultiBlockDataSet.h"
+#include "vtkSMPTools.h"
 
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <atomic>
 #include <iostream>
 #include <memory>
+#include <mutex>
 
 namespace geosketch::cli
 {
@@ -50,14 +62,64 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
         if (o->volume && ext == ".obj")
           throw DocumentError(o->output, "", "--volume needs a .vtm or .ts output (OBJ has no volumes)");
         const std::array<int, 3> resolution = parseResolution(o->resolution);
-        MapModel m = loadMapModel(o->map);
-        if (!m.anythingBuilt())
+        std::vector<std::string> warnings;
+        MapDocument document = readMapDocument(o->map, &warnings);
+        geosketch::MapModel map;
+        {
+          Progress progress("modelling " + o->map);
+          map = modelMap(std::move(document));
+        }
+        printWarnings(warnings);
+        printWarnings(map.interpretation->warnings);
+        printWarnings(map.report->warnings);
+        printWarnings(map.report->errors);
+        if (!map.anythingBuilt())
         {
           std::cerr << "error: " << o->map << ": no series of the map could be modelled\n";
           return NothingBuilt;
         }
-        const vtkSmartPointer<vtkMultiBlockDataSet> solids = meshRockSolids(m, resolution, o->map, nullptr, o->volume);
-        writeRockSolids(solids, o->output);
+        // The rocks written as they are made (a large model's solids are
+        // never all in memory), with their tetrahedral solids when asked.
+        const std::vector<LegendRock> legend = modelLegend(*map.document, *map.interpretation, *map.model);
+        RockSolidsWriter writer(o->output, legend, o->volume);
+        RockSolidsOptions options;
+        options.nx = resolution[0], options.ny = resolution[1], options.nz = resolution[2];
+        RockVolumeOptions volumeOptions;
+        std::atomic<std::size_t> done{ 0 };
+        std::mutex failing;
+        std::string failure;
+        Progress progress("meshing " + o->map);
+        const std::size_t rocks = map.model->rockNames().size();
+        vtkSMPTools::LocalScope(
+          vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
+          [&]()
+          {
+            rockSolids(*map.model, options, smpFor,
+              [&](RockSolid&& solid)
+              {
+                try
+                {
+                  if (o->volume)
+                  {
+                    const TetrahedralMesh volume = tetrahedralize(solid.mesh, volumeOptions);
+                    writer.add(std::move(solid), &volume);
+                  }
+                  else
+                    writer.add(std::move(solid), nullptr);
+                }
+                catch (const std::exception& e)
+                {
+                  const std::lock_guard<std::mutex> lock(failing);
+                  if (failure.empty())
+                    failure = "rock " + map.model->rockNames()[static_cast<std::size_t>(solid.rock)] + ": " + e.what();
+                }
+                progress.update(double(++done) / double(std::max<std::size_t>(rocks, 1)));
+              });
+          });
+        progress.finish();
+        if (!failure.empty())
+          throw std::runtime_error(failure);
+        writer.finish();
         return Done;
       };
     });

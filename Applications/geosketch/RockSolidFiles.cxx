@@ -15,6 +15,18 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include "ModelLegend.h"
+#include "RockSolidBlocks.h"
+#include "RockSolids.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <unistd.h>
 
 #include <array>
 #include <cstdint>
@@ -125,5 +137,162 @@ void writeRockSolids(vtkMultiBlockDataSet* blocks, const std::string& path)
   for (std::size_t k = 0; k < volumes.size(); ++k)
     solids.push_back({ solidNames[k], solidColors[k], &volumes[k] });
   writeTextFileAtomically(path, formatGocad(surfaces, solids));
+}
+
+struct RockSolidsWriter::Internals
+{
+  std::filesystem::path target, folder, temporary;
+  std::string stem, extension;
+  const std::vector<LegendRock>* legend = nullptr;
+  bool volumes = false;
+  std::mutex mutex;
+  std::map<int, bool> written;            // .vtm: rock -> with a volume
+  std::map<int, RockSolid> surfaces;      // .ts, .obj: the surfaces
+  std::map<int, TetrahedralMesh> solids;  // .ts: the volumes
+  bool finished = false;
+};
+
+namespace
+{
+/// A block written to one VTK XML file as vtkXMLMultiBlockDataWriter writes its pieces.
+template <class Writer, class Data>
+void writePiece(Data* data, const std::filesystem::path& file)
+{
+  vtkNew<Writer> writer;
+  writer->SetInputData(data);
+  writer->SetFileName(file.string().c_str());
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToLZ4();
+  if (!writer->Write() || writer->GetErrorCode() != 0)
+    throw std::runtime_error(file.string() + ": cannot be written");
+}
+}
+
+RockSolidsWriter::RockSolidsWriter(const std::string& path, const std::vector<LegendRock>& legend, bool volumes)
+  : Internal(new Internals)
+{
+  namespace fs = std::filesystem;
+  Internals& d = *Internal;
+  d.target = fs::path(path);
+  d.folder = d.target.parent_path().empty() ? fs::path(".") : d.target.parent_path();
+  d.stem = d.target.stem().string();
+  d.extension = extensionOf(path);
+  d.legend = &legend;
+  d.volumes = volumes;
+  if (d.extension != ".vtm" && d.extension != ".ts" && d.extension != ".obj")
+    throw DocumentError(path, "", "the output must end in .vtm, .ts or .obj");
+  if (d.extension == ".vtm")
+  {
+    d.temporary = d.folder / (".geosketch-" + d.stem + "-" + std::to_string(getpid()));
+    std::error_code ec;
+    fs::remove_all(d.temporary, ec);
+    fs::create_directories(d.temporary / d.stem);
+  }
+}
+
+RockSolidsWriter::~RockSolidsWriter()
+{
+  std::error_code ec;
+  if (!Internal->temporary.empty())
+    std::filesystem::remove_all(Internal->temporary, ec);
+}
+
+void RockSolidsWriter::add(RockSolid&& solid, const TetrahedralMesh* volume)
+{
+  Internals& d = *Internal;
+  const LegendRock& rock = d.legend->at(static_cast<std::size_t>(solid.rock));
+  if (d.extension != ".vtm")
+  {
+    const std::lock_guard<std::mutex> lock(d.mutex);
+    if (volume)
+      d.solids.emplace(solid.rock, *volume);
+    const int r = solid.rock;
+    d.surfaces.emplace(r, std::move(solid));
+    return;
+  }
+  // (One rock at a time: its blocks made, the kernel's mesh let go, the
+  // blocks written and let go, so that one rock's blocks are in memory.)
+  const std::lock_guard<std::mutex> lock(d.mutex);
+  const vtkSmartPointer<vtkPolyData> surface = rockSolidBlock(solid, rock);
+  vtkSmartPointer<vtkUnstructuredGrid> grid = volume ? rockVolumeBlock(*volume, rock) : nullptr;
+  const int r = solid.rock;
+  solid = RockSolid();
+  writePiece<vtkXMLPolyDataWriter>(surface.Get(), d.temporary / d.stem / (d.stem + "_r" + std::to_string(r) + ".vtp"));
+  if (grid)
+    writePiece<vtkXMLUnstructuredGridWriter>(grid.Get(), d.temporary / d.stem / (d.stem + "_v" + std::to_string(r) + ".vtu"));
+  d.written[r] = grid != nullptr;
+}
+
+void RockSolidsWriter::finish()
+{
+  namespace fs = std::filesystem;
+  Internals& d = *Internal;
+  if (d.extension != ".vtm")
+  {
+    std::vector<NamedSurface> surfaces;
+    std::vector<NamedSolid> solids;
+    for (const auto& [r, solid] : d.surfaces)
+    {
+      const LegendRock& rock = d.legend->at(static_cast<std::size_t>(r));
+      surfaces.push_back({ rock.name, rock.color, &solid.mesh });
+    }
+    for (const auto& [r, volume] : d.solids)
+    {
+      const LegendRock& rock = d.legend->at(static_cast<std::size_t>(r));
+      solids.push_back({ rock.name, rock.color, &volume });
+    }
+    writeTextFileAtomically(d.target.string(), d.extension == ".obj" ? formatObj(surfaces) : formatGocad(surfaces, solids));
+    d.finished = true;
+    return;
+  }
+  // The blocks in the model's rock order, numbered as vtkXMLMultiBlockDataWriter
+  // numbers them: the surfaces, then the volumes.
+  const std::size_t n = d.written.size();
+  std::string index = "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\" "
+                      "header_type=\"UInt32\" compressor=\"vtkLZ4DataCompressor\">\n  <vtkMultiBlockDataSet>\n";
+  auto escaped = [](const std::string& text)
+  {
+    std::string out;
+    for (char c : text)
+      out += c == '&' ? std::string("&amp;") : c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '"' ? std::string("&quot;") : std::string(1, c);
+    return out;
+  };
+  std::size_t k = 0;
+  const fs::path pieces = d.temporary / d.stem;
+  for (const auto& [r, hasVolume] : d.written)
+  {
+    const std::string name = d.legend->at(static_cast<std::size_t>(r)).name;
+    const std::string file = d.stem + "_" + std::to_string(k) + ".vtp";
+    fs::rename(pieces / (d.stem + "_r" + std::to_string(r) + ".vtp"), pieces / file);
+    index += "    <DataSet index=\"" + std::to_string(k) + "\" name=\"" + escaped(name) + "\" file=\"" + escaped(d.stem + "/" + file) + "\"/>\n";
+    ++k;
+  }
+  if (d.volumes)
+    for (const auto& [r, hasVolume] : d.written)
+    {
+      if (!hasVolume)
+        continue;
+      const std::string name = d.legend->at(static_cast<std::size_t>(r)).name + " (volume)";
+      const std::string file = d.stem + "_" + std::to_string(k) + ".vtu";
+      fs::rename(pieces / (d.stem + "_v" + std::to_string(r) + ".vtu"), pieces / file);
+      index += "    <DataSet index=\"" + std::to_string(k) + "\" name=\"" + escaped(name) + "\" file=\"" + escaped(d.stem + "/" + file) + "\"/>\n";
+      ++k;
+    }
+  (void)n;
+  index += "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
+  {
+    std::ofstream out(d.temporary / d.target.filename(), std::ios::binary);
+    out << index;
+    if (!out)
+      throw std::runtime_error(d.target.string() + ": cannot be written");
+  }
+  // The pieces' folder first, then the file that refers to it.
+  std::error_code ec;
+  const fs::path destination = d.folder / d.stem;
+  fs::remove_all(destination, ec);
+  fs::rename(pieces, destination);
+  fs::rename(d.temporary / d.target.filename(), d.target);
+  d.finished = true;
 }
 }

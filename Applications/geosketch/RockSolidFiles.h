@@ -5,13 +5,46 @@
 // rock in its block's colour; to a temporary name, then renamed.
 #pragma once
 
+#include <memory>
 #include <string>
+#include <vector>
 
 class vtkMultiBlockDataSet;
+
+namespace geosketch
+{
+struct LegendRock;
+struct RockSolid;
+struct TetrahedralMesh;
+}
 
 namespace geosketch::cli
 {
 /// Writes `blocks` to `path` by its extension (.vtm, .ts or .obj); throws
 /// DocumentError for another extension.
 void writeRockSolids(vtkMultiBlockDataSet* blocks, const std::string& path);
+
+/// The same written rock by rock, as the rocks are made (rockSolids with a
+/// sink), so that a large model's solids are never all in memory: add()
+/// each solid (from any thread, in any order) with its tetrahedral solid
+/// when volumes are written, then finish() writes what ties them together
+/// and moves everything into place (the .vtm file and its folder; .ts and
+/// .obj keep the surfaces and write the file at the end). Nothing is left
+/// behind when finish() is not reached or fails.
+class RockSolidsWriter
+{
+public:
+  RockSolidsWriter(const std::string& path, const std::vector<LegendRock>& legend, bool volumes);
+  ~RockSolidsWriter();
+  RockSolidsWriter(const RockSolidsWriter&) = delete;
+  RockSolidsWriter& operator=(const RockSolidsWriter&) = delete;
+
+  void add(RockSolid&& solid, const TetrahedralMesh* volume);
+  /// Throws std::runtime_error naming the file when it cannot be written.
+  void finish();
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
 }

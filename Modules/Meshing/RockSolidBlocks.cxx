@@ -63,8 +63,29 @@ vtkSmartPointer<vtkCellArray> cellsOf(const std::vector<std::array<std::int64_t,
   offset[n] = k * n;
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
+  // (32-bit ids where they fit: half the memory and the file.)
+  if (cells->CanConvertTo32BitStorage())
+    cells->ConvertTo32BitStorage();
   return cells;
 }
+}
+
+vtkSmartPointer<vtkPolyData> rockSolidBlock(const RockSolid& solid, const LegendRock& rock)
+{
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(pointsOf(solid.mesh.points));
+  surface->SetPolys(cellsOf(solid.mesh.triangles));
+  addRockArrays(surface, rock, solid.volume);
+  return surface.Get();
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> rockVolumeBlock(const TetrahedralMesh& tetrahedra, const LegendRock& rock)
+{
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(pointsOf(tetrahedra.points));
+  grid->SetCells(VTK_TETRA, cellsOf(tetrahedra.tetrahedra));
+  addRockArrays(grid, rock, tetrahedraVolume(tetrahedra));
+  return grid.Get();
 }
 
 void addRockArrays(vtkDataSet* block, const LegendRock& legend, double volume)
@@ -124,19 +145,12 @@ void rockSolidBlocks(const SharedRockSolids& solids, const std::vector<LegendRoc
   {
     const RockSolid& solid = *solids[b];
     const LegendRock& rock = legend.at(static_cast<std::size_t>(solid.rock));
-    vtkNew<vtkPolyData> surface;
-    surface->SetPoints(pointsOf(solid.mesh.points));
-    surface->SetPolys(cellsOf(solid.mesh.triangles));
-    addRockArrays(surface, rock, solid.volume);
+    const vtkSmartPointer<vtkPolyData> surface = rockSolidBlock(solid, rock);
     output->SetBlock(static_cast<unsigned int>(b), surface);
     output->GetMetaData(static_cast<unsigned int>(b))->Set(vtkCompositeDataSet::NAME(), rock.name.c_str());
     if (volumes)
     {
-      const TetrahedralMesh& tetrahedra = (*volumes)[b];
-      vtkNew<vtkUnstructuredGrid> grid;
-      grid->SetPoints(pointsOf(tetrahedra.points));
-      grid->SetCells(VTK_TETRA, cellsOf(tetrahedra.tetrahedra));
-      addRockArrays(grid, rock, tetrahedraVolume(tetrahedra));
+      const vtkSmartPointer<vtkUnstructuredGrid> grid = rockVolumeBlock((*volumes)[b], rock);
       const auto block = static_cast<unsigned int>(rocks + b);
       output->SetBlock(block, grid);
       output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(), (rock.name + " (volume)").c_str());

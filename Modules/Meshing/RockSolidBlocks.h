@@ -17,8 +17,12 @@
 
 #include <vector>
 
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
 class vtkDataSet;
 class vtkMultiBlockDataSet;
+class vtkPolyData;
+class vtkUnstructuredGrid;
 
 namespace geosketch
 {
@@ -27,6 +31,12 @@ namespace geosketch
 /// vtkUnstructuredGrid block of VTK_TETRA cells per rock in the same order.
 GEOSKETCHMESHING_EXPORT void rockSolidBlocks(const SharedRockSolids& solids, const std::vector<LegendRock>& legend,
   vtkMultiBlockDataSet* output, const std::vector<TetrahedralMesh>* volumes = nullptr);
+
+/// One rock's surface as its block (points, triangles in 32-bit cells
+/// where they fit, the legend arrays), and its tetrahedral solid as its
+/// "(volume)" block.
+GEOSKETCHMESHING_EXPORT vtkSmartPointer<vtkPolyData> rockSolidBlock(const RockSolid& solid, const LegendRock& rock);
+GEOSKETCHMESHING_EXPORT vtkSmartPointer<vtkUnstructuredGrid> rockVolumeBlock(const TetrahedralMesh& volume, const LegendRock& rock);
 
 /// The legend arrays of a rock on a block (cell data `rock`, `series`, `color`;
 /// field data `Volume`, `AgeRank`, `Color`, `Pattern`).

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 namespace geosketch
@@ -49,6 +50,21 @@ void RockMesher::clear()
 
 SharedRockSolids RockMesher::mesh(const GeologicModel& model, const ModelSamples& samples,
   const RockSolidsOptions& options, const ParallelFor& parallel, RockSolidsReport* report)
+{
+  return meshWith(model, samples, nullptr, options, parallel, report, nullptr);
+}
+
+void RockMesher::meshEach(const GeologicModel& model, std::shared_ptr<const ModelSamples> samples,
+  const RockSolidsOptions& options, const ParallelFor& parallel, const std::function<void(RockSolid&&)>& sink,
+  RockSolidsReport* report)
+{
+  const ModelSamples& given = *samples;
+  meshWith(model, given, &samples, options, parallel, report, &sink);
+}
+
+SharedRockSolids RockMesher::meshWith(const GeologicModel& model, const ModelSamples& samples,
+  std::shared_ptr<const ModelSamples>* release, const RockSolidsOptions& options, const ParallelFor& parallel,
+  RockSolidsReport* report, const std::function<void(RockSolid&&)>* sink)
 {
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -138,6 +154,9 @@ SharedRockSolids RockMesher::mesh(const GeologicModel& model, const ModelSamples
         toMake.emplace_back(key, id);
     }
     std::vector<std::shared_ptr<FunctionClass>> fresh(toMake.size());
+    bool releasable = release && release->use_count() == 1 && samples.blocks.use_count() == 1;
+    for (const auto& series : samples.series)
+      releasable = releasable && (!series || series.use_count() == 1);
     std::vector<std::string> errors(toMake.size());
     // (The classes one after another, each in parallel within.)
     for (std::size_t w = 0; w < toMake.size(); ++w)
@@ -165,6 +184,20 @@ SharedRockSolids RockMesher::mesh(const GeologicModel& model, const ModelSamples
       fresh[w]->uid = nextUid();
       classes[key] = fresh[w];
       kept[toMake[w].second] = fresh[w];
+      // One meshing of samples held here alone: a function's samples let go
+      // once its last class is made (the classes come function by function).
+      // (The samples were made, not const, by the sampler: changing them is
+      // well defined, and nobody else holds them.)
+      const bool lastOfFunction = w + 1 == toMake.size() || std::get<0>(toMake[w + 1].first) != std::get<0>(key) ||
+        std::get<1>(toMake[w + 1].first) != std::get<1>(key);
+      if (releasable && lastOfFunction && t.kind == RockTerm::Fault)
+        LargeVector<double>().swap(const_cast<FaultBlocks&>(blocks).faultValue[static_cast<std::size_t>(t.index)]);
+      else if (releasable && lastOfFunction && t.kind == RockTerm::Series)
+      {
+        SeriesSamples& s = const_cast<SeriesSamples&>(*samples.series[static_cast<std::size_t>(t.index)]);
+        LargeVector<double>().swap(s.own);
+        std::vector<std::vector<double>>().swap(s.atGhosts);
+      }
     }
     made.classesMade = toMake.size();
   }
@@ -286,19 +319,44 @@ SharedRockSolids RockMesher::mesh(const GeologicModel& model, const ModelSamples
   for (std::size_t w = 0; w < work.size(); ++w)
     if (!work[w].found)
       toMesh.push_back(w);
-  std::vector<TriangleMesh> meshes(work.size());
-  parallel(toMesh.size(),
+  // (With a sink: the samples let go now, the rocks' sets being made of
+  // the classes; each solid handed on as it is made.)
+  const Point3 spacing = grid.spacing;
+  if (release)
+    release->reset();
+  std::vector<TriangleMesh> meshes(sink ? 0 : work.size());
+  std::mutex reporting;
+  // (With a sink, one rock after another, each in parallel within: one
+  // rock's scratch space in memory at a time.)
+  const ParallelFor oneByOne = [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body) { body(0, count); };
+  (sink ? oneByOne : parallel)(toMesh.size(),
     [&](std::size_t from, std::size_t to)
     {
       for (std::size_t k = from; k < to; ++k)
       {
         Work& w = work[toMesh[k]];
-        meshes[toMesh[k]] = csgTetrahedra(w.sub, w.functions, w.clauses, parallel, CsgPath::Fastest, w.layout).mesh;
-        snapToBox(meshes[toMesh[k]].points, box, grid.spacing, parallel);
+        TriangleMesh mesh = csgTetrahedra(w.sub, w.functions, w.clauses, parallel, CsgPath::Fastest, w.layout).mesh;
+        snapToBox(mesh.points, box, spacing, parallel);
+        if (!sink)
+        {
+          meshes[toMesh[k]] = std::move(mesh);
+          continue;
+        }
+        RockSolid solid;
+        solid.rock = w.rock;
+        solid.series = model.seriesOfRock(w.rock);
+        solid.volume = enclosedVolume(mesh);
+        solid.mesh = std::move(mesh);
+        {
+          const std::lock_guard<std::mutex> lock(reporting);
+          made.meshedRocks.push_back(solid.rock);
+        }
+        if (!solid.mesh.triangles.empty())
+          (*sink)(std::move(solid));
       }
     });
   SharedRockSolids out;
-  for (std::size_t w = 0; w < work.size(); ++w)
+  for (std::size_t w = 0; w < work.size() && !sink; ++w)
   {
     std::shared_ptr<const RockSolid> solid;
     if (work[w].found)

@@ -16,6 +16,7 @@
 #include "RockSolids.h"
 #include "RockTerms.h"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -43,10 +44,22 @@ public:
   SharedRockSolids mesh(const GeologicModel& model, const ModelSamples& samples, const RockSolidsOptions& options,
     const ParallelFor& parallel, RockSolidsReport* report = nullptr);
 
+  /// The same, for one meshing of a large model by a mesher that keeps
+  /// nothing: the samples are let go (this reference to them reset) once
+  /// the rocks' sets are made of their classes, and each solid is handed to
+  /// `sink` as soon as it is made (from the thread that made it, in no set
+  /// order; a rock of no triangles is not), so that the solids need not be
+  /// in memory all at once. The report's meshedRocks lists every rock meshed.
+  void meshEach(const GeologicModel& model, std::shared_ptr<const ModelSamples> samples, const RockSolidsOptions& options,
+    const ParallelFor& parallel, const std::function<void(RockSolid&&)>& sink, RockSolidsReport* report = nullptr);
+
   /// Forgets everything kept.
   void clear();
 
 private:
+  SharedRockSolids meshWith(const GeologicModel& model, const ModelSamples& samples,
+    std::shared_ptr<const ModelSamples>* release, const RockSolidsOptions& options, const ParallelFor& parallel,
+    RockSolidsReport* report, const std::function<void(RockSolid&&)>* sink);
   using ClassKey = std::tuple<int, std::uint64_t, std::uint64_t, int, std::uint64_t>; // kind, function id, mask, sibling, source uid
   struct KeptRock
   {

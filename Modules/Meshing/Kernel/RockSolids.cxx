@@ -39,4 +39,21 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
     solids.push_back(shared.size() && s.use_count() == 1 ? std::move(const_cast<RockSolid&>(*s)) : *s);
   return solids;
 }
+
+void rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
+  const std::function<void(RockSolid&&)>& sink, RockSolidsReport* report)
+{
+  const auto start = std::chrono::steady_clock::now();
+  ModelSampler sampler;
+  std::shared_ptr<const ModelSamples> samples =
+    sampler.sample(model, options.nx, options.ny, options.nz, options.coarseStep, parallel);
+  sampler.clear(); // (the samples are then held here only, and let go by the mesher)
+  RockSolidsReport made;
+  made.exact = sampler.lastSampling().evaluations;
+  made.sampling = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RockMesher mesher(false);
+  mesher.meshEach(model, std::move(samples), options, parallel, sink, &made);
+  if (report)
+    *report = std::move(made);
+}
 }

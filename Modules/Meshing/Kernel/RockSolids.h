@@ -92,6 +92,14 @@ struct RockSolidsReport
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options,
   const ParallelFor& parallel = sequentialFor, RockSolidsReport* report = nullptr);
 
+/// The same, each solid handed to `sink` as soon as it is made (from the
+/// thread that made it, in no set order), nothing kept: the samples are let
+/// go once the rocks' sets are made, and each solid once the sink has it,
+/// so that a large model's solids need not be in memory all at once (what
+/// `geosketch build` writes rock by rock).
+void rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
+  const std::function<void(RockSolid&&)>& sink, RockSolidsReport* report = nullptr);
+
 /// The volume enclosed by a closed, outward-oriented triangle mesh.
 double enclosedVolume(const TriangleMesh& mesh);
 }
