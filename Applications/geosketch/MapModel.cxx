@@ -68,9 +68,16 @@ bool MapModel::anythingBuilt() const
 
 MapModel loadMapModel(const std::string& path, const std::array<int, 3>& resolution)
 {
-  MapModel m;
   std::vector<std::string> warnings;
-  m.document = readMapDocument(path, &warnings);
+  MapDocument document = readMapDocument(path, &warnings);
+  return loadMapModel(path, std::move(document), warnings, resolution);
+}
+
+MapModel loadMapModel(const std::string& path, MapDocument document, const std::vector<std::string>& warnings,
+  const std::array<int, 3>& resolution)
+{
+  MapModel m;
+  m.document = std::move(document);
   m.strokes = vtkSmartPointer<vtkPolyData>::New();
   mapDocumentToPolyData(m.document, m.strokes);
   m.contacts = vtkSmartPointer<vtkContactGraphFilter>::New();
@@ -134,11 +141,8 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(MapModel& m, const std::arr
   return m.solids->GetOutput();
 }
 
-vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
-  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap)
+vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(const std::string& input, const std::array<int, 3>& resolution)
 {
-  if (colorsFromMap)
-    colorsFromMap->clear();
   const bool vtm = input.size() >= 4 && input.compare(input.size() - 4, 4, ".vtm") == 0;
   if (vtm)
   {

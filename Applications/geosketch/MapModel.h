@@ -12,6 +12,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkContactGraphFilter;
 class vtkGeologicModelFilter;
@@ -40,6 +41,10 @@ struct MapModel
 /// warnings and the series and faults that could not be built to stderr.
 /// Throws DocumentError for an unusable document.
 MapModel loadMapModel(const std::string& path, const std::array<int, 3>& resolution = { 2, 2, 2 });
+/// The same for a document already read from `path` (with the warnings
+/// reading it gave).
+MapModel loadMapModel(const std::string& path, MapDocument document, const std::vector<std::string>& warnings,
+  const std::array<int, 3>& resolution = { 2, 2, 2 });
 
 /// "NXxNYxNZ" (each in [2, 2000]) from --resolution; DocumentError otherwise.
 std::array<int, 3> parseResolution(const std::string& text);
@@ -55,7 +60,6 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(MapModel& model, const std:
 /// MODEL.vtm written by build: what `view` shows (each block carries its
 /// rock's colour). Throws DocumentError for an input that cannot be used;
 /// returns null (after saying so on stderr) when no series of the map can
-/// be modelled. `colorsFromMap` is cleared (the blocks carry the colours).
-vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(
-  const std::string& input, const std::array<int, 3>& resolution, std::string* colorsFromMap = nullptr);
+/// be modelled.
+vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(const std::string& input, const std::array<int, 3>& resolution);
 }

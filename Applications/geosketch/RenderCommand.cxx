@@ -130,25 +130,27 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
           if (!solids || solids->GetNumberOfBlocks() == 0)
             throw DocumentError(o->input, "", "is not a multiblock of rock solids");
         }
-        else if (!cutLine)
+        // The map, read once (an unusable one is an input error before the
+        // display is looked for); its cut stroke, when there is one and no
+        // --cut: a bad one is an input error too (named by its stroke).
+        std::optional<MapDocument> document;
+        std::vector<std::string> warnings;
+        if (!vtm)
         {
-          // The document's cut stroke, when there is one: a bad one is an
-          // input error (named by its stroke).
-          if (const auto fromDocument = documentCut(readMapDocument(o->input), o->input))
-            cutLine = fromDocument->points();
+          document = readMapDocument(o->input, &warnings);
+          if (!cutLine)
+            if (const auto fromDocument = documentCut(*document, o->input))
+              cutLine = fromDocument->points();
         }
-        else
-          readMapDocument(o->input);
         const char* display = std::getenv("DISPLAY");
         if (!display || !*display)
         {
           std::cerr << "error: render needs an X display (DISPLAY is not set); run it under xvfb-run\n";
           return NothingBuilt;
         }
-        std::string colors;
         if (!vtm)
         {
-          MapModel m = loadMapModel(o->input);
+          MapModel m = loadMapModel(o->input, std::move(*document), warnings);
           if (!m.anythingBuilt())
           {
             std::cerr << "error: " << o->input << ": no series of the map could be modelled\n";
@@ -163,7 +165,6 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
             cut->SetPoints(points);
           }
           solids = meshRockSolids(m, grid, o->input, cutLine ? cut.Get() : nullptr);
-          colors = o->input;
         }
         vtkNew<vtkGeologicBlockScene> scene;
         if (o->exploded > 0)
@@ -178,8 +179,6 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
         else
           scene->SetZScale(o->zscale);
         scene->SetSolids(solids);
-        if (!colors.empty())
-          scene->SetColorsFromMap(colors.c_str());
         const std::vector<std::string> views = { "iso", "top", "north", "south", "east", "west" };
         scene->SetView(static_cast<int>(std::find(views.begin(), views.end(), o->view) - views.begin()));
         vtkNew<vtkRenderer> renderer;

@@ -88,12 +88,11 @@ void addViewCommand(CLI::App& app, std::function<int()>& run)
           std::cerr << "error: view needs an X display (DISPLAY is not set)\n";
           return NothingBuilt;
         }
-        std::string colors;
-        vtkSmartPointer<vtkMultiBlockDataSet> solids = loadRockSolids(o->input, grid, &colors);
+        vtkSmartPointer<vtkMultiBlockDataSet> solids = loadRockSolids(o->input, grid);
         if (!solids)
           return NothingBuilt;
 
-        ViewWindow view(solids, colors, o->zscale, "geosketch view " + o->input);
+        ViewWindow view(solids, o->zscale, "geosketch view " + o->input);
         if (!o->record.empty())
           view.record(o->record);
         if (!o->play.empty())

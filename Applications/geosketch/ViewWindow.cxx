@@ -88,7 +88,6 @@ nlohmann::json triple(const double v[3])
 struct ViewWindow::Parts
 {
   vtkNew<vtkCutBlockScene> scene;
-  vtkNew<vtkGeologicBlockScene> colors; // the rocks' colours, as the scene has them
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkTextActor> help;
   vtkNew<vtkRenderWindow> window;
@@ -100,28 +99,6 @@ struct ViewWindow::Parts
   vtkNew<vtkCallbackCommand> onPlane, onGap, onZScale, onKey;
   vtkSmartPointer<vtkInteractorEventRecorder> recorder;
   std::string recordPath, recordTemporary;
-
-  /// The scene's rocks in their colours again. vtkCutBlockScene gives its
-  /// mapper the colours once, by block, and VTK 9.1 keeps block colours
-  /// with the blocks' data objects: each rock would turn grey when the cut,
-  /// gap or z scale make new ones (and is grey before the first update). So
-  /// the rocks are brought up to date first and coloured afterwards, with
-  /// the legend (else palette) colour vtkGeologicBlockScene gives each.
-  void recolor()
-  {
-    vtkMultiBlockDataSet* rocks = this->scene->GetRocks();
-    auto* mapper = this->scene->GetActor()
-      ? vtkCompositePolyDataMapper2::SafeDownCast(this->scene->GetActor()->GetMapper())
-      : nullptr;
-    if (!rocks || !mapper)
-      return;
-    for (unsigned int b = 0; b < rocks->GetNumberOfBlocks(); ++b)
-    {
-      double rgb[3];
-      this->colors->GetRockColor(b, rgb);
-      mapper->SetBlockColor(b + 1, rgb); // flat index: 0 is the root
-    }
-  }
 
   /// Re-fits the plane widget to the scene's bounds (after the gap or the
   /// z scale changed), keeping its plane.
@@ -137,18 +114,11 @@ struct ViewWindow::Parts
   }
 };
 
-ViewWindow::ViewWindow(
-  vtkMultiBlockDataSet* solids, const std::string& colorsFromMap, double zscale, const std::string& title)
+ViewWindow::ViewWindow(vtkMultiBlockDataSet* solids, double zscale, const std::string& title)
   : parts(std::make_unique<Parts>())
 {
   Parts& p = *this->parts;
   p.scene->SetSolids(solids);
-  p.colors->SetSolids(solids);
-  if (!colorsFromMap.empty())
-  {
-    p.scene->SetColorsFromMap(colorsFromMap.c_str());
-    p.colors->SetColorsFromMap(colorsFromMap.c_str());
-  }
   p.scene->SetZScale(zscale);
   double bounds[6];
   p.scene->GetBounds(bounds);
@@ -160,7 +130,6 @@ ViewWindow::ViewWindow(
   p.scene->SetCutEnabled(true);
 
   p.scene->Populate(p.renderer);
-  p.recolor();
   p.help->SetInput("drag the plane to cut (arrow: removed side)   c: cut on/off   sliders: gap, z scale");
   p.help->GetTextProperty()->SetColor(0.2, 0.2, 0.2);
   p.help->GetTextProperty()->SetFontSize(13);
@@ -191,7 +160,6 @@ ViewWindow::ViewWindow(
     {
       auto& s = *static_cast<Parts*>(client);
       s.scene->SetCutPlane(s.plane->GetOrigin(), s.plane->GetNormal());
-      s.recolor();
     });
   p.planeWidget->AddObserver(vtkCommand::InteractionEvent, p.onPlane);
 
@@ -203,7 +171,6 @@ ViewWindow::ViewWindow(
     {
       auto& s = *static_cast<Parts*>(client);
       s.scene->SetGap(sliderValue(caller));
-      s.recolor();
       s.fitPlaneWidget();
     });
   p.gap->AddObserver(vtkCommand::InteractionEvent, p.onGap);
@@ -216,7 +183,6 @@ ViewWindow::ViewWindow(
     {
       auto& s = *static_cast<Parts*>(client);
       s.scene->SetZScale(sliderValue(caller));
-      s.recolor();
       s.fitPlaneWidget();
     });
   p.zscale->AddObserver(vtkCommand::InteractionEvent, p.onZScale);
@@ -231,7 +197,6 @@ ViewWindow::ViewWindow(
         return;
       const bool on = !s.scene->GetCutEnabled();
       s.scene->SetCutEnabled(on);
-      s.recolor();
       s.planeWidget->SetEnabled(on);
       s.window->Render();
     });

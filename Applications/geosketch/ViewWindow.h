@@ -21,12 +21,10 @@ public:
   static constexpr int Width = 1200;
   static constexpr int Height = 900;
 
-  /// The rocks (coloured by the legend of the map `colorsFromMap`, or by the
-  /// palette when it is empty) at vertical exaggeration `zscale`, cut by the
-  /// vertical plane through the middle with the southern half removed.
-  /// Opens the window (needs an X display).
-  ViewWindow(
-    vtkMultiBlockDataSet* solids, const std::string& colorsFromMap, double zscale, const std::string& title);
+  /// The rocks (each in the colour its block carries) at vertical
+  /// exaggeration `zscale`, cut by the vertical plane through the middle
+  /// with the southern half removed. Opens the window (needs an X display).
+  ViewWindow(vtkMultiBlockDataSet* solids, double zscale, const std::string& title);
   ~ViewWindow();
   ViewWindow(const ViewWindow&) = delete;
   ViewWindow& operator=(const ViewWindow&) = delete;

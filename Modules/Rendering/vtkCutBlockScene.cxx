@@ -5,6 +5,7 @@
 #include "vtkGeologicBlockScene.h"
 
 #include "vtkActor.h"
+#include "vtkCellData.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkMultiBlockDataSet.h"
@@ -35,11 +36,6 @@ void vtkCutBlockScene::SetSolids(vtkMultiBlockDataSet* solids)
   this->Modified();
 }
 
-void vtkCutBlockScene::SetColorsFromMap(const char* map)
-{
-  this->Style->SetColorsFromMap(map);
-  this->Modified();
-}
 
 void vtkCutBlockScene::SetView(int view)
 {
@@ -132,20 +128,37 @@ void vtkCutBlockScene::Populate(vtkRenderer* renderer)
     vtkErrorMacro(<< "no renderer or no solids");
     return;
   }
-  // One actor, one block per rock, each in its rock's colour: the caps of
-  // vtkClipRocksWithPlane belong to their rock's block.
+  // One actor, one block per rock, each in its rock's colour: the cells'
+  // `color` (every block carries its rock's, RockSolidBlocks.h, and the caps
+  // of vtkClipRocksWithPlane take their rock's cell data), so the colours
+  // follow the data through every cut, gap and z scale. Blocks from
+  // elsewhere without it take the palette by block.
   vtkNew<vtkCompositePolyDataMapper2> mapper;
   mapper->SetInputConnection(this->Clip->GetOutputPort());
-  mapper->ScalarVisibilityOff();
-  vtkNew<vtkCompositeDataDisplayAttributes> attributes;
-  mapper->SetCompositeDataDisplayAttributes(attributes);
   this->Explode->Update();
-  const unsigned int blocks = this->Explode->GetOutput()->GetNumberOfBlocks();
-  for (unsigned int b = 0; b < blocks; ++b)
+  vtkMultiBlockDataSet* solids = this->Explode->GetOutput();
+  bool colored = solids->GetNumberOfBlocks() > 0;
+  for (unsigned int b = 0; b < solids->GetNumberOfBlocks(); ++b)
+    if (auto* surface = vtkPolyData::SafeDownCast(solids->GetBlock(b)))
+      colored = colored && surface->GetCellData()->GetArray("color") != nullptr;
+  if (colored)
   {
-    double rgb[3];
-    this->Style->GetRockColor(b, rgb);
-    mapper->SetBlockColor(b + 1, rgb); // flat index: 0 is the root
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUseCellFieldData();
+    mapper->SelectColorArray("color");
+    mapper->SetColorModeToDirectScalars();
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+    mapper->SetCompositeDataDisplayAttributes(attributes);
+    for (unsigned int b = 0; b < solids->GetNumberOfBlocks(); ++b)
+    {
+      double rgb[3];
+      this->Style->GetRockColor(b, rgb);
+      mapper->SetBlockColor(b + 1, rgb); // flat index: 0 is the root
+    }
   }
   this->Actor = vtkSmartPointer<vtkActor>::New();
   this->Actor->SetMapper(mapper);

@@ -38,8 +38,6 @@ public:
   /** The rock solids (one block per rock, field data `AgeRank`). */
   void SetSolids(vtkMultiBlockDataSet* solids);
 
-  /** Rock colours from this map document's legend (others: the palette). */
-  void SetColorsFromMap(const char* map);
 
   /** The camera's view (vtkGeologicBlockScene::View, default Iso). */
   void SetView(int view);

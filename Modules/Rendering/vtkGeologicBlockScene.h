@@ -44,10 +44,6 @@ public:
   /** The rock solids (one block per rock, in age order within each series). */
   void SetSolids(vtkMultiBlockDataSet* solids);
 
-  /** Rock colours from this map document's legend (others: the palette). */
-  vtkSetStdStringFromCharMacro(ColorsFromMap);
-  vtkGetCharFromStdStringMacro(ColorsFromMap);
-
   ///@{
   /** Vertical exaggeration (default 1). */
   vtkSetMacro(ZScale, double);
@@ -98,7 +94,6 @@ protected:
   std::vector<Rock> Rocks();
 
   vtkSmartPointer<vtkMultiBlockDataSet> Solids;
-  std::string ColorsFromMap;
   double ZScale = 1.0;
   int View = Iso;
   bool Legend = true;
