@@ -152,7 +152,7 @@ void Extractor::computeMasks(const ParallelFor& parallel)
           least += std::min(t0, t1);
           greatest += std::max(t0, t1);
         }
-      const double margin = 1e-9 * (std::abs(least) + std::abs(greatest) + std::abs(f.shift)) + 1e-300;
+      const double margin = 1e-9 * std::abs(f.scale) * (std::abs(least) + std::abs(greatest) + std::abs(f.shift)) + 1e-300;
       // Scaled values: scale * (v - shift) over [least, greatest].
       double low = f.scale * (least - f.shift), high = f.scale * (greatest - f.shift);
       if (low > high)
