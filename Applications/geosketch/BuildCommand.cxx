@@ -78,6 +78,14 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
           std::cerr << "error: " << o->map << ": no series of the map could be modelled\n";
           return NothingBuilt;
         }
+        try
+        {
+          checkRockSolidsMemory(*map.model, resolution[0], resolution[1], resolution[2]);
+        }
+        catch (const std::length_error& e)
+        {
+          throw DocumentError("--resolution", "", e.what());
+        }
         // The rocks written as they are made (a large model's solids are
         // never all in memory), with their tetrahedral solids when asked.
         const std::vector<LegendRock> legend = modelLegend(*map.document, *map.interpretation, *map.model);

@@ -5,6 +5,7 @@
 #include "Progress.h"
 
 #include "DocumentError.h"
+#include "RockSolids.h"
 #include "StrokePolyData.h"
 
 #include "vtkCallbackCommand.h"
@@ -121,6 +122,14 @@ std::array<int, 3> parseResolution(const std::string& text)
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(MapModel& m, const std::array<int, 3>& resolution,
   const std::string& label, vtkImplicitFunction* cut, bool volume)
 {
+  try
+  {
+    checkRockSolidsMemory(*m.map->model, resolution[0], resolution[1], resolution[2]);
+  }
+  catch (const std::length_error& e)
+  {
+    throw DocumentError("--resolution", "", e.what());
+  }
   m.model->SetResolution(resolution[0], resolution[1], resolution[2]);
   if (!m.solids)
   {

@@ -12,7 +12,9 @@
 
 #include "DocumentError.h"
 #include "MapDocumentIO.h"
+#include "MapModeller.h"
 #include "ModelLegend.h"
+#include "RockSolids.h"
 #include "RockSolidBlocks.h"
 #include "SMPParallelFor.h"
 #include "SketchSession.h"
@@ -61,6 +63,15 @@ void addReplayCommand(CLI::App& app, std::function<int()>& run)
         std::vector<std::string> warnings;
         const MapDocument document = readMapDocument(o->map, &warnings);
         printWarnings(warnings);
+        try
+        {
+          const geosketch::MapModel whole = modelMap(document);
+          checkRockSolidsMemory(*whole.model, resolution[0], resolution[1], resolution[2]);
+        }
+        catch (const std::length_error& e)
+        {
+          throw DocumentError("--resolution", "", e.what());
+        }
         MapDocument start = document;
         start.strokes.clear();
         SketchSessionOptions options;

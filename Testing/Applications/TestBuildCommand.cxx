@@ -222,3 +222,16 @@ TEST(BuildCommand, VolumeRefusesObj)
   EXPECT_NE(r.err.find(out), std::string::npos) << "the message names the file: " << r.err;
   EXPECT_FALSE(exists(out));
 }
+
+TEST(BuildCommand, AGridTooLargeForTheMachineIsRefusedBeforeAnyWork)
+{
+  const std::string out = tempPath("too-large.vtm");
+  std::remove(out.c_str());
+  // 800 million nodes: tens of gigabytes, more than these machines have.
+  const Outcome r = run("build " GEOSKETCH_DATA_DIR "/maps/fig14-complex.json -o " + out + " --resolution 2000x2000x200");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--resolution"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("GB"), std::string::npos) << "the memory it would need: " << r.err;
+  EXPECT_FALSE(exists(out));
+  EXPECT_EQ(run("replay " GEOSKETCH_DATA_DIR "/maps/fig14-complex.json --resolution 2000x2000x200").code, 2);
+}

@@ -138,3 +138,22 @@ TEST(RockMesher, SamplesOnAnotherGridAreMadeAgain)
   EXPECT_FALSE(s.sampler.lastSampling().blocksKept);
   EXPECT_TRUE(sameSolids(s.solids, rockSolids(s.model, atResolution(20))));
 }
+
+TEST(RockSolidsMemory, GrowsWithTheGridAndTheFaultsAndRefusesWhatTheMachineHasNot)
+{
+  const MapDocument faulted = bundledMap("fig14-complex"); // two faults, two series
+  const GeologicModel withFaults = GeologicModel::build(faulted, interpretMap(faulted));
+  const MapDocument plain = bundledMap("fig11-unconformity-step3"); // no fault
+  const GeologicModel withoutFaults = GeologicModel::build(plain, interpretMap(plain));
+  const std::size_t small = rockSolidsMemory(withFaults, 50, 50, 18), large = rockSolidsMemory(withFaults, 100, 100, 36);
+  EXPECT_GT(large, 7 * small); // (8 times the nodes, the outer layer aside)
+  EXPECT_GT(rockSolidsMemory(withFaults, 100, 100, 36), rockSolidsMemory(withoutFaults, 100, 100, 36));
+  // Per node, at least the samples of every fault and series.
+  EXPECT_GE(large, std::size_t(102) * 102 * 38 * 8 * 4);
+  EXPECT_GT(availableMemory(), std::size_t(0)) << "Linux tells its available memory";
+  EXPECT_NO_THROW(checkRockSolidsMemory(withFaults, 100, 100, 36));
+  // Eight billion nodes: more than any of these machines has.
+  EXPECT_THROW(checkRockSolidsMemory(withFaults, 2000, 2000, 2000), std::length_error);
+  ModelSampler sampler;
+  EXPECT_THROW(sampler.sample(withFaults, 2000, 2000, 2000, 8, sequentialFor), std::length_error);
+}

@@ -1,5 +1,7 @@
 #include "ModelSampler.h"
 
+#include "RockSolids.h"
+
 #include <atomic>
 
 namespace geosketch
@@ -85,6 +87,7 @@ std::shared_ptr<const ModelSamples> ModelSampler::sample(const GeologicModel& mo
   const ParallelFor& parallel)
 {
   Last = {};
+  checkRockSolidsMemory(model, nx, ny, nz); // (a grid too large refused before any work)
   auto out = std::make_shared<ModelSamples>();
   out->grid = makeModelGrid(model.box(), nx, ny, nz);
   out->coarseStep = coarseStep;

@@ -41,7 +41,8 @@ public:
   /// The model on the grid of its box with nx x ny x nz nodes across it,
   /// the functions sampled exactly every `coarseStep` nodes and near their
   /// iso-values. Throws std::invalid_argument for fewer than 2 nodes along
-  /// an axis or more than 64 faults.
+  /// an axis or more than 64 faults, std::length_error for a grid too large
+  /// for the machine's memory (checkRockSolidsMemory).
   std::shared_ptr<const ModelSamples> sample(const GeologicModel& model, int nx, int ny, int nz, int coarseStep,
     const ParallelFor& parallel);
 

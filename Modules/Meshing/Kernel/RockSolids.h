@@ -100,6 +100,22 @@ std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOp
 void rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
   const std::function<void(RockSolid&&)>& sink, RockSolidsReport* report = nullptr);
 
+/// About the memory the rock solids of `model` take on a grid of nx x ny x
+/// nz nodes across its box, at the most (bytes): per node, the blocks, each
+/// fault's and series' samples, their classes (more of them with more
+/// faults) and the extraction's signs; the solids themselves come on top
+/// (they grow with the surfaces, not with the grid).
+std::size_t rockSolidsMemory(const GeologicModel& model, int nx, int ny, int nz);
+
+/// The memory this machine has available (bytes; Linux's MemAvailable, 0
+/// when it cannot tell).
+std::size_t availableMemory();
+
+/// Throws std::length_error, saying how much memory the grid would need and
+/// how much there is, when rockSolidsMemory exceeds availableMemory: a grid
+/// too large is refused before any work.
+void checkRockSolidsMemory(const GeologicModel& model, int nx, int ny, int nz);
+
 /// The volume enclosed by a closed, outward-oriented triangle mesh.
 double enclosedVolume(const TriangleMesh& mesh);
 }
