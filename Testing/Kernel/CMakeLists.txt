@@ -8,6 +8,7 @@ add_executable(GeoSketchKernelTests
   TestAgeOrder.cxx
   TestContactGraph.cxx
   TestContactGraphCopy.cxx
+  TestCsgBoxesAndBricks.cxx
   TestCsgPointNames.cxx
   TestCsgShortPaths.cxx
   TestCsgTetrahedra.cxx
