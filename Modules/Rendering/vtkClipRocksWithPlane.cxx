@@ -1,9 +1,8 @@
 #include "vtkClipRocksWithPlane.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkClipClosedSurface.h"
-#include "vtkPointData.h"
-#include "vtkPolyDataPlaneClipper.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -14,12 +13,14 @@
 #include "vtkObjectFactory.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "SectionCaps.h"
 
-#include <map>
+#include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,69 +31,55 @@ vtkClipRocksWithPlane::~vtkClipRocksWithPlane() = default;
 
 namespace
 {
-/// Closes `cut` (a closed surface clipped by a plane, its polygons open
-/// along the plane) with caps on the open edges' points, triangulated in
-/// the plane (SectionCaps.h) and facing `normal`. False when the open
-/// edges do not form simple loops (then `cut` is unchanged).
-bool capSection(vtkPolyData* cut, const double normal[3], std::string* why)
+/// The surface clipped by the plane and closed by its section
+/// (geosketch::clipWithPlane): into `piece`, its caps after its own
+/// cells (the first `own`). False when the section's loops are not simple
+/// (then `piece` is unchanged and `why` says what is wrong).
+bool clipAndCap(
+  vtkPolyData* surface, const double origin[3], const double normal[3], vtkPolyData* piece, vtkIdType* own, std::string* why)
 {
-  // The open edges: used by one polygon only.
-  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
-  vtkCellArray* polys = cut->GetPolys();
-  const vtkIdType* ids;
-  vtkIdType count;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-    for (vtkIdType k = 0; k < count; ++k)
-    {
-      const vtkIdType a = ids[k], b = ids[(k + 1) % count];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
-    }
-  std::vector<std::pair<std::int64_t, std::int64_t>> segments;
-  std::map<vtkIdType, std::int64_t> local;
-  std::vector<vtkIdType> global;
-  auto index = [&](vtkIdType p)
-  {
-    const auto it = local.emplace(p, static_cast<std::int64_t>(global.size()));
-    if (it.second)
-      global.push_back(p);
-    return it.first->second;
-  };
-  for (const auto& [edge, n] : uses)
-    if (n == 1)
-      segments.emplace_back(index(edge.first), index(edge.second));
-  if (segments.empty())
-    return true;
-  // The plane's coordinates: u, v with u x v = normal (the caps face it).
-  double u[3], v[3], w[3] = { normal[0], normal[1], normal[2] };
-  vtkMath::Normalize(w);
-  vtkMath::Perpendiculars(w, u, v, 0.0);
-  std::vector<geosketch::Point2> points(global.size());
-  for (std::size_t k = 0; k < global.size(); ++k)
+  std::vector<geosketch::Point3> points(static_cast<std::size_t>(surface->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
   {
     double x[3];
-    cut->GetPoint(global[k], x);
-    points[k] = geosketch::Point2(vtkMath::Dot(x, u), vtkMath::Dot(x, v));
+    surface->GetPoint(p, x);
+    points[static_cast<std::size_t>(p)] = geosketch::Point3(x[0], x[1], x[2]);
   }
-  std::vector<std::array<std::int64_t, 3>> caps;
+  // (Rock solids are triangles; a convex polygon would be fanned.)
+  std::vector<std::array<std::int64_t, 3>> triangles;
+  const vtkIdType* ids;
+  vtkIdType count;
+  vtkCellArray* polys = surface->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+    for (vtkIdType k = 1; k + 1 < count; ++k)
+      triangles.push_back({ ids[0], ids[k], ids[k + 1] });
+  geosketch::ClippedSurface clipped;
   try
   {
-    caps = geosketch::capSection(points, segments);
+    clipped = geosketch::clipWithPlane(points, triangles, geosketch::Point3(origin[0], origin[1], origin[2]),
+      geosketch::Point3(normal[0], normal[1], normal[2]));
   }
   catch (const std::invalid_argument& e)
   {
     *why = e.what();
     return false;
   }
-  double uv[3];
-  vtkMath::Cross(u, v, uv);
-  const bool flip = vtkMath::Dot(uv, normal) < 0; // (Perpendiculars makes w x u = v, so u x v = w)
-  for (const auto& t : caps)
+  vtkNew<vtkPoints> out;
+  out->SetDataTypeToDouble();
+  out->SetNumberOfPoints(static_cast<vtkIdType>(clipped.points.size()));
+  for (std::size_t p = 0; p < clipped.points.size(); ++p)
+    out->SetPoint(static_cast<vtkIdType>(p), clipped.points[p].data());
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(static_cast<vtkIdType>(clipped.triangles.size()), 3 * static_cast<vtkIdType>(clipped.triangles.size()));
+  for (const auto& t : clipped.triangles)
   {
-    const vtkIdType tri[3] = { global[static_cast<std::size_t>(t[0])], global[static_cast<std::size_t>(flip ? t[2] : t[1])],
-      global[static_cast<std::size_t>(flip ? t[1] : t[2])] };
-    polys->InsertNextCell(3, tri);
+    const vtkIdType tri[3] = { t[0], t[1], t[2] };
+    cells->InsertNextCell(3, tri);
   }
-  polys->Modified();
+  piece->Initialize();
+  piece->SetPoints(out);
+  piece->SetPolys(cells);
+  *own = static_cast<vtkIdType>(clipped.capsFrom);
   return true;
 }
 
@@ -140,32 +127,20 @@ int vtkClipRocksWithPlane::RequestData(
     }
     else
     {
-      vtkNew<vtkPlane> plane;
-      plane->SetOrigin(this->Origin);
-      plane->SetNormal(kept[0], kept[1], kept[2]);
-      vtkNew<vtkPlaneCollection> planes;
-      planes->AddItem(plane);
-      // The surface on the kept side (its crossed triangles cut, the new
-      // points on shared edges shared), then the caps (capSection).
-      vtkNew<vtkPolyDataPlaneClipper> clip;
-      clip->SetInputData(surface);
-      clip->SetPlane(plane);
-      clip->CappingOff();
-      clip->ClippingLoopsOff();
-      clip->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-      clip->Update();
-      piece->DeepCopy(clip->GetOutput());
-      // (Point data would shade the flat caps as the surface; the cell data
-      // is made below.)
-      piece->GetPointData()->Initialize();
-      piece->GetCellData()->Initialize();
-      const vtkIdType own = piece->GetNumberOfCells();
+      // The surface on the kept side (its crossed triangles cut, a point
+      // on the plane kept as it is), then the caps (clipWithPlane).
+      vtkIdType own = 0;
       std::string why;
-      if (!capSection(piece, normal, &why))
+      if (!clipAndCap(surface, this->Origin, normal, piece, &own, &why))
       {
         // Loops that are not simple (the surface crosses itself at the
         // plane): vtkClipClosedSurface's own caps, as well as it can.
         vtkWarningMacro(<< "block " << b << ": " << why << "; capped by vtkClipClosedSurface");
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(this->Origin);
+        plane->SetNormal(kept[0], kept[1], kept[2]);
+        vtkNew<vtkPlaneCollection> planes;
+        planes->AddItem(plane);
         vtkNew<vtkClipClosedSurface> capped;
         capped->SetInputData(surface);
         capped->SetClippingPlanes(planes);

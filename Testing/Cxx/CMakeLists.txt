@@ -1,5 +1,6 @@
 # VTK-style tests of the adapters: one driver, one function per test.
 set(geosketch_cxx_tests
+  TestClipRocksThroughGridNodes.cxx
   TestContactGraphFilter.cxx
   TestGeologicFieldImplicit.cxx
   TestHBRBFImplicit.cxx

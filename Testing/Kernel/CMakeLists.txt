@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(GeoSketchKernelTests
   TestAgeOrder.cxx
+  TestClipWithPlane.cxx
   TestContactGraph.cxx
   TestContactGraphCopy.cxx
   TestCsgBoxesAndBricks.cxx
