@@ -74,7 +74,7 @@ case "$mode" in
 
     echo "== the whole suite"
     cd "$top/build"
-    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$jobs"
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j "$jobs"
     ;;
   *)
     echo "usage: $0 sample|test" >&2

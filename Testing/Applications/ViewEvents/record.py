@@ -7,7 +7,7 @@ driven through the X server (XTest), so the log is what
 vtkInteractorEventRecorder wrote while the window responded. Run it again
 when the window's layout changes (sizes, slider places, the first cut):
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" Testing/Applications/ViewEvents/record.py \
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" Testing/Applications/ViewEvents/record.py \
         build/bin/geosketch Data/maps/fig10-normal-fault.json Testing/Applications/ViewEvents
 
 With no window manager the window's top-left corner is the screen's, so the
