@@ -43,6 +43,24 @@ Extractor::Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& v
   }
 }
 
+namespace
+{
+/// Whether a literal of scale * (v - shift) is false for every v in
+/// [least, greatest] (size and offset: |scale| and |shift|), with a margin
+/// for the rounding of the tilt, so that only values clear of the
+/// literal's zero decide.
+inline bool literalDeadFor(bool negated, double scale, double shift, double size, double offset, double least, double greatest)
+{
+  const double margin = 1e-9 * size * (std::abs(least) + std::abs(greatest) + offset) + 1e-300;
+  // Scaled values: scale * (v - shift) over [least, greatest].
+  double low = scale * (least - shift), high = scale * (greatest - shift);
+  if (low > high)
+    std::swap(low, high);
+  // A literal is false where scale * (v - shift) < 0 (negated: >= 0).
+  return negated ? low > margin : high < -margin;
+}
+}
+
 void Extractor::computeMasks(const ParallelFor& parallel)
 {
   const std::size_t rows = static_cast<std::size_t>(Grid.ny) * static_cast<std::size_t>(Grid.nz);
@@ -152,13 +170,7 @@ void Extractor::computeMasks(const ParallelFor& parallel)
           least += std::min(t0, t1);
           greatest += std::max(t0, t1);
         }
-      const double margin = 1e-9 * std::abs(f.scale) * (std::abs(least) + std::abs(greatest) + std::abs(f.shift)) + 1e-300;
-      // Scaled values: scale * (v - shift) over [least, greatest].
-      double low = f.scale * (least - f.shift), high = f.scale * (greatest - f.shift);
-      if (low > high)
-        std::swap(low, high);
-      // A literal is false where scale * (v - shift) < 0 (negated: >= 0).
-      return l.negated ? low > margin : high < -margin;
+      return literalDeadFor(l.negated, f.scale, f.shift, std::abs(f.scale), std::abs(f.shift), least, greatest);
     };
     // Per literal (a function, negated or not) the bricks where it is
     // false throughout, then per clause the bricks where one of its
@@ -174,16 +186,60 @@ void Extractor::computeMasks(const ParallelFor& parallel)
     parallel(literals.size(),
       [&](std::size_t from, std::size_t to)
       {
+        // (literalDead brick by brick, its clamped indices and the tilt's
+        // least and greatest per axis taken once: the same sums in the
+        // same order.)
+        std::array<std::vector<std::size_t>, 3> clamped;
+        std::array<std::vector<double>, 3> tiltLow, tiltHigh;
         for (std::size_t k = from; k < to; ++k)
         {
           const CsgLiteral l{ literals[k].first, literals[k].second };
+          const CsgFunction& f = Values[l.function];
+          const CsgBricks& b = f.bricks;
           std::vector<char>& d = literalDeadIn[k];
           d.resize(brickTotal);
+          const std::size_t rowLength = static_cast<std::size_t>(b.hi[0] - b.lo[0] + 1);
+          const std::size_t planeSize = rowLength * static_cast<std::size_t>(b.hi[1] - b.lo[1] + 1);
+          const std::size_t along[3] = { 1, rowLength, planeSize };
+          for (std::size_t a = 0; a < 3; ++a)
+          {
+            clamped[a].resize(static_cast<std::size_t>(brickCount[a]));
+            tiltLow[a].assign(static_cast<std::size_t>(brickCount[a]), 0.0);
+            tiltHigh[a].assign(static_cast<std::size_t>(brickCount[a]), 0.0);
+            for (int i = 0; i < brickCount[a]; ++i)
+            {
+              const int index = brickLo[a] + i;
+              clamped[a][static_cast<std::size_t>(i)] = along[a] * static_cast<std::size_t>(std::clamp(index, b.lo[a], b.hi[a]) - b.lo[a]);
+              if (f.tilt[a] != 0)
+              {
+                const int first = B * index, last = std::min(B * index + B, ValuesSize[a] - 1);
+                const double t0 = f.tilt[a] * (first * f.step[a] - 1.0), t1 = f.tilt[a] * (last * f.step[a] - 1.0);
+                tiltLow[a][static_cast<std::size_t>(i)] = std::min(t0, t1);
+                tiltHigh[a][static_cast<std::size_t>(i)] = std::max(t0, t1);
+              }
+            }
+          }
+          const double scale = f.scale, shift = f.shift, size = std::abs(f.scale), offset = std::abs(f.shift);
+          const bool tilted[3] = { f.tilt[0] != 0, f.tilt[1] != 0, f.tilt[2] != 0 };
           std::size_t at = 0;
           for (int bz = 0; bz < brickCount[2]; ++bz)
             for (int by = 0; by < brickCount[1]; ++by)
+            {
+              const std::size_t yz = clamped[1][static_cast<std::size_t>(by)] + clamped[2][static_cast<std::size_t>(bz)];
               for (int bx = 0; bx < brickCount[0]; ++bx)
-                d[at++] = literalDead(l, brickLo[0] + bx, brickLo[1] + by, brickLo[2] + bz);
+              {
+                const std::size_t q = clamped[0][static_cast<std::size_t>(bx)] + yz;
+                double least = b.least[q], greatest = b.greatest[q];
+                const std::size_t index[3] = { static_cast<std::size_t>(bx), static_cast<std::size_t>(by), static_cast<std::size_t>(bz) };
+                for (std::size_t a = 0; a < 3; ++a)
+                  if (tilted[a])
+                  {
+                    least += tiltLow[a][index[a]];
+                    greatest += tiltHigh[a][index[a]];
+                  }
+                d[at++] = literalDeadFor(l.negated, scale, shift, size, offset, least, greatest);
+              }
+            }
         }
       });
     parallel(Clauses.size(),
@@ -208,6 +264,50 @@ void Extractor::computeMasks(const ParallelFor& parallel)
         }
       });
   }
+  // Per brick, the clauses live there, and those live there or in a brick
+  // across one of its faces.
+  AllClauses.resize(Clauses.size());
+  for (std::size_t c = 0; c < Clauses.size(); ++c)
+    AllClauses[c] = static_cast<std::uint32_t>(c);
+  Bricked = bricked;
+  if (bricked)
+  {
+    for (std::size_t a = 0; a < 3; ++a)
+      BrickLo[a] = brickLo[a], BrickCount[a] = brickCount[a];
+    const std::size_t brickTotal = static_cast<std::size_t>(brickCount[0]) * brickCount[1] * brickCount[2];
+    auto liveIn = [&](std::size_t c, std::size_t b) { return dead[c].empty() || !dead[c][b]; };
+    LiveStart.assign(brickTotal + 1, 0);
+    NearStart.assign(brickTotal + 1, 0);
+    LiveClauses.clear();
+    NearClauses.clear();
+    const std::size_t stride[3] = { 1, static_cast<std::size_t>(brickCount[0]),
+      static_cast<std::size_t>(brickCount[0]) * static_cast<std::size_t>(brickCount[1]) };
+    std::size_t b = 0;
+    for (int bz = 0; bz < brickCount[2]; ++bz)
+      for (int by = 0; by < brickCount[1]; ++by)
+        for (int bx = 0; bx < brickCount[0]; ++bx, ++b)
+        {
+          const int at[3] = { bx, by, bz };
+          for (std::size_t c = 0; c < Clauses.size(); ++c)
+          {
+            const bool live = liveIn(c, b);
+            bool near = live;
+            for (std::size_t a = 0; a < 3 && !near; ++a)
+              near = (at[a] > 0 && liveIn(c, b - stride[a])) || (at[a] + 1 < brickCount[a] && liveIn(c, b + stride[a]));
+            if (live)
+              LiveClauses.push_back(static_cast<std::uint32_t>(c));
+            if (near)
+              NearClauses.push_back(static_cast<std::uint32_t>(c));
+          }
+          LiveStart[b + 1] = static_cast<std::uint32_t>(LiveClauses.size());
+          NearStart[b + 1] = static_cast<std::uint32_t>(NearClauses.size());
+        }
+  }
+  // Each word with every literal of its clauses negative.
+  std::vector<std::uint64_t> allNegative(Words, 0);
+  for (std::size_t c = 0; c < Clauses.size(); ++c)
+    allNegative[Word[c]] |= Bits[c] << Shift[c];
+
   // The bricks a node of the values' grid touches along one axis (those
   // of the voxels on either side of it), as local brick indices (-1: none).
   auto bricksOfNode = [&](std::size_t a, int g, int out[2])
@@ -233,9 +333,11 @@ void Extractor::computeMasks(const ParallelFor& parallel)
       {
         const int j = static_cast<int>(row % static_cast<std::size_t>(Grid.ny)), k = static_cast<int>(row / static_cast<std::size_t>(Grid.ny));
         const std::size_t begin = rowStart(row), end = begin + nx;
-        for (std::size_t w = 0; w < Words; ++w)
-          for (std::size_t p = begin; p < end; ++p)
-            Masks[(p - Origin) * Words + w] = 0;
+        // (Every literal negative to begin with; each clause's live runs
+        // of nodes cleared and evaluated below.)
+        for (std::size_t p = begin; p < end; ++p)
+          for (std::size_t w = 0; w < Words; ++w)
+            Masks[(p - Origin) * Words + w] = allNegative[w];
         int byOf[2] = { -1, -1 }, bzOf[2] = { -1, -1 };
         if (bricked)
         {
@@ -253,17 +355,16 @@ void Extractor::computeMasks(const ParallelFor& parallel)
             // The x bricks where the clause may hold in one of the row's
             // bricks along y and z; a node is live when a brick on either
             // side of it is.
-            for (int bx = 0; bx < brickCount[0]; ++bx)
-            {
-              char l = 0;
-              for (int by : byOf)
-                for (int bz : bzOf)
-                  if (by >= 0 && bz >= 0 &&
-                    !dead[c][static_cast<std::size_t>(bx) + static_cast<std::size_t>(brickCount[0]) *
-                        (static_cast<std::size_t>(by) + static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(bz))])
-                    l = 1;
-              liveBrick[static_cast<std::size_t>(bx)] = l;
-            }
+            std::fill(liveBrick.begin(), liveBrick.end(), 0);
+            for (int by : byOf)
+              for (int bz : bzOf)
+                if (by >= 0 && bz >= 0)
+                {
+                  const char* deadRow = dead[c].data() + static_cast<std::size_t>(brickCount[0]) *
+                      (static_cast<std::size_t>(by) + static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(bz));
+                  for (std::size_t bx = 0; bx < liveBrick.size(); ++bx)
+                    liveBrick[bx] |= static_cast<char>(deadRow[bx] == 0);
+                }
             runs.clear();
             for (int bx = 0; bx < brickCount[0]; ++bx)
             {
@@ -278,18 +379,12 @@ void Extractor::computeMasks(const ParallelFor& parallel)
               else
                 runs.emplace_back(first, last);
             }
-            // Every literal false between the runs.
-            const std::uint64_t all = Bits[c] << Shift[c];
-            std::size_t at = 0;
-            for (const auto& [first, last] : runs)
-            {
-              for (std::size_t i = at; i < first; ++i)
-                out[(begin + i - Origin) * stride] |= all;
-              at = last;
-            }
-            for (std::size_t i = at; i < nx; ++i)
-              out[(begin + i - Origin) * stride] |= all;
           }
+          // (Every literal false between the runs, as set above.)
+          const std::uint64_t clear = ~(Bits[c] << Shift[c]);
+          for (const auto& [first, last] : runs)
+            for (std::size_t i = first; i < last; ++i)
+              out[(begin + i - Origin) * stride] &= clear;
           for (std::size_t l = 0; l < Clauses[c].size(); ++l)
           {
             const CsgFunction& f = Values[Clauses[c][l].function];
@@ -342,7 +437,6 @@ Scratch& Extractor::scratch()
 
 void Extractor::row(int j, int k, LayerOutput& out, std::vector<std::uint64_t>& columns) const
 {
-  const std::size_t clauses = Clauses.size();
   columns.resize(4 * Words);
   std::uint64_t* all[2] = { columns.data(), columns.data() + Words };
   std::uint64_t* some[2] = { columns.data() + 2 * Words, columns.data() + 3 * Words };
@@ -359,14 +453,24 @@ void Extractor::row(int j, int k, LayerOutput& out, std::vector<std::uint64_t>& 
   };
   const bool rowOnBoundary = j == 0 || k == 0 || j + 2 == Grid.ny || k + 2 == Grid.nz;
   Scratch& z = scratch();
-  column(0, 0);
+  bool known = false; // whether the column of voxel i's lower x is in its slot
   for (int i = 0; i + 1 < Grid.nx; ++i)
   {
     const int here = i & 1, next = here ^ 1;
-    column(i + 1, next);
-    bool filled = false, missed = true;
-    for (std::size_t c = 0; c < clauses && !filled; ++c)
+    const BrickClauses live = liveClauses({ i, j, k });
+    if (live.begin == live.end)
     {
+      known = false;
+      continue; // missed: every clause has a literal negative throughout
+    }
+    if (!known)
+      column(i, here);
+    column(i + 1, next);
+    known = true;
+    bool filled = false, missed = true;
+    for (const std::uint32_t* at = live.begin; at != live.end && !filled; ++at)
+    {
+      const std::size_t c = *at;
       const std::size_t w = Word[c];
       filled = (((some[here][w] | some[next][w]) >> Shift[c]) & Bits[c]) == 0;
       missed = missed && (((all[here][w] & all[next][w]) >> Shift[c]) & Bits[c]) != 0;
@@ -403,8 +507,10 @@ void Extractor::voxel(const Int3& base, LayerOutput& out, Scratch& z) const
         if (at == 0 || at + 1 == (a == 0 ? Grid.nx : a == 1 ? Grid.ny : Grid.nz))
           onFaces |= 1 << i;
       }
-  for (std::size_t c = 0; c < Clauses.size(); ++c)
+  const BrickClauses near = nearClauses(base);
+  for (const std::uint32_t* at = near.begin; at != near.end; ++at)
   {
+    const std::size_t c = *at;
     std::uint64_t all = ~std::uint64_t(0), some = 0, allOnFaces = ~std::uint64_t(0), someOnFaces = 0;
     // (A clause that holds neither here nor in the voxels across this
     // one's faces cuts no tetrahedron here, nor puts points on their

@@ -410,6 +410,43 @@ private:
 
   std::array<Eigen::Matrix3d, 6> Inverse;
   std::vector<double> Threshold;
+
+  /// The clauses that can matter in a voxel, by its brick (computeMasks).
+  /// A clause is dead in a brick when one of its literals is false at every
+  /// node of the brick; in a voxel of that brick it then has a literal
+  /// negative at all eight corners, which neither fills the voxel nor keeps
+  /// it from being missed: row() reads only the clauses live in the
+  /// voxel's brick (none: the voxel is missed). voxel() also passes over a
+  /// clause that is dead in the voxels across its faces (deadAround): it
+  /// reads the clauses live in the brick or in one next to it (the 26
+  /// around it). Without bricks every clause is read everywhere.
+  struct BrickClauses
+  {
+    const std::uint32_t* begin = nullptr;
+    const std::uint32_t* end = nullptr;
+  };
+  BrickClauses liveClauses(const Int3& voxel) const { return clausesIn(LiveStart, LiveClauses, voxel); }
+  BrickClauses nearClauses(const Int3& voxel) const { return clausesIn(NearStart, NearClauses, voxel); }
+  BrickClauses clausesIn(const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& list, const Int3& voxel) const
+  {
+    if (!Bricked)
+      return { AllClauses.data(), AllClauses.data() + AllClauses.size() };
+    const std::size_t b = brickOf(voxel);
+    return { list.data() + start[b], list.data() + start[b + 1] };
+  }
+  /// The local index of the brick of a voxel of the grid.
+  std::size_t brickOf(const Int3& voxel) const
+  {
+    std::size_t at[3];
+    for (std::size_t a = 0; a < 3; ++a)
+      at[a] = static_cast<std::size_t>((NodeOrigin[a] + voxel[a]) / CsgBrickSize - BrickLo[a]);
+    return at[0] + static_cast<std::size_t>(BrickCount[0]) * (at[1] + static_cast<std::size_t>(BrickCount[1]) * at[2]);
+  }
+  bool Bricked = false;
+  int BrickLo[3] = { 0, 0, 0 }, BrickCount[3] = { 0, 0, 0 };
+  std::vector<std::uint32_t> AllClauses;
+  /// Per brick b, its clauses at [Start[b], Start[b + 1]) of the list.
+  std::vector<std::uint32_t> LiveStart, LiveClauses, NearStart, NearClauses;
 };
 }
 }

@@ -68,8 +68,12 @@ bool Extractor::singleFunctionVoxel(
   const Int3& base, const std::array<std::size_t, 8>& corners, std::uint32_t f, bool onBoundary, LayerOutput& out) const
 {
   bool positive = false, negative = false; // the set's sides of f
-  for (std::size_t c = 0; c < Clauses.size(); ++c)
+  // (A clause dead in the voxel's brick has a literal negative over the
+  // voxel, of a function other than f, which changes sign here.)
+  const BrickClauses live = liveClauses(base);
+  for (const std::uint32_t* at = live.begin; at != live.end; ++at)
   {
+    const std::size_t c = *at;
     std::uint64_t all = ~std::uint64_t(0);
     for (std::size_t n : corners)
       all &= mask(c, n);
