@@ -93,6 +93,8 @@ void addReplayCommand(CLI::App& app, std::function<int()>& run)
               nlohmann::json line = { { "index", i }, { "pen", penName(document.strokes[i].pen) },
                 { "accepted", change.accepted }, { "rule", change.rule.empty() ? nlohmann::json(nullptr) : nlohmann::json(change.rule) },
                 { "ms", std::round(change.milliseconds * 100.0) / 100.0 }, { "rebuilt", change.rocksRebuilt } };
+              if (!change.accepted)
+                line["message"] = change.message; // (as interpret's report says it)
               std::cout << line.dump() << "\n" << std::flush;
             }
             std::vector<double> sorted = times;
@@ -102,6 +104,9 @@ void addReplayCommand(CLI::App& app, std::function<int()>& run)
             const nlohmann::json summary = { { "strokes", n }, { "median_ms", std::round(median * 100.0) / 100.0 },
               { "max_ms", n == 0 ? 0.0 : std::round(sorted.back() * 100.0) / 100.0 } };
             std::cout << summary.dump() << "\n" << std::flush;
+            // (What build says of the whole document, once at the end.)
+            printWarnings(session.interpretation().warnings);
+            printWarnings(session.report().warnings);
             printWarnings(session.report().errors);
             if (o->output.empty())
               return;

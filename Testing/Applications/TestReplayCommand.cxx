@@ -112,6 +112,10 @@ TEST(ReplayCommand, ARejectedStrokeHasItsRuleAndRebuildsNothing)
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[1].at("accepted"), false);
   EXPECT_EQ(out[1].at("rule"), "self-intersection");
+  // What interpret's report says of it, for a person reading the lines.
+  ASSERT_TRUE(out[1].contains("message"));
+  EXPECT_FALSE(out[1].at("message").get<std::string>().empty());
+  EXPECT_FALSE(out[0].contains("message")) << "an accepted stroke has no message";
   EXPECT_TRUE(out[1].at("rebuilt").empty());
 }
 

@@ -9,6 +9,9 @@ namespace
 std::string describe(const std::string& file, const std::string& pointer, const std::string& message)
 {
   std::string where = file.empty() ? std::string("<document>") : file;
+  // (A command-line option at fault is named alone: it has no document.)
+  if (pointer.empty() && where.rfind("--", 0) == 0)
+    return where + ": " + message;
   where += ": ";
   where += pointer.empty() ? std::string("(document)") : pointer;
   return where + ": " + message;

@@ -1,5 +1,7 @@
 // The error every document reader throws: the file, the place (a JSON pointer)
-// and what is wrong there.
+// and what is wrong there, printed "FILE: POINTER: MESSAGE" ("(document)" for
+// the whole text). The command line throws it for its options too, with the
+// option as the file and no pointer: "--OPTION: MESSAGE".
 #pragma once
 
 #include <stdexcept>

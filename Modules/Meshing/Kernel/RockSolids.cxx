@@ -65,7 +65,7 @@ void checkRockSolidsMemory(const GeologicModel& model, int nx, int ny, int nz)
   };
   throw std::length_error("a grid of " + std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz) +
     " nodes would need about " + gigabytes(needed) + " of memory for the rock solids, and this machine has " +
-    gigabytes(available) + " available: choose a coarser --resolution");
+    gigabytes(available) + " available: choose a coarser resolution");
 }
 
 std::vector<RockSolid> rockSolids(const GeologicModel& model, const RockSolidsOptions& options, const ParallelFor& parallel,
