@@ -55,6 +55,16 @@ void copyCells(vtkPointSet* set, vtkCellArray* cells, Points& points, Cells& out
     }
 }
 
+/// An OBJ with its rocks' colours in an MTL beside it (MODEL.obj and
+/// MODEL.mtl), both written or neither.
+void writeObjFiles(const std::string& path, const std::vector<NamedSurface>& surfaces)
+{
+  const std::filesystem::path target(path);
+  const std::string mtl = target.stem().string() + ".mtl";
+  writeFilesAtomically({ { (target.parent_path() / mtl).string(), formatObjMaterials(surfaces) },
+    { path, formatObj(surfaces, mtl) } });
+}
+
 /// A block's rock colour (field data `Color`, the model's legend).
 Rgb colorOf(vtkDataSet* block)
 {
@@ -127,7 +137,7 @@ void writeRockSolids(vtkMultiBlockDataSet* blocks, const std::string& path)
     surfaces.push_back({ names[k], colors[k], &meshes[k] });
   if (ext == ".obj")
   {
-    writeTextFileAtomically(path, formatObj(surfaces));
+    writeObjFiles(path, surfaces);
     return;
   }
   std::vector<std::string> solidNames;
@@ -182,6 +192,9 @@ RockSolidsWriter::RockSolidsWriter(const std::string& path, const std::vector<Le
   d.volumes = volumes;
   if (d.extension != ".vtm" && d.extension != ".ts" && d.extension != ".obj")
     throw DocumentError(path, "", "the output must end in .vtm, .ts or .obj");
+  // (The output's folder made if need be, whatever the format.)
+  std::error_code made;
+  fs::create_directories(d.folder, made);
   if (d.extension == ".vtm")
   {
     d.temporary = d.folder / (".geosketch-" + d.stem + "-" + std::to_string(getpid()));
@@ -242,7 +255,10 @@ void RockSolidsWriter::finish()
       const LegendRock& rock = d.legend->at(static_cast<std::size_t>(r));
       solids.push_back({ rock.name, rock.color, &volume });
     }
-    writeTextFileAtomically(d.target.string(), d.extension == ".obj" ? formatObj(surfaces) : formatGocad(surfaces, solids));
+    if (d.extension == ".obj")
+      writeObjFiles(d.target.string(), surfaces);
+    else
+      writeTextFileAtomically(d.target.string(), formatGocad(surfaces, solids));
     d.finished = true;
     return;
   }

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -63,6 +64,51 @@ TEST(BuildCommand, WritesOneSolidPerRockInEachFormat)
   const std::string m = slurp(vtm);
   EXPECT_EQ(count(m, "<DataSet "), 8);
   EXPECT_NE(m.find("name=\"Conglomerate\""), std::string::npos);
+}
+
+// Each rock of the OBJ uses its own material, in the MTL beside it, whose
+// diffuse colour is the rock's legend colour in the document ("#rrggbb");
+// the TSurf header gives the same colour. An output folder that does not
+// exist is made, for OBJ as for the multiblock.
+TEST(BuildCommand, ObjAndTSurfCarryEachRocksLegendColour)
+{
+  const std::string folder = tempPath("obj-colours-new-folder");
+  std::filesystem::remove_all(folder);
+  const std::string obj = folder + "/fig14.obj", mtl = folder + "/fig14.mtl", ts = folder + "/fig14.ts";
+  const Outcome r = run("build " + Fig14 + " -o " + obj + " --resolution 30x30x12");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(exists(mtl));
+  ASSERT_EQ(run("build " + Fig14 + " -o " + ts + " --resolution 30x30x12").code, 0);
+  const std::string o = slurp(obj), m = slurp(mtl), t = slurp(ts);
+  EXPECT_EQ(o.rfind("# GeoSketch", 0), 0u);
+  EXPECT_NE(o.find("\nmtllib fig14.mtl\n"), std::string::npos);
+  // The legend's colours, from the document itself.
+  const std::vector<std::pair<std::string, std::string>> legend = { { "Siltstone", "#c9b48a" }, { "Conglomerate", "#d9925b" },
+    { "Shale", "#8a8f7a" }, { "Limestone", "#9fc5e8" }, { "Dolomite", "#b7a1c9" } };
+  for (const auto& [name, hex] : legend)
+  {
+    SCOPED_TRACE(name);
+    EXPECT_NE(o.find("\no " + name + "\ng " + name + "\nusemtl " + name + "\n"), std::string::npos);
+    const std::size_t at = m.find("newmtl " + name + "\n");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t next = m.find("newmtl ", at + 1), kdAt = m.find("\nKd ", at);
+    ASSERT_LT(kdAt, next); // (its own material's)
+    std::array<double, 3> kd{ -1, -1, -1 };
+    std::istringstream(m.substr(kdAt + 4)) >> kd[0] >> kd[1] >> kd[2];
+    for (int c = 0; c < 3; ++c)
+    {
+      const double expected = std::stoi(hex.substr(1 + 2 * static_cast<std::size_t>(c), 2), nullptr, 16) / 255.0;
+      EXPECT_NEAR(kd[static_cast<std::size_t>(c)], expected, 1e-5) << "channel " << c;
+    }
+    const std::size_t header = t.find("name:" + name + "\n");
+    ASSERT_NE(header, std::string::npos);
+    std::istringstream colour(t.substr(t.find("*solid*color:", header) + 13));
+    std::array<double, 3> solid{};
+    colour >> solid[0] >> solid[1] >> solid[2];
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(solid[static_cast<std::size_t>(c)], kd[static_cast<std::size_t>(c)], 1e-5) << "channel " << c;
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(BuildCommand, BadOutputsAndResolutionsAreInputErrors)
@@ -230,7 +276,8 @@ TEST(BuildCommand, AGridTooLargeForTheMachineIsRefusedBeforeAnyWork)
   // 800 million nodes: tens of gigabytes, more than these machines have.
   const Outcome r = run("build " GEOSKETCH_DATA_DIR "/maps/fig14-complex.json -o " + out + " --resolution 2000x2000x200");
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("--resolution"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--resolution: a grid of 2000x2000x200 nodes"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("(document)"), std::string::npos) << "an option is not a document: " << r.err;
   EXPECT_NE(r.err.find("GB"), std::string::npos) << "the memory it would need: " << r.err;
   EXPECT_FALSE(exists(out));
   EXPECT_EQ(run("replay " GEOSKETCH_DATA_DIR "/maps/fig14-complex.json --resolution 2000x2000x200").code, 2);

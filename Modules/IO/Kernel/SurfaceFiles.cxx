@@ -46,19 +46,36 @@ void appendVertices(std::string& out, const Points& points)
 }
 }
 
-std::string formatObj(const std::vector<NamedSurface>& surfaces)
+std::string formatObj(const std::vector<NamedSurface>& surfaces, const std::string& mtlFile)
 {
   std::string out = "# GeoSketch rock solids: one object per rock\n";
+  if (!mtlFile.empty())
+    out += "mtllib " + mtlFile + "\n";
   std::int64_t base = 1;
   for (const auto& s : surfaces)
   {
-    out += "o " + token(s.name) + "\n";
+    out += "o " + token(s.name) + "\ng " + token(s.name) + "\n";
+    if (!mtlFile.empty())
+      out += "usemtl " + token(s.name) + "\n";
     for (const auto& p : s.mesh->points)
       append(out, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
     for (const auto& t : s.mesh->triangles)
       out += "f " + std::to_string(t[0] + base) + " " + std::to_string(t[1] + base) + " " +
         std::to_string(t[2] + base) + "\n";
     base += static_cast<std::int64_t>(s.mesh->points.size());
+  }
+  return out;
+}
+
+std::string formatObjMaterials(const std::vector<NamedSurface>& surfaces)
+{
+  std::string out = "# GeoSketch rock colours: one material per rock\n";
+  for (const auto& s : surfaces)
+  {
+    out += "newmtl " + token(s.name) + "\n";
+    append(out, "Ka %.6g %.6g %.6g\n", 0.2 * s.color[0], 0.2 * s.color[1], 0.2 * s.color[2]);
+    append(out, "Kd %.6g %.6g %.6g\n", s.color[0], s.color[1], s.color[2]);
+    out += "Ks 0 0 0\nd 1\nillum 1\n";
   }
   return out;
 }
