@@ -204,3 +204,29 @@ TEST(SketchSession, WithoutSolidsItKeepsTheModel)
   EXPECT_TRUE(asBuilt(session));
   EXPECT_THROW(session.setSolidsResolution(std::array<int, 3>{ 1, N, N }), std::invalid_argument);
 }
+
+// A change that cannot be made (here a grid too large for the machine's
+// memory, refused before any work) throws and leaves the session as it
+// was: the same solids at the same resolution, the history as it was, what
+// could be redone still so; the session goes on from there.
+TEST(SketchSession, AChangeThatThrowsLeavesTheSessionAsItWas)
+{
+  const MapDocument doc = bundledMap("fig11-unconformity-step3");
+  SketchSession session(withoutStrokes(doc), withSolids());
+  for (std::size_t i = 0; i + 1 < doc.strokes.size(); ++i)
+    session.addStroke(doc.strokes[i]);
+  session.undo();
+  ASSERT_TRUE(session.canRedo());
+  const SharedRockSolids before = session.solids();
+  const std::size_t strokes = session.document().strokes.size();
+  EXPECT_THROW(session.setSolidsResolution(std::array<int, 3>{ 4000, 4000, 400 }), std::length_error);
+  EXPECT_EQ(session.solids().size(), before.size());
+  for (std::size_t k = 0; k < before.size(); ++k)
+    EXPECT_EQ(session.solids()[k].get(), before[k].get()); // (the very same solids)
+  EXPECT_EQ(session.document().strokes.size(), strokes);
+  EXPECT_TRUE(session.canRedo());
+  EXPECT_TRUE(asBuilt(session)); // (at the resolution it had)
+  session.redo();
+  session.addStroke(doc.strokes.back());
+  EXPECT_TRUE(asBuilt(session));
+}

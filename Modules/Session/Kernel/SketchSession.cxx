@@ -4,6 +4,7 @@
 #include <chrono>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace geosketch
 {
@@ -24,8 +25,17 @@ void SketchSession::setSolidsResolution(std::optional<std::array<int, 3>> resolu
     for (int n : *resolution)
       if (n < 2)
         throw std::invalid_argument("sketch session: the solids' resolution needs at least 2 points along each axis");
+  const std::optional<std::array<int, 3>> was = Options.solids;
   Options.solids = resolution;
-  rebuild(document(), nullptr);
+  try
+  {
+    rebuild(document(), nullptr);
+  }
+  catch (...)
+  {
+    Options.solids = was; // (the solids as they were)
+    throw;
+  }
 }
 
 void SketchSession::rebuild(MapDocument document, SketchChange* change)
@@ -46,28 +56,34 @@ void SketchSession::rebuild(MapDocument document, SketchChange* change)
   using Clock = std::chrono::steady_clock;
   const auto ms = [](Clock::time_point from, Clock::time_point to)
   { return std::chrono::duration<double, std::milli>(to - from).count(); };
+  // (Made aside and taken only once all is made: a stage that throws, a
+  // grid too large for the memory say, leaves the session as it was. The
+  // stages' kept work is only ever reused for equal inputs.)
   auto doc = std::make_shared<const MapDocument>(std::move(document));
   auto interpretation = std::make_shared<const MapInterpretation>(Interpreter.interpret(*doc));
   const auto interpreted = Clock::now();
-  Current = Modeller.model(std::move(doc), std::move(interpretation));
+  MapModel next = Modeller.model(std::move(doc), std::move(interpretation));
   const auto modelled = Clock::now();
   auto sampled = modelled;
-  const GeologicModel& model = *Current.model;
+  const GeologicModel& model = *next.model;
   RockSolidsReport meshed;
+  std::shared_ptr<const ModelSamples> samples;
+  SharedRockSolids solids;
   if (Options.solids)
   {
     const auto& r = *Options.solids;
-    Samples = Sampler.sample(model, r[0], r[1], r[2], Options.coarseStep, Options.parallel);
+    samples = Sampler.sample(model, r[0], r[1], r[2], Options.coarseStep, Options.parallel);
     sampled = Clock::now();
-    Solids = Mesher.mesh(model, *Samples, RockSolidsOptions(), Options.parallel, &meshed);
+    solids = Mesher.mesh(model, *samples, RockSolidsOptions(), Options.parallel, &meshed);
   }
   else
   {
-    Samples.reset();
-    Solids.clear();
     Sampler.clear();
     Mesher.clear();
   }
+  Current = std::move(next);
+  Samples = std::move(samples);
+  Solids = std::move(solids);
   if (!change)
     return;
   for (std::size_t s = 0; s < model.numberOfSeries(); ++s)
@@ -181,10 +197,7 @@ SketchChange SketchSession::insertStroke(int index, Stroke stroke)
 {
   checkIndex(index, document().strokes.size(), true, "stroke");
   Edit e{ SketchChange::Kind::AddStroke, index, std::nullopt, std::move(stroke), std::nullopt, std::nullopt };
-  History.resize(Done);
-  History.push_back(e);
-  ++Done;
-  return perform(History.back(), true);
+  return record(std::move(e));
 }
 
 SketchChange SketchSession::removeStroke(int index)
@@ -192,10 +205,7 @@ SketchChange SketchSession::removeStroke(int index)
   checkIndex(index, document().strokes.size(), false, "stroke");
   Edit e{ SketchChange::Kind::RemoveStroke, index, document().strokes[static_cast<std::size_t>(index)], std::nullopt,
     std::nullopt, std::nullopt };
-  History.resize(Done);
-  History.push_back(e);
-  ++Done;
-  return perform(History.back(), true);
+  return record(std::move(e));
 }
 
 SketchChange SketchSession::replaceStroke(int index, Stroke stroke)
@@ -203,20 +213,14 @@ SketchChange SketchSession::replaceStroke(int index, Stroke stroke)
   checkIndex(index, document().strokes.size(), false, "stroke");
   Edit e{ SketchChange::Kind::ReplaceStroke, index, document().strokes[static_cast<std::size_t>(index)], std::move(stroke),
     std::nullopt, std::nullopt };
-  History.resize(Done);
-  History.push_back(e);
-  ++Done;
-  return perform(History.back(), true);
+  return record(std::move(e));
 }
 
 SketchChange SketchSession::addStructure(Structure structure)
 {
   Edit e{ SketchChange::Kind::AddStructure, static_cast<int>(document().structures.size()), std::nullopt, std::nullopt,
     std::nullopt, std::move(structure) };
-  History.resize(Done);
-  History.push_back(e);
-  ++Done;
-  return perform(History.back(), true);
+  return record(std::move(e));
 }
 
 SketchChange SketchSession::removeStructure(int index)
@@ -224,10 +228,7 @@ SketchChange SketchSession::removeStructure(int index)
   checkIndex(index, document().structures.size(), false, "structure");
   Edit e{ SketchChange::Kind::RemoveStructure, index, std::nullopt, std::nullopt,
     document().structures[static_cast<std::size_t>(index)], std::nullopt };
-  History.resize(Done);
-  History.push_back(e);
-  ++Done;
-  return perform(History.back(), true);
+  return record(std::move(e));
 }
 
 SketchChange SketchSession::replaceStructure(int index, Structure structure)
@@ -235,18 +236,26 @@ SketchChange SketchSession::replaceStructure(int index, Structure structure)
   checkIndex(index, document().structures.size(), false, "structure");
   Edit e{ SketchChange::Kind::ReplaceStructure, index, std::nullopt, std::nullopt,
     document().structures[static_cast<std::size_t>(index)], std::move(structure) };
+  return record(std::move(e));
+}
+
+SketchChange SketchSession::record(Edit e)
+{
+  // (Made first: a change that throws is not in the history, and what
+  // could be redone stays so.)
+  SketchChange change = perform(e, true);
   History.resize(Done);
-  History.push_back(e);
+  History.push_back(std::move(e));
   ++Done;
-  return perform(History.back(), true);
+  return change;
 }
 
 SketchChange SketchSession::undo()
 {
   if (!canUndo())
     throw std::logic_error("sketch session: nothing to undo");
+  SketchChange change = perform(History[Done - 1], false);
   --Done;
-  SketchChange change = perform(History[Done], false);
   change.undo = true;
   return change;
 }

@@ -135,6 +135,7 @@ private:
   };
   void apply(const Edit& edit, bool forward, MapDocument& document) const;
   SketchChange perform(const Edit& edit, bool forward);
+  SketchChange record(Edit edit);
   void rebuild(MapDocument document, SketchChange* change);
 
   SketchSessionOptions Options;
