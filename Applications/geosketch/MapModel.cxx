@@ -150,27 +150,16 @@ vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(MapModel& m, const std::arr
   return m.solids->GetOutput();
 }
 
-vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(const std::string& input, const std::array<int, 3>& resolution)
+vtkSmartPointer<vtkMultiBlockDataSet> readRockSolidsFile(const std::string& path)
 {
-  const bool vtm = input.size() >= 4 && input.compare(input.size() - 4, 4, ".vtm") == 0;
-  if (vtm)
-  {
-    if (!std::filesystem::is_regular_file(input))
-      throw DocumentError(input, "", "cannot be opened");
-    vtkNew<vtkXMLMultiBlockDataReader> reader;
-    reader->SetFileName(input.c_str());
-    reader->Update();
-    vtkSmartPointer<vtkMultiBlockDataSet> solids = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
-    if (!solids || solids->GetNumberOfBlocks() == 0)
-      throw DocumentError(input, "", "is not a multiblock of rock solids");
-    return solids;
-  }
-  MapModel m = loadMapModel(input);
-  if (!m.anythingBuilt())
-  {
-    std::cerr << "error: " << input << ": no series of the map could be modelled\n";
-    return nullptr;
-  }
-  return meshRockSolids(m, resolution, input);
+  if (!std::filesystem::is_regular_file(path))
+    throw DocumentError(path, "", "cannot be opened");
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkMultiBlockDataSet> solids = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!solids || solids->GetNumberOfBlocks() == 0)
+    throw DocumentError(path, "", "is not a multiblock of rock solids");
+  return solids;
 }
 }

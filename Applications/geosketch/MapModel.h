@@ -56,10 +56,8 @@ std::array<int, 3> parseResolution(const std::string& text);
 vtkSmartPointer<vtkMultiBlockDataSet> meshRockSolids(MapModel& model, const std::array<int, 3>& resolution,
   const std::string& label, vtkImplicitFunction* cut = nullptr, bool volume = false);
 
-/// The rock solids of MAP.json (modelled and meshed at `resolution`) or of a
-/// MODEL.vtm written by build: what `view` shows (each block carries its
-/// rock's colour). Throws DocumentError for an input that cannot be used;
-/// returns null (after saying so on stderr) when no series of the map can
-/// be modelled.
-vtkSmartPointer<vtkMultiBlockDataSet> loadRockSolids(const std::string& input, const std::array<int, 3>& resolution);
+/// The rock solids of a MODEL.vtm written by build (each block carries its
+/// rock's colour). Throws DocumentError for a file that cannot be opened or
+/// is not a multiblock of rock solids.
+vtkSmartPointer<vtkMultiBlockDataSet> readRockSolidsFile(const std::string& path);
 }

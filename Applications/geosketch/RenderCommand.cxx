@@ -22,14 +22,12 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLMultiBlockDataReader.h"
 
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <regex>
@@ -121,14 +119,7 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run)
         {
           if (cutLine)
             throw DocumentError("--cut", "", "cutting needs the map (MAP.json): a MODEL.vtm holds only the surfaces");
-          if (!std::filesystem::is_regular_file(o->input))
-            throw DocumentError(o->input, "", "cannot be opened");
-          vtkNew<vtkXMLMultiBlockDataReader> reader;
-          reader->SetFileName(o->input.c_str());
-          reader->Update();
-          solids = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
-          if (!solids || solids->GetNumberOfBlocks() == 0)
-            throw DocumentError(o->input, "", "is not a multiblock of rock solids");
+          solids = readRockSolidsFile(o->input);
         }
         // The map, read once (an unusable one is an input error before the
         // display is looked for); its cut stroke, when there is one and no

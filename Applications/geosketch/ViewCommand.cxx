@@ -21,10 +21,10 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 
 namespace geosketch::cli
@@ -74,23 +74,32 @@ void addViewCommand(CLI::App& app, std::function<int()>& run)
             throw DocumentError(o->record, "", "cannot be written");
           std::remove(probe.c_str());
         }
+        // The input read once, before the display is looked for: a built
+        // model's solids, or the map document.
         const bool vtm = o->input.size() >= 4 && o->input.compare(o->input.size() - 4, 4, ".vtm") == 0;
+        vtkSmartPointer<vtkMultiBlockDataSet> solids;
+        std::optional<MapDocument> document;
+        std::vector<std::string> warnings;
         if (vtm)
-        {
-          if (!std::filesystem::is_regular_file(o->input))
-            throw DocumentError(o->input, "", "cannot be opened");
-        }
+          solids = readRockSolidsFile(o->input);
         else
-          readMapDocument(o->input);
+          document = readMapDocument(o->input, &warnings);
         const char* display = std::getenv("DISPLAY");
         if (!display || !*display)
         {
           std::cerr << "error: view needs an X display (DISPLAY is not set)\n";
           return NothingBuilt;
         }
-        vtkSmartPointer<vtkMultiBlockDataSet> solids = loadRockSolids(o->input, grid);
-        if (!solids)
-          return NothingBuilt;
+        if (!vtm)
+        {
+          MapModel m = loadMapModel(o->input, std::move(*document), warnings);
+          if (!m.anythingBuilt())
+          {
+            std::cerr << "error: " << o->input << ": no series of the map could be modelled\n";
+            return NothingBuilt;
+          }
+          solids = meshRockSolids(m, grid, o->input);
+        }
 
         ViewWindow view(solids, o->zscale, "geosketch view " + o->input);
         if (!o->record.empty())

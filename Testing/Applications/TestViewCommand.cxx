@@ -29,10 +29,11 @@ TEST(ViewCommand, UnusableInput)
 {
   const std::string notJson = writeTemp("not-json.json", "{ \"format\": ");
   const std::string wrongFormat = writeTemp("wrong-format.json", R"({"format": "geosketch-section/1"})");
+  const std::string notSolids = writeTemp("not-solids.vtm", "<VTKFile type=\"vtkMultiBlockDataSet\"></VTKFile>\n");
   for (const std::string& prefix : { std::string(), std::string("env -u DISPLAY ") })
   {
     for (const std::string& input : { notJson, wrongFormat, std::string("/nonexistent/map.json"),
-           std::string("/nonexistent/model.vtm") })
+           std::string("/nonexistent/model.vtm"), notSolids })
     {
       const Outcome r = run("view " + input, prefix);
       EXPECT_EQ(r.code, 2) << prefix << input << "\n" << r.err;
