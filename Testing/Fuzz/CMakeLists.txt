@@ -12,6 +12,14 @@
 # FuzzModel: GeologicModel::build and rockAt on small maps.
 # FuzzLayerCake: the layer-cake workflow (operations to extruded, textured
 #   blocks) on small section sketches; the blocks must fill the box.
+# FuzzCsgTetrahedra: csgTetrahedra on small random grids, functions and sets
+#   that tile the grid's box (CsgFuzzCase.h); closed, oriented surfaces whose
+#   volumes add up to the box's.
+# FuzzRockSolids: rockSolids on the models of small random map documents
+#   (RockFuzzCase.h); closed, oriented solids that tile the model box.
+# (These two build their case from the bytes, FuzzBytes.h, so any input is
+# a case; FuzzRockSolids also reads a map document. FuzzCsgTetrahedra starts
+# from the kept reproducers only, FuzzRockSolids from the maps as well.)
 if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GEOSKETCH_FUZZ needs clang (libFuzzer); configure with CC=clang CXX=clang++")
 endif ()
@@ -48,9 +56,14 @@ set(geosketch_fuzz_crashes "${CMAKE_SOURCE_DIR}/Testing/Data/FuzzCrashes")
 set(geosketch_fuzz_driver "${CMAKE_CURRENT_BINARY_DIR}/FuzzDriver.cmake")
 file(WRITE "${geosketch_fuzz_driver}" [==[
 # Arguments (-D): MODE, FUZZER, WORK (a folder of the build tree), CRASHES,
-# DICT; MODE=run also SECONDS, DATA, EXAMPLES, SEEDS (small hand-written maps
-# of degenerate contacts: along the boundary, through corners, overlaps).
-set(common -rss_limit_mb=2048 -timeout=10 "-dict=${DICT}")
+# DICT (may be empty); MODE=run also SECONDS, DATA and EXAMPLES (folders of
+# documents, may be empty), SEEDS (a folder of seed inputs: for the document
+# fuzzers small hand-written maps of degenerate contacts, along the boundary,
+# through corners, overlaps).
+set(common -rss_limit_mb=2048 -timeout=10)
+if (DICT)
+  list(APPEND common "-dict=${DICT}")
+endif ()
 file(MAKE_DIRECTORY "${WORK}/artifacts")
 if (MODE STREQUAL "regressions")
   file(GLOB inputs LIST_DIRECTORIES false "${CRASHES}/*")
@@ -72,9 +85,18 @@ elseif (MODE STREQUAL "run")
   set(corpus "${WORK}/corpus")
   file(REMOVE_RECURSE "${seeds}")
   file(MAKE_DIRECTORY "${seeds}" "${corpus}")
-  file(GLOB_RECURSE data LIST_DIRECTORIES false "${DATA}/*.json")
-  file(GLOB examples LIST_DIRECTORIES false "${EXAMPLES}/*.json")
-  file(GLOB small LIST_DIRECTORIES false "${SEEDS}/*.json")
+  set(data "")
+  set(examples "")
+  if (DATA)
+    file(GLOB_RECURSE data LIST_DIRECTORIES false "${DATA}/*.json")
+  endif ()
+  if (EXAMPLES)
+    file(GLOB examples LIST_DIRECTORIES false "${EXAMPLES}/*.json")
+  endif ()
+  set(small "")
+  if (SEEDS)
+    file(GLOB small LIST_DIRECTORIES false "${SEEDS}/*.json")
+  endif ()
   file(GLOB crashes LIST_DIRECTORIES false "${CRASHES}/*")
   list(FILTER crashes EXCLUDE REGEX "/(README[^/]*|\\.[^/]*)$")
   set(k 0)
@@ -100,17 +122,53 @@ if (NOT rc EQUAL 0)
 endif ()
 ]==])
 
+# The meshing kernel for the fuzzers: its sources but the CGAL units
+# (RockVolumes.cxx, Mesh_3, and SectionCaps.cxx, a 2D triangulation), which
+# nothing fuzzed calls and which would cost minutes of compiling; built
+# with coverage and assertions like the kernel libraries above.
+get_target_property(geosketch_meshing_sources GeoSketchMeshingKernel SOURCES)
+get_target_property(geosketch_meshing_dir GeoSketchMeshingKernel SOURCE_DIR)
+list(FILTER geosketch_meshing_sources EXCLUDE REGEX "(RockVolumes|SectionCaps)\\.cxx$")
+list(TRANSFORM geosketch_meshing_sources PREPEND "${geosketch_meshing_dir}/")
+add_library(GeoSketchFuzzMeshingKernel STATIC ${geosketch_meshing_sources})
+target_include_directories(GeoSketchFuzzMeshingKernel PUBLIC "${geosketch_meshing_dir}")
+target_link_libraries(GeoSketchFuzzMeshingKernel PUBLIC GeoSketchCoreKernel GeoSketchImplicitKernel)
+target_compile_options(GeoSketchFuzzMeshingKernel PRIVATE -fsanitize=fuzzer-no-link)
+if (GEOSKETCH_FUZZ_ASSERTIONS)
+  target_compile_options(GeoSketchFuzzMeshingKernel PRIVATE -UNDEBUG)
+endif ()
+find_package(Threads REQUIRED)
+
 set(FuzzDocumentReader_libraries GeoSketch::CoreKernel)
 set(FuzzInterpret_libraries GeoSketch::InterpretationKernel)
 set(FuzzModel_libraries GeoSketch::ImplicitKernel)
 set(FuzzLayerCake_libraries GeoSketch::LayerCakeKernel)
+set(FuzzCsgTetrahedra_libraries GeoSketchFuzzMeshingKernel Threads::Threads)
+set(FuzzRockSolids_libraries GeoSketchFuzzMeshingKernel GeoSketch::InterpretationKernel Threads::Threads)
+# The document fuzzers read JSON: the dictionary, and the maps and sections
+# of Data/ and the shared examples as seeds. FuzzCsgTetrahedra reads bytes
+# only; FuzzRockSolids bytes or a map document (its reproducers are maps).
+foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake FuzzRockSolids)
+  set(${name}_dict "${geosketch_fuzz_dict}")
+  set(${name}_data "${GEOSKETCH_DATA_DIR}")
+  set(${name}_examples "${GEOSKETCH_SHARED_DIR}/examples")
+  set(${name}_seeds "${CMAKE_CURRENT_SOURCE_DIR}/Seeds")
+endforeach ()
+set(FuzzCsgTetrahedra_dict "")
+set(FuzzCsgTetrahedra_data "")
+set(FuzzCsgTetrahedra_examples "")
+set(FuzzCsgTetrahedra_seeds "")
 # `cmake --build build-fuzz --target geosketch_fuzzers` builds the fuzzers and
-# the kernel libraries they need only (not the meshing kernel's Mesh_3 units).
+# the kernel libraries they need only (not the meshing kernel's CGAL units).
 add_custom_target(geosketch_fuzzers)
-foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake)
+foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake FuzzCsgTetrahedra FuzzRockSolids)
   add_executable(${name} ${name}.cxx)
   add_dependencies(geosketch_fuzzers ${name})
   target_link_libraries(${name} PRIVATE ${${name}_libraries})
+  if (name MATCHES "^Fuzz(CsgTetrahedra|RockSolids)$")
+    # (SolidProbes.h's badEdges and ThreadedFor.h, shared with the unit tests.)
+    target_include_directories(${name} PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Kernel")
+  endif ()
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   if (GEOSKETCH_FUZZ_ASSERTIONS)
@@ -120,17 +178,16 @@ foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake)
   add_test(NAME ${name}.regressions
     COMMAND "${CMAKE_COMMAND}" -DMODE=regressions "-DFUZZER=$<TARGET_FILE:${name}>"
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}.regressions"
-      "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${geosketch_fuzz_dict}"
+      "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${${name}_dict}"
       -P "${geosketch_fuzz_driver}")
   set_tests_properties(${name}.regressions PROPERTIES LABELS "fuzz;fuzz-regressions" TIMEOUT 600)
 
   add_test(NAME ${name}.run
     COMMAND "${CMAKE_COMMAND}" -DMODE=run "-DFUZZER=$<TARGET_FILE:${name}>"
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}.run"
-      "-DSECONDS=${GEOSKETCH_FUZZ_SECONDS}" "-DDATA=${GEOSKETCH_DATA_DIR}"
-      "-DEXAMPLES=${GEOSKETCH_SHARED_DIR}/examples"
-      "-DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/Seeds"
-      "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${geosketch_fuzz_dict}"
+      "-DSECONDS=${GEOSKETCH_FUZZ_SECONDS}" "-DDATA=${${name}_data}"
+      "-DEXAMPLES=${${name}_examples}" "-DSEEDS=${${name}_seeds}"
+      "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${${name}_dict}"
       -P "${geosketch_fuzz_driver}")
   # -max_total_time is checked between inputs; leave room for a slow last one
   # (-timeout) and for the seeds. (Each fuzzer is one process on one core:
