@@ -15,10 +15,7 @@
 // bricks around a node has all its literals set false there without being
 // evaluated (a literal true there reads false), only there, with the tilt
 // taken into account, and never where the literal's function reaches 0.
-//
-// (DISABLED_AScaleFarFromOneKeepsTheBricksSound is a reproducer of a fault
-// not fixed yet: with a scale far above 1 the bricks' margin for rounding
-// is too small, and a brick where the literal holds at a node is skipped.)
+// With a scale far from 1 the margin for rounding scales with it.
 #include "CsgTetrahedra.h"
 
 #include "CsgExtractor.h" // (the extractor's masks: what was evaluated)
@@ -566,13 +563,12 @@ TEST(CsgBoxesAndBricks, TheTiltCountsInTheBricks)
   EXPECT_TRUE(sameSurface(expected, csgTetrahedra(sub.grid, functions, clauses, sequentialFor, CsgPath::Fastest, sub.layout)));
 }
 
-// (Disabled: it fails. The bricks' margin for the rounding of the tilt,
-// 1e-9 of the bounds' size, is compared with the bounds scaled, so with a
-// scale far above 1 it is below the rounding and a brick where the literal
-// holds at one node, by the rounding of the tilt's terms added in another
-// order, is skipped: CsgExtractor.cxx, computeMasks, literalDead. Rock
-// solids use scales of 1 and -1; enable this with the fix.)
-TEST(CsgBoxesAndBricks, DISABLED_AScaleFarFromOneKeepsTheBricksSound)
+// The bricks' margin for the rounding of the tilt is compared with the
+// bounds scaled, so it must scale too: were it 1e-9 of the unscaled bounds'
+// size, a scale far above 1 would put it below the rounding, and a brick
+// where the literal holds at one node (by the rounding of the tilt's terms
+// added in another order) would be skipped.
+TEST(CsgBoxesAndBricks, AScaleFarFromOneKeepsTheBricksSound)
 {
   // A constant function tilted along all three axes, shifted to its
   // greatest value over brick 0 (at one node of it, where the literal holds
