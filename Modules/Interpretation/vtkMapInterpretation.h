@@ -8,8 +8,13 @@
  * shared read-only. It rides on the information of the filter's outputs
  * (INTERPRETATION()), so that the model downstream (vtkGeologicModelFilter)
  * takes it as it is instead of interpreting the strokes again. A filter in
- * between that copies the data (a pass-through, a file) drops it; the model
- * then interprets the strokes itself.
+ * between that copies the data (a pass-through, a file) drops it, and the
+ * regions or contacts it passes on are not strokes: the model filter then
+ * reads its input as the strokes' polydata and fails the request ("the
+ * strokes have no Pen cell data (use vtkStrokeSource)"). Connect the model
+ * filter to the contacts graph directly; it interprets strokes itself only
+ * when its input is the strokes' polydata (vtkStrokeSource's output or a
+ * copy of it).
  *
  * The kernel objects are C++ only (geosketch::MapDocument,
  * geosketch::MapInterpretation); from Python, the summary getters.

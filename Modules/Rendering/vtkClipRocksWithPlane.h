@@ -25,11 +25,14 @@
  * on the side the normal points to is removed; the cap faces the normal.
  * Cell data `section` (unsigned char) is 1 on cap cells and 0 on the
  * rock's own surface, so a mapper can tell them apart; each block carries
- * one rock, so a cap shows in its rock's colour. The rock's cell data
- * (`rock`, `series`: one value per rock) is carried to every cell, caps
- * included; point data is not passed (interpolated surface normals would
- * shade the flat caps). A rock entirely on the removed side becomes an
- * empty block. With Clipping off the blocks pass unchanged (with
+ * one rock, so a cap shows in its rock's colour. Every named cell array
+ * of the rock (`rock`, `series`, `color`, any other) is carried to every
+ * cell, caps included, with the value of the rock's first cell: the rock's
+ * arrays hold one value per rock. The field data is kept as it is; point
+ * data is not passed (interpolated surface normals would shade the flat
+ * caps). A rock entirely on the removed side becomes an empty block, and a
+ * block that is not a vtkPolyData (a "(volume)" grid) a null one, its name
+ * kept. With Clipping off the polydata blocks pass unchanged (with
  * `section` 0).
  */
 #ifndef vtkClipRocksWithPlane_h
