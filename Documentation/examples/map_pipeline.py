@@ -114,7 +114,14 @@ cells.GetAbstractArray("Rock").InsertNextValue(held_back.get("rock", ""))
 cells.GetAbstractArray("Side").InsertNextValue(held_back.get("side", ""))
 cells.GetArray("Zoom").InsertNextValue(held_back.get("zoom", float("nan")))
 cells.GetArray("Group").InsertNextValue(float("nan"))
-cells.GetArray("Order").InsertNextValue(last)  # (its place in drawing order)
+# Order puts the strokes in drawing order, equal values in the cells' order.
+# `last` was the contact's index in the whole document; without it, the
+# strokes after it moved up one. In Fig. 14 the cut alone follows the last
+# contact, so the cut now has Order `last` too and, its cell being earlier,
+# comes first: the new contact, the last cell, is drawn after every stroke
+# there, as the pen draws it. (Were several strokes after it, it would go
+# between them: the first of them, then it, then the rest.)
+cells.GetArray("Order").InsertNextValue(last)
 strokes.Modified()
 
 picture(after_png)
