@@ -1,7 +1,9 @@
-// `build` end to end on the bundled Fig. 14-like map (two series, eight
-// rocks, six dip-strikes, two faults): the document read, interpreted and
-// modelled (solve), then the rock solids meshed, at the resolutions the
-// issue names (50x50x18 to follow the pen, 200x200x72) and the default. The
+// What `build` does before it writes, on the bundled Fig. 14 map (two
+// series, eight rocks, six dip-strikes, two faults): the document read,
+// interpreted and modelled (solve), then the rock solids meshed (all kept,
+// not streamed to a writer), at 50x50x18 (replay's default, meant to
+// follow the pen), build's default 100x100x36, and 200x200x72 (a fine grid
+// whose solids are meant to take at most a second; solids.md, "Speed"). The
 // counters split the time: solve, sampling the functions on the grid, and
 // extraction (the rocks' sets and their surfaces, CsgTetrahedra.h), in
 // seconds. Threads: VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS, or the
