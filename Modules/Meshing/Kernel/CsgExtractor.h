@@ -239,6 +239,13 @@ public:
     const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
     return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
   }
+  /// The same at a node whose coordinates are known (no division to find
+  /// them for a boxed function).
+  double value(std::uint32_t f, const NodeRef& r) const
+  {
+    const CsgFunction& function = Values[f];
+    return function.boxed ? boxedKept(f, function, r.c) : value(f, r.n);
+  }
   /// The same for a boxed function at node c (its neighbours read by
   /// their coordinates).
   double boxedKept(std::uint32_t f, const CsgFunction& function, const Int3& c) const
@@ -324,12 +331,19 @@ public:
   /// The point of grid edge (a, b) where f is zero.
   Vertex edgeVertex(NodeRef a, NodeRef b, std::uint32_t f) const
   {
+    return edgeVertex(a, b, f, value(f, a), value(f, b));
+  }
+  /// The same with f's values at a and b (as value() gives them) known.
+  Vertex edgeVertex(NodeRef a, NodeRef b, std::uint32_t f, double fa, double fb) const
+  {
     if (b.n < a.n)
+    {
       std::swap(a, b);
+      std::swap(fa, fb);
+    }
     Vertex v;
     v.count = 2;
     v.node = { a.n, b.n, 0, 0 };
-    const double fa = value(f, a.n), fb = value(f, b.n);
     const double t = fa / (fa - fb);
     v.w = { 1 - t, t, 0, 0 };
     v.x = (1 - t) * position(a) + t * position(b);

@@ -84,8 +84,8 @@ Vertex Extractor::faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std:
   for (int i = 0; i < 3; ++i)
   {
     m(0, i) = 1;
-    m(1, i) = value(f, nodes[static_cast<std::size_t>(i)].n);
-    m(2, i) = value(g, nodes[static_cast<std::size_t>(i)].n);
+    m(1, i) = value(f, nodes[static_cast<std::size_t>(i)]);
+    m(2, i) = value(g, nodes[static_cast<std::size_t>(i)]);
   }
   Eigen::Vector3d w = m.partialPivLu().solve(Eigen::Vector3d(1, 0, 0));
   if (!w.allFinite())
@@ -110,7 +110,7 @@ Vertex Extractor::tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f
   {
     m(0, i) = 1;
     for (int k = 0; k < 3; ++k)
-      m(k + 1, i) = value(fn[k], nodes[static_cast<std::size_t>(i)].n);
+      m(k + 1, i) = value(fn[k], nodes[static_cast<std::size_t>(i)]);
   }
   Eigen::Vector4d w = m.partialPivLu().solve(Eigen::Vector4d(1, 0, 0, 0));
   if (!w.allFinite())
@@ -385,7 +385,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
   {
     Eigen::Vector3d dv;
     for (int i = 0; i < 3; ++i)
-      dv[i] = value(f, n[static_cast<std::size_t>(i + 1)]) - value(f, n[0]);
+      dv[i] = value(f, tn[static_cast<std::size_t>(i + 1)]) - value(f, tn[0]);
     return Eigen::Vector3d(inverse * dv);
   };
 
@@ -398,7 +398,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
     int positive[4], negative[4], np = 0, nn = 0;
     for (int i = 0; i < 4; ++i)
     {
-      if (value(pi, n[static_cast<std::size_t>(i)]) >= 0)
+      if (value(pi, tn[static_cast<std::size_t>(i)]) >= 0)
         positive[np++] = i;
       else
         negative[nn++] = i;

@@ -100,7 +100,7 @@ bool Extractor::singleFunctionVoxel(
   for (std::size_t i = 0; i < 8; ++i)
   {
     node[i] = { corners[i], { base[0] + static_cast<int>(i & 1), base[1] + static_cast<int>((i >> 1) & 1), base[2] + static_cast<int>((i >> 2) & 1) } };
-    fv[i] = value(f, corners[i]);
+    fv[i] = value(f, node[i]);
   }
   // The crossings of the voxel's edges (corner pairs i < j, bit i * 8 + j
   // of `made`), each computed and numbered once. (Left uninitialized: only
@@ -127,7 +127,8 @@ bool Extractor::singleFunctionVoxel(
     if (!((made >> e) & 1))
     {
       made |= std::uint64_t(1) << e;
-      const Vertex v = edgeVertex(node[static_cast<std::size_t>(i)], node[static_cast<std::size_t>(j)], f);
+      const Vertex v = edgeVertex(node[static_cast<std::size_t>(i)], node[static_cast<std::size_t>(j)], f, fv[static_cast<std::size_t>(i)],
+        fv[static_cast<std::size_t>(j)]);
       x.key = v.key;
       x.x = v.x;
     }
