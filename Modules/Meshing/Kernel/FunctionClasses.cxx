@@ -174,16 +174,6 @@ FunctionClass makeFunctionClass(const ModelGrid& grid, const FaultBlocks& blocks
           double raw = std::numeric_limits<double>::quiet_NaN();
           if (everywhere || (blocks.blocks[blocks.blockOfNode[p]] & depends) == classMask)
             raw = source.own[p];
-          else
-            for (std::size_t c : sameFunction)
-            {
-              const std::ptrdiff_t at = blocks.ghostSlot(c, p);
-              if (at >= 0)
-              {
-                raw = (*source.atGhosts[c])[static_cast<std::size_t>(at)];
-                break;
-              }
-            }
           any = any || !std::isnan(raw);
           v[q0 + static_cast<std::size_t>(ci)] = raw;
         }
@@ -191,6 +181,36 @@ FunctionClass makeFunctionClass(const ModelGrid& grid, const FaultBlocks& blocks
       if (any)
         known = true;
     });
+  // The other nodes take their value as a ghost of the first block of the
+  // class that has them for one (the ghosts are few: each block's list
+  // gone through once, not every node looked up in every block's).
+  if (!everywhere)
+    for (std::size_t c : sameFunction)
+    {
+      const std::vector<std::size_t>& ghosts = blocks.ghosts[c];
+      const auto& values = *source.atGhosts[c];
+      for (std::size_t slot = 0; slot < ghosts.size(); ++slot)
+      {
+        const std::size_t p = ghosts[slot];
+        int at[3];
+        grid.coordinates(p, at);
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          at[a] -= 1; // (full-grid coordinates to the box's nodes')
+          inside = inside && at[a] >= lo[a] && at[a] <= hi[a];
+        }
+        if (!inside || (blocks.blocks[blocks.blockOfNode[p]] & depends) == classMask)
+          continue; // (outside the class's box, or one of its own nodes)
+        double& x = v[static_cast<std::size_t>(at[0] - lo[0]) +
+          static_cast<std::size_t>(box.nx) * (static_cast<std::size_t>(at[1] - lo[1]) + static_cast<std::size_t>(box.ny) * static_cast<std::size_t>(at[2] - lo[2]))];
+        if (std::isnan(x))
+        {
+          x = values[slot];
+          known = known || !std::isnan(x);
+        }
+      }
+    }
   if (!known)
     return out;
   // (The filling of the box is the whole grid's there: every node known
