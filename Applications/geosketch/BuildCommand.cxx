@@ -105,11 +105,23 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
             rockSolids(*map.model, options, smpFor,
               [&](RockSolid&& solid)
               {
+                // (What the writer throws names its file: it may be a rock
+                // written before this one.)
+                const std::string name = map.model->rockNames()[static_cast<std::size_t>(solid.rock)];
+                std::string problem;
                 try
                 {
                   if (o->volume)
                   {
-                    const TetrahedralMesh volume = tetrahedralize(solid.mesh, volumeOptions);
+                    TetrahedralMesh volume;
+                    try
+                    {
+                      volume = tetrahedralize(solid.mesh, volumeOptions);
+                    }
+                    catch (const std::exception& e)
+                    {
+                      throw std::runtime_error("rock " + name + ": " + e.what());
+                    }
                     writer.add(std::move(solid), &volume);
                   }
                   else
@@ -117,9 +129,13 @@ void addBuildCommand(CLI::App& app, std::function<int()>& run)
                 }
                 catch (const std::exception& e)
                 {
+                  problem = e.what();
+                }
+                if (!problem.empty())
+                {
                   const std::lock_guard<std::mutex> lock(failing);
                   if (failure.empty())
-                    failure = "rock " + map.model->rockNames()[static_cast<std::size_t>(solid.rock)] + ": " + e.what();
+                    failure = problem;
                 }
                 progress.update(double(++done) / double(std::max<std::size_t>(rocks, 1)));
               });

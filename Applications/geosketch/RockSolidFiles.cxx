@@ -22,10 +22,14 @@
 #include "RockSolidBlocks.h"
 #include "RockSolids.h"
 
+#include <condition_variable>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <thread>
 #include <unistd.h>
 
 #include <array>
@@ -160,6 +164,24 @@ struct RockSolidsWriter::Internals
   std::map<int, RockSolid> surfaces;      // .ts, .obj: the surfaces
   std::map<int, TetrahedralMesh> solids;  // .ts: the volumes
   bool finished = false;
+
+  // .vtm: the rock being written on the writer's thread (one at a time).
+  struct Piece
+  {
+    RockSolid solid;
+    std::optional<TetrahedralMesh> volume;
+  };
+  std::thread writing;
+  std::condition_variable changed;
+  std::optional<Piece> next; // handed over, not yet taken (under mutex)
+  bool busy = false;         // a piece taken and being written (under mutex)
+  bool closing = false;      // no more pieces (under mutex)
+  std::exception_ptr failure; // what writing a piece threw (under mutex)
+
+  void write(Piece& piece);
+  void writeAll();
+  /// Waits until every piece handed over is written, and stops the thread.
+  void close();
 };
 
 namespace
@@ -206,15 +228,73 @@ RockSolidsWriter::RockSolidsWriter(const std::string& path, const std::vector<Le
 
 RockSolidsWriter::~RockSolidsWriter()
 {
+  Internal->close(); // (a rock being written finishes first)
   std::error_code ec;
   if (!Internal->temporary.empty())
     std::filesystem::remove_all(Internal->temporary, ec);
 }
 
+void RockSolidsWriter::Internals::write(Piece& piece)
+{
+  // (Its blocks made, the kernel's mesh let go, the blocks written and let
+  // go: one rock's blocks in memory.)
+  const LegendRock& rock = legend->at(static_cast<std::size_t>(piece.solid.rock));
+  const vtkSmartPointer<vtkPolyData> surface = rockSolidBlock(piece.solid, rock);
+  vtkSmartPointer<vtkUnstructuredGrid> grid = piece.volume ? rockVolumeBlock(*piece.volume, rock) : nullptr;
+  const int r = piece.solid.rock;
+  piece = Piece();
+  writePiece<vtkXMLPolyDataWriter>(surface.Get(), temporary / stem / (stem + "_r" + std::to_string(r) + ".vtp"));
+  if (grid)
+    writePiece<vtkXMLUnstructuredGridWriter>(grid.Get(), temporary / stem / (stem + "_v" + std::to_string(r) + ".vtu"));
+  const std::lock_guard<std::mutex> lock(mutex);
+  written[r] = grid != nullptr;
+}
+
+void RockSolidsWriter::Internals::writeAll()
+{
+  std::unique_lock<std::mutex> lock(mutex);
+  for (;;)
+  {
+    changed.wait(lock, [&] { return next.has_value() || closing; });
+    if (!next)
+      return; // closing, and nothing left
+    Piece piece = std::move(*next);
+    next.reset();
+    busy = true;
+    lock.unlock();
+    std::exception_ptr thrown;
+    try
+    {
+      if (!failure)
+        write(piece);
+    }
+    catch (...)
+    {
+      thrown = std::current_exception();
+    }
+    lock.lock();
+    if (thrown && !failure)
+      failure = thrown;
+    busy = false;
+    changed.notify_all();
+  }
+}
+
+void RockSolidsWriter::Internals::close()
+{
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    closing = true;
+  }
+  changed.notify_all();
+  if (writing.joinable())
+    writing.join();
+}
+
 void RockSolidsWriter::add(RockSolid&& solid, const TetrahedralMesh* volume)
 {
   Internals& d = *Internal;
-  const LegendRock& rock = d.legend->at(static_cast<std::size_t>(solid.rock));
+  (void)d.legend->at(static_cast<std::size_t>(solid.rock)); // (a rock of the legend)
   if (d.extension != ".vtm")
   {
     const std::lock_guard<std::mutex> lock(d.mutex);
@@ -224,17 +304,22 @@ void RockSolidsWriter::add(RockSolid&& solid, const TetrahedralMesh* volume)
     d.surfaces.emplace(r, std::move(solid));
     return;
   }
-  // (One rock at a time: its blocks made, the kernel's mesh let go, the
-  // blocks written and let go, so that one rock's blocks are in memory.)
-  const std::lock_guard<std::mutex> lock(d.mutex);
-  const vtkSmartPointer<vtkPolyData> surface = rockSolidBlock(solid, rock);
-  vtkSmartPointer<vtkUnstructuredGrid> grid = volume ? rockVolumeBlock(*volume, rock) : nullptr;
-  const int r = solid.rock;
-  solid = RockSolid();
-  writePiece<vtkXMLPolyDataWriter>(surface.Get(), d.temporary / d.stem / (d.stem + "_r" + std::to_string(r) + ".vtp"));
-  if (grid)
-    writePiece<vtkXMLUnstructuredGridWriter>(grid.Get(), d.temporary / d.stem / (d.stem + "_v" + std::to_string(r) + ".vtu"));
-  d.written[r] = grid != nullptr;
+  std::unique_lock<std::mutex> lock(d.mutex);
+  if (d.closing)
+    throw std::logic_error("RockSolidsWriter: a rock added after finish()");
+  // (The rock before written first: one rock in the writer's hands.)
+  d.changed.wait(lock, [&] { return !d.next && !d.busy; });
+  if (d.failure)
+    std::rethrow_exception(d.failure);
+  Internals::Piece piece;
+  piece.solid = std::move(solid);
+  if (volume)
+    piece.volume = *volume;
+  d.next = std::move(piece);
+  if (!d.writing.joinable())
+    d.writing = std::thread([&d] { d.writeAll(); });
+  lock.unlock();
+  d.changed.notify_all();
 }
 
 void RockSolidsWriter::finish()
@@ -262,6 +347,10 @@ void RockSolidsWriter::finish()
     d.finished = true;
     return;
   }
+  // Every rock written (or what writing one threw).
+  d.close();
+  if (d.failure)
+    std::rethrow_exception(d.failure);
   // The blocks in the model's rock order, numbered as vtkXMLMultiBlockDataWriter
   // numbers them: the surfaces, then the volumes.
   const std::size_t n = d.written.size();

@@ -30,7 +30,11 @@ void writeRockSolids(vtkMultiBlockDataSet* blocks, const std::string& path);
 /// when volumes are written, then finish() writes what ties them together
 /// and moves everything into place (the .vtm file and its folder; .ts and
 /// .obj keep the surfaces and write the file at the end). Nothing is left
-/// behind when finish() is not reached or fails.
+/// behind when finish() is not reached or fails. For .vtm each rock is
+/// written on a thread of the writer's own while the caller goes on (the
+/// next rock is meshed as the last is written); add() waits for the rock
+/// before to be written, so one rock at a time is in the writer's hands,
+/// and throws what writing an earlier rock threw.
 class RockSolidsWriter
 {
 public:
