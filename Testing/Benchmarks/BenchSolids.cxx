@@ -16,7 +16,7 @@
 #include "GeologicModel.h"
 #include "LargeBuffer.h"
 #include "MapDocumentIO.h"
-#include "MapInterpretation.h"
+#include "MapModeller.h"
 #include "RockSolids.h"
 #include "RockVolumes.h"
 #include "SMPParallelFor.h"
@@ -47,9 +47,8 @@ void BM_BuildFig14(benchmark::State& state)
   for (auto _ : state)
   {
     const auto start = std::chrono::steady_clock::now();
-    const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
-    const MapInterpretation interpretation = interpretMap(document);
-    const GeologicModel model = GeologicModel::build(document, interpretation);
+    const MapModel map = modelMap(readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json"));
+    const GeologicModel& model = *map.model;
     solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     RockSolidsReport report;
     std::vector<RockSolid> solids;
@@ -80,9 +79,8 @@ void BM_VolumesFig14(benchmark::State& state)
   options.nx = static_cast<int>(state.range(0));
   options.ny = static_cast<int>(state.range(1));
   options.nz = static_cast<int>(state.range(2));
-  const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
-  const GeologicModel model = GeologicModel::build(document, interpretMap(document));
-  const auto solids = rockSolids(model, options, smpFor);
+  const MapModel map = modelMap(readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json"));
+  const auto solids = rockSolids(*map.model, options, smpFor);
   std::vector<std::size_t> order(solids.size());
   for (std::size_t b = 0; b < order.size(); ++b)
     order[b] = b;

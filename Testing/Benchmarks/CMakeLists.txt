@@ -10,7 +10,7 @@ target_compile_definitions(BenchModel PRIVATE GEOSKETCH_SHARED_DIR="${GEOSKETCH_
 add_executable(BenchMeshing BenchMeshing.cxx)
 target_link_libraries(BenchMeshing PRIVATE GeoSketch::Meshing VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore benchmark::benchmark)
 add_executable(BenchSolids BenchSolids.cxx)
-target_link_libraries(BenchSolids PRIVATE GeoSketch::MeshingKernel GeoSketch::InterpretationKernel GeoSketch::Core VTK::CommonCore benchmark::benchmark)
+target_link_libraries(BenchSolids PRIVATE GeoSketch::MeshingKernel GeoSketch::ImplicitKernel GeoSketch::InterpretationKernel GeoSketch::Core VTK::CommonCore benchmark::benchmark)
 target_compile_definitions(BenchSolids PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 add_executable(BenchLayerCake BenchLayerCake.cxx)
 target_link_libraries(BenchLayerCake PRIVATE GeoSketch::LayerCakeKernel GeoSketch::Core VTK::CommonCore benchmark::benchmark)
