@@ -126,6 +126,13 @@ std::vector<TetrahedralMesh> solidsOf(vtkMultiBlockDataSet* blocks, std::vector<
 void writeRockSolids(vtkMultiBlockDataSet* blocks, const std::string& path)
 {
   const std::string ext = extensionOf(path);
+  if (ext != ".vtm" && ext != ".ts" && ext != ".obj")
+    throw DocumentError(path, "", "the output must end in .vtm, .ts or .obj");
+  // (The output's folder made if need be, whatever the format, as build does.)
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  std::error_code made;
+  if (!folder.empty())
+    std::filesystem::create_directories(folder, made);
   if (ext == ".vtm")
   {
     writeMultiBlock(blocks, path);

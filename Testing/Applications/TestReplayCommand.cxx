@@ -17,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkXMLMultiBlockDataReader.h"
 
+#include <filesystem>
 #include <sstream>
 
 using namespace geosketch::clitest;
@@ -93,10 +94,13 @@ TEST(ReplayCommand, TheFinalSolidsAreBuilds)
     const double vb = y->GetFieldData()->GetArray("Volume")->GetTuple1(0);
     EXPECT_LE(std::abs(va - vb), 1e-9 * box) << k;
   }
-  // .obj too, as build writes it.
-  const std::string obj = tempPath("replayed.obj");
+  // .obj too, as build writes it, with its materials, into a folder made for it.
+  const std::string folder = tempPath("replayed-obj-folder");
+  std::filesystem::remove_all(folder);
+  const std::string obj = folder + "/replayed.obj";
   EXPECT_EQ(run("replay " + Fig14 + " --resolution 16x16x8 -o " + obj).code, 0);
   EXPECT_TRUE(exists(obj));
+  EXPECT_TRUE(exists(folder + "/replayed.mtl"));
 }
 
 TEST(ReplayCommand, ARejectedStrokeHasItsRuleAndRebuildsNothing)
