@@ -155,6 +155,9 @@ struct Scratch
   std::vector<int> polygon;
   std::vector<std::pair<double, int>> along;
   std::vector<std::array<int, 2>> creases;
+  /// The functions read in the tetrahedron, with their values (value())
+  /// at its four corners.
+  std::vector<std::pair<std::uint32_t, std::array<double, 4>>> cornerValues;
 };
 
 class Extractor
@@ -301,30 +304,29 @@ public:
     return v;
   }
 
-  /// Which faces of the tetrahedron with corners c lie on the grid's
-  /// boundary (face k: the one opposite corner k), with their outward
-  /// normals; whether any does.
-  bool caps(const std::array<Int3, 4>& c, std::array<bool, 4>& cap, std::array<Eigen::Vector3d, 4>& normal) const
+  /// Which faces of tetrahedron `type` of the voxel at `base` lie on the
+  /// grid's boundary (face k: the one opposite corner k), with their
+  /// outward normals; whether any does. Read from the plane of the voxel
+  /// each face lies in (kuhn::FacePlanes): a face is a cap where that plane
+  /// is the grid's boundary.
+  bool voxelCaps(const Int3& base, int type, std::array<bool, 4>& cap, std::array<Eigen::Vector3d, 4>& normal) const
   {
     bool any = false;
+    const int size[3] = { Grid.nx, Grid.ny, Grid.nz };
     for (int k = 0; k < 4; ++k)
-      for (int axis = 0; axis < 3; ++axis)
+    {
+      const kuhn::FacePlane& plane = kuhn::FacePlanes.at[type][k];
+      if (plane.axis < 0)
+        continue;
+      const std::size_t a = static_cast<std::size_t>(plane.axis);
+      const int at = base[a] + plane.side;
+      const bool low = at == 0, high = at == size[a] - 1;
+      if (low || high)
       {
-        const std::size_t a = static_cast<std::size_t>(axis);
-        const int size = axis == 0 ? Grid.nx : axis == 1 ? Grid.ny : Grid.nz;
-        bool low = true, high = true;
-        for (int i = 0; i < 4; ++i)
-          if (i != k)
-          {
-            low = low && c[static_cast<std::size_t>(i)][a] == 0;
-            high = high && c[static_cast<std::size_t>(i)][a] == size - 1;
-          }
-        if (low || high)
-        {
-          cap[static_cast<std::size_t>(k)] = any = true;
-          normal[static_cast<std::size_t>(k)] = Eigen::Vector3d::Unit(axis) * ((low ? -1.0 : 1.0) * (Grid.spacing[axis] < 0 ? -1 : 1));
-        }
+        cap[static_cast<std::size_t>(k)] = any = true;
+        normal[static_cast<std::size_t>(k)] = Eigen::Vector3d::Unit(plane.axis) * ((low ? -1.0 : 1.0) * (Grid.spacing[a] < 0 ? -1 : 1));
       }
+    }
     return any;
   }
 
@@ -384,8 +386,6 @@ private:
   Vertex faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g) const;
   /// The point of a tetrahedron where f, g and h are all zero.
   Vertex tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h) const;
-  /// The side of f at a point: 0 on its zero set (named so), else +-1.
-  int sideAt(const Vertex& v, std::uint32_t f) const;
   // What an edge of a cell lies on: a face of its tetrahedron (the one
   // opposite corner k), a grid edge (corners i < j), or a function.
   static std::int32_t onFace(int k) { return -(k + 1); }
@@ -401,9 +401,10 @@ private:
   void tetrahedron(const Int3& base, int type, bool onBoundary, LayerOutput& out, Scratch& z) const;
   /// Cuts a cell by function p (cutting function rq) into the parts on
   /// either side (one, when p does not cross it), appended to next.
-  template <class Add, class Crossing>
+  /// (valueAt(f, node): f at a node of the tetrahedron, as value() gives it.)
+  template <class Add, class Crossing, class ValueAt>
   void split(Cell& cell, std::uint32_t p, std::size_t rq, const Plane& plane, std::vector<Vertex>& pool, Add& addVertex,
-    Crossing& crossing, std::vector<Cell>& next) const;
+    Crossing& crossing, ValueAt& valueAt, std::vector<Cell>& next) const;
 
   const GridGeometry& Grid;
   const std::vector<CsgFunction>& Values;

@@ -18,37 +18,47 @@ namespace csg
 /// as tetrahedron() gives.
 void Extractor::filledVoxelCaps(const Int3& base, const std::array<std::size_t, 8>& corners, LayerOutput& out) const
 {
+  // (Each corner's position and number found once for the voxel.)
+  std::array<NodeRef, 8> node{};
+  std::array<Point3, 8> at{};
+  for (std::size_t i = 0; i < 8; ++i)
+  {
+    node[i] = { corners[i], { base[0] + static_cast<int>(i & 1), base[1] + static_cast<int>((i >> 1) & 1), base[2] + static_cast<int>((i >> 2) & 1) } };
+    at[i] = position(node[i]);
+  }
+  std::uint8_t numbered = 0;
+  std::array<std::uint32_t, 8> ids{};
+  auto number = [&](int corner)
+  {
+    const std::size_t i = static_cast<std::size_t>(corner);
+    if (!((numbered >> i) & 1))
+    {
+      numbered = static_cast<std::uint8_t>(numbered | (1u << i));
+      ids[i] = out.add(nodeVertex(node[i]));
+    }
+    return ids[i];
+  };
   for (int type = 0; type < 6; ++type)
   {
-    std::array<NodeRef, 4> tn{};
-    std::array<Int3, 4> c{};
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-      const int corner = kuhn::Tetrahedra[type][i];
-      c[i] = { base[0] + (corner & 1), base[1] + ((corner >> 1) & 1), base[2] + ((corner >> 2) & 1) };
-      tn[i] = { corners[static_cast<std::size_t>(corner)], c[i] };
-    }
     std::array<Eigen::Vector3d, 4> capNormal{};
     std::array<bool, 4> cap{};
-    if (!caps(c, cap, capNormal))
+    if (!voxelCaps(base, type, cap, capNormal))
       continue;
+    const int* t = kuhn::Tetrahedra[type];
     for (int k = 0; k < 4; ++k)
     {
       if (!cap[static_cast<std::size_t>(k)])
         continue;
-      std::array<const NodeRef*, 3> o{};
+      std::array<int, 3> o{};
       for (int i = 0, j = 0; i < 4; ++i)
         if (i != k && j < 3)
-          o[static_cast<std::size_t>(j++)] = &tn[static_cast<std::size_t>(i)];
-      const Point3 x0 = position(tn[0]);
-      const Point3 a = position(*o[0]), b = position(*o[1]), d = position(*o[2]);
+          o[static_cast<std::size_t>(j++)] = t[i];
+      const Point3& x0 = at[static_cast<std::size_t>(t[0])];
+      const Point3 &a = at[static_cast<std::size_t>(o[0])], &b = at[static_cast<std::size_t>(o[1])], &d = at[static_cast<std::size_t>(o[2])];
       const Eigen::Vector3d normal = (a - x0).cross(b - x0) + (b - x0).cross(d - x0) + (d - x0).cross(a - x0);
       if (normal.dot(capNormal[static_cast<std::size_t>(k)]) < 0)
         std::swap(o[0], o[2]);
-      std::array<std::uint32_t, 3> ids{};
-      for (std::size_t i = 0; i < 3; ++i)
-        ids[i] = out.add(nodeVertex(*o[i]));
-      out.triangles.push_back(ids);
+      out.triangles.push_back({ number(o[0]), number(o[1]), number(o[2]) });
       out.function.push_back(None);
     }
   }
@@ -224,12 +234,9 @@ bool Extractor::singleFunctionVoxel(
     // Caps: the tetrahedron's faces on the grid's boundary, their part on
     // the set's side of f (split as split() does: from the face's first
     // corner, a crossing after each corner whose edge changes side).
-    std::array<Int3, 4> c{};
-    for (std::size_t i = 0; i < 4; ++i)
-      c[i] = node[static_cast<std::size_t>(t[i])].c;
     std::array<Eigen::Vector3d, 4> capNormal{};
     std::array<bool, 4> cap{};
-    if (!caps(c, cap, capNormal))
+    if (!voxelCaps(base, type, cap, capNormal))
       continue;
     const int want = positive ? 1 : -1;
     for (int k = 0; k < 4; ++k)

@@ -40,6 +40,41 @@ constexpr int Tetrahedra[6][4] = {
   { 0, 4, 6, 7 }, // z, y, x
 };
 
+/// The plane of the voxel that face k of tetrahedron t (the face opposite
+/// its corner k) lies in: axis 0, 1 or 2 and side 0 (the voxel's low side
+/// along it) or 1 (its high side); axis -1 for a face inside the voxel.
+struct FacePlane
+{
+  int axis = -1;
+  int side = 0;
+};
+constexpr FacePlane facePlane(int t, int k)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    int bits[3] = { 0, 0, 0 }, n = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != k)
+        bits[n++] = (Tetrahedra[t][i] >> a) & 1;
+    if (bits[0] == bits[1] && bits[1] == bits[2])
+      return { a, bits[0] };
+  }
+  return { -1, 0 };
+}
+struct FacePlaneTable
+{
+  FacePlane at[6][4];
+};
+constexpr FacePlaneTable makeFacePlanes()
+{
+  FacePlaneTable table{};
+  for (int t = 0; t < 6; ++t)
+    for (int k = 0; k < 4; ++k)
+      table.at[t][k] = facePlane(t, k);
+  return table;
+}
+inline constexpr FacePlaneTable FacePlanes = makeFacePlanes();
+
 /// Their paths: corner i + 1 of tetrahedron t is its corner i one step along
 /// axis Path[t][i].
 constexpr int Path[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
