@@ -125,17 +125,6 @@ Vertex Extractor::tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f
   return v;
 }
 
-/// The side of f at a point: 0 on its zero set (named so), else +-1.
-int Extractor::sideAt(const Vertex& v, std::uint32_t f) const
-{
-  if (codeHas(v.key.functions, f))
-    return 0;
-  double s = 0;
-  for (int i = 0; i < v.count; ++i)
-    s += v.w[static_cast<std::size_t>(i)] * value(f, v.node[static_cast<std::size_t>(i)]);
-  return s >= 0 ? 1 : -1;
-}
-
 /// The nodes of the tetrahedron of the grid's boundary triangle (a, b, c).
 bool Extractor::boundaryTetrahedron(std::array<std::size_t, 3> t, std::array<std::size_t, 4>& nodes) const
 {
@@ -213,9 +202,9 @@ std::vector<std::array<std::size_t, 4>> Extractor::boundaryNeighbours(std::size_
 
 /// Cuts a cell by function p (cutting function rq) into the parts on
 /// either side (one, when p does not cross it), appended to next.
-template <class Add, class Crossing>
+template <class Add, class Crossing, class ValueAt>
 void Extractor::split(Cell& cell, std::uint32_t p, std::size_t rq, const Plane& plane, std::vector<Vertex>& pool, Add& addVertex,
-  Crossing& crossing, std::vector<Cell>& next) const
+  Crossing& crossing, ValueAt& valueAt, std::vector<Cell>& next) const
 {
   const std::size_t m = cell.v.size();
   std::array<int, 16> sides{}; // (a cell has at most 16 points)
@@ -223,13 +212,24 @@ void Extractor::split(Cell& cell, std::uint32_t p, std::size_t rq, const Plane& 
   double sum = 0;
   for (std::size_t i = 0; i < m; ++i)
   {
+    // (Its side of p, as sideOf in tetrahedron() finds it, with the value
+    // kept for the sum.)
     const Vertex& v = pool[static_cast<std::size_t>(cell.v[i])];
-    sides[i] = sideAt(v, p);
+    if (codeHas(v.key.functions, p))
+      sides[i] = 0;
+    else
+    {
+      double s = 0;
+      for (int k = 0; k < v.count; ++k)
+      {
+        const double term = v.w[static_cast<std::size_t>(k)] * valueAt(p, v.node[static_cast<std::size_t>(k)]);
+        s += term;
+        sum += term; // (the cell's sum, term by term)
+      }
+      sides[i] = s >= 0 ? 1 : -1;
+    }
     anyPositive = anyPositive || sides[i] > 0;
     anyNegative = anyNegative || sides[i] < 0;
-    if (!codeHas(v.key.functions, p))
-      for (int k = 0; k < v.count; ++k)
-        sum += v.w[static_cast<std::size_t>(k)] * value(p, v.node[static_cast<std::size_t>(k)]);
   }
   const std::uint64_t bit = std::uint64_t(1) << rq;
   if (!anyNegative || !anyPositive)
@@ -296,7 +296,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
   }
   std::array<Eigen::Vector3d, 4> capNormal{};
   std::array<bool, 4> cap{};
-  const bool anyCap = onBoundary && caps(c, cap, capNormal);
+  const bool anyCap = onBoundary && voxelCaps(base, type, cap, capNormal);
   Relevance& r = z.r;
   Relevance& other = z.other;
   relevance(n, r);
@@ -306,6 +306,39 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
   std::array<NodeRef, 4> tn{};
   for (std::size_t i = 0; i < 4; ++i)
     tn[i] = { n[i], c[i] };
+
+  // The functions' values at the corners, each read once: every point of
+  // the tetrahedron's pool lies on its corners' simplices.
+  auto& cornerValues = z.cornerValues;
+  cornerValues.clear();
+  auto valueAt = [&](std::uint32_t f, std::size_t node) -> double
+  {
+    std::size_t at = 0;
+    while (at < cornerValues.size() && cornerValues[at].first != f)
+      ++at;
+    if (at == cornerValues.size())
+    {
+      std::array<double, 4> v{};
+      for (std::size_t i = 0; i < 4; ++i)
+        v[i] = value(f, tn[i]);
+      cornerValues.emplace_back(f, v);
+    }
+    const std::array<double, 4>& v = cornerValues[at].second;
+    for (std::size_t i = 0; i < 4; ++i)
+      if (n[i] == node)
+        return v[i];
+    return value(f, node); // (not a corner: never, but exact still)
+  };
+  auto sideOf = [&](const Vertex& v, std::uint32_t f) -> int
+  {
+    // (The side of f at a point: 0 on its zero set, named so, else +-1.)
+    if (codeHas(v.key.functions, f))
+      return 0;
+    double s = 0;
+    for (int i = 0; i < v.count; ++i)
+      s += v.w[static_cast<std::size_t>(i)] * valueAt(f, v.node[static_cast<std::size_t>(i)]);
+    return s >= 0 ? 1 : -1;
+  };
 
   std::vector<Vertex>& pool = z.pool;
   pool.clear();
@@ -355,7 +388,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
         continue;
       next.clear();
       for (Cell& cell : cells)
-        split(cell, R[rq], rq, plane, pool, addVertex, crossing, next);
+        split(cell, R[rq], rq, plane, pool, addVertex, crossing, valueAt, next);
       cells.swap(next);
     }
     return cells;
@@ -549,7 +582,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
       along.clear();
       for (std::uint32_t p : *more)
       {
-        const int sa = sideAt(pool[static_cast<std::size_t>(a)], p), sb = sideAt(pool[static_cast<std::size_t>(b)], p);
+        const int sa = sideOf(pool[static_cast<std::size_t>(a)], p), sb = sideOf(pool[static_cast<std::size_t>(b)], p);
         if (sa * sb < 0)
         {
           const int x = addVertex(crossing(support, piece.plane, p));
