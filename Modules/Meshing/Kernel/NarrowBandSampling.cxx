@@ -128,7 +128,21 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           return wanted[static_cast<std::size_t>(i - i0 + 1) +
             wi * (static_cast<std::size_t>(j - j0 + 1) + wj * static_cast<std::size_t>(k - k0 + 1))];
         };
+        // (A cell whose nodes are all needed, the most common, needs no table.)
+        bool some = false; // some node of the cell not needed
         if (needed)
+          for (int k = k0; k <= k1 && !some; ++k)
+            for (int j = j0; j <= j1 && !some; ++j)
+            {
+              const std::size_t row = fine(i0, j, k);
+              for (int i = 0; i < ni; ++i)
+                if (!needed[row + static_cast<std::size_t>(i) * sx])
+                {
+                  some = true;
+                  break;
+                }
+            }
+        if (some)
         {
           wanted.assign(wi * wj * (static_cast<std::size_t>(nk) + 1), 0);
           for (int k = k0; k <= k1; ++k)
@@ -140,7 +154,7 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
         }
         auto anyWanted = [&](int a0, int a1, int b0, int b1, int c0, int c1)
         {
-          if (!needed)
+          if (!some)
             return true;
           const long total = static_cast<long>(wantedAt(a1, b1, c1)) - wantedAt(a0 - 1, b1, c1) - wantedAt(a1, b0 - 1, c1) -
             wantedAt(a1, b1, c0 - 1) + wantedAt(a0 - 1, b0 - 1, c1) + wantedAt(a0 - 1, b1, c0 - 1) +
@@ -261,26 +275,34 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
         const int ie = ci + 2 == cx ? i1 : i1 - 1, je = cj + 2 == cy ? j1 : j1 - 1, ke = ck + 2 == cz ? k1 : k1 - 1;
         for (int k = k0; k <= ke; ++k)
           for (int j = j0; j <= je; ++j)
+          {
+            const std::size_t row = at(i0, j, k), fineRow = fine(i0, j, k);
             for (int i = i0; i <= ie; ++i)
             {
-              const std::size_t q = at(i, j, k);
-              if (needed && !needed[fine(i, j, k)])
+              const std::size_t q = row + static_cast<std::size_t>(i - i0), p = fineRow + static_cast<std::size_t>(i - i0) * sx;
+              if (needed && !needed[p])
                 continue;
               if (state[q] == 0) // a voxel edge's inner node cannot occur; evaluate to be safe
                 exactAt(i, j, k);
-              sink(fine(i, j, k), local[q], state[q] == 2);
+              sink(p, local[q], state[q] == 2);
               myInterpolated += state[q] == 1;
               myOwnedExact += state[q] == 2;
             }
+          }
         // Its exact values on the faces that belong to the next cells: a
         // next cell that interpolates gives them its interpolated values,
         // and a surface crossing an edge from this cell onto such a face
         // needs them exact (they are handed over after all cells).
+        // (Only the upper faces: a row inside the cell has one such node,
+        // at its end, if any.)
         for (int k = k0; k <= k1; ++k)
           for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i)
-              if ((i > ie || j > je || k > ke) && state[at(i, j, k)] == 2 && (!needed || needed[fine(i, j, k)]))
+          {
+            const int from = (j > je || k > ke) ? i0 : ie + 1;
+            for (int i = from; i <= i1; ++i)
+              if (state[at(i, j, k)] == 2 && (!needed || needed[fine(i, j, k)]))
                 mine.emplace_back(fine(i, j, k), local[at(i, j, k)]);
+          }
       }
       evaluations += myExact;
       exact += myOwnedExact;
