@@ -116,8 +116,6 @@ struct Relevance
   /// functions, and which of them are negated.
   std::vector<std::array<std::uint64_t, 2>> clauses;
   std::vector<std::pair<std::size_t, std::uint64_t>> partial; // (work space)
-  /// Per clause, the negative literals at each corner (as relevance read them).
-  std::vector<std::array<std::uint64_t, 4>> corners;
   const std::uint32_t* begin() const { return functions.data(); }
   const std::uint32_t* end() const { return functions.data() + count; }
   std::size_t size() const { return count; }
@@ -381,7 +379,10 @@ private:
   // The general path (CsgGeneralPath.cxx).
   /// The set in the tetrahedron with these nodes (into r, whose storage
   /// is reused).
-  void relevance(const std::array<std::size_t, 4>& nodes, Relevance& r) const;
+  /// (Of the clauses `only` lists, when given: the others must have a
+  /// literal negative at the four nodes.)
+  struct BrickClauses;
+  void relevance(const std::array<std::size_t, 4>& nodes, Relevance& r, const BrickClauses* only = nullptr) const;
   /// The point of a face (three nodes) where f and g are both zero.
   Vertex faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g) const;
   /// The point of a tetrahedron where f, g and h are all zero.

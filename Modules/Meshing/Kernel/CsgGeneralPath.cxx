@@ -16,18 +16,19 @@ namespace csg
 {
 /// The set in the tetrahedron with these nodes (into r, whose storage
 /// is reused).
-void Extractor::relevance(const std::array<std::size_t, 4>& nodes, Relevance& r) const
+void Extractor::relevance(const std::array<std::size_t, 4>& nodes, Relevance& r, const BrickClauses* only) const
 {
   r.status = -1;
   r.count = 0;
   r.clauses.clear();
   std::vector<std::pair<std::size_t, std::uint64_t>>& partial = r.partial; // clause, literals changing sign
   partial.clear();
-  r.corners.resize(Clauses.size());
-  for (std::size_t c = 0; c < Clauses.size(); ++c)
+  const BrickClauses all{ AllClauses.data(), AllClauses.data() + AllClauses.size() };
+  const BrickClauses& read = only ? *only : all;
+  for (const std::uint32_t* at = read.begin; at != read.end; ++at)
   {
+    const std::size_t c = *at;
     const std::uint64_t m0 = mask(c, nodes[0]), m1 = mask(c, nodes[1]), m2 = mask(c, nodes[2]), m3 = mask(c, nodes[3]);
-    r.corners[c] = { m0, m1, m2, m3 };
     if ((m0 & m1 & m2 & m3) != 0)
       continue; // a literal negative at every corner
     const std::uint64_t any = m0 | m1 | m2 | m3;
@@ -299,7 +300,10 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
   const bool anyCap = onBoundary && voxelCaps(base, type, cap, capNormal);
   Relevance& r = z.r;
   Relevance& other = z.other;
-  relevance(n, r);
+  // (The clauses live in the voxel's brick: any other has a literal
+  // negative at the corners.)
+  const BrickClauses live = liveClauses(base);
+  relevance(n, r, &live);
   if (r.status < 0 || (r.status > 0 && !anyCap))
     return;
   const Relevance& R = r;
@@ -515,12 +519,13 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
       bool more = false;
       for (std::size_t q = 0; q < Clauses.size() && !more && r.status >= 0; ++q)
       {
-        if (q >= r.corners.size())
-          break;
         std::uint64_t all = ~std::uint64_t(0), any = 0;
         for (std::size_t i = 0; i < 4; ++i)
           if (i != kk)
-            all &= r.corners[q][i], any |= r.corners[q][i];
+          {
+            const std::uint64_t m = mask(q, n[i]);
+            all &= m, any |= m;
+          }
         for (std::uint64_t m = any & ~all; m && !more; m &= m - 1)
           more = !R.has(Clauses[q][static_cast<std::size_t>(__builtin_ctzll(m))].function);
       }
