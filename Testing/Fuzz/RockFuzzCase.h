@@ -27,9 +27,6 @@
 // the grid, to what moving its face by 1e-3 of a spacing allows); on four
 // threads the solids are the same, point for point.
 //
-// One open bug of the kernel is recognised and let pass (knownBlockBug), so
-// that a run finds what is new; it goes when the bug is fixed.
-//
 // rockFuzzCase returns "" when all holds, or what failed with the case as a
 // document that replays it.
 #pragma once
@@ -49,7 +46,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
 #include <mutex>
 #include <optional>
@@ -111,31 +107,6 @@ inline void noteOnce(const std::string& note)
   std::lock_guard<std::mutex> hold(lock);
   if (seen.insert(note).second)
     std::fprintf(stderr, "FuzzRockSolids: %s\n", note.c_str());
-}
-
-/// The open bug of Testing/Data/FuzzCrashes/open/rocksolids-block-without-nodes.json:
-/// a fault block that holds no node of the grid (a wedge between two faults
-/// thinner than the grid) is in no rock's solid. True when the grid's nodes
-/// miss a block that a grid four times as fine finds. (Not a new finding;
-/// to be removed with the fix.)
-inline bool knownBlockBug(const GeologicModel& model, const RockSolidsOptions& options)
-{
-  if (std::getenv("GEOSKETCH_FUZZ_KNOWN_BUGS")) // report the open bugs too
-    return false;
-  const Box3& box = model.box();
-  const Point3 d = box.max - box.min;
-  std::set<std::uint64_t> onNodes, finer;
-  const int fx = 4 * (options.nx - 1), fy = 4 * (options.ny - 1), fz = 4 * (options.nz - 1);
-  for (int k = 0; k <= fz; ++k)
-    for (int j = 0; j <= fy; ++j)
-      for (int i = 0; i <= fx; ++i)
-      {
-        const std::uint64_t m = model.blockOf(box.min + Point3(d.x() * i / fx, d.y() * j / fy, d.z() * k / fz));
-        finer.insert(m);
-        if (i % 4 == 0 && j % 4 == 0 && k % 4 == 0)
-          onNodes.insert(m);
-      }
-  return finer.size() > onNodes.size();
 }
 }
 
@@ -427,11 +398,6 @@ inline std::string rockFuzzCase(const std::uint8_t* data, std::size_t size)
           pushed = std::abs(cutter->value(Point2(box.min.x() + i * spacing.x(), box.min.y() + j * spacing.y()))) < near;
       if (pushed)
         tolerance += 2e-3 * spacing.norm() * std::hypot(extent.x(), extent.y()) * extent.z();
-    }
-    if (!(std::abs(total - kept) <= tolerance) && knownBlockBug(model, options))
-    {
-      noteOnce("the open bug of FuzzCrashes/open/rocksolids-block-without-nodes.json (not a new finding)");
-      return {};
     }
     if (!(std::abs(total - kept) <= tolerance))
     {

@@ -16,6 +16,7 @@ add_executable(GeoSketchKernelTests
   TestCsgTouchingSheets.cxx
   TestDocuments.cxx
   TestEdgeGrid.cxx
+  TestFaultBlocksBetweenNodes.cxx
   TestFaultSurface.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx

@@ -11,6 +11,18 @@
 //   cross. There its functions are needed as in the block (continued across
 //   its faults), so that every function is smooth where the real one jumps;
 //   the faults' values at the ghosts are kept here (exactly, they are few).
+// - A block may also lie between the nodes: where two faults cross within a
+//   voxel, the linear interpolants of their functions (what the rock solids
+//   are extracted from, on the voxel's Kuhn tetrahedra) may realise a
+//   combination of sides that no node of the grid has (a wedge thinner than
+//   the grid; or the sliver between two faults on one surface). It is a
+//   block all the same, without a node of its own: each voxel where it is
+//   realised is found (`hidden`) and its eight nodes are the block's
+//   ghosts, so that its functions are sampled there as in the block and
+//   every rock has a clause for its wedge. (Found with a margin for what
+//   the extraction does to the values: the tilt of coinciding classes,
+//   FunctionClasses.h, and the push off 0, CsgTetrahedra.h.) A model whose
+//   every such combination has nodes gets nothing more.
 #pragma once
 
 #include "LargeBuffer.h"
@@ -31,7 +43,7 @@ struct FaultBlocks
   /// blocks of another model with the same ids on the same grid are these.
   std::vector<std::uint64_t> faultIds;
   LargeVector<std::uint64_t> mask;        // per node, its block's mask
-  std::vector<std::uint64_t> blocks;      // the masks found, sorted
+  std::vector<std::uint64_t> blocks;      // the masks found (at nodes or between them), sorted
   LargeVector<std::uint32_t> blockOfNode; // per node, its block's index
   /// Per fault, its value at every node as in the node's own block.
   std::vector<LargeVector<double>> faultValue;
@@ -40,6 +52,10 @@ struct FaultBlocks
   std::vector<NodeSlots> ghostSlots;
   /// Per block and fault, the fault's value at each ghost as in the block.
   std::vector<std::vector<std::vector<double>>> faultAtGhosts;
+  /// Per block, for a block without a node of its own, the voxels (their
+  /// lowest node, sorted) where the faults' interpolants realise it; their
+  /// corners are its ghosts. Empty for every block that has nodes.
+  std::vector<std::vector<std::size_t>> hidden;
   /// Per block, the box of its own nodes and ghosts: lowest i, j, k, then
   /// highest (the highest -1 for a block with no node).
   std::vector<std::array<int, 6>> boxes;

@@ -124,6 +124,29 @@ std::vector<SeriesSamples> sampleSeries(const GeologicModel& model, const std::v
               std::max(range[a][static_cast<std::size_t>(d + 3)], mine[a][static_cast<std::size_t>(d + 3)]);
           }
       });
+    // A block between the nodes (FaultBlocks::hidden): the rocks its
+    // values at a voxel's corners span reach that voxel.
+    for (std::size_t b = 0; b < blockCount; ++b)
+      for (const std::size_t v0 : blocks.hidden[b])
+      {
+        int c[3];
+        grid.coordinates(v0, c);
+        double low = std::numeric_limits<double>::infinity(), high = -low;
+        for (int d = 0; d < 8; ++d)
+        {
+          const std::size_t p = v0 + static_cast<std::size_t>(d & 1) * grid.sx + static_cast<std::size_t>((d >> 1) & 1) * grid.sy +
+            static_cast<std::size_t>((d >> 2) & 1) * grid.sz;
+          const double f = out[k].atGhosts[b][static_cast<std::size_t>(blocks.ghostSlot(b, p))];
+          low = std::min(low, f), high = std::max(high, f);
+        }
+        for (std::size_t a = 0; a < rocks; ++a)
+          if (high >= bases[a] && low < bases[a + 1])
+            for (int d = 0; d < 3; ++d)
+            {
+              range[a][static_cast<std::size_t>(d)] = std::min(range[a][static_cast<std::size_t>(d)], c[d]);
+              range[a][static_cast<std::size_t>(d + 3)] = std::max(range[a][static_cast<std::size_t>(d + 3)], c[d] + 1);
+            }
+      }
     out[k].rockRanges = std::move(range);
   }
   for (std::size_t w = 0; w < pairs.size(); ++w)

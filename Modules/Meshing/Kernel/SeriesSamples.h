@@ -28,7 +28,9 @@ struct SeriesSamples
   /// series goes on between the nodes under it, within a voxel of those
   /// where its own series' value lies in its range (whatever the younger
   /// series), and a bed thinner than the grid lies between two nodes whose
-  /// values straddle its range.
+  /// values straddle its range. Also every voxel where a block that lies
+  /// between the nodes (FaultBlocks::hidden) has values at the corners
+  /// that span part of it.
   std::vector<std::array<int, 6>> rockRanges;
   NarrowBandStatistics statistics;
   std::uint64_t uid = 0; // this sampling's identity (ModelSampler)
