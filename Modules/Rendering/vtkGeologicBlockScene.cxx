@@ -138,7 +138,14 @@ void vtkGeologicBlockScene::AddLegend(vtkRenderer* renderer)
   // series. A colour swatch and the name in dark text.
   std::vector<Rock> order(rocks.rbegin(), rocks.rend());
   std::stable_sort(order.begin(), order.end(), [](const Rock& a, const Rock& b) { return a.ageRank > b.ageRank; });
-  const double x0 = 0.80, top = 0.95, step = 0.045, size = 0.03;
+  const double top = 0.95, step = 0.045, size = 0.03;
+  // The legend's left edge: at 0.8 of the width, or further left for long
+  // names, so that the longest ends inside the picture (14-pixel text is
+  // about 8.4 pixels a character: 0.007 of a picture 1200 pixels wide).
+  std::size_t longest = 0;
+  for (const auto& e : order)
+    longest = std::max(longest, e.name.size());
+  const double x0 = std::max(0.45, std::min(0.80, 0.98 - size - 0.007 * static_cast<double>(longest)));
   int previousSeries = order.front().series;
   double y = top;
   for (const auto& e : order)
