@@ -4,7 +4,8 @@
 // same, with the functions sampled at the voxels where it lies, so that the
 // rocks cover it and the solids tile the box. The cases are FuzzRockSolids'
 // (Testing/Data/FuzzCrashes/rocksolids-*.json, with its model options) and
-// the Hamersley map at coarse grids.
+// the Hamersley map at coarse grids. And a rock's box of nodes reaches the
+// wedges of it across a fault that only other blocks' nodes are near.
 #include "LoopImport.h"
 #include "MapDocumentIO.h"
 #include "ModelProbes.h"
@@ -161,4 +162,20 @@ TEST(FaultBlocksBetweenNodes, AModelWhoseBlocksHaveNodesGetsNoMore)
     EXPECT_GT(nodesOfBlock(blocks, blocks.blocks[b], &found), 0u);
     EXPECT_TRUE(blocks.hidden[b].empty());
   }
+}
+
+TEST(RockBoxesAcrossFaults, ARockInAWedgeAcrossAFaultIsInItsBox)
+{
+  // Two reverse faults crossing, every block with nodes: a rock goes on
+  // across a fault into a wedge of a block near none of that block's nodes
+  // where the rock is, so the rock's box of nodes, made from the nodes'
+  // values in their own blocks, missed the wedge's voxels (2.6e-7 of the
+  // box short at 11 to 24 points a side). The block's values at its ghosts
+  // reach the box.
+  const GeologicModel model = fuzzCaseModel("rocksolids-rock-box-misses-a-wedge.json");
+  ASSERT_EQ(model.faults().size(), 2u);
+  EXPECT_NEAR(tilingError(model, 12, 9, 12, 4, "12x9x12"), 0.0, 1e-9);
+  for (int n = 11; n <= 16; ++n)
+    for (const int step : { 1, 4 })
+      EXPECT_NEAR(tilingError(model, n, n, n, step, std::to_string(n)), 0.0, 1e-9) << n << " points a side, step " << step;
 }

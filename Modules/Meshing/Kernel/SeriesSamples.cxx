@@ -147,6 +147,52 @@ std::vector<SeriesSamples> sampleSeries(const GeologicModel& model, const std::v
               range[a][static_cast<std::size_t>(d + 3)] = std::max(range[a][static_cast<std::size_t>(d + 3)], c[d] + 1);
             }
       }
+    // A block's ghosts: the rock may go on across a fault into a wedge of
+    // the block that holds none of the block's own nodes where the rock
+    // is (the nodes' own values above are of their own blocks); the rocks
+    // its values at a ghost and at the ghost's neighbours of the block
+    // span reach the ghost.
+    for (std::size_t b = 0; b < blockCount; ++b)
+    {
+      const std::vector<std::size_t>& ghosts = blocks.ghosts[b];
+      const auto& atGhosts = out[k].atGhosts[b];
+      auto inBlock = [&](std::size_t p, double& f)
+      {
+        if (blocks.blockOfNode[p] == b)
+        {
+          f = values[p];
+          return true;
+        }
+        const std::ptrdiff_t slot = blocks.ghostSlot(b, p);
+        if (slot < 0)
+          return false;
+        f = atGhosts[static_cast<std::size_t>(slot)];
+        return true;
+      };
+      for (std::size_t slot = 0; slot < ghosts.size(); ++slot)
+      {
+        const std::size_t p = ghosts[slot];
+        int c[3];
+        grid.coordinates(p, c);
+        double low = atGhosts[slot], high = low;
+        for (int a = 0; a < 3; ++a)
+        {
+          const std::size_t step = a == 0 ? grid.sx : a == 1 ? grid.sy : grid.sz;
+          double f = 0;
+          if (c[a] > 0 && inBlock(p - step, f))
+            low = std::min(low, f), high = std::max(high, f);
+          if (c[a] + 1 < grid.n[a] && inBlock(p + step, f))
+            low = std::min(low, f), high = std::max(high, f);
+        }
+        for (std::size_t a = 0; a < rocks; ++a)
+          if (high >= bases[a] && low < bases[a + 1])
+            for (int d = 0; d < 3; ++d)
+            {
+              range[a][static_cast<std::size_t>(d)] = std::min(range[a][static_cast<std::size_t>(d)], c[d]);
+              range[a][static_cast<std::size_t>(d + 3)] = std::max(range[a][static_cast<std::size_t>(d + 3)], c[d]);
+            }
+      }
+    }
     out[k].rockRanges = std::move(range);
   }
   for (std::size_t w = 0; w < pairs.size(); ++w)

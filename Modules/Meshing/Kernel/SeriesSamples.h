@@ -30,7 +30,9 @@ struct SeriesSamples
   /// series), and a bed thinner than the grid lies between two nodes whose
   /// values straddle its range. Also every voxel where a block that lies
   /// between the nodes (FaultBlocks::hidden) has values at the corners
-  /// that span part of it.
+  /// that span part of it, and every ghost of a block where the block's
+  /// values there and at the ghost's neighbours of the block span part of
+  /// it (the rock across a fault, in a wedge of another block).
   std::vector<std::array<int, 6>> rockRanges;
   NarrowBandStatistics statistics;
   std::uint64_t uid = 0; // this sampling's identity (ModelSampler)
