@@ -506,7 +506,19 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
   // then gives the node's side of it. (The blocks at once, each in
   // parallel within: each writes its own nodes only.)
   out.mask.assign(nodes, 0);
-  out.faultValue.assign(faultCount, LargeVector<double>(nodes));
+  // (Their pages cleared by both threads: 8 bytes a node for each fault is
+  // the most memory sampled here, and a fresh page's first touch is dear.)
+  out.faultValue.resize(faultCount);
+  for (auto& values : out.faultValue)
+  {
+    values.resize(nodes);
+    double* v = values.data();
+    parallel(nodes,
+      [&](std::size_t b, std::size_t e)
+      {
+        std::fill(v + b, v + e, 0.0);
+      });
+  }
   std::vector<std::uint64_t> present{ 0 }; // the blocks of the younger faults found so far
   std::vector<double> tilt(faultCount, 0.0);
   std::vector<std::vector<std::size_t>> nearZero(faultCount);
@@ -515,7 +527,7 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
   {
     const std::uint64_t bit = std::uint64_t(1) << f;
     const std::size_t partials = present.size();
-    std::vector<LargeVector<char>> needed(partials);
+    std::vector<UninitializedLargeVector<char>> needed(partials); // (every flag written below)
     for (std::size_t w = 0; w < partials; ++w)
     {
       needed[w].resize(nodes);
@@ -557,7 +569,7 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
     // may find them on the other side, blocksBetweenNodes.)
     {
       double largest = 0;
-      const LargeVector<double>& values = out.faultValue[f];
+      const UninitializedLargeVector<double>& values = out.faultValue[f];
       auto next = [&](int c, int a) { return c == grid.n[a] - 1 || c + step < grid.n[a] - 1 ? c + step : grid.n[a] - 1; };
       for (int k = 0; k < grid.n[2]; k = next(k, 2))
         for (int j = 0; j < grid.n[1]; j = next(j, 1))

@@ -46,7 +46,7 @@ struct FaultBlocks
   std::vector<std::uint64_t> blocks;      // the masks found (at nodes or between them), sorted
   LargeVector<std::uint32_t> blockOfNode; // per node, its block's index
   /// Per fault, its value at every node as in the node's own block.
-  std::vector<LargeVector<double>> faultValue;
+  std::vector<UninitializedLargeVector<double>> faultValue;
   /// Per block, its ghosts (sorted), and where each is among them.
   std::vector<std::vector<std::size_t>> ghosts;
   std::vector<NodeSlots> ghostSlots;

@@ -191,7 +191,7 @@ SharedRockSolids RockMesher::meshWith(const GeologicModel& model, const ModelSam
       const bool lastOfFunction = w + 1 == toMake.size() || std::get<0>(toMake[w + 1].first) != std::get<0>(key) ||
         std::get<1>(toMake[w + 1].first) != std::get<1>(key);
       if (releasable && lastOfFunction && t.kind == RockTerm::Fault)
-        LargeVector<double>().swap(const_cast<FaultBlocks&>(blocks).faultValue[static_cast<std::size_t>(t.index)]);
+        UninitializedLargeVector<double>().swap(const_cast<FaultBlocks&>(blocks).faultValue[static_cast<std::size_t>(t.index)]);
       else if (releasable && lastOfFunction && t.kind == RockTerm::Series)
       {
         SeriesSamples& s = const_cast<SeriesSamples&>(*samples.series[static_cast<std::size_t>(t.index)]);
