@@ -26,8 +26,12 @@ set(geosketch_section_renders
   fig06-fold:iso fig07-normal-fault:iso fig02-reverse-fault:iso fig04-blind-thrust:iso
   fig08-multiple-faults:front fig09-guided-texture:iso fig13-compression-texture:front
   fig14-illustrative:iso fig14-illustrative:front fig15-submerged:iso fig15-submerged:iso-heights)
+# Tests that open a render window and check what is on it without a
+# baseline: labelled `render` too.
+set(geosketch_render_checks
+  TestLegendFitsLongNames.cxx)
 create_test_sourcelist(geosketch_cxx_sources GeoSketchCxxTests.cxx
-  ${geosketch_cxx_tests} ${geosketch_image_tests} TestLayerCakeRender.cxx)
+  ${geosketch_cxx_tests} ${geosketch_image_tests} ${geosketch_render_checks} TestLayerCakeRender.cxx)
 add_executable(GeoSketchCxxTests ${geosketch_cxx_sources})
 target_link_libraries(GeoSketchCxxTests PRIVATE
   GeoSketch::Core GeoSketch::Interpretation GeoSketch::Implicit GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::MeshingKernel GeoSketch::LayerCake GeoSketch::Rendering VTK::ImagingHybrid VTK::FiltersCore
@@ -51,6 +55,11 @@ foreach (test IN LISTS geosketch_image_tests)
       -D "${GEOSKETCH_DATA_DIR}" -T "${CMAKE_CURRENT_BINARY_DIR}/Temporary"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
   set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;image;render")
+endforeach ()
+foreach (test IN LISTS geosketch_render_checks)
+  get_filename_component(name "${test}" NAME_WE)
+  add_test(NAME GeoSketch.${name} COMMAND GeoSketchCxxTests ${name})
+  set_tests_properties(GeoSketch.${name} PROPERTIES LABELS "vtk;render")
 endforeach ()
 foreach (render IN LISTS geosketch_section_renders)
   string(REPLACE ":" ";" parts "${render}")
