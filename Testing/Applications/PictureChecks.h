@@ -32,6 +32,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -497,6 +498,31 @@ inline std::map<std::pair<int, int>, int> gapsBetweenRocks(
         ++pairs[{ runs[k - 1].first, runs[k + 1].first }];
   }
   return pairs;
+}
+
+/// The exploded view's order, down every column where `counted`: each
+/// rock (of one series, `byAge` its rocks from the oldest) right above a
+/// run of background right above the rock one older, in at least 5
+/// columns, and at most 2 columns of an older rock above a younger.
+inline void expectGapsInAgeOrder(const Picture& picture, const Rocks& rocks, const std::vector<int>& byAge, const Counted& counted)
+{
+  const auto pairs = gapsBetweenRocks(picture, rocks.colors, 0.0, 3, counted);
+  std::ostringstream seen;
+  for (const auto& [pair, columns] : pairs)
+    seen << " " << rocks.names[pair.first] << "/" << rocks.names[pair.second] << " in " << columns << " columns;";
+  std::cout << "rock / background / rock down the columns:" << seen.str() << "\n";
+  for (std::size_t age = 1; age < byAge.size(); ++age)
+  {
+    const auto found = pairs.find({ byAge[age], byAge[age - 1] });
+    EXPECT_TRUE(found != pairs.end() && found->second >= 5)
+      << "no background between " << rocks.names[byAge[age]] << " and " << rocks.names[byAge[age - 1]]
+      << " below it:" << seen.str();
+  }
+  int upsideDown = 0;
+  for (const auto& [pair, columns] : pairs)
+    if (rocks.ages[pair.first] < rocks.ages[pair.second])
+      upsideDown += columns;
+  EXPECT_LE(upsideDown, 2) << "older rocks above younger ones:" << seen.str();
 }
 
 /// Count of pixels of each class (rock index, Background, Unknown).

@@ -212,23 +212,7 @@ TEST(RenderCommandPicture, ExplodedViewShowsBackgroundBetweenConsecutiveRocks)
   }
   // Down vertical lines through the model (clear of the legend): each rock
   // right above a run of background right above the rock one older.
-  const auto pairs = gapsBetweenRocks(picture, rocks.colors, 0.0, 3, clearOfLegend);
-  std::ostringstream seen;
-  for (const auto& [pair, columns] : pairs)
-    seen << " " << rocks.names[pair.first] << "/" << rocks.names[pair.second] << " in " << columns << " columns;";
-  std::cout << "rock / background / rock down the columns:" << seen.str() << "\n";
-  for (std::size_t age = 1; age < byAge.size(); ++age)
-  {
-    const auto found = pairs.find({ byAge[age], byAge[age - 1] });
-    EXPECT_TRUE(found != pairs.end() && found->second >= 5)
-      << "no background between " << rocks.names[byAge[age]] << " and " << rocks.names[byAge[age - 1]]
-      << " below it:" << seen.str();
-  }
-  int upsideDown = 0;
-  for (const auto& [pair, columns] : pairs)
-    if (rocks.ages[pair.first] < rocks.ages[pair.second])
-      upsideDown += columns;
-  EXPECT_LE(upsideDown, 2) << "older rocks above younger ones:" << seen.str();
+  expectGapsInAgeOrder(picture, rocks, byAge, clearOfLegend);
   // Every rock is in the picture.
   const auto counts = classCounts(picture, rocks.colors, 0.0);
   for (std::size_t r = 0; r < rocks.names.size(); ++r)

@@ -214,23 +214,7 @@ TEST(ViewPlayback, TheGapSliderPullsTheRocksApart)
     byAge[static_cast<std::size_t>(rocks.ages[r])] = static_cast<int>(r);
   // Down vertical lines through the model (clear of the legend and the
   // sliders): each rock right above background right above the rock one older.
-  const auto pairs = gapsBetweenRocks(s.picture, rocks.colors, 0.0, 3, clearOfOverlays);
-  std::ostringstream seen;
-  for (const auto& [pair, columns] : pairs)
-    seen << " " << rocks.names[pair.first] << "/" << rocks.names[pair.second] << " in " << columns << " columns;";
-  std::cout << "rock / background / rock down the columns:" << seen.str() << "\n";
-  for (std::size_t age = 1; age < byAge.size(); ++age)
-  {
-    const auto found = pairs.find({ byAge[age], byAge[age - 1] });
-    EXPECT_TRUE(found != pairs.end() && found->second >= 5)
-      << "no background between " << rocks.names[byAge[age]] << " and " << rocks.names[byAge[age - 1]]
-      << " below it:" << seen.str();
-  }
-  int upsideDown = 0;
-  for (const auto& [pair, columns] : pairs)
-    if (rocks.ages[pair.first] < rocks.ages[pair.second])
-      upsideDown += columns;
-  EXPECT_LE(upsideDown, 2) << "older rocks above younger ones:" << seen.str();
+  expectGapsInAgeOrder(s.picture, rocks, byAge, clearOfOverlays);
   // Without the gap (the whole block after key c alone) no column has
   // background between rocks.
   const Session whole = play("cut-off");

@@ -18,9 +18,26 @@ struct MapPipeline
   vtkNew<vtkGeologicModelFilter> model;
   vtkNew<vtkSeriesCSG> solids;
 
+  /// A map document's text rather than its file.
+  struct Text
+  {
+    std::string document;
+  };
+
   MapPipeline(const std::string& map, int nx, int ny, int nz)
   {
     strokes->SetFileName(map.c_str());
+    connect(nx, ny, nz);
+  }
+  MapPipeline(const Text& map, int nx, int ny, int nz)
+  {
+    strokes->SetDocumentText(map.document.c_str());
+    connect(nx, ny, nz);
+  }
+
+private:
+  void connect(int nx, int ny, int nz)
+  {
     contacts->SetInputConnection(strokes->GetOutputPort());
     model->SetInputConnection(contacts->GetOutputPort(0));
     model->SetResolution(nx, ny, nz);

@@ -4,11 +4,8 @@
 // one), rendered at geosketch render's size, 1200 x 900. Every legend text
 // ends inside the window and starts right of the middle, and a map of short
 // names keeps the legend at 0.8 of the width.
-#include "vtkContactGraphFilter.h"
+#include "MapPipeline.h"
 #include "vtkGeologicBlockScene.h"
-#include "vtkGeologicModelFilter.h"
-#include "vtkSeriesCSG.h"
-#include "vtkStrokeSource.h"
 
 #include "vtkCoordinate.h"
 #include "vtkNew.h"
@@ -36,18 +33,10 @@ std::string mapWithRocks(const std::string& base, const std::string& upper)
 /// The legend texts' horizontal extents in pixels (false when there are none).
 bool legendExtent(const std::string& document, double& leftmost, double& rightmost, int& texts)
 {
-  vtkNew<vtkStrokeSource> strokes;
-  strokes->SetDocumentText(document.c_str());
-  vtkNew<vtkContactGraphFilter> contacts;
-  contacts->SetInputConnection(strokes->GetOutputPort());
-  vtkNew<vtkGeologicModelFilter> model;
-  model->SetInputConnection(contacts->GetOutputPort(0));
-  model->SetResolution(20, 20, 8);
-  vtkNew<vtkSeriesCSG> solids;
-  solids->SetInputConnection(model->GetOutputPort());
-  solids->Update();
+  MapPipeline pipeline(MapPipeline::Text{ document }, 20, 20, 8);
+  pipeline.solids->Update();
   vtkNew<vtkGeologicBlockScene> scene;
-  scene->SetSolids(solids->GetOutput());
+  scene->SetSolids(pipeline.solids->GetOutput());
   vtkNew<vtkRenderer> renderer;
   scene->Populate(renderer);
   vtkNew<vtkRenderWindow> window;
