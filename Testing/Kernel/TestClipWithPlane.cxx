@@ -6,6 +6,7 @@
 // the volume is the kept part's (computed here on its own: the surface's
 // triangles clipped one by one, their cones from a point of the plane).
 #include "SectionCaps.h"
+#include "SolidProbes.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -150,33 +151,11 @@ double keptVolume(const Surface& s, const Point3& origin, const Point3& normal)
 /// touches itself) and no triangle repeating a point.
 void expectClosed(const ClippedSurface& c)
 {
-  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
-  for (const auto& t : c.triangles)
-  {
-    ASSERT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) << "a triangle repeats a point";
-    for (std::size_t e = 0; e < 3; ++e)
-      ++directed[{ t[e], t[(e + 1) % 3] }];
-  }
-  for (const auto& [edge, count] : directed)
-  {
-    ASSERT_EQ(count, 1) << "edge " << edge.first << "-" << edge.second << " twice in one direction";
-    ASSERT_EQ(directed.count({ edge.second, edge.first }), 1u) << "open edge " << edge.first << "-" << edge.second;
-  }
-  std::map<std::int64_t, std::map<std::int64_t, std::int64_t>> around;
-  for (const auto& t : c.triangles)
-    for (std::size_t k = 0; k < 3; ++k)
-      around[t[k]][t[(k + 1) % 3]] = t[(k + 2) % 3];
-  for (const auto& [point, fan] : around)
-  {
-    std::size_t steps = 0;
-    std::int64_t at = fan.begin()->first;
-    do
-    {
-      at = fan.at(at);
-      ++steps;
-    } while (at != fan.begin()->first && steps <= fan.size());
-    ASSERT_EQ(steps, fan.size()) << "the triangles around point " << point << " make more than one fan";
-  }
+  TriangleMesh mesh;
+  mesh.points.assign(c.points.begin(), c.points.end());
+  mesh.triangles.assign(c.triangles.begin(), c.triangles.end());
+  const std::string problem = geosketch::testing::closedSurfaceProblem(mesh);
+  ASSERT_TRUE(problem.empty()) << problem;
   EXPECT_EQ(c.points.size(), c.source.size());
   std::map<std::array<double, 3>, std::int64_t> places; // -> the surface's point there
   for (std::size_t p = 0; p < c.points.size(); ++p)
