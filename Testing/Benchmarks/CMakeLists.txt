@@ -18,3 +18,6 @@ target_compile_definitions(BenchLayerCake PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SO
 add_executable(BenchReplay BenchReplay.cxx)
 target_link_libraries(BenchReplay PRIVATE GeoSketch::SessionKernel GeoSketch::Core VTK::CommonCore benchmark::benchmark)
 target_compile_definitions(BenchReplay PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+add_executable(BenchSymbols BenchSymbols.cxx)
+target_link_libraries(BenchSymbols PRIVATE GeoSketch::InterpretationKernel benchmark::benchmark)
+target_include_directories(BenchSymbols PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Kernel)

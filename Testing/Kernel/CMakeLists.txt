@@ -42,7 +42,8 @@ add_executable(GeoSketchKernelTests
   TestSegmentPredicates.cxx
   TestSketchSession.cxx
   TestSeriesTree.cxx
-  TestSymbolGroups.cxx)
+  TestSymbolGroups.cxx
+  TestSymbolRecognizer.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::SessionKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(GeoSketchKernelTests PRIVATE

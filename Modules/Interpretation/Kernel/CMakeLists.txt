@@ -1,8 +1,10 @@
-# GeoSketch interpretation kernel: contacts graph, rules, series, age order.
+# GeoSketch interpretation kernel: contacts graph, rules, series, age order,
+# symbol recognition.
 geosketch_add_kernel(Interpretation
   SOURCES AgeOrder.cxx ContactGraph.cxx EdgeGrid.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
-    SeriesTree.cxx SymbolGroups.cxx
-  HEADERS AgeOrder.h ContactGraph.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolGroups.h
+    SeriesTree.cxx SymbolDrawings.cxx SymbolFeatures.cxx SymbolGroups.cxx SymbolRecognizer.cxx
+  HEADERS AgeOrder.h ContactGraph.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolDrawings.h SymbolFeatures.h
+    SymbolGroups.h SymbolRecognizer.h
   PUBLIC_LINK GeoSketchCoreKernel
   PRIVATE_LINK CGAL::CGAL)
 # (ContactArrangement.h, EdgeGrid.h, SeriesLabels.h and SeriesTree.h are the
