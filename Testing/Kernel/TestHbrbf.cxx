@@ -107,6 +107,40 @@ TEST(Hbrbf, GradientIsTheDerivativeOfTheValue)
   }
 }
 
+TEST(Hbrbf, TheOnePassEvaluationsGiveTheSeparateOnesBitForBit)
+{
+  // Meshing asks for a value here and a gradient there at one point (a
+  // fault's side and its restoration): the one-pass calls must give what
+  // the separate ones do exactly, not to rounding, or a model sampled
+  // through them would differ from one sampled point by point. (Odd counts
+  // of centres leave a remainder after every vector width.)
+  std::mt19937 rng(23);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<ValueConstraint> values;
+  for (int i = 0; i < 53; ++i)
+    values.push_back({ randomPoint(rng), 40 * g(rng) });
+  std::vector<GradientConstraint> gradients;
+  for (int j = 0; j < 13; ++j)
+    gradients.push_back({ randomPoint(rng), Eigen::Vector3d(g(rng), g(rng), 1.0 + 0.1 * g(rng)) });
+  const Hbrbf f = Hbrbf::solve(values, gradients, Box);
+  std::vector<Point3> points;
+  for (int k = 0; k < 2000; ++k)
+    points.push_back(randomPoint(rng));
+  points.push_back(values[3].position);    // on a value centre (r = 0)
+  points.push_back(gradients[5].position); // on a gradient centre
+  std::size_t mismatches = 0;
+  for (const Point3& x : points)
+  {
+    Eigen::Vector3d both, alone = f.gradient(x), matched;
+    f.valueAndGradient(x, both);
+    const double v = f.valueAndGradientMatching(x, matched);
+    mismatches += !(v == f.value(x)) + !(matched == alone) + !(alone == both);
+  }
+  EXPECT_EQ(mismatches, 0u);
+  // And they are not all the same number: the field varies.
+  EXPECT_NE(f.value(points[0]), f.value(points[1]));
+}
+
 TEST(Hbrbf, MergesNearDuplicates)
 {
   std::vector<ValueConstraint> values = { { Point3(100, 100, -100), 1.0 },

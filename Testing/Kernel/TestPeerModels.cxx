@@ -239,3 +239,40 @@ TEST(PeerModels, RockSolidsAreClosedAndTileTheBox)
     EXPECT_NEAR(total, boxVolume(model), 1e-9 * boxVolume(model)) << names[k];
   }
 }
+
+TEST(PeerModels, EveryFaultAtOnceIsEachFaultAloneBitForBit)
+{
+  // The fault blocks take every fault at a ghost in one pass, each fault's
+  // restoration made once for the older ones (GeologicModel::faultsInBlock);
+  // what they give must be what faultInBlock gives for each fault alone,
+  // exactly: the six faults of the Hamersley map, in every block, at points
+  // all over the box.
+  const BuiltModel m = buildModel(importLoop(Peers + "loopstructural_geological_map", true));
+  const GeologicModel& model = m.model;
+  const std::size_t faults = model.faults().size();
+  ASSERT_EQ(faults, 6u);
+  const Box3& box = model.box();
+  std::size_t mismatches = 0, compared = 0, restored = 0;
+  std::vector<double> together(faults);
+  for (int k = 0; k < 200; ++k)
+  {
+    // (A low-discrepancy spread of points over the box.)
+    const Eigen::Array3d t(std::fmod(0.5 + 0.618034 * k, 1.0), std::fmod(0.5 + 0.754878 * k, 1.0), std::fmod(0.5 + 0.569840 * k, 1.0));
+    const Point3 x = box.min.array() + t * (box.max - box.min).array();
+    for (std::uint64_t mask = 0; mask < (std::uint64_t(1) << faults); ++mask)
+    {
+      model.faultsInBlock(x, mask, together.data());
+      for (std::size_t f = 0; f < faults; ++f)
+      {
+        const double alone = model.faultInBlock(static_cast<int>(f), x, mask, nullptr);
+        mismatches += !(together[f] == alone);
+        ++compared;
+        // (Where an older fault's value differs from that at x itself, the
+        // younger faults' restorations moved the point: the chain is tested.)
+        restored += f > 0 && alone != model.faults()[f].surface().value(x);
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << "of " << compared;
+  EXPECT_GT(restored, compared / 4);
+}

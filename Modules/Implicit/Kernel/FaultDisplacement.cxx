@@ -115,4 +115,11 @@ Point3 FaultDisplacement::restoreAs(const Point3& x, bool hangingWall) const
     return x;
   return x + Throw * hangingWallRestoration(x);
 }
+
+Point3 FaultDisplacement::restoreHangingWall(const Point3& x, const Eigen::Vector3d& gradient) const
+{
+  if (!(Throw > 0))
+    return x;
+  return x + Throw * restorationAlong(x, gradient);
+}
 }

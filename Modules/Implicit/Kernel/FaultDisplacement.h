@@ -46,6 +46,9 @@ public:
   /// geometry of one fault block continued beyond the fault (for meshing
   /// each block with sharp fault faces).
   Point3 restoreAs(const Point3& x, bool hangingWall) const;
+  /// restoreAs(x, true) for a caller that has the fault's gradient at x
+  /// already (surface().gradient(x), as it is: the same point, bit for bit).
+  Point3 restoreHangingWall(const Point3& x, const Eigen::Vector3d& gradient) const;
 
 private:
   /// The restoration per unit throw at x, for the fault's gradient g there.

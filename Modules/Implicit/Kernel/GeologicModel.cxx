@@ -136,6 +136,23 @@ double GeologicModel::faultInBlock(int f, const Point3& x, std::uint64_t mask, E
   return gradient ? surface.valueAndGradient(p, *gradient) : surface.value(p);
 }
 
+void GeologicModel::faultsInBlock(const Point3& x, std::uint64_t mask, double* values) const
+{
+  Point3 p = x;
+  for (std::size_t f = 0; f < Faults.size(); ++f)
+  {
+    const FaultDisplacement& fault = Faults[f];
+    if (!inBlock(mask, f) || f + 1 == Faults.size())
+    {
+      values[f] = fault.surface().value(p); // (no gradient needed: restoreAs leaves p)
+      continue;
+    }
+    Eigen::Vector3d g;
+    values[f] = fault.surface().valueAndGradientMatching(p, g);
+    p = fault.restoreHangingWall(p, g);
+  }
+}
+
 std::uint64_t GeologicModel::faultsDisplacingSeries(int s) const
 {
   std::uint64_t mask = 0;

@@ -143,6 +143,11 @@ public:
   /// (what meshing samples).
   double seriesInBlock(int s, const Point3& x, std::uint64_t mask, Eigen::Vector3d* gradient) const;
   double faultInBlock(int f, const Point3& x, std::uint64_t mask, Eigen::Vector3d* gradient) const;
+  /// Every fault's function at x as in block `mask`, into values[0..faults().size()):
+  /// faultInBlock(f, x, mask, nullptr) for each f, bit for bit, but the
+  /// restoration through the younger faults made once (fault f's value and
+  /// its gradient for the restoration in one pass).
+  void faultsInBlock(const Point3& x, std::uint64_t mask, double* values) const;
   ///@}
   /// Whether series s has no parent (its oldest rock has no base).
   bool seriesIsOldest(int s) const { return Series.at(static_cast<std::size_t>(s)).root; }

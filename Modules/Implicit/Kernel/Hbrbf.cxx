@@ -537,11 +537,83 @@ double Hbrbf::value(const Point3& xIn) const
   return f + fv - 3.0 * fg;
 }
 
-Eigen::Vector3d Hbrbf::gradient(const Point3& x) const
+// The gradient alone: valueAndGradient's loops without the value (the
+// gradient's sums are the same, so is the result, bit for bit).
+GEOSKETCH_EVALUATION_CLONES
+Eigen::Vector3d Hbrbf::gradient(const Point3& xIn) const
 {
-  Eigen::Vector3d g;
-  valueAndGradient(x, g);
-  return g;
+  const Point3 x = normalise(xIn);
+  const double px = x.x(), py = x.y(), pz = x.z();
+  double gx = Linear.x(), gy = Linear.y(), gz = Linear.z();
+  const std::size_t nv = VW.size(), ng = BX.size();
+  const double *vx = VX.data(), *vy = VY.data(), *vz = VZ.data(), *vw = VW.data();
+#pragma omp simd reduction(+ : gx, gy, gz)
+  for (std::size_t i = 0; i < nv; ++i)
+  {
+    const double dx = px - vx[i], dy = py - vy[i], dz = pz - vz[i];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double wr = vw[i] * r;
+    gx += 3.0 * wr * dx;
+    gy += 3.0 * wr * dy;
+    gz += 3.0 * wr * dz;
+  }
+  const double *cx = GX.data(), *cy = GY.data(), *cz = GZ.data();
+  const double *bx = BX.data(), *by = BY.data(), *bz = BZ.data();
+#pragma omp simd reduction(- : gx, gy, gz)
+  for (std::size_t j = 0; j < ng; ++j)
+  {
+    const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double r = std::sqrt(r2);
+    const double bd = bx[j] * dx + by[j] * dy + bz[j] * dz;
+    const double q = bd / std::max(r, std::numeric_limits<double>::min());
+    gx -= 3.0 * (r * bx[j] + dx * q);
+    gy -= 3.0 * (r * by[j] + dy * q);
+    gz -= 3.0 * (r * bz[j] + dz * q);
+  }
+  return Eigen::Vector3d(gx, gy, gz) * InverseScale;
+}
+
+// value()'s sums and gradient()'s, side by side in one loop per kind of
+// centre (the square root shared).
+GEOSKETCH_EVALUATION_CLONES
+double Hbrbf::valueAndGradientMatching(const Point3& xIn, Eigen::Vector3d& gradient) const
+{
+  const Point3 x = normalise(xIn);
+  const double px = x.x(), py = x.y(), pz = x.z();
+  double f = Constant + Linear.dot(x);
+  double gx = Linear.x(), gy = Linear.y(), gz = Linear.z();
+  const std::size_t nv = VW.size(), ng = BX.size();
+  const double *vx = VX.data(), *vy = VY.data(), *vz = VZ.data(), *vw = VW.data();
+  double fv = 0.0;
+#pragma omp simd reduction(+ : fv, gx, gy, gz)
+  for (std::size_t i = 0; i < nv; ++i)
+  {
+    const double dx = px - vx[i], dy = py - vy[i], dz = pz - vz[i];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    fv += vw[i] * r * r * r;
+    const double wr = vw[i] * r;
+    gx += 3.0 * wr * dx;
+    gy += 3.0 * wr * dy;
+    gz += 3.0 * wr * dz;
+  }
+  const double *cx = GX.data(), *cy = GY.data(), *cz = GZ.data();
+  const double *bx = BX.data(), *by = BY.data(), *bz = BZ.data();
+  double fg = 0.0;
+#pragma omp simd reduction(+ : fg) reduction(- : gx, gy, gz)
+  for (std::size_t j = 0; j < ng; ++j)
+  {
+    const double dx = px - cx[j], dy = py - cy[j], dz = pz - cz[j];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double bd = bx[j] * dx + by[j] * dy + bz[j] * dz;
+    fg += r * (bx[j] * dx + by[j] * dy + bz[j] * dz);
+    const double q = bd / std::max(r, std::numeric_limits<double>::min());
+    gx -= 3.0 * (r * bx[j] + dx * q);
+    gy -= 3.0 * (r * by[j] + dy * q);
+    gz -= 3.0 * (r * bz[j] + dz * q);
+  }
+  gradient = Eigen::Vector3d(gx, gy, gz) * InverseScale;
+  return f + fv - 3.0 * fg;
 }
 
 void Hbrbf::evaluate(

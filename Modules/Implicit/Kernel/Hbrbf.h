@@ -122,6 +122,11 @@ public:
   Eigen::Vector3d gradient(const Point3& x) const;
   /// Value and gradient together (one pass over the centres).
   double valueAndGradient(const Point3& x, Eigen::Vector3d& gradient) const;
+  /// The same pass, but its value is value()'s and its gradient
+  /// gradient()'s, bit for bit (valueAndGradient sums the value in another
+  /// order, so its value may differ from value()'s in the last bits): for a
+  /// caller that needs both where it used to ask for each.
+  double valueAndGradientMatching(const Point3& x, Eigen::Vector3d& gradient) const;
 
   /// Values (and gradients, when `gradients` is not null) at points[0..count).
   /// Reentrant: callers may split a range across threads.

@@ -469,12 +469,14 @@ void addBlocksBetweenNodes(const GeologicModel& model, const ModelGrid& grid,
       [&](std::size_t from, std::size_t to)
       {
         std::size_t mine = 0;
+        double at[64];
         for (std::size_t g = from; g < to; ++g)
         {
           const std::ptrdiff_t old = out.ghostSlots[b].find(merged[g]);
+          if (old < 0)
+            model.faultsInBlock(grid.clampToBox(grid.point(merged[g])), m, at);
           for (std::size_t f = 0; f < faultCount; ++f)
-            values[f][g] = old >= 0 ? out.faultAtGhosts[b][f][static_cast<std::size_t>(old)]
-                                    : model.faultInBlock(static_cast<int>(f), grid.clampToBox(grid.point(merged[g])), m, nullptr);
+            values[f][g] = old >= 0 ? out.faultAtGhosts[b][f][static_cast<std::size_t>(old)] : at[f];
           mine += old >= 0 ? 0 : faultCount;
         }
         evaluated += mine;
@@ -753,9 +755,13 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
     parallel(out.ghosts[b].size(),
       [&](std::size_t from, std::size_t to)
       {
+        double at[64]; // (every fault at once: the restoration through the younger ones is shared)
         for (std::size_t g = from; g < to; ++g)
+        {
+          model.faultsInBlock(inBox(grid.point(out.ghosts[b][g])), m, at);
           for (std::size_t f = 0; f < faultCount; ++f)
-            values[f][g] = model.faultInBlock(static_cast<int>(f), inBox(grid.point(out.ghosts[b][g])), m, nullptr);
+            values[f][g] = at[f];
+        }
       });
     out.statistics.evaluations += out.ghosts[b].size() * faultCount;
   }
