@@ -4,10 +4,13 @@
 #include "MapDocumentIO.h"
 #include "ModelProbes.h"
 #include "NarrowBandSampling.h"
+#include "ThreadedFor.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 
 using namespace geosketch;
 using namespace geosketch::testing;
@@ -215,4 +218,44 @@ TEST(NarrowBandSampling, NeededNodesHaveTheValuesOfTheWholeGridsSampling)
   // (6.9 k when such cells were refined whole).
   EXPECT_LT(neededCount, static_cast<int>(grid.size()) / 5);
   EXPECT_LT(part.evaluations, whole.evaluations / 5) << part.evaluations << " of " << whole.evaluations;
+}
+
+TEST(NarrowBandSampling, ANodeOnAFaceBetweenCellsIsEvaluatedOnce)
+{
+  // Two cells that a surface crosses refine the face between them alike:
+  // the exact values one finds there are the other's, so no point is
+  // evaluated twice (one thread: with several, two cells refined at once
+  // may both evaluate a node, with the same value). Threads or not, the
+  // values and their exactness are the same.
+  const auto m = buildModel(readMapDocument(std::string(GEOSKETCH_DATA_DIR) + "/maps/fig14-complex.json"));
+  const GridGeometry grid = boxGrid(m.model, 97, 89, 33);
+  const std::vector<double> iso = firstSeriesSurfaces(m.model);
+  std::map<std::array<double, 3>, int> calls;
+  const ScalarFunction counted = [&](const Point3& x, Eigen::Vector3d* g)
+  {
+    ++calls[{ { x.x(), x.y(), x.z() } }];
+    return m.model.seriesInBlock(0, x, 0, g);
+  };
+  const ScalarFunction f = [&](const Point3& x, Eigen::Vector3d* g) { return m.model.seriesInBlock(0, x, 0, g); };
+  NarrowBandOptions options;
+  options.curvature = true;
+  NarrowBandStatistics stats;
+  std::vector<double> one(grid.size(), std::nan("")), many(grid.size(), std::nan(""));
+  std::vector<char> oneExact(grid.size(), 0), manyExact(grid.size(), 0);
+  sampleNarrowBand(counted, grid, iso, options, sequentialFor, &stats, nullptr,
+    [&](std::size_t p, double v, bool exact) { one[p] = v, oneExact[p] = oneExact[p] || exact; });
+  int twice = 0;
+  for (const auto& entry : calls)
+    twice += entry.second > 1;
+  EXPECT_EQ(twice, 0);
+  EXPECT_EQ(stats.evaluations, calls.size());
+  // (73.9 k points; each cell evaluating its faces itself made 92.0 k
+  // evaluations of them.)
+  EXPECT_GT(calls.size(), 50000u);
+  sampleNarrowBand(f, grid, iso, options, threadedFor, nullptr, nullptr,
+    [&](std::size_t p, double v, bool exact) { many[p] = v, manyExact[p] = manyExact[p] || exact; });
+  int differ = 0;
+  for (std::size_t p = 0; p < grid.size(); ++p)
+    differ += !(one[p] == many[p]) || oneExact[p] != manyExact[p];
+  EXPECT_EQ(differ, 0);
 }

@@ -1,9 +1,12 @@
 #include "NarrowBandSampling.h"
 
+#include "LargeBuffer.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <mutex>
 
@@ -90,6 +93,61 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
         }
       evaluations += mine;
     });
+  // The exact values found on the coarse cells' faces, for the cells on
+  // the other side: two cells (four on an edge) that a surface crosses
+  // refine the face between them alike and would each evaluate its nodes.
+  // Over the box of the active cells, a slot per node on a coarse plane:
+  // first the planes across x, then those across y (of the nodes off the x
+  // planes), then across z (off both); a value's bits, or `unknown`.
+  // (Atomic: the cells on both sides may be refined at once; a node both
+  // evaluate gets the same value from both.)
+  int lowCell[3] = { int(cx), int(cy), int(cz) }, highCell[3] = { -1, -1, -1 };
+  for (std::size_t c = 0; c < cells; ++c)
+    if (active[c])
+    {
+      const int cc[3] = { int(c % (cx - 1)), int((c / (cx - 1)) % (cy - 1)), int(c / ((cx - 1) * (cy - 1))) };
+      for (int a = 0; a < 3; ++a)
+        lowCell[a] = std::min(lowCell[a], cc[a]), highCell[a] = std::max(highCell[a], cc[a]);
+    }
+  std::vector<int> planeOf[3]; // per axis and node index: its coarse plane within the box, or -1
+  int low[3] = { 0, 0, 0 }, extent[3] = { 0, 0, 0 }, planes[3] = { 0, 0, 0 };
+  std::size_t planeStart[4] = { 0, 0, 0, 0 };
+  if (highCell[0] >= 0)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      planeOf[a].assign(static_cast<std::size_t>(n[a]), -1);
+      for (int c = lowCell[a]; c <= highCell[a] + 1; ++c)
+        planeOf[a][static_cast<std::size_t>(coarse[a][static_cast<std::size_t>(c)])] = c - lowCell[a];
+      low[a] = coarse[a][static_cast<std::size_t>(lowCell[a])];
+      extent[a] = coarse[a][static_cast<std::size_t>(highCell[a] + 1)] - low[a] + 1;
+      planes[a] = highCell[a] + 2 - lowCell[a];
+    }
+    planeStart[1] = static_cast<std::size_t>(planes[0]) * extent[1] * extent[2];
+    planeStart[2] = planeStart[1] + static_cast<std::size_t>(extent[0]) * planes[1] * extent[2];
+    planeStart[3] = planeStart[2] + static_cast<std::size_t>(extent[0]) * extent[1] * planes[2];
+  }
+  constexpr std::uint64_t unknown = 0x7ff8dead0000beefull; // (a NaN no evaluation makes: at worst one is redone)
+  const std::size_t faceSlots = planeStart[3];
+  UninitializedLargeVector<std::atomic<std::uint64_t>> faceValues(faceSlots); // (each set below)
+  parallel(faceSlots,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t q = b; q < e; ++q)
+        faceValues[q].store(unknown, std::memory_order_relaxed);
+    });
+  auto faceSlot = [&](int i, int j, int k) -> std::ptrdiff_t
+  {
+    const std::size_t u = static_cast<std::size_t>(i - low[0]), v = static_cast<std::size_t>(j - low[1]),
+                      w = static_cast<std::size_t>(k - low[2]);
+    if (const int x = planeOf[0][static_cast<std::size_t>(i)]; x >= 0)
+      return static_cast<std::ptrdiff_t>(static_cast<std::size_t>(x) + planes[0] * (v + extent[1] * w));
+    if (const int y = planeOf[1][static_cast<std::size_t>(j)]; y >= 0)
+      return static_cast<std::ptrdiff_t>(planeStart[1] + u + extent[0] * (static_cast<std::size_t>(y) + planes[1] * w));
+    if (const int z = planeOf[2][static_cast<std::size_t>(k)]; z >= 0)
+      return static_cast<std::ptrdiff_t>(planeStart[2] + u + extent[0] * (v + extent[1] * static_cast<std::size_t>(z)));
+    return -1;
+  };
   std::vector<std::pair<std::size_t, double>> shared; // exact values for nodes other cells own
   std::mutex handing;
   std::vector<double> iso = isoIn;
@@ -196,9 +254,22 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
           const std::size_t q = at(i, j, k);
           if (state[q] != 2)
           {
-            local[q] = f(g.point(i, j, k), nullptr);
+            const std::ptrdiff_t slot = faceSlot(i, j, k);
+            const std::uint64_t bits = slot >= 0 ? faceValues[static_cast<std::size_t>(slot)].load(std::memory_order_relaxed) : unknown;
+            if (bits != unknown)
+              std::memcpy(&local[q], &bits, sizeof bits);
+            else
+            {
+              local[q] = f(g.point(i, j, k), nullptr);
+              ++myExact;
+              if (slot >= 0)
+              {
+                std::uint64_t found;
+                std::memcpy(&found, &local[q], sizeof found);
+                faceValues[static_cast<std::size_t>(slot)].store(found, std::memory_order_relaxed);
+              }
+            }
             state[q] = 2;
-            ++myExact;
           }
           return local[q];
         };
