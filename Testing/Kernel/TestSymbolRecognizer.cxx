@@ -132,3 +132,40 @@ TEST(SymbolRecognizer, MeetsItsFiguresOnAnUnseenCorpus)
   EXPECT_GE(standard.accuracy(), paper.accuracy());
   EXPECT_LE(standard.falsePositives(), paper.falsePositives());
 }
+
+// A typed structure drawn as its symbol (what an application draws for a
+// recognized one) is recognized back as the same structure.
+TEST(SymbolRecognizer, ReadsBackTheSymbolOfATypedStructure)
+{
+  Structure dip;
+  dip.type = StructureType::DipStrike;
+  dip.at = Point2(250, 400);
+  dip.dipDirection = 135;
+  Structure fault;
+  fault.type = StructureType::NormalFault;
+  fault.trace = { Point2(100, 100), Point2(400, 300), Point2(700, 350) };
+  fault.hangingWall = Side::Right;
+  Structure fold = fault;
+  fold.type = StructureType::Syncline;
+  Structure dome;
+  dome.type = StructureType::Dome;
+  dome.at = Point2(500, 500);
+  for (const Structure& st : { dip, fault, fold, dome })
+  {
+    const SymbolStrokes drawn = symbolStrokes(st, 60.0);
+    const RecognizedSymbol r = SymbolRecognizer::standard().recognize(drawn.fixedPart, drawn.base.empty() ? nullptr : &drawn.base);
+    ASSERT_TRUE(r.recognized) << structureTypeName(st.type);
+    EXPECT_EQ(r.type, st.type);
+    if (st.type == StructureType::DipStrike)
+    {
+      EXPECT_NEAR(r.dipDirection, 135.0, 1e-6);
+      EXPECT_NEAR((r.at - st.at).norm(), 0.0, 1e-6);
+    }
+    if (isFault(st.type))
+      EXPECT_EQ(r.hangingWall, Side::Right);
+    if (symbolHasBaseStroke(st.type))
+      EXPECT_EQ(r.trace, st.trace);
+    if (st.type == StructureType::Dome)
+      EXPECT_NEAR((r.at - st.at).norm(), 0.0, 1e-6 * 60.0);
+  }
+}

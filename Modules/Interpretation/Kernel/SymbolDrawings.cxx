@@ -179,6 +179,51 @@ std::vector<Polyline2> symbolFixedPart(StructureType type, const SymbolStyle& st
   return out;
 }
 
+SymbolStrokes symbolStrokes(const Structure& st, double size, const SymbolStyle& style)
+{
+  SymbolStrokes out;
+  // The local frame on the map: origin, +x and +y.
+  Point2 origin = st.at, ex(1, 0), ey(0, 1);
+  if (st.type == StructureType::DipStrike)
+  {
+    const double a = st.dipDirection * Pi / 180.0;
+    ey = Point2(std::sin(a), std::cos(a)); // (azimuth: clockwise from north)
+    ex = Point2(ey.y(), -ey.x());
+  }
+  else if (symbolHasBaseStroke(st.type) && st.trace.size() >= 2)
+  {
+    out.base = st.trace;
+    double total = 0;
+    for (std::size_t i = 1; i < st.trace.size(); ++i)
+      total += (st.trace[i] - st.trace[i - 1]).norm();
+    double along = 0;
+    origin = st.trace.front();
+    ex = (st.trace[1] - st.trace[0]).normalized();
+    for (std::size_t i = 1; i < st.trace.size(); ++i)
+    {
+      const double l = (st.trace[i] - st.trace[i - 1]).norm();
+      if (l > 0 && along + l >= total / 2)
+      {
+        origin = st.trace[i - 1] + (st.trace[i] - st.trace[i - 1]) * ((total / 2 - along) / l);
+        ex = (st.trace[i] - st.trace[i - 1]) / l;
+        break;
+      }
+      along += l;
+    }
+    ey = Point2(-ex.y(), ex.x()); // left of the trace
+    if (isFault(st.type) && st.hangingWall == Side::Right)
+      ey = -ey;
+  }
+  for (const Polyline2& local : symbolFixedPart(st.type, style))
+  {
+    Polyline2 placed;
+    for (const Point2& p : local)
+      placed.push_back(origin + size * (p.x() * ex + p.y() * ey));
+    out.fixedPart.push_back(placed);
+  }
+  return out;
+}
+
 Polyline2 symbolBaseStroke(StructureType type, double length)
 {
   if (!symbolHasBaseStroke(type))

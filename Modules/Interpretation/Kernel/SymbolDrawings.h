@@ -51,6 +51,21 @@ std::vector<Polyline2> symbolFixedPart(StructureType type, const SymbolStyle& st
 /// from x = -length / 2 to +length / 2); empty for the others.
 Polyline2 symbolBaseStroke(StructureType type, double length = 2.0);
 
+/// A structure drawn as its symbol on the map, `size` map units across (the
+/// clean template an application draws for a recognized symbol, or a sketch
+/// of a typed structure): the fixed part at the structure's place and
+/// orientation, and for folds and faults the trace as the base stroke.
+/// A dip-strike stands at `at` with its tick toward the dip direction; a
+/// fold's or fault's fixed part stands at the middle of the trace's length,
+/// across it there (a fault's on the hanging wall's side); a dome or basin
+/// is centred on `at`.
+struct SymbolStrokes
+{
+  std::vector<Polyline2> fixedPart;
+  Polyline2 base;
+};
+SymbolStrokes symbolStrokes(const Structure& structure, double size, const SymbolStyle& style = {});
+
 /// Whether a symbol of this type has a base stroke (folds and faults).
 bool symbolHasBaseStroke(StructureType type);
 
