@@ -17,9 +17,9 @@ std::size_t FaultBlocks::blockIndex(std::uint64_t m) const
   return static_cast<std::size_t>(std::lower_bound(blocks.begin(), blocks.end(), m) - blocks.begin());
 }
 
-LargeVector<char> FaultBlocks::neededBy(std::size_t b, const ParallelFor& parallel) const
+UninitializedLargeVector<char> FaultBlocks::neededBy(std::size_t b, const ParallelFor& parallel) const
 {
-  LargeVector<char> flags(mask.size());
+  UninitializedLargeVector<char> flags(mask.size()); // (each written below, by both threads: no clearing first)
   const std::uint64_t m = blocks[b];
   parallel(mask.size(),
     [&](std::size_t from, std::size_t to)
@@ -529,19 +529,25 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
   {
     const std::uint64_t bit = std::uint64_t(1) << f;
     const std::size_t partials = present.size();
+    // (All the partial blocks' flags in one pass over the masks: a pass
+    // per block read the 8-byte masks as many times as there are blocks.)
     std::vector<UninitializedLargeVector<char>> needed(partials); // (every flag written below)
+    std::vector<char*> flagsOf(partials);
     for (std::size_t w = 0; w < partials; ++w)
     {
       needed[w].resize(nodes);
-      const std::uint64_t partial = present[w];
-      char* flags = needed[w].data();
-      parallel(nodes,
-        [&](std::size_t b, std::size_t e)
-        {
-          for (std::size_t p = b; p < e; ++p)
-            flags[p] = out.mask[p] == partial;
-        });
+      flagsOf[w] = needed[w].data();
     }
+    parallel(nodes,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t p = b; p < e; ++p)
+        {
+          const std::uint64_t m = out.mask[p];
+          for (std::size_t w = 0; w < partials; ++w)
+            flagsOf[w][p] = m == present[w];
+        }
+      });
     std::vector<NarrowBandStatistics> partialStatistics(partials);
     parallel(partials,
       [&](std::size_t from, std::size_t to)
@@ -602,37 +608,50 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
           }
         });
     }
-    std::vector<std::uint64_t> next;
+    // Each node's side of the fault, and which sides each partial block
+    // has (one pass over the nodes, each node's partial block found among
+    // them: the last one found first, as neighbours mostly share it).
     for (std::size_t w = 0; w < partials; ++w)
     {
       out.statistics.evaluations += partialStatistics[w].evaluations;
       out.statistics.exact += partialStatistics[w].exact;
       out.statistics.interpolated += partialStatistics[w].interpolated;
-      const char* flags = needed[w].data();
-      std::atomic<bool> hanging{ false }, foot{ false };
-      parallel(nodes,
-        [&](std::size_t from, std::size_t to)
+    }
+    std::vector<char> hanging(partials, 0), foot(partials, 0);
+    std::mutex sides;
+    parallel(nodes,
+      [&](std::size_t from, std::size_t to)
+      {
+        std::vector<char> h(partials, 0), o(partials, 0);
+        const double* values = out.faultValue[f].data();
+        std::size_t w = 0;
+        for (std::size_t p = from; p < to; ++p)
         {
-          bool h = false, o = false;
-          for (std::size_t p = from; p < to; ++p)
-            if (flags[p])
-            {
-              if (out.faultValue[f][p] > 0)
-              {
-                out.mask[p] |= bit;
-                h = true;
-              }
-              else
-                o = true;
-            }
-          if (h)
-            hanging = true;
-          if (o)
-            foot = true;
-        });
-      if (foot)
+          const std::uint64_t m = out.mask[p];
+          if (w >= partials || present[w] != m)
+          {
+            w = static_cast<std::size_t>(std::find(present.begin(), present.end(), m) - present.begin());
+            if (w == partials)
+              continue; // (cannot be: every node's mask is one of them)
+          }
+          if (values[p] > 0)
+          {
+            out.mask[p] = m | bit;
+            h[w] = 1;
+          }
+          else
+            o[w] = 1;
+        }
+        const std::lock_guard<std::mutex> lock(sides);
+        for (std::size_t k = 0; k < partials; ++k)
+          hanging[k] |= h[k], foot[k] |= o[k];
+      });
+    std::vector<std::uint64_t> next;
+    for (std::size_t w = 0; w < partials; ++w)
+    {
+      if (foot[w])
         next.push_back(present[w]);
-      if (hanging)
+      if (hanging[w])
         next.push_back(present[w] | bit);
     }
     present = std::move(next);

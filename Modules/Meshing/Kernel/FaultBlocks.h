@@ -66,7 +66,7 @@ struct FaultBlocks
   std::ptrdiff_t ghostSlot(std::size_t b, std::size_t p) const { return ghostSlots[b].find(p); }
   /// 1 at block b's own nodes, 2 at its ghosts, 0 elsewhere (the flags a
   /// narrow-band sampling of the block's functions takes).
-  LargeVector<char> neededBy(std::size_t b, const ParallelFor& parallel) const;
+  UninitializedLargeVector<char> neededBy(std::size_t b, const ParallelFor& parallel) const;
 };
 
 /// The fault blocks of `model` on `grid`, the faults sampled exactly every

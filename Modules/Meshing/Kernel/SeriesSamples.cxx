@@ -18,9 +18,6 @@ std::vector<SeriesSamples> sampleSeries(const GeologicModel& model, const std::v
   band.step = coarseStep;
   band.curvature = true; // (each function is smooth within one fault block)
   band.numbering = grid.boxNumbering;
-  std::vector<LargeVector<char>> neededBy(blockCount);
-  for (std::size_t b = 0; b < blockCount; ++b)
-    neededBy[b] = blocks.neededBy(b, parallel);
   std::vector<std::pair<std::size_t, std::size_t>> pairs; // (block, entry of `out`)
   for (std::size_t k = 0; k < series.size(); ++k)
   {
@@ -48,7 +45,11 @@ std::vector<SeriesSamples> sampleSeries(const GeologicModel& model, const std::v
       {
         const std::size_t b = pairs[w].first, k = pairs[w].second; // (not a structured binding: the lambdas below capture them)
         const std::uint64_t m = blocks.blocks[b];
-        const char* flags = neededBy[b].data();
+        // (Each pair makes its block's flags and lets them go: a grid's
+        // worth per block held at once was 16 x 3 MB of fresh pages on
+        // Hamersley, where those of the pairs under way reuse a few.)
+        const UninitializedLargeVector<char> needed = blocks.neededBy(b, parallel);
+        const char* flags = needed.data();
         const int s = series[k];
         auto& own = out[k].own;
         auto& ghost = out[k].atGhosts[b];
