@@ -148,8 +148,6 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
       return static_cast<std::ptrdiff_t>(planeStart[2] + u + extent[0] * (v + extent[1] * static_cast<std::size_t>(z)));
     return -1;
   };
-  std::vector<std::pair<std::size_t, double>> shared; // exact values for nodes other cells own
-  std::mutex handing;
   std::vector<double> iso = isoIn;
   std::sort(iso.begin(), iso.end());
   // (In parallel over the active cells only: a block of a faulted model
@@ -165,7 +163,6 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
       std::vector<double> local;
       std::vector<char> state; // 0 unknown, 1 interpolated, 2 exact
       std::vector<std::uint32_t> wanted; // needed nodes in the box from the cell's corner (a summed-volume table)
-      std::vector<std::pair<std::size_t, double>> mine; // exact, on faces of the next cells
       for (std::size_t w = b; w < e; ++w)
       {
         const std::size_t c = work[w];
@@ -360,39 +357,55 @@ void sampleNarrowBand(const ScalarFunction& f, const GridGeometry& g, const std:
               myOwnedExact += state[q] == 2;
             }
           }
-        // Its exact values on the faces that belong to the next cells: a
-        // next cell that interpolates gives them its interpolated values,
-        // and a surface crossing an edge from this cell onto such a face
-        // needs them exact (they are handed over after all cells).
-        // (Only the upper faces: a row inside the cell has one such node,
-        // at its end, if any.)
-        for (int k = k0; k <= k1; ++k)
-          for (int j = j0; j <= j1; ++j)
-          {
-            const int from = (j > je || k > ke) ? i0 : ie + 1;
-            for (int i = from; i <= i1; ++i)
-              if (state[at(i, j, k)] == 2 && (!needed || needed[fine(i, j, k)]))
-                mine.emplace_back(fine(i, j, k), local[at(i, j, k)]);
-          }
       }
       evaluations += myExact;
       exact += myOwnedExact;
       interpolated += myInterpolated;
-      if (!mine.empty())
+    });
+  // The exact values found on the faces, handed over after all cells: a
+  // cell that interpolates a node of its face gave it its interpolated
+  // value, and a surface crossing an edge onto that face from the cell on
+  // the other side needs it exact. (The coarse corners are every cell's
+  // own, exact.)
+  parallel(faceSlots,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t slot = b; slot < e; ++slot)
       {
-        const std::lock_guard<std::mutex> lock(handing);
-        shared.insert(shared.end(), mine.begin(), mine.end());
+        const std::uint64_t bits = faceValues[slot].load(std::memory_order_relaxed);
+        if (bits == unknown)
+          continue;
+        // (The node of the slot, as faceSlot numbers them.)
+        int c[3];
+        if (slot < planeStart[1])
+        {
+          const std::size_t rest = slot / static_cast<std::size_t>(planes[0]);
+          c[0] = coarse[0][static_cast<std::size_t>(lowCell[0]) + slot % static_cast<std::size_t>(planes[0])];
+          c[1] = low[1] + static_cast<int>(rest % static_cast<std::size_t>(extent[1]));
+          c[2] = low[2] + static_cast<int>(rest / static_cast<std::size_t>(extent[1]));
+        }
+        else if (slot < planeStart[2])
+        {
+          const std::size_t q = slot - planeStart[1], rest = q / static_cast<std::size_t>(extent[0]);
+          c[0] = low[0] + static_cast<int>(q % static_cast<std::size_t>(extent[0]));
+          c[1] = coarse[1][static_cast<std::size_t>(lowCell[1]) + rest % static_cast<std::size_t>(planes[1])];
+          c[2] = low[2] + static_cast<int>(rest / static_cast<std::size_t>(planes[1]));
+        }
+        else
+        {
+          const std::size_t q = slot - planeStart[2], rest = q / static_cast<std::size_t>(extent[0]);
+          c[0] = low[0] + static_cast<int>(q % static_cast<std::size_t>(extent[0]));
+          c[1] = low[1] + static_cast<int>(rest % static_cast<std::size_t>(extent[1]));
+          c[2] = coarse[2][static_cast<std::size_t>(lowCell[2]) + rest / static_cast<std::size_t>(extent[1])];
+        }
+        const std::size_t p = fine(c[0], c[1], c[2]);
+        if (needed && !needed[p])
+          continue;
+        double v;
+        std::memcpy(&v, &bits, sizeof v);
+        sink(p, v, true);
       }
     });
-  // (A node may come from several cells, with the same exact value.)
-  std::sort(shared.begin(), shared.end());
-  for (std::size_t k = 0; k < shared.size(); ++k)
-    if (k == 0 || shared[k].first != shared[k - 1].first)
-    {
-      const std::size_t p = shared[k].first;
-      if (!needed || needed[p])
-        sink(p, shared[k].second, true);
-    }
   if (statistics)
   {
     statistics->evaluations = evaluations;
