@@ -541,11 +541,19 @@ FaultBlocks sampleFaultBlocks(const GeologicModel& model, const ModelGrid& grid,
     parallel(nodes,
       [&](std::size_t b, std::size_t e)
       {
-        for (std::size_t p = b; p < e; ++p)
+        // (A run of nodes at a time, its masks in the cache while each
+        // block's flags are written, in a loop that vectorises.)
+        const std::uint64_t* mask = out.mask.data();
+        for (std::size_t run = b; run < e; run += 2048)
         {
-          const std::uint64_t m = out.mask[p];
+          const std::size_t end = std::min(e, run + 2048);
           for (std::size_t w = 0; w < partials; ++w)
-            flagsOf[w][p] = m == present[w];
+          {
+            const std::uint64_t partial = present[w];
+            char* flags = flagsOf[w];
+            for (std::size_t p = run; p < end; ++p)
+              flags[p] = mask[p] == partial;
+          }
         }
       });
     std::vector<NarrowBandStatistics> partialStatistics(partials);
