@@ -1,12 +1,23 @@
 # GeoSketch interpretation kernel: contacts graph, rules, series, age order,
-# symbol recognition.
+# symbol recognition, handwritten angles.
+# Tesseract (the handwritten angles) has no CMake config; GLOBAL so that the
+# tests and tools link it too.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TESSERACT REQUIRED IMPORTED_TARGET GLOBAL tesseract lept)
 geosketch_add_kernel(Interpretation
-  SOURCES AgeOrder.cxx ContactGraph.cxx EdgeGrid.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
+  SOURCES AgeOrder.cxx AngleImage.cxx ContactGraph.cxx EdgeGrid.cxx HandwrittenAngle.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
     SeriesTree.cxx SymbolDrawings.cxx SymbolFeatures.cxx SymbolGroups.cxx SymbolRecognizer.cxx
-  HEADERS AgeOrder.h ContactGraph.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolDrawings.h SymbolFeatures.h
+  HEADERS AgeOrder.h AngleImage.h ContactGraph.h HandwrittenAngle.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolDrawings.h SymbolFeatures.h
     SymbolGroups.h SymbolRecognizer.h
   PUBLIC_LINK GeoSketchCoreKernel
-  PRIVATE_LINK CGAL::CGAL)
+  PRIVATE_LINK CGAL::CGAL PkgConfig::TESSERACT)
+# Where the digits model is found first (HandwrittenAngle.cxx): the source
+# tree's Data/tessdata.
+set_property(SOURCE HandwrittenAngle.cxx APPEND PROPERTY COMPILE_DEFINITIONS
+  GEOSKETCH_TESSDATA_DIR="${CMAKE_SOURCE_DIR}/Data/tessdata")
+# Installed where an installed program looks (<bin>/../share/geosketch/tessdata).
+install(FILES "${CMAKE_SOURCE_DIR}/Data/tessdata/digits.traineddata"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/geosketch/tessdata")
 # (ContactArrangement.h, EdgeGrid.h, SeriesLabels.h and SeriesTree.h are the
 # contacts graph's own: not installed.)
 
