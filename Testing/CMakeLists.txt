@@ -1,3 +1,6 @@
+if (NOT GEOSKETCH_FUZZ)
+  add_subdirectory(Tools)
+endif ()
 add_subdirectory(Kernel)
 if (GEOSKETCH_FUZZ)
   add_subdirectory(Fuzz)

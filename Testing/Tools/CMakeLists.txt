@@ -1,0 +1,10 @@
+# Handwritten numbers of MNIST digits for the angle reader: the library the
+# kernel tests evaluate with, and the tool the training script
+# (Scripts/angle-model) renders its lines with.
+add_library(GeoSketchDigitCorpus STATIC DigitCorpus.cxx)
+set_target_properties(GeoSketchDigitCorpus PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(GeoSketchDigitCorpus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(GeoSketchDigitCorpus PUBLIC GeoSketch::InterpretationKernel PRIVATE PkgConfig::TESSERACT)
+
+add_executable(RenderAngleLines RenderAngleLines.cxx)
+target_link_libraries(RenderAngleLines PRIVATE GeoSketchDigitCorpus GeoSketch::InterpretationKernel PkgConfig::TESSERACT)
