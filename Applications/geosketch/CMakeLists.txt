@@ -9,6 +9,7 @@ add_executable(geosketch
   OutputFiles.cxx
   Progress.cxx
   QueryCommand.cxx
+  ReadAngleCommand.cxx
   RenderCommand.cxx
   ReplayCommand.cxx
   RockSolidFiles.cxx

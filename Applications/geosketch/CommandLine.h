@@ -47,4 +47,5 @@ void addRenderCommand(CLI::App& app, std::function<int()>& run);
 void addViewCommand(CLI::App& app, std::function<int()>& run);
 void addSectionCommand(CLI::App& app, std::function<int()>& run);
 void addReplayCommand(CLI::App& app, std::function<int()>& run);
+void addReadAngleCommand(CLI::App& app, std::function<int()>& run);
 }

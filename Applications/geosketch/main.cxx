@@ -24,6 +24,7 @@ int main(int argc, char** argv)
   addViewCommand(app, run);
   addImportCommand(app, run);
   addSectionCommand(app, run);
+  addReadAngleCommand(app, run);
   try
   {
     app.parse(argc, argv);
