@@ -21,3 +21,6 @@ target_compile_definitions(BenchReplay PRIVATE GEOSKETCH_DATA_DIR="${CMAKE_SOURC
 add_executable(BenchSymbols BenchSymbols.cxx)
 target_link_libraries(BenchSymbols PRIVATE GeoSketch::InterpretationKernel benchmark::benchmark)
 target_include_directories(BenchSymbols PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Kernel)
+add_executable(BenchAngles BenchAngles.cxx)
+target_link_libraries(BenchAngles PRIVATE GeoSketch::InterpretationKernel GeoSketchDigitCorpus benchmark::benchmark)
+target_compile_definitions(BenchAngles PRIVATE GEOSKETCH_TESTING_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
