@@ -15,6 +15,7 @@ packages=(
   libvtk9-dev python3-vtk9 libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  tesseract-ocr libtesseract-dev libleptonica-dev
   clang libclang-rt-14-dev
   xvfb xauth
 )
