@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(GeoSketchKernelTests
   TestAgeOrder.cxx
+  TestAngleImage.cxx
   TestClipWithPlane.cxx
   TestContactGraph.cxx
   TestContactGraphCopy.cxx
@@ -21,6 +22,7 @@ add_executable(GeoSketchKernelTests
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
   TestGeologicModeller.cxx
+  TestHandwrittenAngle.cxx
   TestHbrbf.cxx
   TestImportTables.cxx
   TestKuhnTetrahedra.cxx
@@ -45,7 +47,8 @@ add_executable(GeoSketchKernelTests
   TestSymbolGroups.cxx
   TestSymbolRecognizer.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
-  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::SessionKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main)
+  GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::SessionKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main
+  GeoSketchDigitCorpus)
 target_compile_definitions(GeoSketchKernelTests PRIVATE
   GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"
