@@ -362,3 +362,32 @@ TEST(PolylineFilters, AbsurdSpacingsAreBounded)
   EXPECT_DOUBLE_EQ(strokeSpacing(map, &normal), 2.0);
 }
 }
+
+TEST(PolylineFilters, SimplifyDropsPointsWithinTheToleranceAndKeepsCorners)
+{
+  using geosketch::Point2;
+  using geosketch::Polyline2;
+  using geosketch::simplifyPolyline;
+  Polyline2 jittered;
+  for (int i = 0; i <= 100; ++i)
+    jittered.emplace_back(i, (i % 2 ? 0.3 : -0.3) + (i > 50 ? (i - 50) * 1.0 : 0.0));
+  const Polyline2 simple = simplifyPolyline(jittered, 1.0);
+  ASSERT_EQ(simple.size(), 3u); // the ends and the corner at x = 50
+  EXPECT_EQ(simple.front(), jittered.front());
+  EXPECT_EQ(simple.back(), jittered.back());
+  EXPECT_NEAR(simple[1].x(), 50.0, 1.0);
+  for (const Point2& p : jittered)
+  {
+    // Every point within the tolerance of the simplified polyline.
+    double best = 1e300;
+    for (std::size_t k = 1; k < simple.size(); ++k)
+    {
+      const Point2 a = simple[k - 1], d = simple[k] - a;
+      const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + t * d - p).norm());
+    }
+    EXPECT_LE(best, 1.0);
+  }
+  EXPECT_EQ(simplifyPolyline(jittered, 0.0), jittered);
+  EXPECT_EQ(simplifyPolyline({ Point2(0, 0), Point2(1, 1) }, 5.0).size(), 2u);
+}

@@ -194,4 +194,42 @@ double strokeSpacing(const Box2& bounds, const double* zoom)
   const double pixel = (zoom && *zoom > 0) ? *zoom : std::max(bounds.width(), bounds.height()) / 1000.0;
   return std::max(pixel, finest);
 }
+
+Polyline2 simplifyPolyline(const Polyline2& points, double tolerance)
+{
+  if (points.size() <= 2 || !(tolerance > 0))
+    return points;
+  std::vector<char> keep(points.size(), 0);
+  keep.front() = keep.back() = 1;
+  // (An explicit stack of spans: a long stroke would recurse deeply.)
+  std::vector<std::pair<std::size_t, std::size_t>> spans{ { 0, points.size() - 1 } };
+  while (!spans.empty())
+  {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    const Point2 d = points[b] - points[a];
+    const double l2 = d.squaredNorm();
+    double farthest = -1;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i)
+    {
+      const Point2 q = points[i] - points[a];
+      const double t = l2 > 0 ? std::clamp(q.dot(d) / l2, 0.0, 1.0) : 0.0;
+      const double dist = (q - t * d).norm();
+      if (dist > farthest)
+        farthest = dist, at = i;
+    }
+    if (farthest > tolerance)
+    {
+      keep[at] = 1;
+      spans.emplace_back(a, at);
+      spans.emplace_back(at, b);
+    }
+  }
+  Polyline2 out;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep[i])
+      out.push_back(points[i]);
+  return out;
+}
 }

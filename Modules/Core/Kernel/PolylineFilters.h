@@ -35,6 +35,11 @@ Polyline2 reverseChaikin(const Polyline2& fine, bool closed = false);
 /// points; reverseChaikin inverts it exactly on its interior.
 Polyline2 chaikin(const Polyline2& coarse, bool closed = false);
 
+/// The polyline with fewer points, none of those dropped farther than
+/// `tolerance` from it (Douglas-Peucker); the ends are kept. A tolerance of
+/// 0 or less keeps every point.
+Polyline2 simplifyPolyline(const Polyline2& points, double tolerance);
+
 /// How a contact stroke is prepared before it enters the contacts graph:
 /// super-sampling at `spacing`, then `levels` reverse Chaikin passes.
 Polyline2 processStroke(const Polyline2& points, double spacing, int levels = 4);
