@@ -16,6 +16,7 @@ add_executable(GeoSketchKernelTests
   TestCsgTetrahedra.cxx
   TestCsgTouchingSheets.cxx
   TestDocuments.cxx
+  TestDrawnMaps.cxx
   TestEdgeGrid.cxx
   TestFaultBlocksBetweenNodes.cxx
   TestFaultSurface.cxx
@@ -45,6 +46,7 @@ add_executable(GeoSketchKernelTests
   TestSketchSession.cxx
   TestSeriesTree.cxx
   TestSymbolGroups.cxx
+  TestSymbolInterpretation.cxx
   TestSymbolRecognizer.cxx)
 target_link_libraries(GeoSketchKernelTests PRIVATE
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::MeshingKernel GeoSketch::SessionKernel GeoSketch::LayerCakeKernel CGAL::CGAL GTest::gtest GTest::gtest_main

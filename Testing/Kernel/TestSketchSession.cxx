@@ -230,3 +230,42 @@ TEST(SketchSession, AChangeThatThrowsLeavesTheSessionAsItWas)
   session.addStroke(doc.strokes.back());
   EXPECT_TRUE(asBuilt(session));
 }
+
+// A symbol drawn stroke by stroke is read as its strokes come (a group whose
+// strokes did not change is not read again), and once whole it orders the
+// rocks and enters the model as the typed structure does; undoing its last
+// stroke takes it away again.
+TEST(SketchSession, ASymbolDrawnStrokeByStrokeIsReadAsItComes)
+{
+  const MapDocument typed = bundledMap("fig09-dome");
+  MapDocument start = typed;
+  start.structures.clear();
+  SketchSession session(start, withSolids());
+  EXPECT_FALSE(session.interpretation().series.front().ordered);
+  const SymbolStrokes drawn = symbolStrokes(typed.structures.front(), 80.0);
+  for (std::size_t k = 0; k < drawn.fixedPart.size(); ++k)
+  {
+    Stroke s;
+    s.pen = Pen::Symbol;
+    s.points = drawn.fixedPart[k];
+    session.addStroke(s);
+  }
+  const MapInterpretation& in = session.interpretation();
+  ASSERT_EQ(in.symbols.size(), 1u);
+  EXPECT_EQ(in.symbols[0].structure.type, StructureType::Dome);
+  EXPECT_EQ(in.symbols[0].strokes.size(), drawn.fixedPart.size());
+  EXPECT_TRUE(in.unrecognized.empty());
+  const MapInterpretation asTyped = interpretMap(typed);
+  ASSERT_EQ(in.series.size(), asTyped.series.size());
+  for (std::size_t s = 0; s < in.series.size(); ++s)
+  {
+    EXPECT_EQ(in.series[s].rocks, asTyped.series[s].rocks);
+    EXPECT_EQ(in.series[s].ordered, asTyped.series[s].ordered);
+  }
+  EXPECT_TRUE(asBuilt(session));
+  // (Undone: the group without its last stroke, read again, as a build of
+  // that document reads it.)
+  session.undo();
+  EXPECT_EQ(session.document().strokes.size(), typed.strokes.size() + drawn.fixedPart.size() - 1);
+  EXPECT_TRUE(asBuilt(session));
+}

@@ -8,3 +8,9 @@ target_link_libraries(GeoSketchDigitCorpus PUBLIC GeoSketch::InterpretationKerne
 
 add_executable(RenderAngleLines RenderAngleLines.cxx)
 target_link_libraries(RenderAngleLines PRIVATE GeoSketchDigitCorpus GeoSketch::InterpretationKernel PkgConfig::TESSERACT)
+
+# A map's typed structures drawn by hand, with handwritten dips
+# (Data/maps/drawn).
+add_executable(SketchStructures SketchStructures.cxx)
+target_include_directories(SketchStructures PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Kernel)
+target_link_libraries(SketchStructures PRIVATE GeoSketchDigitCorpus GeoSketch::InterpretationKernel)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <optional>
 
 namespace geosketch
 {
@@ -72,8 +73,17 @@ void GeologicModeller::clear()
   Series.clear();
 }
 
-GeologicModel GeologicModeller::build(const MapDocument& doc, const MapInterpretation& in, GeologicModelReport* reportOut)
+GeologicModel GeologicModeller::build(const MapDocument& given, const MapInterpretation& in, GeologicModelReport* reportOut)
 {
+  // The model is made of the structures the interpretation found: the
+  // document's, then the symbols recognized from its strokes.
+  std::optional<MapDocument> withSymbols;
+  if (in.structures.size() > given.structures.size())
+  {
+    withSymbols = given;
+    withSymbols->structures = in.structures;
+  }
+  const MapDocument& doc = withSymbols ? *withSymbols : given;
   ++Builds;
   Last = {};
   GeologicModelReport report;

@@ -192,7 +192,8 @@ std::vector<SeriesConstraints> mapConstraints(const MapDocument& doc,
   for (std::size_t k = 0; k < doc.structures.size(); ++k)
   {
     const Structure& st = doc.structures[k];
-    const std::string source = "structure " + std::to_string(k);
+    const std::string source =
+      k < in.structureNames.size() ? in.structureNames[k] : "structure " + std::to_string(k);
     switch (st.type)
     {
       case StructureType::DipStrike:

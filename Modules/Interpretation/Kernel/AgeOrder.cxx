@@ -66,11 +66,13 @@ Polyline2 sampleTrace(const Polyline2& trace, const Box2& box)
 }
 }
 
-std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph,
-  const std::vector<Structure>& structures, std::vector<std::string>* warnings)
+std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph, const std::vector<Structure>& structures,
+  std::vector<std::string>* warnings, const std::vector<std::string>* names)
 {
   std::vector<AgeConstraint> out;
   const Box2& box = graph.bounds();
+  auto nameOf = [&](std::size_t s)
+  { return names && s < names->size() ? (*names)[s] : "structure " + std::to_string(s); };
   for (std::size_t s = 0; s < structures.size(); ++s)
   {
     const Structure& st = structures[s];
@@ -83,7 +85,7 @@ std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph,
         if (!here)
         {
           if (warnings)
-            warnings->push_back("structure " + std::to_string(s) + " (dip-strike) lies outside the map");
+            warnings->push_back(nameOf(s) + " (dip-strike) lies outside the map");
           break;
         }
         if (st.dip <= 0.0)
@@ -127,7 +129,7 @@ std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph,
           probe(graph, *here, samples[k], -normal, outwardYounger, index, out);
         }
         if (!inside && warnings)
-          warnings->push_back("structure " + std::to_string(s) + " (" + structureTypeName(st.type) +
+          warnings->push_back(nameOf(s) + " (" + structureTypeName(st.type) +
             ") lies outside the map");
         break;
       }

@@ -28,9 +28,10 @@ struct AgeConstraint
 /// perpendicular to the axial trace from samples along it; for domes and
 /// basins, rays in 16 directions from the centre. Only conformable contacts
 /// inside one series count; rays stop at unconformities and the map edge.
-/// Structures outside the map add nothing and are reported in `warnings`.
-std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph,
-  const std::vector<Structure>& structures, std::vector<std::string>* warnings = nullptr);
+/// Structures outside the map add nothing and are reported in `warnings`,
+/// by their `names` when given (one per structure), else as "structure k".
+std::vector<AgeConstraint> ageConstraints(const ContactGraph& graph, const std::vector<Structure>& structures,
+  std::vector<std::string>* warnings = nullptr, const std::vector<std::string>* names = nullptr);
 
 /// The order of one series.
 struct SeriesAgeOrder

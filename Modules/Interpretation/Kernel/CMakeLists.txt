@@ -6,9 +6,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TESSERACT REQUIRED IMPORTED_TARGET GLOBAL tesseract lept)
 geosketch_add_kernel(Interpretation
   SOURCES AgeOrder.cxx AngleImage.cxx ContactGraph.cxx EdgeGrid.cxx HandwrittenAngle.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
-    SeriesTree.cxx SymbolDrawings.cxx SymbolFeatures.cxx SymbolGroups.cxx SymbolRecognizer.cxx
+    SeriesTree.cxx SymbolDrawings.cxx SymbolFeatures.cxx SymbolGroups.cxx SymbolInterpretation.cxx SymbolRecognizer.cxx
   HEADERS AgeOrder.h AngleImage.h ContactGraph.h HandwrittenAngle.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolDrawings.h SymbolFeatures.h
-    SymbolGroups.h SymbolRecognizer.h
+    SymbolGroups.h SymbolInterpretation.h SymbolRecognizer.h
   PUBLIC_LINK GeoSketchCoreKernel
   PRIVATE_LINK CGAL::CGAL PkgConfig::TESSERACT)
 # Where the digits model is found first (HandwrittenAngle.cxx): the source

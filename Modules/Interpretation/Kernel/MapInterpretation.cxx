@@ -191,8 +191,13 @@ std::vector<std::string> madeRockNames(const MapDocument& doc)
   return names;
 }
 
+InterpretedSymbol readSymbolGroup(const MapDocument& doc, const SymbolGroup& group)
+{
+  return interpretSymbolGroup(doc.strokes, group, doc.map, readHandwrittenAngle);
+}
+
 MapInterpretation interpretWithGraph(const MapDocument& doc, std::vector<StrokeOutcome> outcomes,
-  std::shared_ptr<ContactGraph> graphPointer)
+  std::shared_ptr<ContactGraph> graphPointer, const SymbolReader& readSymbol)
 {
   MapInterpretation out;
   out.strokes = std::move(outcomes);
@@ -208,12 +213,15 @@ MapInterpretation interpretWithGraph(const MapDocument& doc, std::vector<StrokeO
   for (const auto& e : graph.seriesErrors())
     out.errors.push_back({ "contradictory-unconformities", std::nullopt, e });
 
-  // Symbols: explicit structures now; recognized symbols in a later version.
+  // Symbols: the explicit structures, then the symbols recognized from the
+  // strokes, group by group.
   for (const auto& st : doc.structures)
   {
     SymbolOutcome symbol;
     symbol.structure = st;
     out.symbols.push_back(symbol);
+    out.structures.push_back(st);
+    out.structureNames.push_back("structure " + std::to_string(out.structures.size() - 1));
     if (isFault(st.type))
     {
       FaultOutcome fault;
@@ -225,17 +233,53 @@ MapInterpretation interpretWithGraph(const MapDocument& doc, std::vector<StrokeO
   }
   for (const auto& group : groupSymbolStrokes(doc.strokes))
   {
-    UnrecognizedSymbol u;
-    u.strokes = group.strokes;
-    out.unrecognized.push_back(u);
-    out.warnings.push_back("symbol strokes " + std::to_string(group.strokes.front()) + ".." +
-      std::to_string(group.strokes.back()) +
-      " not interpreted: symbol recognition is not available in this version; give the "
-      "structure in \"structures\"");
+    const InterpretedSymbol read = readSymbol(doc, group);
+    out.warnings.insert(out.warnings.end(), read.warnings.begin(), read.warnings.end());
+    if (!read.recognition.recognized)
+    {
+      UnrecognizedSymbol u;
+      u.strokes = group.strokes;
+      if (!read.recognition.candidates.empty())
+      {
+        u.best = structureTypeName(read.recognition.type);
+        u.score = read.recognition.score;
+      }
+      out.unrecognized.push_back(u);
+      continue;
+    }
+    SymbolOutcome symbol;
+    symbol.strokes = group.strokes;
+    symbol.score = read.recognition.score;
+    if (read.structure)
+      symbol.structure = *read.structure;
+    else
+    {
+      // (Recognized, its dip missing: what it would yield, but the dip.)
+      symbol.structure.type = read.recognition.type;
+      symbol.structure.at = read.recognition.at;
+      symbol.structure.trace = read.recognition.trace;
+      symbol.structure.dipDirection = read.recognition.dipDirection;
+      symbol.structure.hangingWall = read.recognition.hangingWall;
+      symbol.dipMissing = true;
+    }
+    out.symbols.push_back(symbol);
+    if (!read.structure)
+      continue;
+    out.structures.push_back(*read.structure);
+    out.structureNames.push_back("symbol strokes " + std::to_string(group.strokes.front()) +
+      (group.strokes.size() > 1 ? ".." + std::to_string(group.strokes.back()) : std::string()));
+    if (isFault(read.structure->type))
+    {
+      FaultOutcome fault;
+      fault.structure = *read.structure;
+      fault.source = "symbol";
+      fault.throwValue = doc.defaultThrow();
+      out.faults.push_back(fault);
+    }
   }
 
   // Series and the age order inside each.
-  const auto constraints = ageConstraints(graph, doc.structures, &out.warnings);
+  const auto constraints = ageConstraints(graph, out.structures, &out.warnings, &out.structureNames);
   for (const auto& node : graph.series())
   {
     std::vector<AgeConstraint> mine;
@@ -365,6 +409,8 @@ json interpretationReport(const MapInterpretation& in)
   for (const auto& s : in.symbols)
   {
     json j = structureFields(s.structure);
+    if (s.dipMissing)
+      j["dip"] = nullptr;
     j["strokes"] = s.strokes;
     if (s.score)
       j["score"] = *s.score;

@@ -4,9 +4,11 @@
 
 #include "ContactGraph.h"
 #include "MapDocument.h"
+#include "SymbolInterpretation.h"
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,6 +48,9 @@ struct SymbolOutcome
   Structure structure;
   std::vector<int> strokes; // empty for explicit structures
   std::optional<double> score;
+  /// A recognized symbol that needs a dip and has none read (no angle
+  /// strokes, or unreadable): reported, not used.
+  bool dipMissing = false;
 };
 
 struct UnrecognizedSymbol
@@ -75,6 +80,12 @@ struct MapInterpretation
   std::vector<RockOutcome> rocks;
   std::vector<SeriesOutcome> series;
   std::vector<SymbolOutcome> symbols;
+  /// What the model is made of: the document's structures, in order, then
+  /// those of the recognized symbols (with their dips), in drawing order.
+  std::vector<Structure> structures;
+  /// Each one's name in messages: "structure k" (the document's), or
+  /// "symbol strokes i..j".
+  std::vector<std::string> structureNames;
   std::vector<UnrecognizedSymbol> unrecognized;
   std::vector<FaultOutcome> faults;
   std::vector<InterpretationError> errors;
@@ -101,10 +112,17 @@ MapInterpretation interpretMap(const MapDocument& document);
 /// name the legend, the base rock and the strokes use.
 std::vector<std::string> madeRockNames(const MapDocument& document);
 
+/// Reads one group of symbol strokes of the document (SymbolInterpretation.h).
+using SymbolReader = std::function<InterpretedSymbol(const MapDocument&, const SymbolGroup&)>;
+
+/// interpretSymbolGroup with the shipped angle reader (readHandwrittenAngle).
+InterpretedSymbol readSymbolGroup(const MapDocument& document, const SymbolGroup& group);
+
 /// The interpretation of a document whose contacts graph is made: its
-/// strokes' outcomes (one per stroke) and the graph after all of them.
+/// strokes' outcomes (one per stroke) and the graph after all of them; its
+/// symbol groups read by `readSymbol`.
 MapInterpretation interpretWithGraph(const MapDocument& document, std::vector<StrokeOutcome> outcomes,
-  std::shared_ptr<ContactGraph> graph);
+  std::shared_ptr<ContactGraph> graph, const SymbolReader& readSymbol = readSymbolGroup);
 
 /// The report of cli.md ("interpret report"), plus a "warnings" array.
 nlohmann::json interpretationReport(const MapInterpretation& interpretation);

@@ -26,6 +26,7 @@ MapInterpreter::MapInterpreter(bool keep)
 void MapInterpreter::clear()
 {
   Steps.clear();
+  Symbols = SymbolGroupReader();
 }
 
 MapInterpretation MapInterpreter::interpret(const MapDocument& doc)
@@ -132,6 +133,15 @@ MapInterpretation MapInterpreter::interpret(const MapDocument& doc)
   }
   else
     Steps.clear();
-  return interpretWithGraph(doc, std::move(outcomes), std::move(graph));
+  // The symbol groups: those read before as they were.
+  Symbols.beginPass();
+  const SymbolReader readSymbol = [&](const MapDocument& document, const SymbolGroup& group)
+  { return Symbols.read(document, group); };
+  MapInterpretation out = interpretWithGraph(doc, std::move(outcomes), std::move(graph), readSymbol);
+  Last.symbolsRead = Symbols.readInPass();
+  Last.symbolsKept = Symbols.keptInPass();
+  if (!Keep)
+    Symbols = SymbolGroupReader(); // (nothing kept)
+  return out;
 }
 }

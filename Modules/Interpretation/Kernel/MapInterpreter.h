@@ -4,7 +4,9 @@
 // and inserts only the strokes from there on. Appending a stroke inserts
 // that stroke alone; removing the last goes back to the graph before it.
 // The rest of the interpretation (series, age order, symbols, the column)
-// is made again from the graph each time: it is fast next to the graph.
+// is made again from the graph each time: it is fast next to the graph. A
+// group of symbol strokes read before (the same strokes, pens and points,
+// its angle strokes too) is not recognized and its angle not read again.
 //
 // A stroke is the same when its index, pen, points, zoom, side and rock
 // (named or made) are, and the map's frame and base rock are the same. The
@@ -39,6 +41,8 @@ public:
   {
     std::size_t contactsInserted = 0; // contact strokes inserted into a graph
     std::size_t contactsKept = 0;     // contact strokes whose graph was kept
+    std::size_t symbolsRead = 0;      // symbol groups recognized (and their angles read)
+    std::size_t symbolsKept = 0;      // symbol groups as read before
   };
   const Statistics& lastInterpretation() const { return Last; }
   /// Forgets the graphs kept.
@@ -62,6 +66,8 @@ private:
   bool Keep = true;
   MapFrame Frame;
   std::vector<Step> Steps;
+  /// The symbol groups read last time.
+  SymbolGroupReader Symbols;
   Statistics Last;
 };
 }
