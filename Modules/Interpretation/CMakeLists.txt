@@ -1,6 +1,7 @@
 set(classes
   vtkContactGraphFilter
-  vtkMapInterpretation)
+  vtkMapInterpretation
+  vtkMapSymbolFilter)
 vtk_module_add_module(GeoSketch::Interpretation
   CLASSES ${classes})
 vtk_module_link(GeoSketch::Interpretation PUBLIC GeoSketch::InterpretationKernel)

@@ -5,6 +5,7 @@ set(geosketch_cxx_tests
   TestGeologicFieldImplicit.cxx
   TestHBRBFImplicit.cxx
   TestLayerCakeSource.cxx
+  TestMapSymbolFilter.cxx
   TestMarchingTetrahedra.cxx
   TestPolylineCutFunction.cxx
   TestSeriesCSG.cxx
