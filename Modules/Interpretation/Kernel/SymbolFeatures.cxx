@@ -1,5 +1,7 @@
 #include "SymbolFeatures.h"
 
+#include "PolylineFilters.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -12,41 +14,6 @@ namespace geosketch
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-double polylineLength(const Polyline2& p)
-{
-  double l = 0;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    l += (p[i] - p[i - 1]).norm();
-  return l;
-}
-
-/// The stroke at an even spacing along its length (its ends kept).
-Polyline2 resampled(const Polyline2& stroke, double spacing)
-{
-  Polyline2 out;
-  if (stroke.empty())
-    return out;
-  out.push_back(stroke.front());
-  double carried = 0; // length since the last point put out
-  for (std::size_t i = 1; i < stroke.size(); ++i)
-  {
-    const Point2 a = stroke[i - 1], b = stroke[i];
-    const double l = (b - a).norm();
-    if (l <= 0)
-      continue;
-    double t = spacing - carried;
-    while (t <= l)
-    {
-      out.push_back(a + (b - a) * (t / l));
-      t += spacing;
-    }
-    carried = l - (t - spacing);
-  }
-  if ((out.back() - stroke.back()).norm() > 1e-12 * spacing)
-    out.push_back(stroke.back());
-  return out;
-}
 
 /// Whether segments ab and cd meet (closed segments), and where.
 bool segmentsMeet(const Point2& a, const Point2& b, const Point2& c, const Point2& d, Point2& at)
@@ -133,7 +100,7 @@ SymbolFeatures symbolFeatures(const std::vector<Polyline2>& fixedPart, const Pol
   {
     if (s.size() < 2)
       continue;
-    strokes.push_back(resampled(s, spacing));
+    strokes.push_back(resampleEquidistant(s, spacing));
     ink.insert(ink.end(), strokes.back().begin(), strokes.back().end());
   }
   Point2 mean = Point2::Zero();

@@ -7,9 +7,9 @@
 //
 // Choices where the paper is silent, kept the same for templates and
 // sketches:
-// - The strokes are resampled at an even spacing (1/128 of their total
-//   length) before the PCA and the ink count, so that "density" is ink and
-//   not the pen's speed.
+// - The strokes are resampled at an even spacing (at most 1/128 of their
+//   total length, resampleEquidistant) before the PCA and the ink count, so
+//   that "density" is ink and not the pen's speed.
 // - Scaling keeps the shape: both axes are divided by the aligned box's
 //   larger side, so x spans [-0.5, 0.5] and y a part of it; the ratio
 //   carries the aspect.
