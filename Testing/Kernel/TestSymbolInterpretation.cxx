@@ -208,3 +208,20 @@ TEST(SymbolInterpretation, AnInterpreterReadsAGroupOnce)
   EXPECT_EQ(interpreter.lastInterpretation().symbolsKept, 1u);
   EXPECT_EQ(again.structures.size(), 1u);
 }
+
+// Strokes too large to measure are reported, not thrown: the interpretation
+// of a map never throws for what a pen drew.
+TEST(SymbolInterpretation, StrokesTooLargeToMeasureAreReported)
+{
+  std::vector<Stroke> strokes(1);
+  strokes[0].pen = Pen::Symbol;
+  strokes[0].points = { Point2(-1e308, 0), Point2(1e308, 0), Point2(1e308, 1e308) };
+  const auto groups = groupSymbolStrokes(strokes);
+  ASSERT_EQ(groups.size(), 1u);
+  InterpretedSymbol read;
+  ASSERT_NO_THROW(read = interpretSymbolGroup(strokes, groups[0], frame(), [](const std::vector<Polyline2>&) { return reads(10); }));
+  EXPECT_FALSE(read.recognition.recognized);
+  EXPECT_FALSE(read.structure);
+  ASSERT_EQ(read.warnings.size(), 1u);
+  EXPECT_NE(read.warnings[0].find("cannot be recognized"), std::string::npos) << read.warnings[0];
+}

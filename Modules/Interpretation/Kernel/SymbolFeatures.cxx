@@ -184,16 +184,28 @@ SymbolFeatures symbolFeatures(const std::vector<Polyline2>& fixedPart, const Pol
   {
     f.hasBase = true;
     Point2 sum = Point2::Zero();
-    for (const Polyline2& s : fixedPart)
+    // (On the resampled strokes, and the base at 256 points at most: a
+    // bounded count of segment pairs, however many points the pen gave.)
+    const double baseLength = polylineLength(*base);
+    const Polyline2 trace = baseLength > 0 && std::isfinite(baseLength) ? resampleEquidistant(*base, baseLength / 256.0) : *base;
+    // (A crossing at a shared end of two segments is one crossing.)
+    std::vector<Point2> found;
+    for (const Polyline2& s : strokes)
       for (std::size_t i = 1; i < s.size(); ++i)
-        for (std::size_t j = 1; j < base->size(); ++j)
+        for (std::size_t j = 1; j < trace.size(); ++j)
         {
           Point2 at;
-          if (segmentsMeet(s[i - 1], s[i], (*base)[j - 1], (*base)[j], at))
-          {
-            sum += toSymbolFrame(f, at);
-            ++f.crossingCount;
-          }
+          if (!segmentsMeet(s[i - 1], s[i], trace[j - 1], trace[j], at))
+            continue;
+          const Point2 q = toSymbolFrame(f, at);
+          bool seen = false;
+          for (const Point2& r : found)
+            seen = seen || (r - q).norm() < 1e-9;
+          if (seen)
+            continue;
+          found.push_back(q);
+          sum += q;
+          ++f.crossingCount;
         }
     if (f.crossingCount > 0)
       f.crossings = sum / f.crossingCount;

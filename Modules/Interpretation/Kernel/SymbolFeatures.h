@@ -16,7 +16,8 @@
 // - A vertical line crosses a segment when its ends lie strictly on
 //   either side of it (an end exactly on the line counts on the right).
 // - The crossings with the base stroke are given by their count and their
-//   mean position in the aligned frame (0, 0 when there are none).
+//   mean position in the aligned frame (0, 0 when there are none), found on
+//   the resampled strokes and the base stroke resampled at 256 points.
 #pragma once
 
 #include "Geometry2.h"

@@ -59,7 +59,15 @@ InterpretedSymbol interpretSymbolGroup(const std::vector<Stroke>& strokes, const
     out.warnings.push_back(name + ": no fixed part (pen \"symbol\") to recognize");
     return out;
   }
-  out.recognition = SymbolRecognizer::standard().recognize(fixedPart, base ? &*base : nullptr);
+  try
+  {
+    out.recognition = SymbolRecognizer::standard().recognize(fixedPart, base ? &*base : nullptr);
+  }
+  catch (const std::invalid_argument& e) // (strokes with no measurable extent)
+  {
+    out.warnings.push_back(name + " cannot be recognized: " + e.what());
+    return out;
+  }
   const RecognizedSymbol& r = out.recognition;
   if (!r.recognized)
   {
