@@ -52,8 +52,7 @@ InterpretedSymbol interpretSymbolGroup(const std::vector<Stroke>& strokes, const
   const std::string name = "symbol strokes " + strokeList(group.strokes);
   double length = 0;
   for (const Polyline2& p : fixedPart)
-    for (std::size_t k = 1; k < p.size(); ++k)
-      length += (p[k] - p[k - 1]).norm();
+    length += polylineLength(p);
   if (!(length > 0))
   {
     out.warnings.push_back(name + ": no fixed part (pen \"symbol\") to recognize");
