@@ -96,6 +96,17 @@ TEST(SymbolInterpretation, YieldsAFoldWithItsTraceAndNoDip)
   EXPECT_EQ(read.structure->trace, fold.trace); // (a clean trace kept as it is)
   EXPECT_EQ(asked, 0); // (a fold needs no dip)
   EXPECT_FALSE(read.angle);
+  EXPECT_TRUE(read.warnings.empty());
+
+  // Angle strokes after it are not its dip: said so.
+  strokes.clear();
+  drawSymbol(strokes, fold, 80, someAngle);
+  const InterpretedSymbol withAngle =
+    interpretSymbolGroup(strokes, groupSymbolStrokes(strokes)[0], frame(), [&](const std::vector<Polyline2>&) { ++asked; return reads(1); });
+  EXPECT_TRUE(withAngle.structure);
+  EXPECT_EQ(asked, 0);
+  ASSERT_EQ(withAngle.warnings.size(), 1u);
+  EXPECT_NE(withAngle.warnings[0].find("needs no dip"), std::string::npos) << withAngle.warnings[0];
 }
 
 TEST(SymbolInterpretation, TakesTheDipFromTheAngleStrokes)

@@ -81,6 +81,9 @@ InterpretedSymbol interpretSymbolGroup(const std::vector<Stroke>& strokes, const
   st.trace = simplifyPolyline(r.trace, TraceTolerance * map.bounds.diagonal());
   st.dipDirection = r.dipDirection;
   st.hangingWall = r.hangingWall;
+  if (!symbolNeedsDip(r.type) && !group.angleStrokes.empty())
+    out.warnings.push_back("angle strokes " + strokeList(group.angleStrokes) + " follow " + name + " (" +
+      structureTypeName(r.type) + "), which needs no dip; not used");
   if (symbolNeedsDip(r.type))
   {
     if (group.angleStrokes.empty())
