@@ -36,19 +36,8 @@ constexpr double Pi = 3.14159265358979323846;
 /// passes nearest to p.
 geosketch::Point2 towardHangingWall(const geosketch::Polyline2& trace, const geosketch::Point2& p, geosketch::Side side)
 {
-  double best = std::numeric_limits<double>::infinity();
-  geosketch::Point2 along(1, 0);
-  for (std::size_t i = 1; i < trace.size(); ++i)
-  {
-    const geosketch::Point2 a = trace[i - 1], d = trace[i] - a;
-    const double l2 = d.squaredNorm();
-    if (l2 <= 0)
-      continue;
-    const double t = std::min(std::max((p - a).dot(d) / l2, 0.0), 1.0);
-    const double dist = (a + t * d - p).norm();
-    if (dist < best)
-      best = dist, along = d.normalized();
-  }
+  const std::size_t i = geosketch::nearestSegment(trace, p);
+  const geosketch::Point2 along = i < trace.size() ? geosketch::Point2((trace[i + 1] - trace[i]).normalized()) : geosketch::Point2(1, 0);
   const geosketch::Point2 left(-along.y(), along.x());
   return side == geosketch::Side::Right ? geosketch::Point2(-left) : left;
 }

@@ -380,14 +380,16 @@ TEST(PolylineFilters, SimplifyDropsPointsWithinTheToleranceAndKeepsCorners)
   {
     // Every point within the tolerance of the simplified polyline.
     double best = 1e300;
-    for (std::size_t k = 1; k < simple.size(); ++k)
-    {
-      const Point2 a = simple[k - 1], d = simple[k] - a;
-      const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      best = std::min(best, (a + t * d - p).norm());
-    }
+    EXPECT_LT(geosketch::nearestSegment(simple, p, &best), simple.size() - 1);
     EXPECT_LE(best, 1.0);
   }
+  // (The nearest segment and the distance to it.)
+  double d = 0;
+  EXPECT_EQ(geosketch::nearestSegment(simple, Point2(90, 60), &d), 1u);
+  EXPECT_NEAR(d, geosketch::segmentDistance(simple[1], simple[2], Point2(90, 60)), 1e-12);
+  EXPECT_NEAR(geosketch::segmentDistance(Point2(0, 0), Point2(10, 0), Point2(5, 3)), 3.0, 1e-12);
+  EXPECT_NEAR(geosketch::segmentDistance(Point2(0, 0), Point2(10, 0), Point2(13, 4)), 5.0, 1e-12);
+  EXPECT_EQ(geosketch::nearestSegment({ Point2(1, 1), Point2(1, 1) }, Point2(0, 0)), 2u); // (no segment of any length)
   EXPECT_EQ(simplifyPolyline(jittered, 0.0), jittered);
   EXPECT_EQ(simplifyPolyline({ Point2(0, 0), Point2(1, 1) }, 5.0).size(), 2u);
 }

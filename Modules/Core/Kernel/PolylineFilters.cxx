@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace geosketch
 {
@@ -195,6 +196,31 @@ double strokeSpacing(const Box2& bounds, const double* zoom)
   return std::max(pixel, finest);
 }
 
+double segmentDistance(const Point2& a, const Point2& b, const Point2& p)
+{
+  const Point2 d = b - a, q = p - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp(q.dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (q - t * d).norm();
+}
+
+std::size_t nearestSegment(const Polyline2& points, const Point2& p, double* distance)
+{
+  std::size_t found = points.size();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < points.size(); ++i)
+  {
+    if (points[i] == points[i - 1])
+      continue;
+    const double d = segmentDistance(points[i - 1], points[i], p);
+    if (d < best)
+      best = d, found = i - 1;
+  }
+  if (distance)
+    *distance = best;
+  return found;
+}
+
 Polyline2 simplifyPolyline(const Polyline2& points, double tolerance)
 {
   if (points.size() <= 2 || !(tolerance > 0))
@@ -207,15 +233,11 @@ Polyline2 simplifyPolyline(const Polyline2& points, double tolerance)
   {
     const auto [a, b] = spans.back();
     spans.pop_back();
-    const Point2 d = points[b] - points[a];
-    const double l2 = d.squaredNorm();
     double farthest = -1;
     std::size_t at = a;
     for (std::size_t i = a + 1; i < b; ++i)
     {
-      const Point2 q = points[i] - points[a];
-      const double t = l2 > 0 ? std::clamp(q.dot(d) / l2, 0.0, 1.0) : 0.0;
-      const double dist = (q - t * d).norm();
+      const double dist = segmentDistance(points[a], points[b], points[i]);
       if (dist > farthest)
         farthest = dist, at = i;
     }

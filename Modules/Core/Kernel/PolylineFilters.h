@@ -35,6 +35,15 @@ Polyline2 reverseChaikin(const Polyline2& fine, bool closed = false);
 /// points; reverseChaikin inverts it exactly on its interior.
 Polyline2 chaikin(const Polyline2& coarse, bool closed = false);
 
+/// The distance from p to the segment ab (to a when a = b).
+double segmentDistance(const Point2& a, const Point2& b, const Point2& p);
+
+/// The segment of the polyline nearest to p, by the index of its first
+/// point (segments of no length skipped; the first of equally near ones),
+/// with its distance in `distance` when given; points.size() when the
+/// polyline has no segment of any length.
+std::size_t nearestSegment(const Polyline2& points, const Point2& p, double* distance = nullptr);
+
 /// The polyline with fewer points, none of those dropped farther than
 /// `tolerance` from it (Douglas-Peucker); the ends are kept. A tolerance of
 /// 0 or less keeps every point.

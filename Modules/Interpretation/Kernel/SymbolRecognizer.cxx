@@ -1,5 +1,7 @@
 #include "SymbolRecognizer.h"
 
+#include "PolylineFilters.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,20 +48,11 @@ std::string styleName(const SymbolStyle& s, StructureType type)
 /// from its nearest segment.
 Side sideOfTrace(const Polyline2& trace, const Point2& p)
 {
-  double best = std::numeric_limits<double>::infinity(), cross = 0;
-  for (std::size_t i = 1; i < trace.size(); ++i)
-  {
-    const Point2 a = trace[i - 1], d = trace[i] - a;
-    const double l2 = d.squaredNorm();
-    const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-    const double dist = (a + t * d - p).norm();
-    if (dist < best)
-    {
-      best = dist;
-      const Point2 q = p - a;
-      cross = d.x() * q.y() - d.y() * q.x();
-    }
-  }
+  const std::size_t i = nearestSegment(trace, p);
+  if (i >= trace.size())
+    return Side::Unspecified;
+  const Point2 d = trace[i + 1] - trace[i], q = p - trace[i];
+  const double cross = d.x() * q.y() - d.y() * q.x();
   return cross > 0 ? Side::Left : cross < 0 ? Side::Right : Side::Unspecified;
 }
 }
