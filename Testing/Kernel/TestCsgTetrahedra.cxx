@@ -363,6 +363,49 @@ TEST(CsgTetrahedra, CornersTouchingAtAPointKeepTheirOwnPoints)
   EXPECT_GT(enclosedVolume(surface.mesh), 0.0);
 }
 
+TEST(CsgTetrahedra, SliversWhereThreePlanesNearlyMeetFaceOut)
+{
+  // Three planes passing within 1e-12 to 1e-6 of a spacing of one point
+  // (on a face of the grid, on an edge of it, or inside), and the set some
+  // of the eight corners they make: the pieces there are slivers, some far
+  // too thin to say which way their points turn. Each turns as its plane's
+  // polygon in the tetrahedron does, and the surface is closed and faces
+  // out (a sliver turned inside left edges used twice one way).
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  GridGeometry g;
+  g.spacing = Point3::Constant(0.25);
+  g.nx = g.ny = g.nz = 5;
+  for (int round = 0; round < 300; ++round)
+  {
+    Point3 c(0.5 + 0.45 * u(random), 0.5 + 0.45 * u(random), 0.5 + 0.45 * u(random));
+    if (round % 3 == 0)
+      c.x() = 1.0; // on a face
+    else if (round % 3 == 1)
+      c.x() = 1.0, c.y() = 0.0; // on an edge
+    std::vector<Function> functions;
+    for (int f = 0; f < 3; ++f)
+    {
+      const Eigen::Vector3d n = Eigen::Vector3d(u(random), u(random), u(random)).normalized();
+      const double off = std::pow(10.0, -12 + 6 * (0.5 + 0.5 * u(random))) * g.spacing.x() * (u(random) > 0 ? 1 : -1);
+      functions.push_back([n, c, off](const Point3& p) { return n.dot(p - c) + off; });
+    }
+    std::vector<CsgClause> clauses;
+    int present = 0;
+    while (present == 0 || present == 255)
+      present = std::uniform_int_distribution<int>(1, 254)(random);
+    for (int corner = 0; corner < 8; ++corner)
+      if ((present >> corner) & 1)
+        clauses.push_back({ { 0, (corner & 1) != 0 }, { 1, (corner & 2) != 0 }, { 2, (corner & 4) != 0 } });
+    const Sampled s = sample(g, functions);
+    SCOPED_TRACE("round " + std::to_string(round));
+    const CsgSurface surface = csgTetrahedra(g, s.values, clauses);
+    expectClosedAndOriented(surface.mesh);
+    EXPECT_GE(enclosedVolume(surface.mesh), -1e-12);
+    EXPECT_LE(enclosedVolume(surface.mesh), 1 + 1e-12);
+  }
+}
+
 TEST(CsgTetrahedra, ManyClausesAreExact)
 {
   // 27 boxes apart from each other, a clause of six planes each: 162

@@ -42,9 +42,9 @@ double volumeAbout(const TriangleMesh& m, const Point3& centre)
   return v;
 }
 
-/// The solids at nx x ny x nz: every one closed and oriented (when
-/// `closed`); their volumes against the box's, as a share of it.
-double tilingError(const GeologicModel& model, int nx, int ny, int nz, int coarseStep, const std::string& what, bool closed = true)
+/// The solids at nx x ny x nz: every one closed and oriented; their
+/// volumes against the box's, as a share of it.
+double tilingError(const GeologicModel& model, int nx, int ny, int nz, int coarseStep, const std::string& what)
 {
   RockSolidsOptions options;
   options.nx = nx, options.ny = ny, options.nz = nz;
@@ -53,8 +53,7 @@ double tilingError(const GeologicModel& model, int nx, int ny, int nz, int coars
   double total = 0;
   for (const RockSolid& s : rockSolids(model, options))
   {
-    if (closed)
-      EXPECT_EQ(badEdges(s.mesh), 0) << what << ": rock " << model.rockNames()[static_cast<std::size_t>(s.rock)];
+    EXPECT_EQ(badEdges(s.mesh), 0) << what << ": rock " << model.rockNames()[static_cast<std::size_t>(s.rock)];
     total += volumeAbout(s.mesh, centre);
   }
   return (total - boxVolume(model)) / boxVolume(model);
@@ -137,14 +136,13 @@ TEST(FaultBlocksBetweenNodes, TheHamersleyMapTilesItsBoxAtCoarseGrids)
 {
   // The Hamersley map's six faults: at 24 x 24 x 9 two combinations of
   // sides lie between the nodes only (1.4e-4 of the box was in no rock), at
-  // 20 x 20 x 7 and 30 x 30 x 11 one (4e-6). (Its solids are checked for
-  // volume only here: at these coarse grids a few rocks have a few open
-  // edges, as they had before, which PeerModels' 40 x 40 x 16 does not
-  // show.)
+  // 20 x 20 x 7 and 30 x 30 x 11 one (4e-6). Every solid is closed too (a
+  // few had a few edges used twice one way, where a sliver of a piece was
+  // turned inside).
   const MapDocument doc = importLoop(GEOSKETCH_SHARED_DIR "/data/peers/loopstructural_geological_map", true);
   const GeologicModel model = buildModel(doc).model;
   for (const auto& [n, nz] : { std::pair<int, int>{ 20, 7 }, std::pair<int, int>{ 24, 9 }, std::pair<int, int>{ 30, 11 } })
-    EXPECT_NEAR(tilingError(model, n, n, nz, 8, "Hamersley", false), 0.0, 1e-9) << n << "x" << n << "x" << nz;
+    EXPECT_NEAR(tilingError(model, n, n, nz, 8, "Hamersley"), 0.0, 1e-9) << n << "x" << n << "x" << nz;
 }
 
 TEST(FaultBlocksBetweenNodes, AModelWhoseBlocksHaveNodesGetsNoMore)

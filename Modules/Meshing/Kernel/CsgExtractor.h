@@ -132,12 +132,18 @@ struct Plane
 };
 
 /// A piece of the boundary: a cell of a plane where the set lies on one
-/// side of it, and the way out of the set.
+/// side of it, and whether its points run clockwise seen from outside the
+/// set (and are to be reversed). Cutting a cell keeps the order of its
+/// points, so every piece of a plane turns as the plane's first polygon in
+/// the tetrahedron does: that polygon's turn (it spans the tetrahedron's
+/// section, never smaller than the values kept off 0 allow) decides for all
+/// of them, not the turn of a piece, which may be a sliver too thin to
+/// have one.
 struct Piece
 {
   Cell cell;
   Plane plane;
-  Eigen::Vector3d outward;
+  bool reversed = false;
 };
 
 /// What one tetrahedron works in, kept per thread (the buffers keep their

@@ -418,6 +418,19 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
   // The gradient of each function's interpolant in the tetrahedron.
   const Point3 x0 = position(tn[0]);
   const Eigen::Matrix3d& inverse = Inverse[static_cast<std::size_t>(type)];
+  // The area vector of a cell's polygon: the way its points turn.
+  auto turn = [&](const Cell& cell)
+  {
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    const std::size_t m = cell.v.size();
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      const Point3& p = pool[static_cast<std::size_t>(cell.v[i])].x;
+      const Point3& q = pool[static_cast<std::size_t>(cell.v[(i + 1) % m])].x;
+      normal += (p - x0).cross(q - x0);
+    }
+    return normal;
+  };
   auto gradient = [&](std::uint32_t f)
   {
     Eigen::Vector3d dv;
@@ -459,12 +472,14 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
       first.support = { onFace(b), onFace(c0), onFace(a), onFace(d) };
     }
     const Plane plane{ pi, -1 };
-    const Eigen::Vector3d g = gradient(pi);
+    // The way the first polygon turns about the gradient; a piece where the
+    // set lies above the plane faces down it.
+    const bool againstGradient = turn(first).dot(gradient(pi)) < 0;
     for (Cell& cell : cutByAll(first, plane, rp))
     {
       const bool below = holds(cell, rp, false), above = holds(cell, rp, true);
       if (below != above)
-        pieces.push_back({ cell, plane, above ? Eigen::Vector3d(-g) : g });
+        pieces.push_back({ cell, plane, againstGradient != above });
     }
   }
   // Caps: the set on the tetrahedron's faces on the grid's boundary.
@@ -483,9 +498,10 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
       first.support.push_back(onGridEdge(std::min(o[i], o[(i + 1) % 3]), std::max(o[i], o[(i + 1) % 3])));
     }
     const Plane plane{ None, k };
+    const bool reversed = turn(first).dot(capNormal[static_cast<std::size_t>(k)]) < 0;
     for (Cell& cell : cutByAll(first, plane, R.size()))
       if (holds(cell, R.size(), false))
-        pieces.push_back({ cell, plane, capNormal[static_cast<std::size_t>(k)] });
+        pieces.push_back({ cell, plane, reversed });
   }
   if (pieces.empty())
     return;
@@ -602,14 +618,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
         inserted = true;
       }
     }
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < polygon.size(); ++i)
-    {
-      const Point3& p = pool[static_cast<std::size_t>(polygon[i])].x;
-      const Point3& q = pool[static_cast<std::size_t>(polygon[(i + 1) % polygon.size()])].x;
-      normal += (p - x0).cross(q - x0);
-    }
-    if (normal.dot(piece.outward) < 0)
+    if (piece.reversed)
       std::reverse(polygon.begin(), polygon.end());
     const std::uint32_t function = piece.plane.function;
     std::vector<std::uint32_t>& ids = z.ids;
