@@ -1,8 +1,11 @@
 // Every input the fuzzers ever crashed on stays a test: each file of
-// Testing/Data/FuzzCrashes is read and, when it parses, interpreted (a map) or
+// Testing/Data/FuzzCrashes is read and, when it parses, interpreted and (when
+// small enough for FuzzModel) modelled as FuzzModel models it (a map), or
 // built, meshed, textured and extruded (a section); the only acceptable failure
-// is a DocumentError. (The fuzz build runs them too, with CGAL's assertions.)
+// is a DocumentError. (The fuzz build runs them too, with CGAL's assertions;
+// the sanitizer build runs this test.)
 #include "DocumentError.h"
+#include "GeologicModel.h"
 #include "LayerCakeModel.h"
 #include "LayerSolids.h"
 #include "LayerTexturing.h"
@@ -35,6 +38,19 @@ TEST(FuzzRegressions, EveryKeptInputIsHandled)
       const MapDocument doc = parseMapDocument(text, entry.path().string());
       const MapInterpretation result = interpretMap(doc);
       EXPECT_FALSE(interpretationReport(result).dump().empty());
+      bool small = doc.strokes.size() <= 12 && doc.structures.size() <= 8 &&
+        doc.contactObservations.size() + doc.orientationObservations.size() <= 60;
+      for (const auto& stroke : doc.strokes)
+        small = small && stroke.points.size() <= 200;
+      if (small)
+      {
+        GeologicModelOptions options;
+        options.contactSpacing = 0.05 * doc.map.bounds.diagonal(); // (FuzzModel's)
+        const GeologicModel model = GeologicModel::build(doc, result, nullptr, options);
+        const Point3 centre = 0.5 * (model.box().min + model.box().max);
+        const int rock = model.rockAt(centre);
+        EXPECT_LT(rock, static_cast<int>(model.rockNames().size()));
+      }
     }
     catch (const DocumentError& e)
     {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -100,15 +101,23 @@ std::vector<C> mergeNear(const std::vector<C>& input, double distance, std::size
   {
     std::size_t operator()(const Key& k) const
     {
-      return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+      // (Unsigned: the products wrap, as a hash may.)
+      const auto u = [](long long v) { return static_cast<std::uint64_t>(v); };
+      return static_cast<std::size_t>(u(k.x) * 73856093u ^ u(k.y) * 19349663u ^ u(k.z) * 83492791u);
     }
   };
   std::unordered_multimap<Key, std::size_t, Hash> cells;
   auto keyOf = [&](const Point3& p)
   {
-    return Key{ static_cast<long long>(std::floor(p.x() / distance)),
-      static_cast<long long>(std::floor(p.y() / distance)),
-      static_cast<long long>(std::floor(p.z() / distance)) };
+    // A cell index kept within 2^60 (a point that far out in cells shares
+    // its cell with others there, and the distance decides): converted and
+    // stepped to its neighbours without overflow.
+    const auto cell = [&](double v)
+    {
+      constexpr double limit = 1152921504606846976.0; // 2^60
+      return static_cast<long long>(std::clamp(std::floor(v / distance), -limit, limit));
+    };
+    return Key{ cell(p.x()), cell(p.y()), cell(p.z()) };
   };
   for (const C& c : input)
   {
