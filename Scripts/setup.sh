@@ -2,8 +2,9 @@
 # GeoSketch on a fresh Debian 12 machine: installs what is missing, builds,
 # and then either runs the main job on a bundled sample (`sample`) or runs
 # the whole test suite (`test`): every test that draws nothing under
-# AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzers for a bounded
-# time, and every unit, pipeline, Python and rendering test under xvfb-run.
+# AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzers on a fixed
+# seed and number of inputs, and every unit, pipeline, Python and rendering
+# test under xvfb-run.
 set -euo pipefail
 
 mode="${1:-sample}"
@@ -66,10 +67,11 @@ case "$mode" in
       env -u DISPLAY ASAN_OPTIONS=exitcode=86 UBSAN_OPTIONS=exitcode=86:print_stacktrace=1 \
         ctest --output-on-failure -j "$jobs" -LE render)
 
-    echo "== document, interpretation and meshing fuzzers (libFuzzer, bounded time)"
+    echo "== document, interpretation and meshing fuzzers (libFuzzer, a fixed seed and number of inputs)"
     CC=clang CXX=clang++ cmake -S "$top" -B "$top/build-fuzz" -G Ninja \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-      -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined
+      -DGEOSKETCH_FUZZ=ON -DGEOSKETCH_SANITIZE=address,undefined \
+      -DGEOSKETCH_FUZZ_SEED=1 -DGEOSKETCH_FUZZ_SECONDS=0 -DGEOSKETCH_FUZZ_RUNS_SCALE=1
     cmake --build "$top/build-fuzz" -j "$jobs" --target geosketch_fuzzers
     (cd "$top/build-fuzz" && ctest --output-on-failure -j "$jobs")
 

@@ -4,7 +4,7 @@
 #     -DGEOSKETCH_SANITIZE=address,undefined -DCMAKE_BUILD_TYPE=RelWithDebInfo
 #   cmake --build build-fuzz --target geosketch_fuzzers
 #   ctest --test-dir build-fuzz -R 'Fuzz.*\.regressions'   # the saved reproducers
-#   ctest --test-dir build-fuzz -R 'Fuzz.*\.run'           # GEOSKETCH_FUZZ_SECONDS each
+#   ctest --test-dir build-fuzz -R 'Fuzz.*\.run'           # a fixed seed and number of inputs each
 #
 # FuzzDocumentReader: parseMapDocument / parseSectionDocument must return or throw
 #   geosketch::DocumentError; a parsed map must parse again after formatMapDocument.
@@ -24,8 +24,18 @@ if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GEOSKETCH_FUZZ needs clang (libFuzzer); configure with CC=clang CXX=clang++")
 endif ()
 
-set(GEOSKETCH_FUZZ_SECONDS 60 CACHE STRING
-  "How long each Fuzz*.run test fuzzes (libFuzzer -max_total_time, seconds)")
+# A Fuzz*.run test is reproducible by default: libFuzzer's random generator
+# from a fixed seed, a fixed number of inputs and a fresh working corpus, so
+# that a run passes or fails by the code alone (the same inputs here as on
+# any other machine) and CI never turns red for a finding of chance. To hunt
+# for new bugs, set GEOSKETCH_FUZZ_SEED to 0 (a new seed each run) and
+# GEOSKETCH_FUZZ_SECONDS to a time: the runs then fuzz for that long each.
+set(GEOSKETCH_FUZZ_SEED 1 CACHE STRING
+  "libFuzzer's -seed for the Fuzz*.run tests (0: a random seed each run)")
+set(GEOSKETCH_FUZZ_SECONDS 0 CACHE STRING
+  "When above 0, each Fuzz*.run test fuzzes for this long (-max_total_time, seconds) instead of a fixed number of inputs")
+set(GEOSKETCH_FUZZ_RUNS_SCALE 1 CACHE STRING
+  "The fixed number of inputs of each Fuzz*.run test, times this (an integer)")
 option(GEOSKETCH_FUZZ_ASSERTIONS
   "Keep assert(), CGAL_assertion and Eigen assertions on in the fuzzed kernel libraries (undefine NDEBUG)"
   ON)
@@ -50,7 +60,7 @@ set(geosketch_fuzz_dict "${CMAKE_CURRENT_SOURCE_DIR}/json.dict")
 set(geosketch_fuzz_crashes "${CMAKE_SOURCE_DIR}/Testing/Data/FuzzCrashes")
 
 # The test driver, written into the build tree: runs a fuzzer on the saved
-# reproducers (MODE=regressions) or fuzzes for a bounded time from a seed corpus
+# reproducers (MODE=regressions) or fuzzes a bounded number of inputs (or time) from a seed corpus
 # gathered at test time (MODE=run). Globbing at test time picks up files added
 # to Data/ or FuzzCrashes/ without re-configuring.
 set(geosketch_fuzz_driver "${CMAKE_CURRENT_BINARY_DIR}/FuzzDriver.cmake")
@@ -106,15 +116,36 @@ elseif (MODE STREQUAL "run")
     configure_file("${f}" "${seeds}/${k}-${name}" COPYONLY)
     math(EXPR k "${k} + 1")
   endforeach ()
-  message(STATUS "fuzzing ${SECONDS} s from ${k} seeds; working corpus ${corpus}")
-  # The first folder is the working corpus (new inputs are written there), the
-  # seeds folder is only read.
-  set(args -max_total_time=${SECONDS} -print_final_stats=1 "${corpus}" "${seeds}")
+  # The first folder is the working corpus (new inputs are written there),
+  # emptied first so that a run starts where any other does; the seeds
+  # folder is only read.
+  file(REMOVE_RECURSE "${corpus}")
+  file(MAKE_DIRECTORY "${corpus}")
+  if (SECONDS GREATER 0)
+    message(STATUS "fuzzing ${SECONDS} s (seed ${SEED}) from ${k} seeds; working corpus ${corpus}")
+    set(bound -max_total_time=${SECONDS})
+  else ()
+    message(STATUS "fuzzing ${RUNS} inputs (seed ${SEED}) from ${k} seeds; working corpus ${corpus}")
+    set(bound -runs=${RUNS})
+  endif ()
+  set(args -seed=${SEED} ${bound} -print_final_stats=1 "${corpus}" "${seeds}")
 else ()
   message(FATAL_ERROR "MODE must be regressions or run")
 endif ()
+# A fixed seed repeats the run only where addresses repeat too: libFuzzer
+# takes compared values (pointers among them) as hints for its mutations, so
+# the run is made without address-space randomisation (setarch -R, from
+# util-linux) when a seed is given.
+set(launcher "")
+if (MODE STREQUAL "run" AND NOT SEED EQUAL 0)
+  find_program(setarch setarch)
+  if (setarch)
+    execute_process(COMMAND uname -m OUTPUT_VARIABLE machine OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(launcher "${setarch}" "${machine}" -R)
+  endif ()
+endif ()
 execute_process(
-  COMMAND "${FUZZER}" ${common} "-artifact_prefix=${WORK}/artifacts/" ${args}
+  COMMAND ${launcher} "${FUZZER}" ${common} "-artifact_prefix=${WORK}/artifacts/" ${args}
   WORKING_DIRECTORY "${WORK}"
   RESULT_VARIABLE rc)
 if (NOT rc EQUAL 0)
@@ -158,6 +189,17 @@ set(FuzzCsgTetrahedra_dict "")
 set(FuzzCsgTetrahedra_data "")
 set(FuzzCsgTetrahedra_examples "")
 set(FuzzCsgTetrahedra_seeds "")
+# The inputs of a reproducible run, each about a minute here (a 2-core
+# machine, address and undefined-behaviour sanitizers).
+set(FuzzDocumentReader_runs 120000)
+set(FuzzInterpret_runs 40000)
+set(FuzzModel_runs 50000)
+set(FuzzLayerCake_runs 15000)
+set(FuzzCsgTetrahedra_runs 130)
+set(FuzzRockSolids_runs 7000)
+foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake FuzzCsgTetrahedra FuzzRockSolids)
+  math(EXPR ${name}_runs "${${name}_runs} * ${GEOSKETCH_FUZZ_RUNS_SCALE}")
+endforeach ()
 # `cmake --build build-fuzz --target geosketch_fuzzers` builds the fuzzers and
 # the kernel libraries they need only (not the meshing kernel's CGAL units).
 add_custom_target(geosketch_fuzzers)
@@ -185,14 +227,20 @@ foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake 
   add_test(NAME ${name}.run
     COMMAND "${CMAKE_COMMAND}" -DMODE=run "-DFUZZER=$<TARGET_FILE:${name}>"
       "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}.run"
-      "-DSECONDS=${GEOSKETCH_FUZZ_SECONDS}" "-DDATA=${${name}_data}"
+      "-DSECONDS=${GEOSKETCH_FUZZ_SECONDS}" "-DSEED=${GEOSKETCH_FUZZ_SEED}" "-DRUNS=${${name}_runs}"
+      "-DDATA=${${name}_data}"
       "-DEXAMPLES=${${name}_examples}" "-DSEEDS=${${name}_seeds}"
       "-DCRASHES=${geosketch_fuzz_crashes}" "-DDICT=${${name}_dict}"
       -P "${geosketch_fuzz_driver}")
   # -max_total_time is checked between inputs; leave room for a slow last one
-  # (-timeout) and for the seeds. (Each fuzzer is one process on one core:
-  # with ctest -j they run side by side, each for its own wall time.)
-  math(EXPR geosketch_fuzz_test_timeout "${GEOSKETCH_FUZZ_SECONDS} + 300")
+  # (-timeout) and for the seeds. A fixed number of inputs takes about a
+  # minute per scale here; allow five. (Each fuzzer is one process on one
+  # core: with ctest -j they run side by side, each for its own wall time.)
+  if (GEOSKETCH_FUZZ_SECONDS GREATER 0)
+    math(EXPR geosketch_fuzz_test_timeout "${GEOSKETCH_FUZZ_SECONDS} + 300")
+  else ()
+    math(EXPR geosketch_fuzz_test_timeout "300 * ${GEOSKETCH_FUZZ_RUNS_SCALE} + 300")
+  endif ()
   set_tests_properties(${name}.run PROPERTIES
     LABELS "fuzz;fuzz-run" TIMEOUT ${geosketch_fuzz_test_timeout})
 endforeach ()
