@@ -12,7 +12,8 @@
 //     reads such numbers (0-90 only) and prints the share read exactly, with
 //     the shipped model (readAngleImage) or with Tesseract's model LANG
 //     (plain-pen: the default pen and a gap of 2-6, as the held-out
-//     evaluation draws its numbers).
+//     evaluation draws its numbers, read from the strokes by
+//     readHandwrittenAngle).
 //   RenderAngleLines evaluate-heldout ATLAS.png COPIES pen|scan [LANG TESSDATA]
 //     the same on the held-out numbers of the kernel test.
 //   RenderAngleLines atlas SAMPLES.bin ATLAS.png
@@ -189,6 +190,7 @@ int main(int argc, char** argv)
         stock = std::make_unique<StockReader>(argv[extra], argv[extra + 1]);
       }
       std::vector<std::pair<int, GrayImage>> lines;
+      std::vector<std::vector<Polyline2>> penLines; // (plain-pen: the strokes, read as strokes)
       DigitSamples samples;
       if (heldout)
       {
@@ -234,7 +236,8 @@ int main(int argc, char** argv)
             }
             Handwriting hand;
             hand.gap = std::uniform_real_distribution<double>(2.0, 6.0)(random);
-            lines.emplace_back(value, renderAngleImage(composeNumberStrokes(traced, hand)));
+            penLines.push_back(composeNumberStrokes(traced, hand));
+            lines.emplace_back(value, renderAngleImage(penLines.back()));
           }
           else
           {
@@ -242,12 +245,19 @@ int main(int argc, char** argv)
           }
         }
       }
-      int right = 0;
+      int right = 0, wrong = 0; // (wrong: read as another angle, from strokes only)
       std::string misread;
-      for (const auto& [value, image] : lines)
+      for (std::size_t k = 0; k < lines.size(); ++k)
       {
+        const auto& [value, image] = lines[k];
         std::string text;
-        if (stock)
+        if (!stock && k < penLines.size())
+        {
+          const AngleReading reading = readHandwrittenAngle(penLines[k]);
+          text = reading.text;
+          wrong += reading.value.has_value() && *reading.value != value;
+        }
+        else if (stock)
         {
           text = stock->read(normaliseAngleImage(image));
         }
@@ -263,7 +273,12 @@ int main(int argc, char** argv)
       }
       std::cerr << "misread: " << misread << '\n';
       std::cout << right << " of " << lines.size() << " read exactly ("
-                << 100.0 * right / std::max<size_t>(lines.size(), 1) << "%)\n";
+                << 100.0 * right / std::max<size_t>(lines.size(), 1) << "%)";
+      if (!penLines.empty())
+      {
+        std::cout << ", " << wrong << " read as another angle";
+      }
+      std::cout << '\n';
       return 0;
     }
     if (mode == "atlas" && argc == 4)
