@@ -13,6 +13,7 @@ option(GEOSKETCH_KERNEL_ONLY
   "Build only the plain C++ kernel and its unit tests (no VTK), e.g. for sanitizer builds" OFF)
 option(GEOSKETCH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(GEOSKETCH_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GEOSKETCH_STUDIO "Build GeoSketch Studio, the sketching application (Qt 5)" ON)
 # Off in the sanitizer build: Debian's python3 is not instrumented, and a
 # sanitized extension module loads into it only with the sanitizer runtime
 # preloaded (LD_PRELOAD), which then reports on Python itself.
@@ -57,6 +58,12 @@ if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
     InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation CommonTransforms IOImage TestingRendering)
   if (GEOSKETCH_WRAP_PYTHON)
     list(APPEND geosketch_vtk_components WrappingPythonCore Python)
+  endif ()
+  if (GEOSKETCH_STUDIO)
+    # (Asked for here, at the top: VTK's Qt modules found in a subdirectory
+    # miss their targets elsewhere.)
+    list(APPEND geosketch_vtk_components GUISupportQt)
+    find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
   endif ()
   find_package(VTK 9.1 REQUIRED COMPONENTS ${geosketch_vtk_components})
   find_package(CLI11 REQUIRED)

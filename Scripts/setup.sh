@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   tesseract-ocr libtesseract-dev libleptonica-dev
+  qtbase5-dev libvtk9-qt-dev
   clang libclang-rt-14-dev
   xvfb xauth
 )

@@ -45,3 +45,36 @@ gtest_discover_tests(GeoSketchCliPictureTests DISCOVERY_MODE PRE_TEST NO_PRETTY_
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/PictureLabels.cmake"
   "set_tests_properties(\${GeoSketchCliPictureTests_TESTS} PROPERTIES LABELS \"cli;image;render\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/PictureLabels.cmake")
+
+# GeoSketch Studio (needs an X display: labelled `render`, as the pictures).
+if (GEOSKETCH_STUDIO)
+  add_executable(GeoSketchStudioTests TestStudio.cxx)
+  target_link_libraries(GeoSketchStudioTests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+    GeoSketch::CoreKernel GeoSketch::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS GeoSketchStudioTests MODULES VTK::RenderingOpenGL2)
+  add_dependencies(GeoSketchStudioTests geosketch geosketch-studio)
+  target_compile_definitions(GeoSketchStudioTests PRIVATE
+    GEOSKETCH_EXECUTABLE="$<TARGET_FILE:geosketch>"
+    GEOSKETCH_STUDIO_EXECUTABLE="$<TARGET_FILE:geosketch-studio>"
+    GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}"
+    GEOSKETCH_BASELINE_DIR="${CMAKE_SOURCE_DIR}/Testing/Data/Baseline"
+    GEOSKETCH_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+  gtest_discover_tests(GeoSketchStudioTests DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES
+    PROPERTIES ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/Temporary/xdg")
+
+  # Scripted sessions with Qt Test (mouse and keys on the window).
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+  add_executable(TestStudioSession TestStudioSession.cxx)
+  set_target_properties(TestStudioSession PROPERTIES AUTOMOC ON)
+  target_link_libraries(TestStudioSession PRIVATE GeoSketchStudio Qt5::Test nlohmann_json::nlohmann_json)
+  vtk_module_autoinit(TARGETS TestStudioSession MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+    VTK::InteractionStyle VTK::GUISupportQt)
+  target_compile_definitions(TestStudioSession PRIVATE GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}")
+  add_test(NAME StudioSession COMMAND TestStudioSession)
+  set_tests_properties(StudioSession PROPERTIES LABELS "studio;render" TIMEOUT 300
+    ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/Temporary/xdg-session")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/StudioLabels.cmake"
+    "set_tests_properties(\${GeoSketchStudioTests_TESTS} PROPERTIES LABELS \"studio;render\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/StudioLabels.cmake")
+endif ()

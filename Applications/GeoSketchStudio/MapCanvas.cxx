@@ -1,0 +1,238 @@
+#include "MapCanvas.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QTimer>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace geosketch::studio
+{
+MapCanvas::MapCanvas(QWidget* parent)
+  : QWidget(parent)
+{
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(false);
+  setMinimumSize(320, 240);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+void MapCanvas::setMap(const MapFrame& map)
+{
+  Map = map;
+  fit();
+}
+
+void MapCanvas::fit()
+{
+  const Box2& b = Map.bounds;
+  const double w = std::max(1, width() - 40), h = std::max(1, height() - 40);
+  const double dx = std::max(b.width(), 1e-12), dy = std::max(b.height(), 1e-12);
+  Scale = std::max(dx / w, dy / h);
+  // Centred: the map's centre at the widget's.
+  const Point2 centre(0.5 * (b.xmin + b.xmax), 0.5 * (b.ymin + b.ymax));
+  Origin = Point2(centre.x() - 0.5 * width() * Scale, centre.y() + 0.5 * height() * Scale);
+  Fitted = true;
+  update();
+}
+
+void MapCanvas::setView(double mapUnitsPerPixel, const Point2& centre)
+{
+  Scale = mapUnitsPerPixel;
+  Origin = Point2(centre.x() - 0.5 * width() * Scale, centre.y() + 0.5 * height() * Scale);
+  update();
+}
+
+void MapCanvas::setStrokes(const std::vector<Stroke>& strokes, const std::vector<bool>& accepted)
+{
+  Strokes = strokes;
+  Accepted = accepted;
+  Accepted.resize(Strokes.size(), true);
+  update();
+}
+
+void MapCanvas::flash(int index)
+{
+  Flashing = index;
+  update();
+  QTimer::singleShot(600, this,
+    [this, index]
+    {
+      if (Flashing == index)
+        Flashing = -1;
+      update();
+    });
+}
+
+void MapCanvas::setPen(Pen pen)
+{
+  CurrentPen = pen;
+}
+
+QPointF MapCanvas::toWidget(const Point2& p) const
+{
+  return QPointF((p.x() - Origin.x()) / Scale, (Origin.y() - p.y()) / Scale);
+}
+
+Point2 MapCanvas::toMap(const QPointF& w) const
+{
+  return Point2(Origin.x() + w.x() * Scale, Origin.y() - w.y() * Scale);
+}
+
+QColor MapCanvas::penColor(Pen pen)
+{
+  switch (pen)
+  {
+    case Pen::Contact: return QColor(20, 20, 20);
+    case Pen::Symbol: return QColor(30, 90, 220);
+    case Pen::Base: return QColor(210, 30, 30);
+    case Pen::Angle: return QColor(0, 140, 60);
+    case Pen::Cut: return QColor(230, 130, 0);
+  }
+  return Qt::black;
+}
+
+void MapCanvas::paintEvent(QPaintEvent*)
+{
+  QPainter painter(this);
+  painter.fillRect(rect(), QColor(235, 235, 230));
+  painter.setRenderHint(QPainter::Antialiasing);
+  const Box2& b = Map.bounds;
+  const QRectF box(toWidget(Point2(b.xmin, b.ymax)), toWidget(Point2(b.xmax, b.ymin)));
+  painter.fillRect(box, Qt::white);
+  painter.setPen(QPen(QColor(60, 60, 60), 2));
+  painter.drawRect(box);
+  auto drawStroke = [&](const Stroke& s, bool accepted, bool flashing)
+  {
+    if (s.points.size() < 2)
+      return;
+    QPainterPath path(toWidget(s.points.front()));
+    for (std::size_t i = 1; i < s.points.size(); ++i)
+      path.lineTo(toWidget(s.points[i]));
+    QPen pen(flashing ? QColor(255, 0, 0) : penColor(s.pen), flashing ? 5 : 2);
+    if (!accepted)
+      pen.setStyle(Qt::DashLine);
+    pen.setCapStyle(Qt::RoundCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    painter.setPen(pen);
+    painter.drawPath(path);
+  };
+  for (std::size_t i = 0; i < Strokes.size(); ++i)
+    drawStroke(Strokes[i], Accepted[i], static_cast<int>(i) == Flashing);
+  if (Drawing)
+    drawStroke(Current, true, false);
+}
+
+void MapCanvas::addPoint(const QPointF& at, unsigned long timestamp)
+{
+  const Point2 p = toMap(at);
+  if (!Current.points.empty() && p == Current.points.back())
+    return; // (the same place again)
+  Current.points.push_back(p);
+  Current.time.push_back(1e-3 * static_cast<double>(timestamp - FirstTimestamp));
+}
+
+void MapCanvas::mousePressEvent(QMouseEvent* event)
+{
+  if (event->button() == Qt::MiddleButton)
+  {
+    Panning = true;
+    PanFrom = event->localPos();
+    return;
+  }
+  if (event->button() != Qt::LeftButton)
+    return;
+  Drawing = true;
+  Current = Stroke();
+  Current.pen = CurrentPen;
+  Current.zoom = Scale;
+  if (CurrentPen == Pen::Contact)
+  {
+    Current.rock = CurrentRock;
+    Current.side = CurrentSide;
+  }
+  if (CurrentPen == Pen::Symbol || CurrentPen == Pen::Base)
+    Current.group = CurrentGroup;
+  if (!Started)
+  {
+    // (Times run from the first stroke, across strokes: a pause between
+    // them is what ends a symbol, map-sketch.md.)
+    FirstTimestamp = event->timestamp();
+    Started = true;
+  }
+  addPoint(event->localPos(), event->timestamp());
+  update();
+}
+
+void MapCanvas::mouseMoveEvent(QMouseEvent* event)
+{
+  if (Panning)
+  {
+    const QPointF d = event->localPos() - PanFrom;
+    PanFrom = event->localPos();
+    Origin -= Point2(d.x() * Scale, -d.y() * Scale);
+    update();
+    return;
+  }
+  if (!Drawing)
+    return;
+  addPoint(event->localPos(), event->timestamp());
+  update();
+}
+
+void MapCanvas::mouseReleaseEvent(QMouseEvent* event)
+{
+  if (event->button() == Qt::MiddleButton)
+  {
+    Panning = false;
+    return;
+  }
+  if (event->button() != Qt::LeftButton || !Drawing)
+    return;
+  addPoint(event->localPos(), event->timestamp());
+  Drawing = false;
+  update();
+  if (Current.points.size() >= 2)
+  {
+    // (Times that do not increase, from events of one timestamp, dropped.)
+    for (std::size_t i = 1; i < Current.time.size(); ++i)
+      Current.time[i] = std::max(Current.time[i], Current.time[i - 1]);
+    Q_EMIT strokeDrawn(Current);
+  }
+}
+
+void MapCanvas::wheelEvent(QWheelEvent* event)
+{
+  const double steps = event->angleDelta().y() / 120.0;
+  if (steps == 0)
+    return;
+  const QPointF at = event->position();
+  const Point2 fixed = toMap(at);
+  Scale *= std::pow(0.8, steps);
+  // (The point under the cursor stays there.)
+  Origin = Point2(fixed.x() - at.x() * Scale, fixed.y() + at.y() * Scale);
+  update();
+}
+
+void MapCanvas::keyPressEvent(QKeyEvent* event)
+{
+  if (event->key() == Qt::Key_Escape && Drawing)
+  {
+    Drawing = false;
+    Current = Stroke();
+    update();
+    return;
+  }
+  QWidget::keyPressEvent(event);
+}
+
+void MapCanvas::resizeEvent(QResizeEvent*)
+{
+  if (Fitted)
+    fit();
+}
+}

@@ -1,0 +1,76 @@
+// The sketch session of GeoSketch Studio, on a thread of its own: the
+// canvas hands it each stroke as the pen lifts and goes on drawing; the
+// worker applies the change to its SketchSession (the interpretation, the
+// model and the coarse solids made again where the change touches them) and
+// says what the sketch is now. Changes queue in order; undo and redo are
+// changes too.
+#pragma once
+
+#include "MapDocument.h"
+#include "MapInterpretation.h"
+#include "SketchSession.h"
+
+#include "vtkMultiBlockDataSet.h"
+#include "vtkSmartPointer.h"
+
+#include <QMetaType>
+#include <QObject>
+
+#include <array>
+#include <memory>
+
+namespace geosketch::studio
+{
+/// The sketch after a change: the document, its interpretation, the rock
+/// solids as blocks (one per rock, in the model's colours; null when no
+/// series could be modelled) and what the change did.
+struct SketchState
+{
+  std::shared_ptr<const MapDocument> document;
+  std::shared_ptr<const MapInterpretation> interpretation;
+  vtkSmartPointer<vtkMultiBlockDataSet> solids;
+  /// The solids cut along the sketch's cutting line (its last `cut`
+  /// stroke), the part on the line's right removed; null without one.
+  vtkSmartPointer<vtkMultiBlockDataSet> cutSolids;
+  SketchChange change;
+  bool changed = false; // false for the state at the start
+  bool canUndo = false, canRedo = false;
+  double milliseconds = 0; // the change, to the updated solids
+};
+
+class SessionWorker : public QObject
+{
+  Q_OBJECT
+public:
+  /// The worker of a sketch starting from `document` (its strokes,
+  /// structures and observations), its solids at `resolution`.
+  SessionWorker(MapDocument document, std::array<int, 3> resolution);
+  ~SessionWorker() override;
+
+public Q_SLOTS:
+  /// The state now (emitted as `updated`), to start from.
+  void publish();
+  void addStroke(const geosketch::Stroke& stroke);
+  void undo();
+  void redo();
+
+Q_SIGNALS:
+  void updated(const geosketch::studio::SketchState& state);
+  /// A change that could not be made (an exception out of the kernel).
+  void failed(const QString& message);
+
+private:
+  void emitState(const SketchChange* change);
+
+  std::unique_ptr<SketchSession> Session;
+  // The cut solids of the last state, and what they were made of.
+  vtkSmartPointer<vtkMultiBlockDataSet> CutSolids;
+  std::shared_ptr<const GeologicModel> CutModel;
+  Polyline2 CutPoints;
+  MapDocument Start;
+  std::array<int, 3> Resolution;
+};
+}
+
+Q_DECLARE_METATYPE(geosketch::Stroke)
+Q_DECLARE_METATYPE(geosketch::studio::SketchState)

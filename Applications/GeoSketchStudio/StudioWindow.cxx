@@ -1,0 +1,356 @@
+#include "StudioWindow.h"
+
+#include "Autosave.h"
+#include "MapCanvas.h"
+#include "SeriesTree.h"
+
+#include "MapDocumentIO.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkCamera.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkCutBlockScene.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkRenderer.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QDateTime>
+#include <QFileDialog>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include <stdexcept>
+
+namespace geosketch::studio
+{
+StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<int, 3> resolution)
+  : Path(std::move(path))
+{
+  qRegisterMetaType<geosketch::Stroke>();
+  qRegisterMetaType<geosketch::studio::SketchState>();
+  setWindowTitle(tr("GeoSketch Studio"));
+
+  Canvas = new MapCanvas;
+  Canvas->setMap(document.map);
+  Tree = new SeriesTree;
+  View = new QVTKOpenGLNativeWidget;
+  RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  Renderer = vtkSmartPointer<vtkRenderer>::New();
+  Renderer->SetBackground(1, 1, 1);
+  RenderWindow->AddRenderer(Renderer);
+  View->setRenderWindow(RenderWindow);
+  vtkNew<vtkInteractorStyleTrackballCamera> style; // (drag rotates, wheel zooms)
+  RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  View->setMinimumSize(320, 240);
+
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(View);
+  right->addWidget(Tree);
+  right->setStretchFactor(0, 3);
+  right->setStretchFactor(1, 1);
+  right->setSizes({ 560, 200 });
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(Canvas);
+  split->addWidget(right);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  split->setSizes({ 600, 680 });
+  setCentralWidget(split);
+  Status = new QLabel;
+  statusBar()->addWidget(Status, 1);
+  buildActions();
+
+  Worker = new SessionWorker(std::move(document), resolution);
+  Worker->moveToThread(&WorkerThread);
+  connect(&WorkerThread, &QThread::finished, Worker, &QObject::deleteLater);
+  connect(Worker, &SessionWorker::updated, this, &StudioWindow::sketchUpdated);
+  connect(Worker, &SessionWorker::failed, this,
+    [this](const QString& message)
+    {
+      --Pending;
+      Status->setText(tr("The change could not be modelled: %1").arg(message));
+      if (Pending == 0)
+        Q_EMIT modelUpToDate();
+    });
+  connect(Canvas, &MapCanvas::strokeDrawn, this, &StudioWindow::strokeDrawn);
+  WorkerThread.start();
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  QMetaObject::invokeMethod(Worker, "publish", Qt::QueuedConnection);
+  resize(1280, 800);
+}
+
+StudioWindow::~StudioWindow()
+{
+  WorkerThread.quit();
+  WorkerThread.wait();
+}
+
+void StudioWindow::buildActions()
+{
+  QToolBar* bar = addToolBar(tr("Pens"));
+  auto* pens = new QActionGroup(this);
+  struct PenAction
+  {
+    Pen pen;
+    const char* name;
+    const char* key;
+  };
+  for (const PenAction& p : { PenAction{ Pen::Contact, "Contact", "C" }, PenAction{ Pen::Symbol, "Symbol", "S" },
+         PenAction{ Pen::Base, "Base", "B" }, PenAction{ Pen::Angle, "Angle", "A" }, PenAction{ Pen::Cut, "Cut", "X" } })
+  {
+    QAction* a = bar->addAction(tr(p.name));
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(p.key));
+    a->setToolTip(tr("%1 pen (%2)").arg(tr(p.name), p.key));
+    a->setChecked(p.pen == Pen::Contact);
+    pens->addAction(a);
+    const Pen pen = p.pen;
+    connect(a, &QAction::triggered, this, [this, pen] { Canvas->setPen(pen); });
+    PenActions.emplace_back(pen, a);
+  }
+  // The rock palette: the rock the next contact closes (one of the
+  // sketch's or a new name typed in; "(new rock)": named by the modeller),
+  // and which side of the stroke gets it.
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr(" Rock ")));
+  Rock = new QComboBox;
+  Rock->setEditable(true);
+  Rock->setInsertPolicy(QComboBox::InsertAtBottom);
+  Rock->setMinimumContentsLength(12);
+  Rock->setToolTip(tr("The rock of the region the next contact closes"));
+  Rock->addItem(tr("(new rock)"));
+  connect(Rock, &QComboBox::currentTextChanged, this,
+    [this](const QString& text)
+    {
+      if (text.isEmpty() || text == tr("(new rock)"))
+        Canvas->setRock(std::nullopt);
+      else
+        Canvas->setRock(text.toStdString());
+    });
+  bar->addWidget(Rock);
+  SidePicker = new QComboBox;
+  SidePicker->addItems({ tr("smaller side"), tr("left"), tr("right") });
+  SidePicker->setToolTip(tr("Which region of the stroke gets the rock: the smaller, or the one left or right of the drawing direction"));
+  connect(SidePicker, qOverload<int>(&QComboBox::currentIndexChanged), this,
+    [this](int index) { Canvas->setSide(index == 1 ? Side::Left : index == 2 ? Side::Right : Side::Unspecified); });
+  bar->addWidget(SidePicker);
+  bar->addSeparator();
+  QAction* undoAction = bar->addAction(tr("Undo"));
+  undoAction->setShortcut(QKeySequence::Undo);
+  connect(undoAction, &QAction::triggered, this, &StudioWindow::undo);
+  QAction* redoAction = bar->addAction(tr("Redo"));
+  // (The platform's redo keys, and Ctrl+Shift+Z everywhere.)
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)))
+    redoKeys << QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
+  redoAction->setShortcuts(redoKeys);
+  connect(redoAction, &QAction::triggered, this, &StudioWindow::redo);
+  QAction* saveAction = bar->addAction(tr("Save"));
+  saveAction->setShortcut(QKeySequence::Save);
+  connect(saveAction, &QAction::triggered, this, &StudioWindow::save);
+  QAction* fitAction = bar->addAction(tr("Fit"));
+  fitAction->setShortcut(QKeySequence(Qt::Key_Home));
+  connect(fitAction, &QAction::triggered, Canvas, &MapCanvas::fit);
+
+  // The 3D view: the cut along the sketched line, the exploded view, z.
+  QToolBar* view = addToolBar(tr("View"));
+  CutAction = view->addAction(tr("Cut along the line"));
+  CutAction->setCheckable(true);
+  CutAction->setChecked(true);
+  CutAction->setToolTip(tr("Show the model cut along the last cutting line drawn (the part on its right removed)"));
+  connect(CutAction, &QAction::toggled, this, [this] { showModel(); });
+  view->addWidget(new QLabel(tr(" Explode ")));
+  Explode = new QSlider(Qt::Horizontal);
+  Explode->setRange(0, 100);
+  Explode->setValue(0);
+  Explode->setMaximumWidth(160);
+  Explode->setToolTip(tr("Pull the rocks apart vertically, in age order"));
+  connect(Explode, &QSlider::valueChanged, this, [this] { showModel(); });
+  view->addWidget(Explode);
+  view->addWidget(new QLabel(tr(" Z x ")));
+  ZScale = new QDoubleSpinBox;
+  ZScale->setRange(1, 20);
+  ZScale->setSingleStep(0.5);
+  ZScale->setValue(1);
+  ZScale->setToolTip(tr("Vertical exaggeration"));
+  connect(ZScale, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { showModel(); });
+  view->addWidget(ZScale);
+}
+
+void StudioWindow::setAutosave(std::string documentPath)
+{
+  AutosaveKey = std::move(documentPath);
+}
+
+void StudioWindow::choosePen(Pen pen)
+{
+  for (const auto& [p, action] : PenActions)
+    if (p == pen)
+      action->setChecked(true);
+  Canvas->setPen(pen);
+}
+
+void StudioWindow::chooseRock(const std::optional<std::string>& rock)
+{
+  Rock->setCurrentText(rock ? QString::fromStdString(*rock) : tr("(new rock)"));
+}
+
+void StudioWindow::chooseSide(Side side)
+{
+  SidePicker->setCurrentIndex(side == Side::Left ? 1 : side == Side::Right ? 2 : 0);
+}
+
+void StudioWindow::say(const QString& message)
+{
+  Status->setText(message);
+}
+
+void StudioWindow::strokeDrawn(const Stroke& stroke)
+{
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  // (Shown at once; the model follows.)
+  Shown.push_back(stroke);
+  ShownAccepted.push_back(true);
+  Canvas->setStrokes(Shown, ShownAccepted);
+  QMetaObject::invokeMethod(Worker, "addStroke", Qt::QueuedConnection, Q_ARG(geosketch::Stroke, stroke));
+}
+
+void StudioWindow::undo()
+{
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  QMetaObject::invokeMethod(Worker, "undo", Qt::QueuedConnection);
+}
+
+void StudioWindow::redo()
+{
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  QMetaObject::invokeMethod(Worker, "redo", Qt::QueuedConnection);
+}
+
+void StudioWindow::sketchUpdated(const SketchState& state)
+{
+  --Pending;
+  const bool first = !State.document;
+  State = state;
+  if (Pending == 0)
+  {
+    // (Every stroke drawn is in the document now: shown as it was taken.)
+    Shown = state.document->strokes;
+    ShownAccepted.assign(Shown.size(), true);
+    for (const StrokeOutcome& o : state.interpretation->strokes)
+      if (o.index >= 0 && o.index < static_cast<int>(Shown.size()))
+        ShownAccepted[static_cast<std::size_t>(o.index)] = o.accepted;
+    Canvas->setStrokes(Shown, ShownAccepted);
+  }
+  Tree->setInterpretation(*state.interpretation);
+  for (const RockOutcome& rock : state.interpretation->rocks)
+    if (Rock->findText(QString::fromStdString(rock.name)) < 0)
+      Rock->addItem(QString::fromStdString(rock.name));
+  showModel();
+  if (state.changed && AutosaveKey)
+  {
+    try
+    {
+      autosave(*state.document, *AutosaveKey);
+    }
+    catch (const std::exception& e)
+    {
+      Status->setText(tr("The sketch could not be autosaved: %1").arg(QString::fromStdString(e.what())));
+    }
+  }
+  if (!LiftedAt.empty())
+  {
+    if (!first)
+      PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - LiftedAt.front()));
+    LiftedAt.erase(LiftedAt.begin());
+  }
+  if (state.changed)
+  {
+    const SketchChange& c = state.change;
+    if (c.accepted)
+      Status->setText(tr("Stroke %1 accepted: %2 of the rocks made again").arg(c.index).arg(c.rocksRebuilt.size()));
+    else
+    {
+      Status->setText(tr("Stroke %1 rejected (%2): %3")
+                        .arg(c.index)
+                        .arg(QString::fromStdString(c.rule), QString::fromStdString(c.message)));
+      Canvas->flash(c.index);
+    }
+  }
+  if (Pending == 0)
+    Q_EMIT modelUpToDate();
+}
+
+void StudioWindow::showModel()
+{
+  vtkCamera* camera = Renderer->GetActiveCamera();
+  vtkNew<vtkCamera> kept;
+  kept->DeepCopy(camera);
+  Renderer->RemoveAllViewProps();
+  vtkMultiBlockDataSet* solids = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
+  if (solids && solids->GetNumberOfBlocks() > 0)
+  {
+    vtkNew<vtkCutBlockScene> scene;
+    scene->SetSolids(solids);
+    scene->SetZScale(ZScale->value());
+    // The exploded view's gap: up to a quarter of the model's height a rock.
+    const double height = State.document->map.top - State.document->map.bottom;
+    scene->SetGap(0.25 * height * Explode->value() / Explode->maximum());
+    scene->Populate(Renderer);
+    if (CameraPlaced)
+      camera->DeepCopy(kept); // (the view the user chose stays)
+    CameraPlaced = true;
+  }
+  RenderWindow->Render();
+  View->update();
+}
+
+void StudioWindow::saveTo(const std::string& path) const
+{
+  if (!State.document)
+    throw std::runtime_error("there is no sketch yet");
+  writeMapDocument(*State.document, path);
+}
+
+void StudioWindow::save()
+{
+  std::string path = Path;
+  if (path.empty())
+    path = QFileDialog::getSaveFileName(this, tr("Save the map"), QString(), tr("Map sketches (*.json)")).toStdString();
+  if (path.empty())
+    return;
+  try
+  {
+    saveTo(path);
+    if (AutosaveKey)
+      discardAutosave(*AutosaveKey);
+    Path = path;
+    AutosaveKey = path;
+    Status->setText(tr("Saved %1").arg(QString::fromStdString(path)));
+  }
+  catch (const std::exception& e)
+  {
+    QMessageBox::warning(this, tr("Save"), QString::fromStdString(e.what()));
+  }
+}
+
+QImage StudioWindow::screenshot()
+{
+  RenderWindow->Render();
+  return grab().toImage();
+}
+}

@@ -1,0 +1,113 @@
+// The main window of GeoSketch Studio (map mode): the canvas, the series
+// tree and the 3D view of the coarse model, which follows the pen: each
+// stroke goes to the session worker as it ends, and the tree and the view
+// are updated when the worker has the new model, while the canvas goes on
+// taking strokes.
+#pragma once
+
+#include "MapDocument.h"
+#include "SessionWorker.h"
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <QMainWindow>
+#include <QThread>
+
+#include <array>
+#include <optional>
+#include <string>
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSlider;
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+
+namespace geosketch::studio
+{
+class MapCanvas;
+class SeriesTree;
+
+class StudioWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  /// A window on `document` (its strokes shown and modelled), saved to
+  /// `path` by Save (empty: Save asks).
+  StudioWindow(MapDocument document, std::string path, std::array<int, 3> resolution = { 50, 50, 18 });
+  /// Autosaves after every change as the sketch of the document at
+  /// `documentPath` (Autosave.h; empty: a new map); off until set.
+  void setAutosave(std::string documentPath);
+  ///@{
+  /// What a user picks in the toolbar: the pen, the rock of the next
+  /// contact (none: a new rock), its side.
+  void choosePen(Pen pen);
+  void chooseRock(const std::optional<std::string>& rock);
+  void chooseSide(Side side);
+  ///@}
+  /// Says `message` in the status bar.
+  void say(const QString& message);
+  ~StudioWindow() override;
+
+  MapCanvas* canvas() const { return Canvas; }
+  SeriesTree* seriesTree() const { return Tree; }
+  /// The rock palette (its text: the rock the next contact closes).
+  QComboBox* rockPalette() const { return Rock; }
+  /// Which side of the next contact gets the rock (0 the smaller, 1 left, 2 right).
+  QComboBox* sidePicker() const { return SidePicker; }
+  /// The sketch as the last model made shows it (null before the first).
+  const SketchState& state() const { return State; }
+  /// Whether every stroke drawn has its model.
+  bool upToDate() const { return Pending == 0 && State.document != nullptr; }
+  /// Writes the document (a temporary file renamed; throws on failure).
+  void saveTo(const std::string& path) const;
+  /// The window as it is shown, the 3D view rendered first.
+  QImage screenshot();
+  /// The per-change times (ms, pen lifted to model shown), in order.
+  const std::vector<double>& penToModelTimes() const { return PenToModel; }
+
+Q_SIGNALS:
+  /// Every stroke drawn so far has its model.
+  void modelUpToDate();
+
+private Q_SLOTS:
+  void strokeDrawn(const geosketch::Stroke& stroke);
+  void sketchUpdated(const geosketch::studio::SketchState& state);
+  void save();
+  void undo();
+  void redo();
+
+private:
+  void buildActions();
+  void showModel();
+
+  MapCanvas* Canvas = nullptr;
+  SeriesTree* Tree = nullptr;
+  QVTKOpenGLNativeWidget* View = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  QLabel* Status = nullptr;
+  QAction* CutAction = nullptr;
+  std::vector<std::pair<Pen, QAction*>> PenActions;
+  QComboBox* Rock = nullptr;
+  QComboBox* SidePicker = nullptr;
+  QSlider* Explode = nullptr;
+  QDoubleSpinBox* ZScale = nullptr;
+  bool CameraPlaced = false;
+
+  QThread WorkerThread;
+  SessionWorker* Worker = nullptr;
+  SketchState State;
+  int Pending = 0;
+  std::string Path;
+  std::optional<std::string> AutosaveKey;
+  std::vector<Stroke> Shown; // on the canvas: the document's and those drawn since
+  std::vector<bool> ShownAccepted;
+  std::vector<qint64> LiftedAt; // (ms since the epoch, per pending change)
+  std::vector<double> PenToModel;
+};
+}

@@ -1,0 +1,196 @@
+// GeoSketch Studio driven as a user drives it, with Qt Test's mouse and
+// keyboard events under the X display the suite runs with (Xvfb in CI): the
+// E-W unconformity map of the paper's Fig. 11 sketched contact by contact
+// with the rock palette, the series tree and the model checked after each;
+// undo and redo with Ctrl+Z and Ctrl+Shift+Z; Esc cancelling a stroke; the
+// wheel zooming and a middle-button drag panning without drawing.
+#include "MapCanvas.h"
+#include "SeriesTree.h"
+#include "StudioWindow.h"
+
+#include "MapDocumentIO.h"
+#include "MapInterpretation.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkMultiBlockDataSet.h"
+
+#include <QComboBox>
+#include <nlohmann/json.hpp>
+#include <QSurfaceFormat>
+#include <QtTest/QtTest>
+
+#include <memory>
+
+using namespace geosketch;
+using namespace geosketch::studio;
+
+class TestStudioSession : public QObject
+{
+  Q_OBJECT
+
+private:
+  MapDocument Fig11;
+  std::unique_ptr<StudioWindow> Window;
+
+  /// Draws `stroke` with the mouse: press at its first point, a move to
+  /// each next one, release at the last.
+  void draw(const Stroke& stroke)
+  {
+    // (Events at sub-pixel positions, as a tablet gives them: QTest's
+    // mouse functions take whole pixels.)
+    MapCanvas* canvas = Window->canvas();
+    auto send = [canvas](QEvent::Type type, const Point2& p, Qt::MouseButton button, Qt::MouseButtons buttons)
+    {
+      QMouseEvent event(type, canvas->toWidget(p), button, buttons, Qt::NoModifier);
+      QApplication::sendEvent(canvas, &event);
+    };
+    send(QEvent::MouseButtonPress, stroke.points.front(), Qt::LeftButton, Qt::LeftButton);
+    for (std::size_t i = 1; i < stroke.points.size(); ++i)
+      send(QEvent::MouseMove, stroke.points[i], Qt::NoButton, Qt::LeftButton);
+    send(QEvent::MouseButtonRelease, stroke.points.back(), Qt::LeftButton, Qt::NoButton);
+  }
+
+  bool waitForModel() { return QTest::qWaitFor([this] { return Window->upToDate(); }, 20000); }
+
+  std::size_t strokesNow() const { return Window->state().document->strokes.size(); }
+
+private Q_SLOTS:
+  void initTestCase()
+  {
+    Fig11 = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig11-unconformity-step3.json");
+    QVERIFY(Fig11.strokes.size() == 5);
+  }
+
+  void init()
+  {
+    MapDocument empty = Fig11;
+    empty.strokes.clear();
+    Window = std::make_unique<StudioWindow>(empty, std::string());
+    Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(Window.get()));
+    // (Shortcuts go to the active window: with no window manager to make it
+    // so, the application is told.)
+    QApplication::setActiveWindow(Window.get());
+    QVERIFY(waitForModel());
+  }
+
+  void cleanup() { Window.reset(); }
+
+  void sketchTheUnconformityMapWithTheMouse()
+  {
+    // Each contact with its rock chosen in the palette, as a geologist
+    // labels the region a contact closes.
+    for (std::size_t i = 0; i < Fig11.strokes.size(); ++i)
+    {
+      const Stroke& s = Fig11.strokes[i];
+      QVERIFY(s.pen == Pen::Contact && s.rock);
+      Window->rockPalette()->setCurrentText(QString::fromStdString(*s.rock));
+      Window->sidePicker()->setCurrentIndex(s.side == Side::Left ? 1 : s.side == Side::Right ? 2 : 0);
+      draw(s);
+      QVERIFY(waitForModel());
+      QCOMPARE(strokesNow(), i + 1);
+      QVERIFY(Window->state().change.accepted);
+    }
+    // Two series, the younger above the unconformity, each in age order: as
+    // `interpret` reads the document itself.
+    const MapInterpretation expected = interpretMap(Fig11);
+    const MapInterpretation& got = *Window->state().interpretation;
+    QCOMPARE(got.series.size(), expected.series.size());
+    QCOMPARE(got.series.size(), std::size_t(2));
+    for (std::size_t k = 0; k < got.series.size(); ++k)
+    {
+      QCOMPARE(QString::fromStdString(nlohmann::json(got.series[k].rocks).dump()),
+        QString::fromStdString(nlohmann::json(expected.series[k].rocks).dump()));
+      QCOMPARE(got.series[k].ordered, expected.series[k].ordered);
+      QCOMPARE(got.series[k].parent, expected.series[k].parent);
+    }
+    // The tree shows them, youngest first in each series.
+    QStringList shown;
+    for (const SeriesOutcome& s : expected.series)
+      for (auto it = s.rocks.rbegin(); it != s.rocks.rend(); ++it)
+        shown << QString::fromStdString(*it);
+    QCOMPARE(Window->seriesTree()->rocksShown(), shown);
+    // A solid for every rock.
+    QVERIFY(Window->state().solids);
+    QCOMPARE(static_cast<std::size_t>(Window->state().solids->GetNumberOfBlocks()), expected.rocks.size());
+  }
+
+  void undoAndRedoEachStroke()
+  {
+    for (const Stroke& s : { Fig11.strokes[0], Fig11.strokes[1] })
+    {
+      Window->rockPalette()->setCurrentText(QString::fromStdString(*s.rock));
+      Window->sidePicker()->setCurrentIndex(s.side == Side::Left ? 1 : s.side == Side::Right ? 2 : 0);
+      draw(s);
+      QVERIFY(waitForModel());
+    }
+    QCOMPARE(strokesNow(), std::size_t(2));
+    const std::size_t rocks = Window->state().interpretation->rocks.size();
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(waitForModel());
+    QCOMPARE(strokesNow(), std::size_t(1));
+    QVERIFY(Window->state().change.undo);
+    QVERIFY(Window->state().interpretation->rocks.size() < rocks);
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(waitForModel());
+    QCOMPARE(strokesNow(), std::size_t(2));
+    QVERIFY(Window->state().change.redo);
+    QCOMPARE(Window->state().interpretation->rocks.size(), rocks);
+    // Nothing more to redo: the sketch stays.
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(waitForModel());
+    QCOMPARE(strokesNow(), std::size_t(2));
+  }
+
+  void escapeCancelsAStroke()
+  {
+    MapCanvas* canvas = Window->canvas();
+    const Stroke& s = Fig11.strokes[0];
+    QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, canvas->toWidget(s.points.front()).toPoint());
+    QMouseEvent move(QEvent::MouseMove, canvas->toWidget(s.points[1]), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas, &move);
+    QTest::keyClick(canvas, Qt::Key_Escape);
+    QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, canvas->toWidget(s.points.back()).toPoint());
+    QTest::qWait(200);
+    QVERIFY(waitForModel());
+    QCOMPARE(strokesNow(), std::size_t(0));
+  }
+
+  void wheelZoomsAndMiddleDragPans()
+  {
+    MapCanvas* canvas = Window->canvas();
+    const double before = canvas->mapUnitsPerPixel();
+    const QPoint centre = canvas->rect().center();
+    const Point2 under = canvas->toMap(centre);
+    QWheelEvent wheel(QPointF(centre), QPointF(canvas->mapToGlobal(centre)), QPoint(), QPoint(0, 120), Qt::NoButton,
+      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(canvas, &wheel);
+    QVERIFY(canvas->mapUnitsPerPixel() < before); // zoomed in
+    QVERIFY((canvas->toMap(centre) - under).norm() < 1e-9 * before * canvas->width()); // about the cursor
+    const Point2 left = canvas->toMap(QPointF(0, 0));
+    QTest::mousePress(canvas, Qt::MiddleButton, Qt::NoModifier, centre);
+    QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(40, 0)), Qt::NoButton, Qt::MiddleButton, Qt::NoModifier);
+    QApplication::sendEvent(canvas, &move);
+    QTest::mouseRelease(canvas, Qt::MiddleButton, Qt::NoModifier, centre + QPoint(40, 0));
+    QVERIFY(canvas->toMap(QPointF(0, 0)).x() < left.x()); // the map moved right under the pointer
+    QTest::qWait(100);
+    QCOMPARE(strokesNow(), std::size_t(0)); // nothing drawn
+    // A stroke drawn zoomed in records the zoom (map units per pixel).
+    Window->rockPalette()->setCurrentText(QString::fromStdString(*Fig11.strokes[0].rock));
+    draw(Fig11.strokes[0]);
+    QVERIFY(waitForModel());
+    QCOMPARE(strokesNow(), std::size_t(1));
+    QVERIFY(Window->state().document->strokes[0].zoom.has_value());
+    QCOMPARE(*Window->state().document->strokes[0].zoom, canvas->mapUnitsPerPixel());
+  }
+};
+
+int main(int argc, char** argv)
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  TestStudioSession test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "TestStudioSession.moc"
