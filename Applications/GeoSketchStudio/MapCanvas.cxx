@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QResizeEvent>
 #include <QTimer>
 #include <QWheelEvent>
 
@@ -36,7 +37,7 @@ void MapCanvas::fit()
   // Centred: the map's centre at the widget's.
   const Point2 centre(0.5 * (b.xmin + b.xmax), 0.5 * (b.ymin + b.ymax));
   Origin = Point2(centre.x() - 0.5 * width() * Scale, centre.y() + 0.5 * height() * Scale);
-  Fitted = true;
+  Moved = false;
   update();
 }
 
@@ -44,6 +45,7 @@ void MapCanvas::setView(double mapUnitsPerPixel, const Point2& centre)
 {
   Scale = mapUnitsPerPixel;
   Origin = Point2(centre.x() - 0.5 * width() * Scale, centre.y() + 0.5 * height() * Scale);
+  Moved = true;
   update();
 }
 
@@ -133,7 +135,9 @@ void MapCanvas::addPoint(const QPointF& at, unsigned long timestamp)
   if (!Current.points.empty() && p == Current.points.back())
     return; // (the same place again)
   Current.points.push_back(p);
-  Current.time.push_back(1e-3 * static_cast<double>(timestamp - FirstTimestamp));
+  // (An event stamped before the first stroke, from another source of
+  // events, counts as its start.)
+  Current.time.push_back(std::max(0.0, 1e-3 * (static_cast<double>(timestamp) - static_cast<double>(FirstTimestamp))));
 }
 
 void MapCanvas::mousePressEvent(QMouseEvent* event)
@@ -175,6 +179,7 @@ void MapCanvas::mouseMoveEvent(QMouseEvent* event)
     const QPointF d = event->localPos() - PanFrom;
     PanFrom = event->localPos();
     Origin -= Point2(d.x() * Scale, -d.y() * Scale);
+    Moved = true;
     update();
     return;
   }
@@ -215,6 +220,7 @@ void MapCanvas::wheelEvent(QWheelEvent* event)
   Scale *= std::pow(0.8, steps);
   // (The point under the cursor stays there.)
   Origin = Point2(fixed.x() - at.x() * Scale, fixed.y() + at.y() * Scale);
+  Moved = true;
   update();
 }
 
@@ -230,9 +236,17 @@ void MapCanvas::keyPressEvent(QKeyEvent* event)
   QWidget::keyPressEvent(event);
 }
 
-void MapCanvas::resizeEvent(QResizeEvent*)
+void MapCanvas::resizeEvent(QResizeEvent* event)
 {
-  if (Fitted)
+  // The map kept fitted until the view is zoomed or panned; after that the
+  // point at the centre and the zoom stay.
+  if (!Moved)
+  {
     fit();
+    return;
+  }
+  const QSize before = event->oldSize().isValid() ? event->oldSize() : size();
+  const Point2 centre = toMap(QPointF(0.5 * before.width(), 0.5 * before.height()));
+  setView(Scale, centre);
 }
 }

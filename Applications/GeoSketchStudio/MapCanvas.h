@@ -71,7 +71,7 @@ private:
   void addPoint(const QPointF& at, unsigned long timestamp);
 
   MapFrame Map;
-  bool Fitted = false;
+  bool Moved = false; // zoomed or panned since the last fit
   double Scale = 1.0;   // map units per pixel
   Point2 Origin{ 0, 0 }; // the map point at the widget's top left
   std::vector<Stroke> Strokes;

@@ -78,6 +78,8 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
     [this](const QString& message)
     {
       --Pending;
+      if (!LiftedAt.empty())
+        LiftedAt.erase(LiftedAt.begin());
       Status->setText(tr("The change could not be modelled: %1").arg(message));
       if (Pending == 0)
         Q_EMIT modelUpToDate();
