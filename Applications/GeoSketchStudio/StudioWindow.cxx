@@ -12,6 +12,7 @@
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkCutBlockScene.h"
+#include "vtkGeologicBlockScene.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkRenderer.h"
 
@@ -306,19 +307,30 @@ void StudioWindow::showModel()
   vtkMultiBlockDataSet* solids = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
   if (solids && solids->GetNumberOfBlocks() > 0)
   {
-    vtkNew<vtkCutBlockScene> scene;
-    scene->SetSolids(solids);
-    scene->SetZScale(ZScale->value());
     // The exploded view's gap: up to a quarter of the model's height a rock.
     const double height = State.document->map.top - State.document->map.bottom;
-    scene->SetGap(0.25 * height * Explode->value() / Explode->maximum());
-    scene->Populate(Renderer);
+    const double gap = 0.25 * height * Explode->value() / Explode->maximum();
+    if (gap == 0 && ZScale->value() == 1)
+    {
+      // (The block as it is: the rocks' own actors, no filters to run.)
+      vtkNew<vtkGeologicBlockScene> scene;
+      scene->SetSolids(solids);
+      scene->Populate(Renderer);
+    }
+    else
+    {
+      vtkNew<vtkCutBlockScene> scene;
+      scene->SetSolids(solids);
+      scene->SetZScale(ZScale->value());
+      scene->SetGap(gap);
+      scene->Populate(Renderer);
+    }
     if (CameraPlaced)
       camera->DeepCopy(kept); // (the view the user chose stays)
     CameraPlaced = true;
   }
+  // (Rendered here, once: the widget shows what was rendered.)
   RenderWindow->Render();
-  View->update();
 }
 
 void StudioWindow::saveTo(const std::string& path) const

@@ -12,6 +12,7 @@
 #include "StudioWindow.h"
 
 #include "DocumentError.h"
+#include "LargeBuffer.h"
 #include "MapDocumentIO.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -70,6 +71,9 @@ bool writeImage(const QImage& image, const std::string& path)
 
 int main(int argc, char** argv)
 {
+  // (The model is made again after every stroke: the memory freed is kept
+  // for the next one, not handed back and faulted in again, LargeBuffer.h.)
+  geosketch::keepFreedMemory();
   std::string documentPath, savePath, screenshotPath;
   bool replay = false, quit = false;
   for (int i = 1; i < argc; ++i)
