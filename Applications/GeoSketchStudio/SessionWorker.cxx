@@ -55,37 +55,27 @@ void SessionWorker::addStroke(const Stroke& stroke)
 
 void SessionWorker::undo()
 {
-  try
-  {
-    if (!Session)
-      publish();
-    if (Session->canUndo())
-    {
-      const SketchChange change = Session->undo();
-      emitState(&change);
-    }
-    else
-      emitState(nullptr); // (nothing to undo: the state as it is)
-  }
-  catch (const std::exception& e)
-  {
-    Q_EMIT failed(QString::fromStdString(e.what()));
-  }
+  step(false);
 }
 
 void SessionWorker::redo()
+{
+  step(true);
+}
+
+void SessionWorker::step(bool forward)
 {
   try
   {
     if (!Session)
       publish();
-    if (Session->canRedo())
+    if (forward ? Session->canRedo() : Session->canUndo())
     {
-      const SketchChange change = Session->redo();
+      const SketchChange change = forward ? Session->redo() : Session->undo();
       emitState(&change);
     }
     else
-      emitState(nullptr); // (nothing to redo: the state as it is)
+      emitState(nullptr); // (nothing to undo or redo: the state as it is)
   }
   catch (const std::exception& e)
   {

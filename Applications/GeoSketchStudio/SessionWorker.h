@@ -60,6 +60,8 @@ Q_SIGNALS:
   void failed(const QString& message);
 
 private:
+  /// Redoes (forward) or undoes the last change, if there is one.
+  void step(bool forward);
   void emitState(const SketchChange* change);
 
   std::unique_ptr<SketchSession> Session;

@@ -27,12 +27,12 @@ struct Outcome
   std::string out, err;
 };
 
-/// Runs `geosketch ARGUMENTS` through the shell (so "< file" works),
+/// Runs `EXECUTABLE ARGUMENTS` through the shell (so "< file" works),
 /// after `prefix` (e.g. "env -u DISPLAY ").
-inline Outcome run(const std::string& arguments, const std::string& prefix = "")
+inline Outcome runProgram(const std::string& executable, const std::string& arguments, const std::string& prefix = "")
 {
   const std::string errFile = tempPath("stderr.txt");
-  const std::string command = prefix + std::string(GEOSKETCH_EXECUTABLE) + " " + arguments + " 2>" + errFile;
+  const std::string command = prefix + executable + " " + arguments + " 2>" + errFile;
   Outcome r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe)
@@ -46,6 +46,12 @@ inline Outcome run(const std::string& arguments, const std::string& prefix = "")
   std::ifstream in(errFile);
   r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return r;
+}
+
+/// Runs `geosketch ARGUMENTS` so.
+inline Outcome run(const std::string& arguments, const std::string& prefix = "")
+{
+  return runProgram(GEOSKETCH_EXECUTABLE, arguments, prefix);
 }
 
 inline std::string writeTemp(const std::string& name, const std::string& text)

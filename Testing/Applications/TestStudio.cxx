@@ -29,21 +29,7 @@ namespace
 {
 Outcome studio(const std::string& arguments)
 {
-  const std::string errFile = tempPath("studio-stderr.txt");
-  const std::string command = std::string(GEOSKETCH_STUDIO_EXECUTABLE) + " " + arguments + " 2>" + errFile;
-  Outcome r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe)
-    return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(errFile);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
+  return runProgram(GEOSKETCH_STUDIO_EXECUTABLE, arguments);
 }
 
 /// Where two reports differ: the same keys, lengths, strings and booleans,
