@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <QFont>
+#include <QPolygonF>
 
 namespace geosketch::studio
 {
@@ -55,6 +57,125 @@ void MapCanvas::setStrokes(const std::vector<Stroke>& strokes, const std::vector
   Accepted = accepted;
   Accepted.resize(Strokes.size(), true);
   update();
+}
+
+void MapCanvas::setStructures(const std::vector<Structure>& structures, const std::vector<int>& drawnFrom)
+{
+  Structures = structures;
+  Faint.assign(Strokes.size(), false);
+  for (int i : drawnFrom)
+    if (i >= 0)
+    {
+      if (static_cast<std::size_t>(i) >= Faint.size())
+        Faint.resize(static_cast<std::size_t>(i) + 1, false);
+      Faint[static_cast<std::size_t>(i)] = true;
+    }
+  update();
+}
+
+void MapCanvas::drawStructure(QPainter& painter, const Structure& s) const
+{
+  // Sizes in pixels, whatever the zoom, as a map's symbols are printed.
+  constexpr double L = 14.0;
+  const QColor ink = isFault(s.type) ? QColor(200, 20, 20) : QColor(20, 60, 190);
+  painter.setPen(QPen(ink, 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+  painter.setBrush(ink);
+  QFont font = painter.font();
+  font.setPixelSize(13);
+  font.setBold(true);
+  painter.setFont(font);
+  // A direction on the map (x east, y north) as one on the widget (y down).
+  auto screen = [](const Point2& d) { return QPointF(d.x(), -d.y()); };
+  auto unit = [](const QPointF& v)
+  {
+    const double n = std::hypot(v.x(), v.y());
+    return n > 0 ? v / n : QPointF(1, 0);
+  };
+  auto arrow = [&](const QPointF& from, const QPointF& to)
+  {
+    painter.drawLine(from, to);
+    const QPointF d = unit(to - from), n(-d.y(), d.x());
+    const QPolygonF head({ to, to - 6 * d + 3.5 * n, to - 6 * d - 3.5 * n });
+    painter.drawPolygon(head);
+  };
+  auto dipText = [&](const QPointF& at, double dip)
+  { painter.drawText(at + QPointF(4, -4), QString::number(static_cast<int>(std::lround(dip)))); };
+
+  if (s.type == StructureType::DipStrike)
+  {
+    const QPointF c = toWidget(s.at);
+    const double az = s.dipDirection * M_PI / 180.0;
+    const QPointF dip = unit(screen(Point2(std::sin(az), std::cos(az))));
+    const QPointF strike(-dip.y(), dip.x());
+    painter.drawLine(c - L * strike, c + L * strike);
+    painter.drawLine(c, c + 0.5 * L * dip);
+    dipText(c + 0.6 * L * dip, s.dip);
+    return;
+  }
+  if (s.type == StructureType::Dome || s.type == StructureType::Basin)
+  {
+    const QPointF c = toWidget(s.at);
+    const bool out = s.type == StructureType::Dome;
+    for (const QPointF d : { QPointF(1, 0), QPointF(-1, 0), QPointF(0, 1), QPointF(0, -1) })
+      out ? arrow(c + 0.2 * L * d, c + L * d) : arrow(c + L * d, c + 0.2 * L * d);
+    return;
+  }
+  if (s.trace.size() < 2)
+    return;
+  QPolygonF trace;
+  for (const Point2& p : s.trace)
+    trace << toWidget(p);
+  painter.setBrush(Qt::NoBrush);
+  painter.drawPolyline(trace);
+  painter.setBrush(ink);
+  // The middle of the trace and its direction there.
+  double length = 0;
+  for (int i = 1; i < trace.size(); ++i)
+    length += std::hypot(trace[i].x() - trace[i - 1].x(), trace[i].y() - trace[i - 1].y());
+  auto along = [&](double t, QPointF& at, QPointF& direction)
+  {
+    double run = 0;
+    for (int i = 1; i < trace.size(); ++i)
+    {
+      const QPointF d = trace[i] - trace[i - 1];
+      const double l = std::hypot(d.x(), d.y());
+      if (run + l >= t || i + 1 == trace.size())
+      {
+        const double f = l > 0 ? std::clamp((t - run) / l, 0.0, 1.0) : 0.0;
+        at = trace[i - 1] + f * d;
+        direction = unit(d);
+        return;
+      }
+      run += l;
+    }
+  };
+  QPointF mid, dir;
+  along(0.5 * length, mid, dir);
+  // The left of the drawing direction on the widget (y down): (d.y, -d.x).
+  const QPointF left(dir.y(), -dir.x());
+  if (s.type == StructureType::Anticline || s.type == StructureType::Syncline)
+  {
+    const bool out = s.type == StructureType::Anticline;
+    for (const QPointF side : { left, -left })
+      out ? arrow(mid + 0.2 * L * side, mid + L * side) : arrow(mid + L * side, mid + 0.2 * L * side);
+    return;
+  }
+  // Faults: marks on the hanging wall every 40 px (ticks for a normal
+  // fault, teeth for a reverse one), the dip at the middle.
+  const QPointF wall = s.hangingWall == Side::Right ? -left : left;
+  const int marks = std::max(1, static_cast<int>(length / 40.0));
+  for (int k = 0; k < marks; ++k)
+  {
+    QPointF at, d;
+    along((k + 0.5) * length / marks, at, d);
+    const QPointF w = s.hangingWall == Side::Right ? QPointF(-d.y(), d.x()) : QPointF(d.y(), -d.x());
+    if (s.type == StructureType::NormalFault)
+      painter.drawLine(at, at + 0.5 * L * w);
+    else
+      painter.drawPolygon(QPolygonF({ at - 0.3 * L * d, at + 0.3 * L * d, at + 0.45 * L * w }));
+  }
+  if (s.dip > 0)
+    dipText(mid + 0.6 * L * wall, s.dip);
 }
 
 void MapCanvas::flash(int index)
@@ -124,7 +245,14 @@ void MapCanvas::paintEvent(QPaintEvent*)
     painter.drawPath(path);
   };
   for (std::size_t i = 0; i < Strokes.size(); ++i)
+  {
+    const bool faint = i < Faint.size() && Faint[i];
+    painter.setOpacity(faint ? 0.3 : 1.0);
     drawStroke(Strokes[i], Accepted[i], static_cast<int>(i) == Flashing);
+  }
+  painter.setOpacity(1.0);
+  for (const Structure& s : Structures)
+    drawStructure(painter, s);
   if (Drawing)
     drawStroke(Current, true, false);
 }

@@ -13,6 +13,8 @@
 #include <QPointF>
 #include <QWidget>
 
+class QPainter;
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +32,10 @@ public:
   /// The strokes shown, with whether each contact was accepted (a
   /// rejected one is drawn dashed).
   void setStrokes(const std::vector<Stroke>& strokes, const std::vector<bool>& accepted);
+  /// The structures read from the sketch (recognized symbols and typed
+  /// structures), drawn as their clean map symbols with their dips; the
+  /// strokes a symbol was read from (`drawnFrom`) are drawn faint beneath.
+  void setStructures(const std::vector<Structure>& structures, const std::vector<int>& drawnFrom);
   /// Flashes stroke `index` (a rejected contact) for a moment.
   void flash(int index);
 
@@ -68,6 +74,7 @@ protected:
 
 private:
   static QColor penColor(Pen pen);
+  void drawStructure(QPainter& painter, const Structure& s) const;
   void addPoint(const QPointF& at, unsigned long timestamp);
 
   MapFrame Map;
@@ -76,6 +83,8 @@ private:
   Point2 Origin{ 0, 0 }; // the map point at the widget's top left
   std::vector<Stroke> Strokes;
   std::vector<bool> Accepted;
+  std::vector<Structure> Structures;
+  std::vector<bool> Faint; // per stroke: a symbol's, drawn faint
   int Flashing = -1;
 
   Pen CurrentPen = Pen::Contact;

@@ -258,6 +258,17 @@ void StudioWindow::sketchUpdated(const SketchState& state)
       if (o.index >= 0 && o.index < static_cast<int>(Shown.size()))
         ShownAccepted[static_cast<std::size_t>(o.index)] = o.accepted;
     Canvas->setStrokes(Shown, ShownAccepted);
+    // The structures read (symbols as they were recognized, typed ones),
+    // drawn clean over the symbols' strokes.
+    std::vector<Structure> structures;
+    std::vector<int> drawnFrom;
+    for (const SymbolOutcome& symbol : state.interpretation->symbols)
+    {
+      if (!symbol.dipMissing)
+        structures.push_back(symbol.structure);
+      drawnFrom.insert(drawnFrom.end(), symbol.strokes.begin(), symbol.strokes.end());
+    }
+    Canvas->setStructures(structures, drawnFrom);
   }
   Tree->setInterpretation(*state.interpretation);
   for (const RockOutcome& rock : state.interpretation->rocks)
