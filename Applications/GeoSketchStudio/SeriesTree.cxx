@@ -14,10 +14,17 @@ SeriesTree::SeriesTree(QWidget* parent)
   setHeaderLabels({ tr("Series and rocks"), tr("Age") });
   header()->setStretchLastSection(true);
   header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  connect(this, &QTreeWidget::itemChanged, this,
+    [this](QTreeWidgetItem* item, int column)
+    {
+      if (column == 0 && item->data(0, Qt::UserRole).isValid() && !Filling)
+        Q_EMIT rockVisibilityChanged(item->data(0, Qt::UserRole).toString(), item->checkState(0) == Qt::Checked);
+    });
 }
 
-void SeriesTree::setInterpretation(const MapInterpretation& interpretation)
+void SeriesTree::setInterpretation(const MapInterpretation& interpretation, const QSet<QString>& hidden)
 {
+  Filling = true;
   clear();
   std::map<int, const SeriesOutcome*> byId;
   for (const SeriesOutcome& s : interpretation.series)
@@ -38,6 +45,9 @@ void SeriesTree::setInterpretation(const MapInterpretation& interpretation)
       auto* rock = new QTreeWidgetItem(item);
       rock->setText(0, QString::fromStdString(*it));
       rock->setData(0, Qt::UserRole, QString::fromStdString(*it));
+      rock->setFlags(rock->flags() | Qt::ItemIsUserCheckable);
+      rock->setCheckState(0, hidden.contains(QString::fromStdString(*it)) ? Qt::Unchecked : Qt::Checked);
+      rock->setToolTip(0, tr("Untick to hide the rock in the 3D view"));
       if (s.ordered)
         rock->setText(1, QString::number(static_cast<int>(s.rocks.rend() - it) - 1));
     }
@@ -51,6 +61,7 @@ void SeriesTree::setInterpretation(const MapInterpretation& interpretation)
     if (!s.parent || !byId.count(*s.parent))
       add(s, nullptr);
   expandAll();
+  Filling = false;
 }
 
 QStringList SeriesTree::rocksShown() const

@@ -13,6 +13,7 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkCutBlockScene.h"
 #include "vtkGeologicBlockScene.h"
+#include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkRenderer.h"
 
@@ -86,6 +87,15 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
         Q_EMIT modelUpToDate();
     });
   connect(Canvas, &MapCanvas::strokeDrawn, this, &StudioWindow::strokeDrawn);
+  connect(Tree, &SeriesTree::rockVisibilityChanged, this,
+    [this](const QString& rock, bool visible)
+    {
+      if (visible)
+        Hidden.remove(rock);
+      else
+        Hidden.insert(rock);
+      showModel();
+    });
   WorkerThread.start();
   ++Pending;
   LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
@@ -270,7 +280,7 @@ void StudioWindow::sketchUpdated(const SketchState& state)
     }
     Canvas->setStructures(structures, drawnFrom);
   }
-  Tree->setInterpretation(*state.interpretation);
+  Tree->setInterpretation(*state.interpretation, Hidden);
   for (const RockOutcome& rock : state.interpretation->rocks)
     if (Rock->findText(QString::fromStdString(rock.name)) < 0)
       Rock->addItem(QString::fromStdString(rock.name));
@@ -315,7 +325,28 @@ void StudioWindow::showModel()
   vtkNew<vtkCamera> kept;
   kept->DeepCopy(camera);
   Renderer->RemoveAllViewProps();
-  vtkMultiBlockDataSet* solids = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
+  vtkMultiBlockDataSet* all = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
+  // The rocks ticked in the tree.
+  vtkNew<vtkMultiBlockDataSet> visible;
+  vtkMultiBlockDataSet* solids = all;
+  if (all && !Hidden.isEmpty())
+  {
+    for (unsigned int b = 0; b < all->GetNumberOfBlocks(); ++b)
+    {
+      const char* name = all->HasMetaData(b) ? all->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+      if (name && Hidden.contains(QString::fromUtf8(name)))
+        continue;
+      const unsigned int k = visible->GetNumberOfBlocks();
+      visible->SetBlock(k, all->GetBlock(b));
+      if (name)
+        visible->GetMetaData(k)->Set(vtkCompositeDataSet::NAME(), name);
+    }
+    solids = visible;
+  }
+  InView.clear();
+  for (unsigned int b = 0; solids && b < solids->GetNumberOfBlocks(); ++b)
+    if (solids->HasMetaData(b) && solids->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()))
+      InView << QString::fromUtf8(solids->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
   if (solids && solids->GetNumberOfBlocks() > 0)
   {
     // The exploded view's gap: up to a quarter of the model's height a rock.

@@ -12,6 +12,7 @@
 #include "vtkSmartPointer.h"
 
 #include <QMainWindow>
+#include <QSet>
 #include <QThread>
 
 #include <array>
@@ -67,6 +68,8 @@ public:
   void saveTo(const std::string& path) const;
   /// The window as it is shown, the 3D view rendered first.
   QImage screenshot();
+  /// The rocks the 3D view shows (by name, in block order).
+  const QStringList& rocksInView() const { return InView; }
   /// The per-change times (ms, pen lifted to model shown), in order.
   const std::vector<double>& penToModelTimes() const { return PenToModel; }
 
@@ -105,6 +108,8 @@ private:
   int Pending = 0;
   std::string Path;
   std::optional<std::string> AutosaveKey;
+  QSet<QString> Hidden; // rocks unticked in the tree
+  QStringList InView;
   std::vector<Stroke> Shown; // on the canvas: the document's and those drawn since
   std::vector<bool> ShownAccepted;
   std::vector<qint64> LiftedAt; // (ms since the epoch, per pending change)

@@ -113,6 +113,15 @@ private Q_SLOTS:
     // A solid for every rock.
     QVERIFY(Window->state().solids);
     QCOMPARE(static_cast<std::size_t>(Window->state().solids->GetNumberOfBlocks()), expected.rocks.size());
+    QCOMPARE(static_cast<std::size_t>(Window->rocksInView().size()), expected.rocks.size());
+    // A rock unticked in the tree leaves the 3D view, and comes back ticked.
+    QList<QTreeWidgetItem*> found = Window->seriesTree()->findItems("Limestone", Qt::MatchExactly | Qt::MatchRecursive);
+    QCOMPARE(found.size(), 1);
+    found[0]->setCheckState(0, Qt::Unchecked);
+    QVERIFY(!Window->rocksInView().contains("Limestone"));
+    QCOMPARE(static_cast<std::size_t>(Window->rocksInView().size()), expected.rocks.size() - 1);
+    found[0]->setCheckState(0, Qt::Checked);
+    QVERIFY(Window->rocksInView().contains("Limestone"));
   }
 
   void undoAndRedoEachStroke()
