@@ -8,7 +8,13 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkCamera.h"
+#include "vtkBoundingBox.h"
+#include "vtkCallbackCommand.h"
+#include "vtkDataSet.h"
 #include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkImplicitPlaneRepresentation.h"
+#include "vtkImplicitPlaneWidget2.h"
+#include "vtkProperty.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkCutBlockScene.h"
@@ -53,6 +59,30 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   View->setRenderWindow(RenderWindow);
   vtkNew<vtkInteractorStyleTrackballCamera> style; // (drag rotates, wheel zooms)
   RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  // The cut-plane widget (drag the plane, its arrow points to the part
+  // removed), as `geosketch view` has it.
+  Plane = vtkSmartPointer<vtkImplicitPlaneRepresentation>::New();
+  Plane->SetPlaceFactor(1.0);
+  Plane->OutlineTranslationOff();
+  Plane->ScaleEnabledOff();
+  Plane->SetDrawOutline(true);
+  Plane->GetPlaneProperty()->SetOpacity(0.15);
+  Plane->GetSelectedPlaneProperty()->SetOpacity(0.25);
+  PlaneWidget = vtkSmartPointer<vtkImplicitPlaneWidget2>::New();
+  PlaneWidget->SetInteractor(RenderWindow->GetInteractor());
+  PlaneWidget->SetRepresentation(Plane);
+  OnPlane = vtkSmartPointer<vtkCallbackCommand>::New();
+  OnPlane->SetClientData(this);
+  OnPlane->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*)
+    {
+      auto* self = static_cast<StudioWindow*>(client);
+      self->Plane->GetOrigin(self->PlaneOrigin.data());
+      self->Plane->GetNormal(self->PlaneNormal.data());
+      if (self->CutScene)
+        self->CutScene->SetCutPlane(self->PlaneOrigin.data(), self->PlaneNormal.data());
+    });
+  PlaneWidget->AddObserver(vtkCommand::InteractionEvent, OnPlane);
   View->setMinimumSize(320, 240);
 
   auto* right = new QSplitter(Qt::Vertical);
@@ -183,6 +213,11 @@ void StudioWindow::buildActions()
   CutAction->setChecked(true);
   CutAction->setToolTip(tr("Show the model cut along the last cutting line drawn (the part on its right removed)"));
   connect(CutAction, &QAction::toggled, this, [this] { showModel(); });
+  PlaneAction = view->addAction(tr("Cut plane"));
+  PlaneAction->setCheckable(true);
+  PlaneAction->setChecked(false);
+  PlaneAction->setToolTip(tr("Cut the model with a plane you drag in the 3D view (its arrow points to the part removed)"));
+  connect(PlaneAction, &QAction::toggled, this, [this] { showModel(); });
   view->addWidget(new QLabel(tr(" Explode ")));
   Explode = new QSlider(Qt::Horizontal);
   Explode->setRange(0, 100);
@@ -325,6 +360,7 @@ void StudioWindow::showModel()
   vtkNew<vtkCamera> kept;
   kept->DeepCopy(camera);
   Renderer->RemoveAllViewProps();
+  Shown3D = nullptr;
   vtkMultiBlockDataSet* all = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
   // The rocks ticked in the tree.
   vtkNew<vtkMultiBlockDataSet> visible;
@@ -352,27 +388,56 @@ void StudioWindow::showModel()
     // The exploded view's gap: up to a quarter of the model's height a rock.
     const double height = State.document->map.top - State.document->map.bottom;
     const double gap = 0.25 * height * Explode->value() / Explode->maximum();
-    if (gap == 0 && ZScale->value() == 1)
+    if (gap == 0 && ZScale->value() == 1 && !PlaneAction->isChecked())
     {
       // (The block as it is: the rocks' own actors, no filters to run.)
+      CutScene = nullptr;
+      Shown3D = solids;
       vtkNew<vtkGeologicBlockScene> scene;
       scene->SetSolids(solids);
       scene->Populate(Renderer);
     }
     else
     {
-      vtkNew<vtkCutBlockScene> scene;
-      scene->SetSolids(solids);
-      scene->SetZScale(ZScale->value());
-      scene->SetGap(gap);
-      scene->Populate(Renderer);
+      CutScene = vtkSmartPointer<vtkCutBlockScene>::New();
+      CutScene->SetSolids(solids);
+      CutScene->SetZScale(ZScale->value());
+      CutScene->SetGap(gap);
+      double bounds[6];
+      CutScene->GetBounds(bounds);
+      if (!PlaneSet)
+      {
+        // The first cut: the vertical plane through the middle, the
+        // southern half removed, as `geosketch view` starts.
+        PlaneOrigin = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]) };
+        PlaneNormal = { 0, -1, 0 };
+        PlaneSet = true;
+      }
+      CutScene->SetCutPlane(PlaneOrigin.data(), PlaneNormal.data());
+      CutScene->SetCutEnabled(PlaneAction->isChecked());
+      CutScene->Populate(Renderer);
+      Shown3D = CutScene->GetRocks();
+      Plane->PlaceWidget(bounds);
+      Plane->SetOrigin(PlaneOrigin.data());
+      Plane->SetNormal(PlaneNormal.data());
     }
+    PlaneWidget->SetEnabled(PlaneAction->isChecked() ? 1 : 0);
     if (CameraPlaced)
       camera->DeepCopy(kept); // (the view the user chose stays)
     CameraPlaced = true;
   }
   // (Rendered here, once: the widget shows what was rendered.)
   RenderWindow->Render();
+}
+
+std::array<double, 3> StudioWindow::viewLow() const
+{
+  vtkBoundingBox box;
+  for (unsigned int b = 0; Shown3D && b < Shown3D->GetNumberOfBlocks(); ++b)
+    if (auto* block = vtkDataSet::SafeDownCast(Shown3D->GetBlock(b)); block && block->GetNumberOfPoints() > 0)
+      box.AddBounds(block->GetBounds());
+  const double* low = box.GetMinPoint();
+  return { low[0], low[1], low[2] };
 }
 
 void StudioWindow::saveTo(const std::string& path) const

@@ -25,7 +25,12 @@ class QDoubleSpinBox;
 class QLabel;
 class QSlider;
 class QVTKOpenGLNativeWidget;
+class vtkCallbackCommand;
+class vtkCutBlockScene;
 class vtkGenericOpenGLRenderWindow;
+class vtkImplicitPlaneRepresentation;
+class vtkImplicitPlaneWidget2;
+class vtkMultiBlockDataSet;
 class vtkRenderer;
 
 namespace geosketch::studio
@@ -68,6 +73,9 @@ public:
   void saveTo(const std::string& path) const;
   /// The window as it is shown, the 3D view rendered first.
   QImage screenshot();
+  /// The least corner of what the 3D view shows (the rocks as drawn:
+  /// exploded, exaggerated, cut).
+  std::array<double, 3> viewLow() const;
   /// The rocks the 3D view shows (by name, in block order).
   const QStringList& rocksInView() const { return InView; }
   /// The per-change times (ms, pen lifted to model shown), in order.
@@ -95,6 +103,14 @@ private:
   vtkSmartPointer<vtkRenderer> Renderer;
   QLabel* Status = nullptr;
   QAction* CutAction = nullptr;
+  QAction* PlaneAction = nullptr;
+  vtkSmartPointer<vtkCutBlockScene> CutScene; // (when the block goes through filters)
+  vtkSmartPointer<vtkImplicitPlaneRepresentation> Plane;
+  vtkSmartPointer<vtkImplicitPlaneWidget2> PlaneWidget;
+  vtkSmartPointer<vtkCallbackCommand> OnPlane;
+  std::array<double, 3> PlaneOrigin{}, PlaneNormal{};
+  bool PlaneSet = false;
+  vtkSmartPointer<vtkMultiBlockDataSet> Shown3D;
   std::vector<std::pair<Pen, QAction*>> PenActions;
   QComboBox* Rock = nullptr;
   QComboBox* SidePicker = nullptr;

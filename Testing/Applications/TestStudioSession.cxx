@@ -14,6 +14,7 @@
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkMultiBlockDataSet.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <nlohmann/json.hpp>
 #include <QSurfaceFormat>
@@ -122,6 +123,19 @@ private Q_SLOTS:
     QCOMPARE(static_cast<std::size_t>(Window->rocksInView().size()), expected.rocks.size() - 1);
     found[0]->setCheckState(0, Qt::Checked);
     QVERIFY(Window->rocksInView().contains("Limestone"));
+    // The cut plane (toolbar): the vertical plane through the middle first,
+    // the southern half removed.
+    QAction* plane = nullptr;
+    for (QAction* a : Window->findChildren<QAction*>())
+      if (a->text() == "Cut plane")
+        plane = a;
+    QVERIFY(plane);
+    const Box2& b = Fig11.map.bounds;
+    QVERIFY(Window->viewLow()[1] < b.ymin + 1e-6 * b.height());
+    plane->trigger();
+    QVERIFY(Window->viewLow()[1] > b.ymin + 0.49 * b.height());
+    plane->trigger();
+    QVERIFY(Window->viewLow()[1] < b.ymin + 1e-6 * b.height());
   }
 
   void undoAndRedoEachStroke()
