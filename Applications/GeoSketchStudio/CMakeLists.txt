@@ -15,7 +15,7 @@ target_include_directories(GeoSketchStudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # (Q_SIGNALS, Q_SLOTS, Q_EMIT: the keyword `emit` clashes with a function of TBB's headers.)
 target_compile_definitions(GeoSketchStudio PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(GeoSketchStudio PUBLIC
-  GeoSketch::SessionKernel GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel
+  GeoSketchModelFiles GeoSketch::SessionKernel GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel
   GeoSketch::Core GeoSketch::Meshing GeoSketch::Rendering
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore
   Qt5::Widgets)

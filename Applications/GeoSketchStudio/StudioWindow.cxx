@@ -5,6 +5,7 @@
 #include "SeriesTree.h"
 
 #include "MapDocumentIO.h"
+#include "RockSolidFiles.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkCamera.h"
@@ -27,6 +28,7 @@
 #include <QActionGroup>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QDateTime>
 #include <QFileDialog>
 #include <QKeySequence>
@@ -202,6 +204,13 @@ void StudioWindow::buildActions()
   QAction* saveAction = bar->addAction(tr("Save"));
   saveAction->setShortcut(QKeySequence::Save);
   connect(saveAction, &QAction::triggered, this, &StudioWindow::save);
+  QAction* exportAction = bar->addAction(tr("Export"));
+  exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportAction->setToolTip(tr("Export the model (.vtm, .ts or .obj) as geosketch build writes it (Ctrl+E)"));
+  connect(exportAction, &QAction::triggered, this, &StudioWindow::exportAs);
+  QAction* pictureAction = bar->addAction(tr("Screenshot"));
+  pictureAction->setToolTip(tr("Save the window as a PNG picture"));
+  connect(pictureAction, &QAction::triggered, this, &StudioWindow::exportScreenshot);
   QAction* fitAction = bar->addAction(tr("Fit"));
   fitAction->setShortcut(QKeySequence(Qt::Key_Home));
   connect(fitAction, &QAction::triggered, Canvas, &MapCanvas::fit);
@@ -466,6 +475,46 @@ void StudioWindow::save()
   catch (const std::exception& e)
   {
     QMessageBox::warning(this, tr("Save"), QString::fromStdString(e.what()));
+  }
+}
+
+void StudioWindow::exportModel(const std::string& path) const
+{
+  vtkMultiBlockDataSet* solids = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
+  if (!solids || solids->GetNumberOfBlocks() == 0)
+    throw std::runtime_error("there is no model yet: no series of the sketch could be modelled");
+  cli::writeRockSolids(solids, path);
+}
+
+void StudioWindow::exportAs()
+{
+  const QString path = QFileDialog::getSaveFileName(
+    this, tr("Export the model"), QString(), tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;Wavefront OBJ (*.obj)"));
+  if (path.isEmpty())
+    return;
+  try
+  {
+    exportModel(path.toStdString());
+    Status->setText(tr("Exported %1").arg(path));
+  }
+  catch (const std::exception& e)
+  {
+    QMessageBox::warning(this, tr("Export"), QString::fromStdString(e.what()));
+  }
+}
+
+void StudioWindow::exportScreenshot()
+{
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save a screenshot"), QString(), tr("PNG pictures (*.png)"));
+  if (path.isEmpty())
+    return;
+  const QString temporary = path + ".part.png";
+  if (screenshot().save(temporary, "PNG") && (!QFile::exists(path) || QFile::remove(path)) && QFile::rename(temporary, path))
+    Status->setText(tr("Saved %1").arg(path));
+  else
+  {
+    QFile::remove(temporary);
+    QMessageBox::warning(this, tr("Screenshot"), tr("%1 cannot be written").arg(path));
   }
 }
 

@@ -71,6 +71,10 @@ public:
   bool upToDate() const { return Pending == 0 && State.document != nullptr; }
   /// Writes the document (a temporary file renamed; throws on failure).
   void saveTo(const std::string& path) const;
+  /// Writes the model's solids as `geosketch build` writes them (.vtm, .ts
+  /// or .obj, by the extension; the whole block, or the block cut along the
+  /// line when the 3D view shows that): throws on failure.
+  void exportModel(const std::string& path) const;
   /// The window as it is shown, the 3D view rendered first.
   QImage screenshot();
   /// The least corner of what the 3D view shows (the rocks as drawn:
@@ -89,6 +93,8 @@ private Q_SLOTS:
   void strokeDrawn(const geosketch::Stroke& stroke);
   void sketchUpdated(const geosketch::studio::SketchState& state);
   void save();
+  void exportAs();
+  void exportScreenshot();
   void undo();
   void redo();
 

@@ -1,3 +1,12 @@
+# The files `geosketch build` writes (rock solids as .vtm, .ts or .obj, and
+# pictures, each to a temporary name renamed): a library of their own, which
+# GeoSketch Studio's export writes with too.
+add_library(GeoSketchModelFiles STATIC OutputFiles.cxx RockSolidFiles.cxx)
+target_include_directories(GeoSketchModelFiles PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(GeoSketchModelFiles PUBLIC
+  GeoSketch::IOKernel GeoSketch::ImplicitKernel GeoSketch::Meshing VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  VTK::IOImage VTK::RenderingCore)
+
 # The `geosketch` command line (../shared/spec/cli.md): one executable, one
 # source file per sub-command.
 add_executable(geosketch
@@ -6,18 +15,16 @@ add_executable(geosketch
   ImportCommand.cxx
   InterpretCommand.cxx
   MapModel.cxx
-  OutputFiles.cxx
   Progress.cxx
   QueryCommand.cxx
   ReadAngleCommand.cxx
   RenderCommand.cxx
   ReplayCommand.cxx
-  RockSolidFiles.cxx
   SectionCommand.cxx
   ViewCommand.cxx
   ViewWindow.cxx
   main.cxx)
-target_link_libraries(geosketch PRIVATE
+target_link_libraries(geosketch PRIVATE GeoSketchModelFiles
   GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel GeoSketch::SessionKernel GeoSketch::Core
   GeoSketch::Interpretation GeoSketch::Meshing GeoSketch::LayerCake GeoSketch::Rendering VTK::CommonCore VTK::CommonExecutionModel VTK::IOXML VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType CLI11::CLI11

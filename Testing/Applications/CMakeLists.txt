@@ -67,7 +67,7 @@ if (GEOSKETCH_STUDIO)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   add_executable(TestStudioSession TestStudioSession.cxx)
   set_target_properties(TestStudioSession PROPERTIES AUTOMOC ON)
-  target_link_libraries(TestStudioSession PRIVATE GeoSketchStudio Qt5::Test nlohmann_json::nlohmann_json)
+  target_link_libraries(TestStudioSession PRIVATE GeoSketchStudio Qt5::Test nlohmann_json::nlohmann_json VTK::IOXML)
   vtk_module_autoinit(TARGETS TestStudioSession MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
     VTK::InteractionStyle VTK::GUISupportQt)
   target_compile_definitions(TestStudioSession PRIVATE GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}")

@@ -13,6 +13,8 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkXMLMultiBlockDataReader.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -20,6 +22,7 @@
 #include <QSurfaceFormat>
 #include <QtTest/QtTest>
 
+#include <filesystem>
 #include <memory>
 
 using namespace geosketch;
@@ -136,6 +139,17 @@ private Q_SLOTS:
     QVERIFY(Window->viewLow()[1] > b.ymin + 0.49 * b.height());
     plane->trigger();
     QVERIFY(Window->viewLow()[1] < b.ymin + 1e-6 * b.height());
+    // Exported as `geosketch build` writes the model: a block per rock.
+    const std::string vtm = QDir::tempPath().toStdString() + "/studio-session-" + std::to_string(QCoreApplication::applicationPid()) + ".vtm";
+    Window->exportModel(vtm);
+    vtkNew<vtkXMLMultiBlockDataReader> reader;
+    reader->SetFileName(vtm.c_str());
+    reader->Update();
+    auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
+    QVERIFY(blocks);
+    QCOMPARE(static_cast<std::size_t>(blocks->GetNumberOfBlocks()), expected.rocks.size());
+    std::filesystem::remove_all(vtm.substr(0, vtm.size() - 4));
+    std::filesystem::remove(vtm);
   }
 
   void undoAndRedoEachStroke()
