@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -174,10 +175,17 @@ TEST(Studio, ASessionKilledMidwayComesBackFromItsAutosave)
   const std::string copy = tempPath("unsaved.json");
   writeMapDocument(original, copy);
   const std::string out = tempPath("studio-out.txt");
+  // (Started directly, its output to a file, so that the kill is its own.)
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
+  const std::string executable = GEOSKETCH_STUDIO_EXECUTABLE;
+  const char* argv[] = { executable.c_str(), copy.c_str(), "--replay", nullptr };
   pid_t pid = 0;
-  const std::string command = std::string(GEOSKETCH_STUDIO_EXECUTABLE) + " " + copy + " --replay >" + out + " 2>/dev/null";
-  const char* argv[] = { "/bin/sh", "-c", command.c_str(), nullptr };
-  ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char* const*>(argv), environ), 0);
+  const int spawned = posix_spawn(&pid, executable.c_str(), &files, nullptr, const_cast<char* const*>(argv), environ);
+  posix_spawn_file_actions_destroy(&files);
+  ASSERT_EQ(spawned, 0);
   // (The replay prints its figures when the last stroke's model is up.)
   bool drawn = false;
   for (int i = 0; i < 600 && !drawn; ++i)
@@ -188,10 +196,10 @@ TEST(Studio, ASessionKilledMidwayComesBackFromItsAutosave)
     if (!drawn)
       usleep(100000);
   }
-  ASSERT_TRUE(drawn) << "the replay did not finish";
-  std::system(("pkill -KILL -f -- '" + copy + " --replay'").c_str());
+  kill(pid, SIGKILL); // (never saved: a crash as far as the sketch knows)
   int status = 0;
   waitpid(pid, &status, 0);
+  ASSERT_TRUE(drawn) << "the replay did not finish";
   // The file on disk: the map without its strokes (what had been saved).
   MapDocument empty = original;
   empty.strokes.clear();
