@@ -59,9 +59,12 @@ void MapCanvas::setStrokes(const std::vector<Stroke>& strokes, const std::vector
   update();
 }
 
-void MapCanvas::setStructures(const std::vector<Structure>& structures, const std::vector<int>& drawnFrom)
+void MapCanvas::setStructures(
+  const std::vector<Structure>& structures, const std::vector<int>& drawnFrom, const std::vector<bool>& dipMissing)
 {
   Structures = structures;
+  DipMissing = dipMissing;
+  DipMissing.resize(Structures.size(), false);
   Faint.assign(Strokes.size(), false);
   for (int i : drawnFrom)
     if (i >= 0)
@@ -73,7 +76,47 @@ void MapCanvas::setStructures(const std::vector<Structure>& structures, const st
   update();
 }
 
-void MapCanvas::drawStructure(QPainter& painter, const Structure& s) const
+int MapCanvas::structureAt(const QPointF& at) const
+{
+  int best = -1;
+  double nearest = 20.0;
+  for (std::size_t k = 0; k < Structures.size(); ++k)
+  {
+    const Structure& s = Structures[k];
+    std::vector<QPointF> places;
+    if (s.trace.empty())
+      places.push_back(toWidget(s.at));
+    for (const Point2& p : s.trace)
+      places.push_back(toWidget(p));
+    for (std::size_t i = 0; i < places.size(); ++i)
+    {
+      // (The distance to the trace's segments, or to the symbol's point.)
+      const QPointF a = places[i], b = i + 1 < places.size() ? places[i + 1] : places[i];
+      const QPointF ab = b - a;
+      const double l2 = QPointF::dotProduct(ab, ab);
+      const double t = l2 > 0 ? std::clamp(QPointF::dotProduct(at - a, ab) / l2, 0.0, 1.0) : 0.0;
+      const QPointF d = at - (a + t * ab);
+      const double distance = std::hypot(d.x(), d.y());
+      if (distance < nearest)
+        nearest = distance, best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+void MapCanvas::mouseDoubleClickEvent(QMouseEvent* event)
+{
+  if (event->button() != Qt::LeftButton)
+    return;
+  // (The press before it began a stroke of one point: no stroke.)
+  Drawing = false;
+  Current = Stroke();
+  if (const int k = structureAt(event->localPos()); k >= 0)
+    Q_EMIT structureActivated(k);
+  update();
+}
+
+void MapCanvas::drawStructure(QPainter& painter, const Structure& s, bool dipMissing) const
 {
   // Sizes in pixels, whatever the zoom, as a map's symbols are printed.
   constexpr double L = 14.0;
@@ -99,7 +142,9 @@ void MapCanvas::drawStructure(QPainter& painter, const Structure& s) const
     painter.drawPolygon(head);
   };
   auto dipText = [&](const QPointF& at, double dip)
-  { painter.drawText(at + QPointF(4, -4), QString::number(static_cast<int>(std::lround(dip)))); };
+  {
+    painter.drawText(at + QPointF(4, -4), dipMissing ? QStringLiteral("?") : QString::number(static_cast<int>(std::lround(dip))));
+  };
 
   if (s.type == StructureType::DipStrike)
   {
@@ -174,7 +219,7 @@ void MapCanvas::drawStructure(QPainter& painter, const Structure& s) const
     else
       painter.drawPolygon(QPolygonF({ at - 0.3 * L * d, at + 0.3 * L * d, at + 0.45 * L * w }));
   }
-  if (s.dip > 0)
+  if (s.dip > 0 || dipMissing)
     dipText(mid + 0.6 * L * wall, s.dip);
 }
 
@@ -251,8 +296,8 @@ void MapCanvas::paintEvent(QPaintEvent*)
     drawStroke(Strokes[i], Accepted[i], static_cast<int>(i) == Flashing);
   }
   painter.setOpacity(1.0);
-  for (const Structure& s : Structures)
-    drawStructure(painter, s);
+  for (std::size_t k = 0; k < Structures.size(); ++k)
+    drawStructure(painter, Structures[k], DipMissing[k]);
   if (Drawing)
     drawStroke(Current, true, false);
 }

@@ -35,7 +35,11 @@ public:
   /// The structures read from the sketch (recognized symbols and typed
   /// structures), drawn as their clean map symbols with their dips; the
   /// strokes a symbol was read from (`drawnFrom`) are drawn faint beneath.
-  void setStructures(const std::vector<Structure>& structures, const std::vector<int>& drawnFrom);
+  void setStructures(const std::vector<Structure>& structures, const std::vector<int>& drawnFrom,
+    const std::vector<bool>& dipMissing = {});
+  /// The structure drawn nearest to a widget point, within 20 pixels of
+  /// its symbol (-1: none).
+  int structureAt(const QPointF& at) const;
   /// Flashes stroke `index` (a rejected contact) for a moment.
   void flash(int index);
 
@@ -62,19 +66,22 @@ public:
 
 Q_SIGNALS:
   void strokeDrawn(const geosketch::Stroke& stroke);
+  /// A structure's symbol double-clicked (its index in setStructures').
+  void structureActivated(int index);
 
 protected:
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
 
 private:
   static QColor penColor(Pen pen);
-  void drawStructure(QPainter& painter, const Structure& s) const;
+  void drawStructure(QPainter& painter, const Structure& s, bool dipMissing) const;
   void addPoint(const QPointF& at, unsigned long timestamp);
 
   MapFrame Map;
@@ -84,6 +91,7 @@ private:
   std::vector<Stroke> Strokes;
   std::vector<bool> Accepted;
   std::vector<Structure> Structures;
+  std::vector<bool> DipMissing;
   std::vector<bool> Faint; // per stroke: a symbol's, drawn faint
   int Flashing = -1;
 

@@ -5,6 +5,10 @@
 #include "RockSolids.h"
 #include "RockSolidBlocks.h"
 #include "SMPParallelFor.h"
+#include "SymbolGroups.h"
+
+#include <algorithm>
+#include <optional>
 
 #include <chrono>
 #include <exception>
@@ -45,6 +49,43 @@ void SessionWorker::addStroke(const Stroke& stroke)
     if (!Session)
       publish();
     const SketchChange change = Session->addStroke(stroke);
+    Actions.push_back(1);
+    Undone.clear();
+    emitState(&change);
+  }
+  catch (const std::exception& e)
+  {
+    Q_EMIT failed(QString::fromStdString(e.what()));
+  }
+}
+
+void SessionWorker::correctDip(int symbol, double dip)
+{
+  try
+  {
+    if (!Session)
+      publish();
+    const MapInterpretation& interpretation = Session->interpretation();
+    if (symbol < 0 || symbol >= static_cast<int>(interpretation.symbols.size()) ||
+      interpretation.symbols[static_cast<std::size_t>(symbol)].strokes.empty())
+    {
+      emitState(nullptr); // (no such drawn symbol: nothing changes)
+      return;
+    }
+    const SymbolOutcome read = interpretation.symbols[static_cast<std::size_t>(symbol)];
+    std::vector<int> strokes = read.strokes;
+    for (const SymbolGroup& g : groupSymbolStrokes(Session->document().strokes))
+      if (g.strokes == read.strokes)
+        strokes.insert(strokes.end(), g.angleStrokes.begin(), g.angleStrokes.end());
+    std::sort(strokes.rbegin(), strokes.rend());
+    for (int i : strokes)
+      Session->removeStroke(i);
+    Structure typed = read.structure;
+    typed.dip = dip;
+    const SketchChange change = Session->addStructure(typed);
+    // (One action: undone and redone at once.)
+    Actions.push_back(static_cast<int>(strokes.size()) + 1);
+    Undone.clear();
     emitState(&change);
   }
   catch (const std::exception& e)
@@ -69,13 +110,22 @@ void SessionWorker::step(bool forward)
   {
     if (!Session)
       publish();
-    if (forward ? Session->canRedo() : Session->canUndo())
+    std::vector<int>& from = forward ? Undone : Actions;
+    std::vector<int>& to = forward ? Actions : Undone;
+    if (from.empty())
     {
-      const SketchChange change = forward ? Session->redo() : Session->undo();
-      emitState(&change);
-    }
-    else
       emitState(nullptr); // (nothing to undo or redo: the state as it is)
+      return;
+    }
+    // A user's action may be several changes of the session (a dip typed
+    // in): all of them at once.
+    const int changes = from.back();
+    from.pop_back();
+    std::optional<SketchChange> last;
+    for (int k = 0; k < changes && (forward ? Session->canRedo() : Session->canUndo()); ++k)
+      last = forward ? Session->redo() : Session->undo();
+    to.push_back(changes);
+    emitState(last ? &*last : nullptr);
   }
   catch (const std::exception& e)
   {

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 namespace geosketch::studio
 {
@@ -53,6 +54,10 @@ public Q_SLOTS:
   void addStroke(const geosketch::Stroke& stroke);
   void undo();
   void redo();
+  /// The dip of symbol `symbol` (an index into the interpretation's
+  /// symbols, one drawn with the pen) typed in: its strokes and its angle
+  /// strokes give way to the structure read, with this dip.
+  void correctDip(int symbol, double dip);
 
 Q_SIGNALS:
   void updated(const geosketch::studio::SketchState& state);
@@ -65,6 +70,9 @@ private:
   void emitState(const SketchChange* change);
 
   std::unique_ptr<SketchSession> Session;
+  // The user's actions done and undone, each as its number of changes of
+  // the session (a stroke is one).
+  std::vector<int> Actions, Undone;
   // The cut solids of the last state, and what they were made of.
   vtkSmartPointer<vtkMultiBlockDataSet> CutSolids;
   std::shared_ptr<const GeologicModel> CutModel;

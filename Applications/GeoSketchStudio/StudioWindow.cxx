@@ -29,6 +29,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QInputDialog>
 #include <QDateTime>
 #include <QFileDialog>
 #include <QKeySequence>
@@ -39,6 +40,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace geosketch::studio
@@ -119,6 +121,22 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
         Q_EMIT modelUpToDate();
     });
   connect(Canvas, &MapCanvas::strokeDrawn, this, &StudioWindow::strokeDrawn);
+  connect(Canvas, &MapCanvas::structureActivated, this,
+    [this](int k)
+    {
+      // A symbol drawn with the pen that takes a dip: its dip typed in.
+      if (!State.interpretation || k < 0 || k >= static_cast<int>(DrawnSymbols.size()))
+        return;
+      const int symbol = DrawnSymbols[static_cast<std::size_t>(k)];
+      const SymbolOutcome& s = State.interpretation->symbols[static_cast<std::size_t>(symbol)];
+      if (s.strokes.empty() || !(s.structure.type == StructureType::DipStrike || isFault(s.structure.type)))
+        return;
+      bool ok = false;
+      const int dip = QInputDialog::getInt(this, tr("Dip"), tr("The dip of this %1 (degrees):").arg(structureTypeName(s.structure.type)),
+        s.dipMissing ? 30 : static_cast<int>(std::lround(s.structure.dip)), 0, 90, 1, &ok);
+      if (ok)
+        correctDip(symbol, dip);
+    });
   connect(Tree, &SeriesTree::rockVisibilityChanged, this,
     [this](const QString& rock, bool visible)
     {
@@ -284,6 +302,13 @@ void StudioWindow::strokeDrawn(const Stroke& stroke)
   QMetaObject::invokeMethod(Worker, "addStroke", Qt::QueuedConnection, Q_ARG(geosketch::Stroke, stroke));
 }
 
+void StudioWindow::correctDip(int symbol, double dip)
+{
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  QMetaObject::invokeMethod(Worker, "correctDip", Qt::QueuedConnection, Q_ARG(int, symbol), Q_ARG(double, dip));
+}
+
 void StudioWindow::undo()
 {
   ++Pending;
@@ -316,13 +341,17 @@ void StudioWindow::sketchUpdated(const SketchState& state)
     // drawn clean over the symbols' strokes.
     std::vector<Structure> structures;
     std::vector<int> drawnFrom;
-    for (const SymbolOutcome& symbol : state.interpretation->symbols)
+    std::vector<bool> missing;
+    DrawnSymbols.clear();
+    for (std::size_t k = 0; k < state.interpretation->symbols.size(); ++k)
     {
-      if (!symbol.dipMissing)
-        structures.push_back(symbol.structure);
+      const SymbolOutcome& symbol = state.interpretation->symbols[k];
+      structures.push_back(symbol.structure);
+      missing.push_back(symbol.dipMissing);
+      DrawnSymbols.push_back(static_cast<int>(k));
       drawnFrom.insert(drawnFrom.end(), symbol.strokes.begin(), symbol.strokes.end());
     }
-    Canvas->setStructures(structures, drawnFrom);
+    Canvas->setStructures(structures, drawnFrom, missing);
   }
   Tree->setInterpretation(*state.interpretation, Hidden);
   for (const RockOutcome& rock : state.interpretation->rocks)

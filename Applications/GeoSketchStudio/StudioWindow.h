@@ -55,6 +55,10 @@ public:
   void chooseRock(const std::optional<std::string>& rock);
   void chooseSide(Side side);
   ///@}
+  /// Types the dip of recognized symbol `symbol` (an index into the
+  /// interpretation's symbols): its strokes give way to the structure read,
+  /// with that dip (as double-clicking its symbol on the canvas asks).
+  void correctDip(int symbol, double dip);
   /// Says `message` in the status bar.
   void say(const QString& message);
   ~StudioWindow() override;
@@ -131,6 +135,7 @@ private:
   std::string Path;
   std::optional<std::string> AutosaveKey;
   QSet<QString> Hidden; // rocks unticked in the tree
+  std::vector<int> DrawnSymbols; // per structure on the canvas, its symbol
   QStringList InView;
   std::vector<Stroke> Shown; // on the canvas: the document's and those drawn since
   std::vector<bool> ShownAccepted;

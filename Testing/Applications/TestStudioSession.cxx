@@ -18,6 +18,8 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QInputDialog>
+#include <QTimer>
 #include <nlohmann/json.hpp>
 #include <QSurfaceFormat>
 #include <QtTest/QtTest>
@@ -177,6 +179,55 @@ private Q_SLOTS:
     QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(waitForModel());
     QCOMPARE(strokesNow(), std::size_t(2));
+  }
+
+  void aDipIsCorrectedByTyping()
+  {
+    // The hand-drawn Fig. 11 map as it is: its dip-strike symbols read from
+    // the pen. Double-clicking one asks for its dip; the number typed
+    // replaces what was read (the symbol's strokes give way to the
+    // structure), and one undo brings the strokes back.
+    Window.reset();
+    const MapDocument drawn = readMapDocument(GEOSKETCH_DATA_DIR "/maps/drawn/fig11-unconformity-step3.json");
+    Window = std::make_unique<StudioWindow>(drawn, std::string());
+    Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(Window.get()));
+    QApplication::setActiveWindow(Window.get());
+    QVERIFY(waitForModel());
+    const MapInterpretation& before = *Window->state().interpretation;
+    int symbol = -1;
+    for (std::size_t k = 0; k < before.symbols.size() && symbol < 0; ++k)
+      if (before.symbols[k].structure.type == StructureType::DipStrike && !before.symbols[k].strokes.empty())
+        symbol = static_cast<int>(k);
+    QVERIFY(symbol >= 0);
+    const Point2 at = before.symbols[static_cast<std::size_t>(symbol)].structure.at;
+    const std::size_t strokes = drawn.strokes.size();
+    QTimer::singleShot(300,
+      []
+      {
+        auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+        if (dialog)
+        {
+          dialog->setIntValue(77);
+          dialog->accept();
+        }
+      });
+    QTest::mouseDClick(Window->canvas(), Qt::LeftButton, Qt::NoModifier, Window->canvas()->toWidget(at).toPoint());
+    QVERIFY(waitForModel());
+    const MapDocument& after = *Window->state().document;
+    QVERIFY(after.strokes.size() < strokes);
+    QCOMPARE(after.structures.size(), drawn.structures.size() + 1);
+    QCOMPARE(after.structures.back().dip, 77.0);
+    QVERIFY((after.structures.back().at - at).norm() < 1e-9);
+    bool typed = false;
+    for (const SymbolOutcome& s : Window->state().interpretation->symbols)
+      typed = typed || (s.strokes.empty() && s.structure.dip == 77.0);
+    QVERIFY(typed);
+    QApplication::setActiveWindow(Window.get()); // (the dialog had it)
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(waitForModel());
+    QCOMPARE(Window->state().document->strokes.size(), strokes);
+    QCOMPARE(Window->state().document->structures.size(), drawn.structures.size());
   }
 
   void escapeCancelsAStroke()
