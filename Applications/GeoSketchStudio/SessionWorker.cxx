@@ -133,7 +133,47 @@ void SessionWorker::step(bool forward)
   }
 }
 
-void SessionWorker::emitState(const SketchChange* change)
+vtkSmartPointer<vtkMultiBlockDataSet> SessionWorker::solidsAt(
+  const std::array<int, 3>& resolution, const Polyline2* cutLine, const std::vector<LegendRock>& legend) const
+{
+  try
+  {
+    std::optional<PolylineCut> cut;
+    RockSolidsOptions options;
+    options.nx = resolution[0], options.ny = resolution[1], options.nz = resolution[2];
+    if (cutLine)
+    {
+      cut.emplace(*cutLine);
+      options.cut = [&cut](const Point3& x, Eigen::Vector3d* g) { return cut->value(x, g); };
+    }
+    SharedRockSolids shared;
+    for (RockSolid& solid : rockSolids(Session->model(), options, smpFor))
+      shared.push_back(std::make_shared<const RockSolid>(std::move(solid)));
+    auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    rockSolidBlocks(shared, legend, blocks);
+    return blocks;
+  }
+  catch (const std::invalid_argument&)
+  {
+    return nullptr; // (a line the cut refuses: two equal points)
+  }
+}
+
+void SessionWorker::refine()
+{
+  try
+  {
+    if (!Session)
+      publish();
+    emitState(nullptr, true);
+  }
+  catch (const std::exception& e)
+  {
+    Q_EMIT failed(QString::fromStdString(e.what()));
+  }
+}
+
+void SessionWorker::emitState(const SketchChange* change, bool refined)
 {
   SketchState state;
   state.document = Session->current().document;
@@ -152,26 +192,18 @@ void SessionWorker::emitState(const SketchChange* change)
       const bool same = CutSolids && CutModel == Session->current().model && CutPoints == line->points;
       if (!same)
       {
-        try
-        {
-          const PolylineCut cut(line->points);
-          RockSolidsOptions options;
-          options.nx = Resolution[0], options.ny = Resolution[1], options.nz = Resolution[2];
-          options.cut = [&cut](const Point3& x, Eigen::Vector3d* g) { return cut.value(x, g); };
-          SharedRockSolids shared;
-          for (RockSolid& solid : rockSolids(Session->model(), options, smpFor))
-            shared.push_back(std::make_shared<const RockSolid>(std::move(solid)));
-          CutSolids = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-          rockSolidBlocks(shared, legend, CutSolids);
-          CutModel = Session->current().model;
-          CutPoints = line->points;
-        }
-        catch (const std::invalid_argument&)
-        {
-          CutSolids = nullptr; // (a line the cut refuses: two equal points)
-        }
+        CutSolids = solidsAt(Resolution, &line->points, legend);
+        CutModel = Session->current().model;
+        CutPoints = line->points;
       }
       state.cutSolids = CutSolids;
+    }
+    if (refined)
+    {
+      // On demand: the model meshed at the high resolution, and cut so.
+      state.solids = solidsAt(RefinedResolution, nullptr, legend);
+      state.cutSolids = line && line->points.size() >= 2 ? solidsAt(RefinedResolution, &line->points, legend) : nullptr;
+      state.refined = true;
     }
   }
   if (change)

@@ -8,6 +8,7 @@
 
 #include "MapDocument.h"
 #include "MapInterpretation.h"
+#include "ModelLegend.h"
 #include "SketchSession.h"
 
 #include "vtkMultiBlockDataSet.h"
@@ -35,6 +36,7 @@ struct SketchState
   vtkSmartPointer<vtkMultiBlockDataSet> cutSolids;
   SketchChange change;
   bool changed = false; // false for the state at the start
+  bool refined = false; // the solids at the high resolution, on demand
   bool canUndo = false, canRedo = false;
   double milliseconds = 0; // the change, to the updated solids
 };
@@ -58,6 +60,9 @@ public Q_SLOTS:
   /// symbols, one drawn with the pen) typed in: its strokes and its angle
   /// strokes give way to the structure read, with this dip.
   void correctDip(int symbol, double dip);
+  /// The state now with its solids meshed at the high resolution (until the
+  /// next change).
+  void refine();
 
 Q_SIGNALS:
   void updated(const geosketch::studio::SketchState& state);
@@ -67,7 +72,11 @@ Q_SIGNALS:
 private:
   /// Redoes (forward) or undoes the last change, if there is one.
   void step(bool forward);
-  void emitState(const SketchChange* change);
+  void emitState(const SketchChange* change, bool refined = false);
+  /// The model's solids at `resolution` (cut along `cutLine` when given),
+  /// as blocks; null for a cut the line cannot make.
+  vtkSmartPointer<vtkMultiBlockDataSet> solidsAt(
+    const std::array<int, 3>& resolution, const Polyline2* cutLine, const std::vector<LegendRock>& legend) const;
 
   std::unique_ptr<SketchSession> Session;
   // The user's actions done and undone, each as its number of changes of
@@ -79,6 +88,7 @@ private:
   Polyline2 CutPoints;
   MapDocument Start;
   std::array<int, 3> Resolution;
+  std::array<int, 3> RefinedResolution{ { 100, 100, 36 } };
 };
 }
 

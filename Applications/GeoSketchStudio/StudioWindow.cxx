@@ -222,6 +222,10 @@ void StudioWindow::buildActions()
   QAction* saveAction = bar->addAction(tr("Save"));
   saveAction->setShortcut(QKeySequence::Save);
   connect(saveAction, &QAction::triggered, this, &StudioWindow::save);
+  QAction* refineAction = bar->addAction(tr("Refine"));
+  refineAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  refineAction->setToolTip(tr("Mesh the model at 100 x 100 x 36 for a closer look (until the next stroke; Ctrl+R)"));
+  connect(refineAction, &QAction::triggered, this, &StudioWindow::refine);
   QAction* exportAction = bar->addAction(tr("Export"));
   exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   exportAction->setToolTip(tr("Export the model (.vtm, .ts or .obj) as geosketch build writes it (Ctrl+E)"));
@@ -309,6 +313,14 @@ void StudioWindow::correctDip(int symbol, double dip)
   QMetaObject::invokeMethod(Worker, "correctDip", Qt::QueuedConnection, Q_ARG(int, symbol), Q_ARG(double, dip));
 }
 
+void StudioWindow::refine()
+{
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  Status->setText(tr("Meshing the model at 100 x 100 x 36 ..."));
+  QMetaObject::invokeMethod(Worker, "refine", Qt::QueuedConnection);
+}
+
 void StudioWindow::undo()
 {
   ++Pending;
@@ -375,6 +387,8 @@ void StudioWindow::sketchUpdated(const SketchState& state)
       PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - LiftedAt.front()));
     LiftedAt.erase(LiftedAt.begin());
   }
+  if (state.refined)
+    Status->setText(tr("The model at 100 x 100 x 36 (until the next change)"));
   if (state.changed)
   {
     const SketchChange& c = state.change;

@@ -101,6 +101,8 @@ private Q_SLOTS:
   void exportScreenshot();
   void undo();
   void redo();
+  /// The model meshed at the high resolution, on demand (until the next change).
+  void refine();
 
 private:
   void buildActions();

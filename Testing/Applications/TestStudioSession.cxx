@@ -12,6 +12,7 @@
 #include "MapInterpretation.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "vtkDataSet.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkXMLMultiBlockDataReader.h"
@@ -152,6 +153,27 @@ private Q_SLOTS:
     QCOMPARE(static_cast<std::size_t>(blocks->GetNumberOfBlocks()), expected.rocks.size());
     std::filesystem::remove_all(vtm.substr(0, vtm.size() - 4));
     std::filesystem::remove(vtm);
+    // Refine (toolbar): the same rocks at the high resolution, finer.
+    auto cells = [this]
+    {
+      vtkIdType n = 0;
+      vtkMultiBlockDataSet* solids = Window->state().solids;
+      for (unsigned int k = 0; solids && k < solids->GetNumberOfBlocks(); ++k)
+        if (auto* block = vtkDataSet::SafeDownCast(solids->GetBlock(k)))
+          n += block->GetNumberOfCells();
+      return n;
+    };
+    const vtkIdType coarse = cells();
+    QAction* refine = nullptr;
+    for (QAction* a : Window->findChildren<QAction*>())
+      if (a->text() == "Refine")
+        refine = a;
+    QVERIFY(refine);
+    refine->trigger();
+    QVERIFY(waitForModel());
+    QVERIFY(Window->state().refined);
+    QCOMPARE(static_cast<std::size_t>(Window->state().solids->GetNumberOfBlocks()), expected.rocks.size());
+    QVERIFY(cells() > 3 * coarse);
   }
 
   void undoAndRedoEachStroke()
