@@ -238,6 +238,7 @@ void StudioWindow::buildActions()
   connect(fitAction, &QAction::triggered, Canvas, &MapCanvas::fit);
 
   // The 3D view: the cut along the sketched line, the exploded view, z.
+  addToolBarBreak(); // (the view's tools on a row of their own)
   QToolBar* view = addToolBar(tr("View"));
   CutAction = view->addAction(tr("Cut along the line"));
   CutAction->setCheckable(true);
