@@ -59,6 +59,13 @@ void MapCanvas::setStrokes(const std::vector<Stroke>& strokes, const std::vector
   update();
 }
 
+void MapCanvas::setBackground(const QImage& image, const Box2& extent)
+{
+  Background = image;
+  BackgroundExtent = extent;
+  update();
+}
+
 void MapCanvas::setStructures(
   const std::vector<Structure>& structures, const std::vector<int>& drawnFrom, const std::vector<bool>& dipMissing)
 {
@@ -272,6 +279,11 @@ void MapCanvas::paintEvent(QPaintEvent*)
   const Box2& b = Map.bounds;
   const QRectF box(toWidget(Point2(b.xmin, b.ymax)), toWidget(Point2(b.xmax, b.ymin)));
   painter.fillRect(box, Qt::white);
+  if (!Background.isNull())
+  {
+    const Box2& e = BackgroundExtent;
+    painter.drawImage(QRectF(toWidget(Point2(e.xmin, e.ymax)), toWidget(Point2(e.xmax, e.ymin))), Background);
+  }
   painter.setPen(QPen(QColor(60, 60, 60), 2));
   painter.drawRect(box);
   auto drawStroke = [&](const Stroke& s, bool accepted, bool flashing)

@@ -10,6 +10,7 @@
 #include "MapDocument.h"
 
 #include <QColor>
+#include <QImage>
 #include <QPointF>
 #include <QWidget>
 
@@ -40,6 +41,10 @@ public:
   /// The structure drawn nearest to a widget point, within 20 pixels of
   /// its symbol (-1: none).
   int structureAt(const QPointF& at) const;
+  /// A picture to trace over (a scanned map, a photograph of an outcrop),
+  /// drawn under the strokes over `extent` (map coordinates); a null image
+  /// removes it.
+  void setBackground(const QImage& image, const Box2& extent);
   /// Flashes stroke `index` (a rejected contact) for a moment.
   void flash(int index);
 
@@ -90,6 +95,8 @@ private:
   Point2 Origin{ 0, 0 }; // the map point at the widget's top left
   std::vector<Stroke> Strokes;
   std::vector<bool> Accepted;
+  QImage Background;
+  Box2 BackgroundExtent;
   std::vector<Structure> Structures;
   std::vector<bool> DipMissing;
   std::vector<bool> Faint; // per stroke: a symbol's, drawn faint

@@ -30,6 +30,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QDateTime>
 #include <QFileDialog>
 #include <QKeySequence>
@@ -233,6 +234,9 @@ void StudioWindow::buildActions()
   QAction* pictureAction = bar->addAction(tr("Screenshot"));
   pictureAction->setToolTip(tr("Save the window as a PNG picture"));
   connect(pictureAction, &QAction::triggered, this, &StudioWindow::exportScreenshot);
+  QAction* backgroundAction = bar->addAction(tr("Background"));
+  backgroundAction->setToolTip(tr("A picture to trace over (a scanned map, a photograph of an outcrop) and its extent"));
+  connect(backgroundAction, &QAction::triggered, this, &StudioWindow::chooseBackground);
   QAction* fitAction = bar->addAction(tr("Fit"));
   fitAction->setShortcut(QKeySequence(Qt::Key_Home));
   connect(fitAction, &QAction::triggered, Canvas, &MapCanvas::fit);
@@ -312,6 +316,45 @@ void StudioWindow::correctDip(int symbol, double dip)
   ++Pending;
   LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
   QMetaObject::invokeMethod(Worker, "correctDip", Qt::QueuedConnection, Q_ARG(int, symbol), Q_ARG(double, dip));
+}
+
+bool StudioWindow::setBackground(const std::string& path, const Box2& extent)
+{
+  QImage image;
+  if (!path.empty() && !image.load(QString::fromStdString(path)))
+    return false;
+  Canvas->setBackground(image, extent);
+  return true;
+}
+
+void StudioWindow::chooseBackground()
+{
+  const QString path = QFileDialog::getOpenFileName(
+    this, tr("A picture to trace over"), QString(), tr("Pictures (*.png *.jpg *.jpeg *.tif *.tiff *.bmp)"));
+  if (path.isEmpty() || !State.document)
+    return;
+  // Its extent in map coordinates: the map's bounds unless told otherwise.
+  const Box2& b = State.document->map.bounds;
+  bool ok = false;
+  const QString text = QInputDialog::getText(this, tr("Extent"), tr("The picture's extent: xmin, ymin, xmax, ymax"),
+    QLineEdit::Normal, QString("%1, %2, %3, %4").arg(b.xmin, 0, 'g', 12).arg(b.ymin, 0, 'g', 12).arg(b.xmax, 0, 'g', 12).arg(b.ymax, 0, 'g', 12), &ok);
+  if (!ok)
+    return;
+  const QStringList parts = text.split(',');
+  Box2 extent;
+  bool good = parts.size() == 4;
+  double v[4] = { 0, 0, 0, 0 };
+  for (int i = 0; good && i < 4; ++i)
+    v[i] = parts[i].trimmed().toDouble(&good);
+  good = good && v[2] > v[0] && v[3] > v[1];
+  if (!good)
+  {
+    QMessageBox::warning(this, tr("Extent"), tr("The extent must be four numbers, xmin < xmax and ymin < ymax"));
+    return;
+  }
+  extent = Box2{ v[0], v[1], v[2], v[3] };
+  if (!setBackground(path.toStdString(), extent))
+    QMessageBox::warning(this, tr("Background"), tr("%1 cannot be read as a picture").arg(path));
 }
 
 void StudioWindow::refine()

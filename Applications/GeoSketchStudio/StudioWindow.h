@@ -59,6 +59,9 @@ public:
   /// interpretation's symbols): its strokes give way to the structure read,
   /// with that dip (as double-clicking its symbol on the canvas asks).
   void correctDip(int symbol, double dip);
+  /// Shows the picture at `path` under the sketch over `extent` (map
+  /// coordinates); an empty path removes it. False when it cannot be read.
+  bool setBackground(const std::string& path, const Box2& extent);
   /// Says `message` in the status bar.
   void say(const QString& message);
   ~StudioWindow() override;
@@ -103,6 +106,7 @@ private Q_SLOTS:
   void redo();
   /// The model meshed at the high resolution, on demand (until the next change).
   void refine();
+  void chooseBackground();
 
 private:
   void buildActions();

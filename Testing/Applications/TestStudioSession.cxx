@@ -252,6 +252,29 @@ private Q_SLOTS:
     QCOMPARE(Window->state().document->structures.size(), drawn.structures.size());
   }
 
+  void aPictureToTraceOver()
+  {
+    // A picture shown under the sketch over its extent (here the map's
+    // western half), in map coordinates.
+    QImage green(64, 64, QImage::Format_RGB32);
+    green.fill(QColor(0, 200, 0));
+    const QString path = QDir::tempPath() + "/studio-background-" + QString::number(QCoreApplication::applicationPid()) + ".png";
+    QVERIFY(green.save(path));
+    const Box2& b = Fig11.map.bounds;
+    const Box2 west{ b.xmin, b.ymin, 0.5 * (b.xmin + b.xmax), b.ymax };
+    QVERIFY(Window->setBackground(path.toStdString(), west));
+    QFile::remove(path);
+    MapCanvas* canvas = Window->canvas();
+    const QImage shown = canvas->grab().toImage();
+    const QPoint inWest = canvas->toWidget(Point2(b.xmin + 0.25 * b.width(), b.ymin + 0.5 * b.height())).toPoint();
+    const QPoint inEast = canvas->toWidget(Point2(b.xmin + 0.75 * b.width(), b.ymin + 0.5 * b.height())).toPoint();
+    QCOMPARE(shown.pixelColor(inWest), QColor(0, 200, 0));
+    QCOMPARE(shown.pixelColor(inEast), QColor(Qt::white));
+    QVERIFY(!Window->setBackground("/nonexistent/picture.png", west));
+    QVERIFY(Window->setBackground("", west)); // (removed)
+    QCOMPARE(canvas->grab().toImage().pixelColor(inWest), QColor(Qt::white));
+  }
+
   void escapeCancelsAStroke()
   {
     MapCanvas* canvas = Window->canvas();
