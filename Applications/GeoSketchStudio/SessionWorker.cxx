@@ -159,6 +159,17 @@ vtkSmartPointer<vtkMultiBlockDataSet> SessionWorker::solidsAt(
   }
 }
 
+void SessionWorker::reset(const MapDocument& document)
+{
+  Session.reset();
+  CutSolids = nullptr;
+  CutModel = nullptr;
+  Actions.clear();
+  Undone.clear();
+  Start = document;
+  publish();
+}
+
 void SessionWorker::refine()
 {
   try

@@ -63,6 +63,8 @@ public Q_SLOTS:
   /// The state now with its solids meshed at the high resolution (until the
   /// next change).
   void refine();
+  /// Starts again from `document` (another document opened): nothing to undo.
+  void reset(const geosketch::MapDocument& document);
 
 Q_SIGNALS:
   void updated(const geosketch::studio::SketchState& state);
@@ -93,4 +95,5 @@ private:
 }
 
 Q_DECLARE_METATYPE(geosketch::Stroke)
+Q_DECLARE_METATYPE(geosketch::MapDocument)
 Q_DECLARE_METATYPE(geosketch::studio::SketchState)

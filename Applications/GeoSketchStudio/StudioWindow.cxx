@@ -50,6 +50,7 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   : Path(std::move(path))
 {
   qRegisterMetaType<geosketch::Stroke>();
+  qRegisterMetaType<geosketch::MapDocument>();
   qRegisterMetaType<geosketch::studio::SketchState>();
   setWindowTitle(tr("GeoSketch Studio"));
 
@@ -220,6 +221,9 @@ void StudioWindow::buildActions()
     redoKeys << QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
   redoAction->setShortcuts(redoKeys);
   connect(redoAction, &QAction::triggered, this, &StudioWindow::redo);
+  QAction* openAction = bar->addAction(tr("Open"));
+  openAction->setShortcut(QKeySequence::Open);
+  connect(openAction, &QAction::triggered, this, &StudioWindow::open);
   QAction* saveAction = bar->addAction(tr("Save"));
   saveAction->setShortcut(QKeySequence::Save);
   connect(saveAction, &QAction::triggered, this, &StudioWindow::save);
@@ -316,6 +320,44 @@ void StudioWindow::correctDip(int symbol, double dip)
   ++Pending;
   LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
   QMetaObject::invokeMethod(Worker, "correctDip", Qt::QueuedConnection, Q_ARG(int, symbol), Q_ARG(double, dip));
+}
+
+void StudioWindow::openDocument(const std::string& path)
+{
+  MapDocument document = readMapDocument(path);
+  if (const std::optional<MapDocument> saved = recoverAutosave(path);
+      saved && formatMapDocument(*saved) != formatMapDocument(document))
+  {
+    document = *saved;
+    Status->setText(tr("Recovered the unsaved sketch of %1").arg(QString::fromStdString(path)));
+  }
+  Canvas->setMap(document.map);
+  Shown.clear();
+  ShownAccepted.clear();
+  Canvas->setStrokes(Shown, ShownAccepted);
+  Canvas->setStructures({}, {});
+  Path = path;
+  AutosaveKey = path;
+  CameraPlaced = false;
+  PlaneSet = false;
+  ++Pending;
+  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
+  QMetaObject::invokeMethod(Worker, "reset", Qt::QueuedConnection, Q_ARG(geosketch::MapDocument, document));
+}
+
+void StudioWindow::open()
+{
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a map"), QString(), tr("Map sketches (*.json)"));
+  if (path.isEmpty())
+    return;
+  try
+  {
+    openDocument(path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    QMessageBox::warning(this, tr("Open"), QString::fromStdString(e.what()));
+  }
 }
 
 bool StudioWindow::setBackground(const std::string& path, const Box2& extent)

@@ -62,6 +62,10 @@ public:
   /// Shows the picture at `path` under the sketch over `extent` (map
   /// coordinates); an empty path removes it. False when it cannot be read.
   bool setBackground(const std::string& path, const Box2& extent);
+  /// Opens the map document at `path` in this window (its autosaved sketch
+  /// when there is one, Autosave.h): the sketch before is left as saved.
+  /// Throws DocumentError for a document that cannot be used.
+  void openDocument(const std::string& path);
   /// Says `message` in the status bar.
   void say(const QString& message);
   ~StudioWindow() override;
@@ -107,6 +111,7 @@ private Q_SLOTS:
   /// The model meshed at the high resolution, on demand (until the next change).
   void refine();
   void chooseBackground();
+  void open();
 
 private:
   void buildActions();

@@ -275,6 +275,25 @@ private Q_SLOTS:
     QCOMPARE(canvas->grab().toImage().pixelColor(inWest), QColor(Qt::white));
   }
 
+  void anotherDocumentOpened()
+  {
+    // Open (Ctrl+O) in the same window: the other map, its strokes and its
+    // model, and nothing of the sketch before to undo.
+    Window->rockPalette()->setCurrentText(QString::fromStdString(*Fig11.strokes[0].rock));
+    draw(Fig11.strokes[0]);
+    QVERIFY(waitForModel());
+    const std::string fig14 = GEOSKETCH_DATA_DIR "/maps/fig14-complex.json";
+    Window->openDocument(fig14);
+    QVERIFY(waitForModel());
+    const MapDocument expected = readMapDocument(fig14);
+    QCOMPARE(Window->state().document->strokes.size(), expected.strokes.size());
+    QCOMPARE(Window->state().interpretation->series.size(), interpretMap(expected).series.size());
+    QVERIFY(Window->state().solids && Window->state().solids->GetNumberOfBlocks() > 0);
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(waitForModel());
+    QCOMPARE(Window->state().document->strokes.size(), expected.strokes.size());
+  }
+
   void escapeCancelsAStroke()
   {
     MapCanvas* canvas = Window->canvas();
