@@ -7,6 +7,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 add_library(GeoSketchStudio STATIC
   Autosave.cxx
   MapCanvas.cxx
+  ModelGltf.cxx
   SeriesTree.cxx
   SessionWorker.cxx
   StrokeReplay.cxx

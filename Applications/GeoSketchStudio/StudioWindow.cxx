@@ -2,9 +2,11 @@
 
 #include "Autosave.h"
 #include "MapCanvas.h"
+#include "ModelGltf.h"
 #include "SeriesTree.h"
 
 #include "MapDocumentIO.h"
+#include "OutputFiles.h"
 #include "RockSolidFiles.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -233,7 +235,7 @@ void StudioWindow::buildActions()
   connect(refineAction, &QAction::triggered, this, &StudioWindow::refine);
   QAction* exportAction = bar->addAction(tr("Export"));
   exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-  exportAction->setToolTip(tr("Export the model (.vtm, .ts or .obj) as geosketch build writes it (Ctrl+E)"));
+  exportAction->setToolTip(tr("Export the model (.vtm, .ts or .obj as geosketch build writes it, or .gltf) (Ctrl+E)"));
   connect(exportAction, &QAction::triggered, this, &StudioWindow::exportAs);
   QAction* pictureAction = bar->addAction(tr("Screenshot"));
   pictureAction->setToolTip(tr("Save the window as a PNG picture"));
@@ -612,13 +614,16 @@ void StudioWindow::exportModel(const std::string& path) const
   vtkMultiBlockDataSet* solids = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
   if (!solids || solids->GetNumberOfBlocks() == 0)
     throw std::runtime_error("there is no model yet: no series of the sketch could be modelled");
-  cli::writeRockSolids(solids, path);
+  if (cli::extensionOf(path) == ".gltf")
+    cli::writeFilesAtomically({ { path, modelGltf(solids) } });
+  else
+    cli::writeRockSolids(solids, path);
 }
 
 void StudioWindow::exportAs()
 {
   const QString path = QFileDialog::getSaveFileName(
-    this, tr("Export the model"), QString(), tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;Wavefront OBJ (*.obj)"));
+    this, tr("Export the model"), QString(), tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;Wavefront OBJ (*.obj);;glTF (*.gltf)"));
   if (path.isEmpty())
     return;
   try

@@ -83,8 +83,9 @@ public:
   /// Writes the document (a temporary file renamed; throws on failure).
   void saveTo(const std::string& path) const;
   /// Writes the model's solids as `geosketch build` writes them (.vtm, .ts
-  /// or .obj, by the extension; the whole block, or the block cut along the
-  /// line when the 3D view shows that): throws on failure.
+  /// or .obj, by the extension), or as glTF (.gltf, ModelGltf.h); the whole
+  /// block, or the block cut along the line when the 3D view shows that.
+  /// Throws on failure (DocumentError for another extension).
   void exportModel(const std::string& path) const;
   /// The window as it is shown, the 3D view rendered first.
   QImage screenshot();

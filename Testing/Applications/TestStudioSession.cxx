@@ -26,6 +26,8 @@
 #include <QtTest/QtTest>
 
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <memory>
 
 using namespace geosketch;
@@ -153,6 +155,20 @@ private Q_SLOTS:
     QCOMPARE(static_cast<std::size_t>(blocks->GetNumberOfBlocks()), expected.rocks.size());
     std::filesystem::remove_all(vtm.substr(0, vtm.size() - 4));
     std::filesystem::remove(vtm);
+    // And as glTF: a named node and a mesh per rock.
+    const std::string gltf = vtm.substr(0, vtm.size() - 4) + ".gltf";
+    Window->exportModel(gltf);
+    std::ifstream in(gltf);
+    const nlohmann::json g = nlohmann::json::parse(in, nullptr, false);
+    QVERIFY(g.is_object());
+    QCOMPARE(g["meshes"].size(), expected.rocks.size());
+    std::set<std::string> nodes, rocks;
+    for (const auto& node : g["nodes"])
+      nodes.insert(node.value("name", ""));
+    for (const RockOutcome& rock : expected.rocks)
+      rocks.insert(rock.name);
+    QVERIFY(nodes == rocks);
+    std::filesystem::remove(gltf);
     // Refine (toolbar): the same rocks at the high resolution, finer.
     auto cells = [this]
     {
