@@ -31,14 +31,17 @@ void autosave(const MapDocument& document, const std::string& documentPath)
   writeMapDocument(document, path);
 }
 
-std::optional<MapDocument> recoverAutosave(const std::string& documentPath)
+std::optional<MapDocument> recoverAutosave(const std::string& documentPath, const MapDocument& onDisk)
 {
   const std::string path = autosavePath(documentPath);
   if (!QFileInfo::exists(QString::fromStdString(path)))
     return std::nullopt;
   try
   {
-    return readMapDocument(path);
+    MapDocument saved = readMapDocument(path);
+    if (formatMapDocument(saved) == formatMapDocument(onDisk))
+      return std::nullopt; // (nothing unsaved)
+    return saved;
   }
   catch (const std::exception&)
   {

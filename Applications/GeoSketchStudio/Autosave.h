@@ -18,8 +18,9 @@ namespace geosketch::studio
 std::string autosavePath(const std::string& documentPath);
 /// Writes `document` there (throws std::runtime_error when it cannot).
 void autosave(const MapDocument& document, const std::string& documentPath);
-/// The autosaved sketch of the document, when there is one that reads.
-std::optional<MapDocument> recoverAutosave(const std::string& documentPath);
+/// The autosaved sketch of the document, when there is one that reads and
+/// differs from `onDisk` (the document as it was saved).
+std::optional<MapDocument> recoverAutosave(const std::string& documentPath, const MapDocument& onDisk);
 /// Removes the autosave (after a save).
 void discardAutosave(const std::string& documentPath);
 }

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <optional>
 
-#include <chrono>
 #include <exception>
 
 namespace geosketch::studio
@@ -23,75 +22,82 @@ SessionWorker::SessionWorker(MapDocument document, std::array<int, 3> resolution
 
 SessionWorker::~SessionWorker() = default;
 
-void SessionWorker::publish()
+SketchSession& SessionWorker::session()
+{
+  if (!Session)
+  {
+    SketchSessionOptions options;
+    options.solids = Resolution;
+    options.parallel = smpFor;
+    Session = std::make_unique<SketchSession>(Start, options);
+  }
+  return *Session;
+}
+
+template <class Work>
+void SessionWorker::guarded(Work&& work)
 {
   try
   {
-    if (!Session)
-    {
-      SketchSessionOptions options;
-      options.solids = Resolution;
-      options.parallel = smpFor;
-      Session = std::make_unique<SketchSession>(Start, options);
-    }
-    emitState(nullptr);
+    work();
   }
   catch (const std::exception& e)
   {
     Q_EMIT failed(QString::fromStdString(e.what()));
   }
+}
+
+void SessionWorker::publish()
+{
+  guarded(
+    [&]
+    {
+      session();
+      emitState(nullptr);
+    });
 }
 
 void SessionWorker::addStroke(const Stroke& stroke)
 {
-  try
-  {
-    if (!Session)
-      publish();
-    const SketchChange change = Session->addStroke(stroke);
-    Actions.push_back(1);
-    Undone.clear();
-    emitState(&change);
-  }
-  catch (const std::exception& e)
-  {
-    Q_EMIT failed(QString::fromStdString(e.what()));
-  }
+  guarded(
+    [&]
+    {
+      const SketchChange change = session().addStroke(stroke);
+      Actions.push_back(1);
+      Undone.clear();
+      emitState(&change);
+    });
 }
 
 void SessionWorker::correctDip(int symbol, double dip)
 {
-  try
-  {
-    if (!Session)
-      publish();
-    const MapInterpretation& interpretation = Session->interpretation();
-    if (symbol < 0 || symbol >= static_cast<int>(interpretation.symbols.size()) ||
-      interpretation.symbols[static_cast<std::size_t>(symbol)].strokes.empty())
+  guarded(
+    [&]
     {
-      emitState(nullptr); // (no such drawn symbol: nothing changes)
-      return;
-    }
-    const SymbolOutcome read = interpretation.symbols[static_cast<std::size_t>(symbol)];
-    std::vector<int> strokes = read.strokes;
-    for (const SymbolGroup& g : groupSymbolStrokes(Session->document().strokes))
-      if (g.strokes == read.strokes)
-        strokes.insert(strokes.end(), g.angleStrokes.begin(), g.angleStrokes.end());
-    std::sort(strokes.rbegin(), strokes.rend());
-    for (int i : strokes)
-      Session->removeStroke(i);
-    Structure typed = read.structure;
-    typed.dip = dip;
-    const SketchChange change = Session->addStructure(typed);
-    // (One action: undone and redone at once.)
-    Actions.push_back(static_cast<int>(strokes.size()) + 1);
-    Undone.clear();
-    emitState(&change);
-  }
-  catch (const std::exception& e)
-  {
-    Q_EMIT failed(QString::fromStdString(e.what()));
-  }
+      SketchSession& s = session();
+      const MapInterpretation& interpretation = s.interpretation();
+      if (symbol < 0 || symbol >= static_cast<int>(interpretation.symbols.size()) ||
+        interpretation.symbols[static_cast<std::size_t>(symbol)].strokes.empty())
+      {
+        emitState(nullptr); // (no such drawn symbol: nothing changes)
+        return;
+      }
+      const SymbolOutcome read = interpretation.symbols[static_cast<std::size_t>(symbol)];
+      std::vector<int> strokes = read.strokes;
+      for (const SymbolGroup& g : groupSymbolStrokes(s.document().strokes))
+        if (g.strokes == read.strokes)
+          strokes.insert(strokes.end(), g.angleStrokes.begin(), g.angleStrokes.end());
+      std::sort(strokes.rbegin(), strokes.rend());
+      for (int i : strokes)
+        s.removeStroke(i);
+      Structure typed = read.structure;
+      typed.dip = dip;
+      const SketchChange change = s.addStructure(typed);
+      // (One action: undone and redone at once.)
+      Actions.push_back(static_cast<int>(strokes.size()) + 1);
+      Undone.clear();
+      emitState(&change);
+    });
 }
 
 void SessionWorker::undo()
@@ -106,31 +112,27 @@ void SessionWorker::redo()
 
 void SessionWorker::step(bool forward)
 {
-  try
-  {
-    if (!Session)
-      publish();
-    std::vector<int>& from = forward ? Undone : Actions;
-    std::vector<int>& to = forward ? Actions : Undone;
-    if (from.empty())
+  guarded(
+    [&]
     {
-      emitState(nullptr); // (nothing to undo or redo: the state as it is)
-      return;
-    }
-    // A user's action may be several changes of the session (a dip typed
-    // in): all of them at once.
-    const int changes = from.back();
-    from.pop_back();
-    std::optional<SketchChange> last;
-    for (int k = 0; k < changes && (forward ? Session->canRedo() : Session->canUndo()); ++k)
-      last = forward ? Session->redo() : Session->undo();
-    to.push_back(changes);
-    emitState(last ? &*last : nullptr);
-  }
-  catch (const std::exception& e)
-  {
-    Q_EMIT failed(QString::fromStdString(e.what()));
-  }
+      SketchSession& s = session();
+      std::vector<int>& from = forward ? Undone : Actions;
+      std::vector<int>& to = forward ? Actions : Undone;
+      if (from.empty())
+      {
+        emitState(nullptr); // (nothing to undo or redo: the state as it is)
+        return;
+      }
+      // A user's action may be several changes of the session (a dip typed
+      // in): all of them at once.
+      const int changes = from.back();
+      from.pop_back();
+      std::optional<SketchChange> last;
+      for (int k = 0; k < changes && (forward ? s.canRedo() : s.canUndo()); ++k)
+        last = forward ? s.redo() : s.undo();
+      to.push_back(changes);
+      emitState(last ? &*last : nullptr);
+    });
 }
 
 vtkSmartPointer<vtkMultiBlockDataSet> SessionWorker::solidsAt(
@@ -172,16 +174,12 @@ void SessionWorker::reset(const MapDocument& document)
 
 void SessionWorker::refine()
 {
-  try
-  {
-    if (!Session)
-      publish();
-    emitState(nullptr, true);
-  }
-  catch (const std::exception& e)
-  {
-    Q_EMIT failed(QString::fromStdString(e.what()));
-  }
+  guarded(
+    [&]
+    {
+      session();
+      emitState(nullptr, true);
+    });
 }
 
 void SessionWorker::emitState(const SketchChange* change, bool refined)
@@ -221,10 +219,7 @@ void SessionWorker::emitState(const SketchChange* change, bool refined)
   {
     state.change = *change;
     state.changed = true;
-    state.milliseconds = change->milliseconds;
   }
-  state.canUndo = Session->canUndo();
-  state.canRedo = Session->canRedo();
   Q_EMIT updated(state);
 }
 }

@@ -37,8 +37,6 @@ struct SketchState
   SketchChange change;
   bool changed = false; // false for the state at the start
   bool refined = false; // the solids at the high resolution, on demand
-  bool canUndo = false, canRedo = false;
-  double milliseconds = 0; // the change, to the updated solids
 };
 
 class SessionWorker : public QObject
@@ -72,6 +70,11 @@ Q_SIGNALS:
   void failed(const QString& message);
 
 private:
+  /// The session, made from the start document at the first need.
+  SketchSession& session();
+  /// Runs `work`, saying what it threw (`failed`) instead of throwing.
+  template <class Work>
+  void guarded(Work&& work);
   /// Redoes (forward) or undoes the last change, if there is one.
   void step(bool forward);
   void emitState(const SketchChange* change, bool refined = false);

@@ -117,21 +117,19 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   connect(Worker, &SessionWorker::failed, this,
     [this](const QString& message)
     {
-      --Pending;
-      if (!LiftedAt.empty())
-        LiftedAt.erase(LiftedAt.begin());
+      Requested.pop_front();
       Status->setText(tr("The change could not be modelled: %1").arg(message));
-      if (Pending == 0)
+      if (Requested.empty())
         Q_EMIT modelUpToDate();
     });
   connect(Canvas, &MapCanvas::strokeDrawn, this, &StudioWindow::strokeDrawn);
   connect(Canvas, &MapCanvas::structureActivated, this,
-    [this](int k)
+    [this](int symbol)
     {
       // A symbol drawn with the pen that takes a dip: its dip typed in.
-      if (!State.interpretation || k < 0 || k >= static_cast<int>(DrawnSymbols.size()))
+      // (The canvas shows the interpretation's symbols in their order.)
+      if (!State.interpretation || symbol < 0 || symbol >= static_cast<int>(State.interpretation->symbols.size()))
         return;
-      const int symbol = DrawnSymbols[static_cast<std::size_t>(k)];
       const SymbolOutcome& s = State.interpretation->symbols[static_cast<std::size_t>(symbol)];
       if (s.strokes.empty() || !(s.structure.type == StructureType::DipStrike || isFault(s.structure.type)))
         return;
@@ -151,9 +149,7 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
       showModel();
     });
   WorkerThread.start();
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, "publish", Qt::QueuedConnection);
+  request("publish");
   resize(1280, 800);
 }
 
@@ -278,6 +274,12 @@ void StudioWindow::buildActions()
   view->addWidget(ZScale);
 }
 
+void StudioWindow::request(const char* method, QGenericArgument first, QGenericArgument second)
+{
+  Requested.push_back(QDateTime::currentMSecsSinceEpoch());
+  QMetaObject::invokeMethod(Worker, method, Qt::QueuedConnection, first, second);
+}
+
 void StudioWindow::setAutosave(std::string documentPath)
 {
   AutosaveKey = std::move(documentPath);
@@ -308,27 +310,22 @@ void StudioWindow::say(const QString& message)
 
 void StudioWindow::strokeDrawn(const Stroke& stroke)
 {
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
   // (Shown at once; the model follows.)
   Shown.push_back(stroke);
   ShownAccepted.push_back(true);
   Canvas->setStrokes(Shown, ShownAccepted);
-  QMetaObject::invokeMethod(Worker, "addStroke", Qt::QueuedConnection, Q_ARG(geosketch::Stroke, stroke));
+  request("addStroke", Q_ARG(geosketch::Stroke, stroke));
 }
 
 void StudioWindow::correctDip(int symbol, double dip)
 {
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, "correctDip", Qt::QueuedConnection, Q_ARG(int, symbol), Q_ARG(double, dip));
+  request("correctDip", Q_ARG(int, symbol), Q_ARG(double, dip));
 }
 
 void StudioWindow::openDocument(const std::string& path)
 {
   MapDocument document = readMapDocument(path);
-  if (const std::optional<MapDocument> saved = recoverAutosave(path);
-      saved && formatMapDocument(*saved) != formatMapDocument(document))
+  if (const std::optional<MapDocument> saved = recoverAutosave(path, document))
   {
     document = *saved;
     Status->setText(tr("Recovered the unsaved sketch of %1").arg(QString::fromStdString(path)));
@@ -342,9 +339,7 @@ void StudioWindow::openDocument(const std::string& path)
   AutosaveKey = path;
   CameraPlaced = false;
   PlaneSet = false;
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, "reset", Qt::QueuedConnection, Q_ARG(geosketch::MapDocument, document));
+  request("reset", Q_ARG(geosketch::MapDocument, document));
 }
 
 void StudioWindow::open()
@@ -403,32 +398,27 @@ void StudioWindow::chooseBackground()
 
 void StudioWindow::refine()
 {
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
   Status->setText(tr("Meshing the model at 100 x 100 x 36 ..."));
-  QMetaObject::invokeMethod(Worker, "refine", Qt::QueuedConnection);
+  request("refine");
 }
 
 void StudioWindow::undo()
 {
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, "undo", Qt::QueuedConnection);
+  request("undo");
 }
 
 void StudioWindow::redo()
 {
-  ++Pending;
-  LiftedAt.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, "redo", Qt::QueuedConnection);
+  request("redo");
 }
 
 void StudioWindow::sketchUpdated(const SketchState& state)
 {
-  --Pending;
+  const qint64 requested = Requested.front();
+  Requested.pop_front();
   const bool first = !State.document;
   State = state;
-  if (Pending == 0)
+  if (Requested.empty())
   {
     // (Every stroke drawn is in the document now: shown as it was taken.)
     Shown = state.document->strokes;
@@ -442,13 +432,10 @@ void StudioWindow::sketchUpdated(const SketchState& state)
     std::vector<Structure> structures;
     std::vector<int> drawnFrom;
     std::vector<bool> missing;
-    DrawnSymbols.clear();
-    for (std::size_t k = 0; k < state.interpretation->symbols.size(); ++k)
+    for (const SymbolOutcome& symbol : state.interpretation->symbols)
     {
-      const SymbolOutcome& symbol = state.interpretation->symbols[k];
       structures.push_back(symbol.structure);
       missing.push_back(symbol.dipMissing);
-      DrawnSymbols.push_back(static_cast<int>(k));
       drawnFrom.insert(drawnFrom.end(), symbol.strokes.begin(), symbol.strokes.end());
     }
     Canvas->setStructures(structures, drawnFrom, missing);
@@ -469,12 +456,8 @@ void StudioWindow::sketchUpdated(const SketchState& state)
       Status->setText(tr("The sketch could not be autosaved: %1").arg(QString::fromStdString(e.what())));
     }
   }
-  if (!LiftedAt.empty())
-  {
-    if (!first)
-      PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - LiftedAt.front()));
-    LiftedAt.erase(LiftedAt.begin());
-  }
+  if (!first)
+    PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - requested));
   if (state.refined)
     Status->setText(tr("The model at 100 x 100 x 36 (until the next change)"));
   if (state.changed)
@@ -490,7 +473,7 @@ void StudioWindow::sketchUpdated(const SketchState& state)
       Canvas->flash(c.index);
     }
   }
-  if (Pending == 0)
+  if (Requested.empty())
     Q_EMIT modelUpToDate();
 }
 
@@ -642,14 +625,24 @@ void StudioWindow::exportScreenshot()
   const QString path = QFileDialog::getSaveFileName(this, tr("Save a screenshot"), QString(), tr("PNG pictures (*.png)"));
   if (path.isEmpty())
     return;
-  const QString temporary = path + ".part.png";
-  if (screenshot().save(temporary, "PNG") && (!QFile::exists(path) || QFile::remove(path)) && QFile::rename(temporary, path))
+  if (saveScreenshot(path.toStdString()))
     Status->setText(tr("Saved %1").arg(path));
   else
+    QMessageBox::warning(this, tr("Screenshot"), tr("%1 cannot be written").arg(path));
+}
+
+bool StudioWindow::saveScreenshot(const std::string& path)
+{
+  const QString target = QString::fromStdString(path);
+  const QString temporary = target + ".part.png";
+  const QImage image = screenshot();
+  if (image.isNull() || !image.save(temporary, "PNG"))
   {
     QFile::remove(temporary);
-    QMessageBox::warning(this, tr("Screenshot"), tr("%1 cannot be written").arg(path));
+    return false;
   }
+  QFile::remove(target);
+  return QFile::rename(temporary, target);
 }
 
 QImage StudioWindow::screenshot()

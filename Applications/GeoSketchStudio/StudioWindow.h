@@ -16,6 +16,7 @@
 #include <QThread>
 
 #include <array>
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -79,7 +80,7 @@ public:
   /// The sketch as the last model made shows it (null before the first).
   const SketchState& state() const { return State; }
   /// Whether every stroke drawn has its model.
-  bool upToDate() const { return Pending == 0 && State.document != nullptr; }
+  bool upToDate() const { return Requested.empty() && State.document != nullptr; }
   /// Writes the document (a temporary file renamed; throws on failure).
   void saveTo(const std::string& path) const;
   /// Writes the model's solids as `geosketch build` writes them (.vtm, .ts
@@ -87,6 +88,9 @@ public:
   /// block, or the block cut along the line when the 3D view shows that.
   /// Throws on failure (DocumentError for another extension).
   void exportModel(const std::string& path) const;
+  /// The screenshot as a PNG file (a temporary name renamed); false when
+  /// it cannot be written.
+  bool saveScreenshot(const std::string& path);
   /// The window as it is shown, the 3D view rendered first.
   QImage screenshot();
   /// The least corner of what the 3D view shows (the rocks as drawn:
@@ -116,6 +120,9 @@ private Q_SLOTS:
 
 private:
   void buildActions();
+  /// Asks the worker for `method` (a change, or the state): answered by
+  /// `updated` or `failed`, in order.
+  void request(const char* method, QGenericArgument first = QGenericArgument(), QGenericArgument second = QGenericArgument());
   void showModel();
 
   MapCanvas* Canvas = nullptr;
@@ -143,15 +150,15 @@ private:
   QThread WorkerThread;
   SessionWorker* Worker = nullptr;
   SketchState State;
-  int Pending = 0;
   std::string Path;
   std::optional<std::string> AutosaveKey;
   QSet<QString> Hidden; // rocks unticked in the tree
-  std::vector<int> DrawnSymbols; // per structure on the canvas, its symbol
   QStringList InView;
   std::vector<Stroke> Shown; // on the canvas: the document's and those drawn since
   std::vector<bool> ShownAccepted;
-  std::vector<qint64> LiftedAt; // (ms since the epoch, per pending change)
+  /// Each change asked of the worker and not answered yet: when it was
+  /// asked (ms since the epoch; the pen lifted, for a stroke).
+  std::deque<qint64> Requested;
   std::vector<double> PenToModel;
 };
 }

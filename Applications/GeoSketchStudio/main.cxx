@@ -19,14 +19,13 @@
 #include "vtkSMPTools.h"
 
 #include <QApplication>
-#include <QDir>
-#include <QFileInfo>
-#include <QImage>
+#include <QEventLoop>
 #include <QSurfaceFormat>
 #include <QTimer>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -52,20 +51,6 @@ MapDocument newMap()
   d.map.top = 0;
   d.map.bottom = -400;
   return d;
-}
-
-/// Writes `image` to a temporary name beside `path` and renames it.
-bool writeImage(const QImage& image, const std::string& path)
-{
-  const QString target = QString::fromStdString(path);
-  const QString temporary = target + ".part.png";
-  if (image.isNull() || !image.save(temporary, "PNG"))
-  {
-    QFile::remove(temporary);
-    return false;
-  }
-  QFile::remove(target);
-  return QFile::rename(temporary, target);
 }
 }
 
@@ -142,16 +127,13 @@ int main(int argc, char** argv)
   std::string recovered;
   if (replay)
     start.strokes.clear();
-  else if (const std::optional<MapDocument> saved = studio::recoverAutosave(documentPath))
+  else if (const std::optional<MapDocument> saved = studio::recoverAutosave(documentPath, document))
   {
     // A sketch of this document that was not saved (a crash, a kill): it
     // comes back as it was.
-    if (formatMapDocument(*saved) != formatMapDocument(document))
-    {
-      start = *saved;
-      recovered = studio::autosavePath(documentPath);
-      std::cerr << "geosketch-studio: recovered the unsaved sketch " << recovered << "\n";
-    }
+    start = *saved;
+    recovered = studio::autosavePath(documentPath);
+    std::cerr << "geosketch-studio: recovered the unsaved sketch " << recovered << "\n";
   }
   int code = Done;
   vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
@@ -188,7 +170,7 @@ int main(int argc, char** argv)
         if (!screenshotPath.empty())
         {
           QApplication::processEvents();
-          if (!writeImage(window.screenshot(), screenshotPath))
+          if (!window.saveScreenshot(screenshotPath))
           {
             std::cerr << "error: " << screenshotPath << ": the screenshot cannot be written\n";
             code = CannotWrite;
@@ -199,7 +181,9 @@ int main(int argc, char** argv)
           const std::vector<double>& t = window.penToModelTimes();
           std::vector<double> sorted = t;
           std::sort(sorted.begin(), sorted.end());
-          const double median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+          // (As `geosketch replay` takes it: the middle one, or the mean of the two.)
+          const std::size_t n = sorted.size();
+          const double median = n == 0 ? 0.0 : n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
           std::cout << "{\"strokes\": " << t.size() << ", \"pen_to_model_median_ms\": " << median
                     << ", \"pen_to_model_max_ms\": " << (sorted.empty() ? 0.0 : sorted.back()) << "}\n"
                     << std::flush;
