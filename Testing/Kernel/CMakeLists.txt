@@ -43,6 +43,7 @@ add_executable(GeoSketchKernelTests
   TestRockVolumes.cxx
   TestSectionCaps.cxx
   TestSegmentPredicates.cxx
+  TestSectionSession.cxx
   TestSketchSession.cxx
   TestSeriesTree.cxx
   TestSymbolGroups.cxx
