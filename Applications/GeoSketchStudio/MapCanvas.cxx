@@ -32,22 +32,13 @@ void MapCanvas::setMap(const MapFrame& map)
 
 void MapCanvas::fit()
 {
-  const Box2& b = Map.bounds;
-  const double w = std::max(1, width() - 40), h = std::max(1, height() - 40);
-  const double dx = std::max(b.width(), 1e-12), dy = std::max(b.height(), 1e-12);
-  Scale = std::max(dx / w, dy / h);
-  // Centred: the map's centre at the widget's.
-  const Point2 centre(0.5 * (b.xmin + b.xmax), 0.5 * (b.ymin + b.ymax));
-  Origin = Point2(centre.x() - 0.5 * width() * Scale, centre.y() + 0.5 * height() * Scale);
-  Moved = false;
+  View.fit(Map.bounds, size());
   update();
 }
 
 void MapCanvas::setView(double mapUnitsPerPixel, const Point2& centre)
 {
-  Scale = mapUnitsPerPixel;
-  Origin = Point2(centre.x() - 0.5 * width() * Scale, centre.y() + 0.5 * height() * Scale);
-  Moved = true;
+  View.show(mapUnitsPerPixel, centre, size());
   update();
 }
 
@@ -250,12 +241,12 @@ void MapCanvas::setPen(Pen pen)
 
 QPointF MapCanvas::toWidget(const Point2& p) const
 {
-  return QPointF((p.x() - Origin.x()) / Scale, (Origin.y() - p.y()) / Scale);
+  return View.toWidget(p);
 }
 
 Point2 MapCanvas::toMap(const QPointF& w) const
 {
-  return Point2(Origin.x() + w.x() * Scale, Origin.y() - w.y() * Scale);
+  return View.toPlane(w);
 }
 
 QColor MapCanvas::penColor(Pen pen)
@@ -338,7 +329,7 @@ void MapCanvas::mousePressEvent(QMouseEvent* event)
   Drawing = true;
   Current = Stroke();
   Current.pen = CurrentPen;
-  Current.zoom = Scale;
+  Current.zoom = View.unitsPerPixel();
   if (CurrentPen == Pen::Contact)
   {
     Current.rock = CurrentRock;
@@ -363,8 +354,7 @@ void MapCanvas::mouseMoveEvent(QMouseEvent* event)
   {
     const QPointF d = event->localPos() - PanFrom;
     PanFrom = event->localPos();
-    Origin -= Point2(d.x() * Scale, -d.y() * Scale);
-    Moved = true;
+    View.pan(d);
     update();
     return;
   }
@@ -400,12 +390,7 @@ void MapCanvas::wheelEvent(QWheelEvent* event)
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0)
     return;
-  const QPointF at = event->position();
-  const Point2 fixed = toMap(at);
-  Scale *= std::pow(0.8, steps);
-  // (The point under the cursor stays there.)
-  Origin = Point2(fixed.x() - at.x() * Scale, fixed.y() + at.y() * Scale);
-  Moved = true;
+  View.zoom(event->position(), steps);
   update();
 }
 
@@ -423,15 +408,6 @@ void MapCanvas::keyPressEvent(QKeyEvent* event)
 
 void MapCanvas::resizeEvent(QResizeEvent* event)
 {
-  // The map kept fitted until the view is zoomed or panned; after that the
-  // point at the centre and the zoom stay.
-  if (!Moved)
-  {
-    fit();
-    return;
-  }
-  const QSize before = event->oldSize().isValid() ? event->oldSize() : size();
-  const Point2 centre = toMap(QPointF(0.5 * before.width(), 0.5 * before.height()));
-  setView(Scale, centre);
+  View.resized(event->oldSize().isValid() ? event->oldSize() : size(), size(), Map.bounds);
 }
 }

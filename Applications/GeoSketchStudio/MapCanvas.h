@@ -7,6 +7,7 @@
 // cancels it. The wheel zooms about the cursor, a middle-button drag pans.
 #pragma once
 
+#include "CanvasView.h"
 #include "MapDocument.h"
 
 #include <QColor>
@@ -63,7 +64,7 @@ public:
   QPointF toWidget(const Point2& p) const;
   Point2 toMap(const QPointF& w) const;
   /// Map units per pixel in the current view.
-  double mapUnitsPerPixel() const { return Scale; }
+  double mapUnitsPerPixel() const { return View.unitsPerPixel(); }
   /// Refits the view to the map.
   void fit();
   /// Shows the map at this many map units per pixel, `centre` in the middle.
@@ -90,9 +91,7 @@ private:
   void addPoint(const QPointF& at, unsigned long timestamp);
 
   MapFrame Map;
-  bool Moved = false; // zoomed or panned since the last fit
-  double Scale = 1.0;   // map units per pixel
-  Point2 Origin{ 0, 0 }; // the map point at the widget's top left
+  CanvasView View;
   std::vector<Stroke> Strokes;
   std::vector<bool> Accepted;
   QImage Background;
