@@ -46,6 +46,7 @@ void vtkLayerCakeScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PatternSize: " << this->PatternSize << "\n";
   os << indent << "Outlines: " << this->Outlines << "\n";
   os << indent << "HeightColors: " << this->HeightColors << "\n";
+  os << indent << "Mipmaps: " << this->Mipmaps << "\n";
 }
 
 namespace
@@ -170,7 +171,7 @@ void vtkLayerCakeScene::Populate(vtkRenderer* renderer)
       texture->SetInputConnection(tile->GetOutputPort());
       texture->RepeatOn();
       texture->InterpolateOn();
-      texture->MipmapOn();
+      texture->SetMipmap(this->Mipmaps);
       addActor(this->HeightColors ? cellsWhere(poly, [&](vtkIdType c) { return !upward(c); }).GetPointer() : poly,
         texture);
     }

@@ -58,6 +58,18 @@ public:
 
   ///@{
   /**
+   * Sample the pattern tiles through mipmaps (default on): smooth where a
+   * tile is drawn smaller than its pixels. Off, a pattern seen from afar
+   * flickers a little, but on software OpenGL the picture is drawn in a
+   * third of the time.
+   */
+  vtkSetMacro(Mipmaps, bool);
+  vtkGetMacro(Mipmaps, bool);
+  vtkBooleanMacro(Mipmaps, bool);
+  ///@}
+
+  ///@{
+  /**
    * Colour the upward faces of every block by height, patterned or not
    * (default off: only the layers without a pattern are coloured by height).
    */
@@ -82,6 +94,7 @@ protected:
   int PatternSize = 128;
   bool Outlines = true;
   bool HeightColors = false;
+  bool Mipmaps = true;
 
 private:
   vtkLayerCakeScene(const vtkLayerCakeScene&) = delete;
