@@ -6,10 +6,18 @@ set(CMAKE_AUTOMOC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 add_library(GeoSketchStudio STATIC
   Autosave.cxx
+  CanvasView.cxx
+  LayerTable.cxx
   MapCanvas.cxx
   ModelGltf.cxx
+  Pictures.cxx
+  SectionCanvas.cxx
+  SectionReplay.cxx
+  SectionWindow.cxx
+  SectionWorker.cxx
   SeriesTree.cxx
   SessionWorker.cxx
+  SketchFiles.cxx
   StrokeReplay.cxx
   StudioWindow.cxx)
 target_include_directories(GeoSketchStudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -17,9 +25,9 @@ target_include_directories(GeoSketchStudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(GeoSketchStudio PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(GeoSketchStudio PUBLIC
   GeoSketchModelFiles GeoSketch::SessionKernel GeoSketch::InterpretationKernel GeoSketch::ImplicitKernel GeoSketch::IOKernel
-  GeoSketch::Core GeoSketch::Meshing GeoSketch::Rendering
+  GeoSketch::LayerCakeKernel GeoSketch::Core GeoSketch::Meshing GeoSketch::LayerCake GeoSketch::Rendering
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore
-  Qt5::Widgets)
+  Qt5::Widgets nlohmann_json::nlohmann_json)
 
 add_executable(geosketch-studio main.cxx)
 target_link_libraries(geosketch-studio PRIVATE GeoSketchStudio nlohmann_json::nlohmann_json)

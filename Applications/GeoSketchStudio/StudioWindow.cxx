@@ -1,9 +1,11 @@
 #include "StudioWindow.h"
 
 #include "Autosave.h"
+#include "Pictures.h"
 #include "MapCanvas.h"
 #include "ModelGltf.h"
 #include "SeriesTree.h"
+#include "SketchFiles.h"
 
 #include "MapDocumentIO.h"
 #include "OutputFiles.h"
@@ -30,9 +32,7 @@
 #include <QActionGroup>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QInputDialog>
-#include <QLineEdit>
 #include <QDateTime>
 #include <QFileDialog>
 #include <QKeySequence>
@@ -219,6 +219,14 @@ void StudioWindow::buildActions()
     redoKeys << QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
   redoAction->setShortcuts(redoKeys);
   connect(redoAction, &QAction::triggered, this, &StudioWindow::redo);
+  QAction* newMap = bar->addAction(tr("New map"));
+  newMap->setShortcut(QKeySequence::New);
+  newMap->setToolTip(tr("Sketch a new geologic map in a window of its own (Ctrl+N)"));
+  connect(newMap, &QAction::triggered, this, [] { openSketchWindow(SketchKind::Map, ""); });
+  QAction* newSection = bar->addAction(tr("New section"));
+  newSection->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+  newSection->setToolTip(tr("Sketch a new section (the layer-cake block) in a window of its own (Ctrl+Shift+N)"));
+  connect(newSection, &QAction::triggered, this, [] { openSketchWindow(SketchKind::Section, ""); });
   QAction* openAction = bar->addAction(tr("Open"));
   openAction->setShortcut(QKeySequence::Open);
   connect(openAction, &QAction::triggered, this, &StudioWindow::open);
@@ -344,12 +352,16 @@ void StudioWindow::openDocument(const std::string& path)
 
 void StudioWindow::open()
 {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a map"), QString(), tr("Map sketches (*.json)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a map or a section"), QString(), tr("Sketches (*.json)"));
   if (path.isEmpty())
     return;
   try
   {
-    openDocument(path.toStdString());
+    // (A section opens in a section window of its own.)
+    if (sketchKindOf(path.toStdString()) == SketchKind::Section)
+      openSketchWindow(SketchKind::Section, path.toStdString());
+    else
+      openDocument(path.toStdString());
   }
   catch (const std::exception& e)
   {
@@ -368,32 +380,10 @@ bool StudioWindow::setBackground(const std::string& path, const Box2& extent)
 
 void StudioWindow::chooseBackground()
 {
-  const QString path = QFileDialog::getOpenFileName(
-    this, tr("A picture to trace over"), QString(), tr("Pictures (*.png *.jpg *.jpeg *.tif *.tiff *.bmp)"));
-  if (path.isEmpty() || !State.document)
+  if (!State.document)
     return;
-  // Its extent in map coordinates: the map's bounds unless told otherwise.
-  const Box2& b = State.document->map.bounds;
-  bool ok = false;
-  const QString text = QInputDialog::getText(this, tr("Extent"), tr("The picture's extent: xmin, ymin, xmax, ymax"),
-    QLineEdit::Normal, QString("%1, %2, %3, %4").arg(b.xmin, 0, 'g', 12).arg(b.ymin, 0, 'g', 12).arg(b.xmax, 0, 'g', 12).arg(b.ymax, 0, 'g', 12), &ok);
-  if (!ok)
-    return;
-  const QStringList parts = text.split(',');
-  Box2 extent;
-  bool good = parts.size() == 4;
-  double v[4] = { 0, 0, 0, 0 };
-  for (int i = 0; good && i < 4; ++i)
-    v[i] = parts[i].trimmed().toDouble(&good);
-  good = good && v[2] > v[0] && v[3] > v[1];
-  if (!good)
-  {
-    QMessageBox::warning(this, tr("Extent"), tr("The extent must be four numbers, xmin < xmax and ymin < ymax"));
-    return;
-  }
-  extent = Box2{ v[0], v[1], v[2], v[3] };
-  if (!setBackground(path.toStdString(), extent))
-    QMessageBox::warning(this, tr("Background"), tr("%1 cannot be read as a picture").arg(path));
+  if (auto picture = askTracingPicture(this, State.document->map.bounds, tr("map")))
+    Canvas->setBackground(picture->image, picture->extent);
 }
 
 void StudioWindow::refine()
@@ -633,16 +623,7 @@ void StudioWindow::exportScreenshot()
 
 bool StudioWindow::saveScreenshot(const std::string& path)
 {
-  const QString target = QString::fromStdString(path);
-  const QString temporary = target + ".part.png";
-  const QImage image = screenshot();
-  if (image.isNull() || !image.save(temporary, "PNG"))
-  {
-    QFile::remove(temporary);
-    return false;
-  }
-  QFile::remove(target);
-  return QFile::rename(temporary, target);
+  return writePng(screenshot(), path);
 }
 
 QImage StudioWindow::screenshot()

@@ -50,8 +50,8 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINAR
 if (GEOSKETCH_STUDIO)
   add_executable(GeoSketchStudioTests TestStudio.cxx)
   target_link_libraries(GeoSketchStudioTests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
-    GeoSketch::CoreKernel GeoSketch::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
-    VTK::RenderingOpenGL2 VTK::TestingRendering)
+    GeoSketch::CoreKernel GeoSketch::LayerCakeKernel GeoSketch::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering)
   vtk_module_autoinit(TARGETS GeoSketchStudioTests MODULES VTK::RenderingOpenGL2)
   add_dependencies(GeoSketchStudioTests geosketch geosketch-studio)
   target_compile_definitions(GeoSketchStudioTests PRIVATE
@@ -74,6 +74,15 @@ if (GEOSKETCH_STUDIO)
   add_test(NAME StudioSession COMMAND TestStudioSession)
   set_tests_properties(StudioSession PROPERTIES LABELS "studio;render" TIMEOUT 300
     ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/Temporary/xdg-session")
+  # The section mode, sketched the same way.
+  add_executable(TestStudioSection TestStudioSection.cxx)
+  set_target_properties(TestStudioSection PROPERTIES AUTOMOC ON)
+  target_link_libraries(TestStudioSection PRIVATE GeoSketchStudio Qt5::Test)
+  vtk_module_autoinit(TARGETS TestStudioSection MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+    VTK::InteractionStyle VTK::GUISupportQt)
+  add_test(NAME StudioSection COMMAND TestStudioSection)
+  set_tests_properties(StudioSection PROPERTIES LABELS "studio;render" TIMEOUT 300
+    ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/Temporary/xdg-section")
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/StudioLabels.cmake"
     "set_tests_properties(\${GeoSketchStudioTests_TESTS} PROPERTIES LABELS \"studio;render\")\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/StudioLabels.cmake")

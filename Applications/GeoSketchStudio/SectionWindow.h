@@ -1,0 +1,125 @@
+// The main window of GeoSketch Studio in section mode (the layer-cake
+// illustrator): the section canvas, the layer table and the 3D view of the
+// textured block, which follows the pen: each operation goes to the section
+// worker as the pen lifts, and the table and the view are updated when the
+// worker has the new block, while the canvas goes on taking strokes.
+#pragma once
+
+#include "SectionCanvas.h"
+#include "SectionWorker.h"
+
+#include "vtkSmartPointer.h"
+
+#include <QMainWindow>
+#include <QStringList>
+#include <QThread>
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+
+namespace geosketch::studio
+{
+class LayerTable;
+
+class SectionWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  /// A window on `document` (its strokes applied), saved to `path` by Save
+  /// (empty: Save asks).
+  SectionWindow(SectionDocument document, std::string path);
+  ~SectionWindow() override;
+  /// Autosaves after every change as the sketch of the document at
+  /// `documentPath` (Autosave.h; empty: a new section); off until set.
+  void setAutosave(std::string documentPath);
+  ///@{
+  /// What a user picks in the toolbar: the pen, the face the Draw pen draws
+  /// on, its colour ("#rrggbb") and width.
+  void choosePen(SectionPen pen);
+  void chooseFace(DrawView face);
+  void chooseDrawColor(const std::string& color);
+  void chooseDrawWidth(double width);
+  ///@}
+  /// Shows the picture at `path` under the section over `extent` (section
+  /// coordinates); an empty path removes it. False when it cannot be read.
+  bool setBackground(const std::string& path, const Box2& extent);
+  /// Opens the section document at `path` in this window (its autosaved
+  /// sketch when there is one). Throws DocumentError for one that cannot be used.
+  void openDocument(const std::string& path);
+  void say(const QString& message);
+
+  SectionCanvas* canvas() const { return Canvas; }
+  LayerTable* layerTable() const { return Layers; }
+  /// The sketch as the last block made shows it (null document before the first).
+  const SectionState& state() const { return State; }
+  /// Whether every change asked has its block.
+  bool upToDate() const { return Requested.empty() && State.document != nullptr; }
+  /// Writes the document (a temporary file renamed; throws on failure).
+  void saveTo(const std::string& path) const;
+  /// Writes the block as `geosketch section -o` writes it (.vtm, .gltf or
+  /// .obj with its .mtl and pattern images). Throws on failure.
+  void exportModel(const std::string& path) const;
+  /// The screenshot as a PNG file (a temporary name renamed); false when
+  /// it cannot be written.
+  bool saveScreenshot(const std::string& path);
+  /// The window as it is shown, the 3D view rendered first.
+  QImage screenshot();
+  /// The layer blocks the 3D view shows (by name, in block order).
+  const QStringList& blocksInView() const { return InView; }
+  /// The per-change times (ms, pen lifted to block shown), in order.
+  const std::vector<double>& penToModelTimes() const { return PenToModel; }
+
+Q_SIGNALS:
+  /// Every change asked so far has its block.
+  void modelUpToDate();
+
+private Q_SLOTS:
+  void strokeDrawn(const geosketch::SectionStroke& stroke);
+  void sketchUpdated(const geosketch::studio::SectionState& state);
+  void save();
+  void exportAs();
+  void exportScreenshot();
+  void chooseBackground();
+  void open();
+
+private:
+  void buildActions();
+  void request(const char* method, QGenericArgument first = QGenericArgument(), QGenericArgument second = QGenericArgument());
+  void showModel();
+
+  SectionCanvas* Canvas = nullptr;
+  LayerTable* Layers = nullptr;
+  QVTKOpenGLNativeWidget* View = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  QLabel* Status = nullptr;
+  std::vector<std::pair<SectionPen, QAction*>> PenActions;
+  QComboBox* FacePicker = nullptr;
+  QPushButton* ColorButton = nullptr;
+  QDoubleSpinBox* WidthBox = nullptr;
+  QComboBox* ViewPicker = nullptr;
+  QAction* OutlinesAction = nullptr;
+  bool CameraPlaced = false;
+  int ShownView = -1;
+
+  QThread WorkerThread;
+  SectionWorker* Worker = nullptr;
+  SectionState State;
+  std::string Path;
+  std::optional<std::string> AutosaveKey;
+  QStringList InView;
+  std::deque<qint64> Requested; // each change asked and not answered: when (ms since the epoch)
+  std::vector<double> PenToModel;
+};
+}
