@@ -269,3 +269,65 @@ TEST(SketchSession, ASymbolDrawnStrokeByStrokeIsReadAsItComes)
   EXPECT_EQ(session.document().strokes.size(), typed.strokes.size() + drawn.fixedPart.size() - 1);
   EXPECT_TRUE(asBuilt(session));
 }
+
+TEST(SketchSession, AColumnOrdersASeriesAndOneTheSketchDisagreesWithIsRefused)
+{
+  // Three rocks in bands, no structure: the sketch leaves their order open.
+  MapDocument doc;
+  doc.map.bounds = Box2{ 0, 0, 1000, 1000 };
+  doc.map.bottom = -400;
+  doc.map.baseRock = "A";
+  SketchSession session(doc, withSolids());
+  session.addStroke(contact("B", { { 0, 400 }, { 1000, 420 } }));
+  session.addStroke(contact("C", { { 0, 700 }, { 1000, 720 } }));
+  ASSERT_EQ(session.interpretation().series.size(), 1u);
+  ASSERT_FALSE(session.interpretation().series[0].ordered);
+  // The column gives the order: accepted, the series ordered as it says.
+  const std::vector<ColumnSeries> column{ { "Layered", { "C", "A", "B" }, std::nullopt } };
+  SketchChange c = session.setColumn(column);
+  EXPECT_TRUE(c.accepted) << c.message;
+  EXPECT_EQ(c.kind, SketchChange::Kind::SetColumn);
+  ASSERT_EQ(session.interpretation().series.size(), 1u);
+  EXPECT_TRUE(session.interpretation().series[0].ordered);
+  EXPECT_EQ(session.interpretation().series[0].rocks, (std::vector<std::string>{ "C", "A", "B" }));
+  EXPECT_TRUE(asBuilt(session));
+  // A column splitting the one series of the sketch in two: refused with
+  // the rule, the session as it was, nothing to redo or undo more.
+  const std::string before = formatMapDocument(session.document());
+  c = session.setColumn({ { "Lower", { "A", "B" }, std::nullopt }, { "Upper", { "C" }, std::string("Lower") } });
+  EXPECT_FALSE(c.accepted);
+  EXPECT_EQ(c.rule, "column-disagreement");
+  EXPECT_FALSE(c.message.empty());
+  EXPECT_EQ(formatMapDocument(session.document()), before);
+  EXPECT_TRUE(asBuilt(session));
+  // Undone: the sketch alone again; redone: the column.
+  session.undo();
+  EXPECT_TRUE(session.document().column.empty());
+  EXPECT_FALSE(session.interpretation().series[0].ordered);
+  EXPECT_TRUE(asBuilt(session));
+  session.redo();
+  EXPECT_EQ(session.document().column.size(), 1u);
+  EXPECT_TRUE(asBuilt(session));
+}
+
+TEST(SketchSession, ARocksLegendEntryIsSetAndUndone)
+{
+  MapDocument doc = bundledMap("fig11-unconformity-step3");
+  SketchSession session(doc, withSolids());
+  const std::size_t legend = session.document().rocks.size();
+  RockLegend shale;
+  shale.name = "Shale";
+  shale.color = "#224466";
+  shale.pattern = "shale";
+  const SketchChange c = session.setRock(shale);
+  EXPECT_EQ(c.kind, SketchChange::Kind::SetRock);
+  const RockLegend* entry = session.document().findRock("Shale");
+  ASSERT_NE(entry, nullptr);
+  EXPECT_EQ(entry->color, std::optional<std::string>("#224466"));
+  EXPECT_TRUE(asBuilt(session));
+  session.undo();
+  EXPECT_EQ(session.document().rocks.size(), legend);
+  EXPECT_EQ(formatMapDocument(session.document()), formatMapDocument(doc));
+  session.redo();
+  EXPECT_EQ(session.document().findRock("Shale")->pattern, std::optional<std::string>("shale"));
+}

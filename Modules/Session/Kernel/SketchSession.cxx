@@ -154,6 +154,19 @@ void SketchSession::apply(const Edit& e, bool forward, MapDocument& doc) const
     case Kind::ReplaceStructure:
       doc.structures[static_cast<std::size_t>(e.index)] = forward ? *e.structureAfter : *e.structureBefore;
       break;
+    case Kind::SetColumn:
+      doc.column = forward ? e.columnAfter : e.columnBefore;
+      break;
+    case Kind::SetRock:
+      if (forward && !e.rockBefore)
+        doc.rocks.insert(at(doc.rocks, e.index), *e.rockAfter);
+      else if (forward)
+        doc.rocks[static_cast<std::size_t>(e.index)] = *e.rockAfter;
+      else if (e.rockBefore)
+        doc.rocks[static_cast<std::size_t>(e.index)] = *e.rockBefore;
+      else
+        doc.rocks.erase(at(doc.rocks, e.index));
+      break;
   }
 }
 
@@ -236,6 +249,44 @@ SketchChange SketchSession::replaceStructure(int index, Structure structure)
   checkIndex(index, document().structures.size(), false, "structure");
   Edit e{ SketchChange::Kind::ReplaceStructure, index, std::nullopt, std::nullopt,
     document().structures[static_cast<std::size_t>(index)], std::move(structure) };
+  return record(std::move(e));
+}
+
+SketchChange SketchSession::setColumn(std::vector<ColumnSeries> column)
+{
+  Edit e{ SketchChange::Kind::SetColumn, 0, std::nullopt, std::nullopt, std::nullopt, std::nullopt };
+  e.columnBefore = document().column;
+  e.columnAfter = std::move(column);
+  SketchChange change = perform(e, true);
+  for (const InterpretationError& found : interpretation().errors)
+    if (found.rule == "column-disagreement")
+    {
+      // (Refused: back as it was, nothing recorded; the error copied first,
+      // the interpretation it is in goes.)
+      const InterpretationError error = found;
+      perform(e, false);
+      change.accepted = false;
+      change.rule = error.rule;
+      change.message = error.message;
+      return change;
+    }
+  History.resize(Done);
+  History.push_back(std::move(e));
+  ++Done;
+  return change;
+}
+
+SketchChange SketchSession::setRock(RockLegend rock)
+{
+  const std::vector<RockLegend>& legend = document().rocks;
+  int index = static_cast<int>(legend.size());
+  for (std::size_t i = 0; i < legend.size(); ++i)
+    if (legend[i].name == rock.name)
+      index = static_cast<int>(i);
+  Edit e{ SketchChange::Kind::SetRock, index, std::nullopt, std::nullopt, std::nullopt, std::nullopt };
+  if (index < static_cast<int>(legend.size()))
+    e.rockBefore = legend[static_cast<std::size_t>(index)];
+  e.rockAfter = std::move(rock);
   return record(std::move(e));
 }
 

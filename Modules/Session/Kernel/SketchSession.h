@@ -40,13 +40,16 @@ struct SketchChange
     ReplaceStroke,
     AddStructure,
     RemoveStructure,
-    ReplaceStructure
+    ReplaceStructure,
+    SetColumn, // the stratigraphic column (map-sketch.md "column")
+    SetRock    // a rock's legend entry (its colour, pattern, thickness)
   };
   Kind kind = Kind::AddStroke;
-  int index = 0;       // the stroke or structure
+  int index = 0;       // the stroke or structure (the legend entry; 0 for the column)
   bool undo = false;   // the change undone (the inverse was applied)
   bool redo = false;   // the change redone
-  /// A contact stroke that breaks a rule: false, with the rule's id and why.
+  /// A contact stroke that breaks a rule, or a column the sketch disagrees
+  /// with: false, with the rule's id and why.
   bool accepted = true;
   std::string rule;
   std::string message;
@@ -113,6 +116,17 @@ public:
   ///@}
   /// Throw std::out_of_range for an index out of range.
 
+  /// Sets the stratigraphic column (the series, their rocks oldest first,
+  /// what each overlies; empty: the sketch alone decides). A column the
+  /// sketch disagrees with (a `column-disagreement`: a series of the sketch
+  /// holding rocks of two of the column's, an order the structures give
+  /// otherwise, a rock left out) is refused: the change comes back not
+  /// accepted, with the rule and why, and the session stays as it was.
+  SketchChange setColumn(std::vector<ColumnSeries> column);
+  /// Sets the legend entry of the rock `rock.name` (added when the legend
+  /// has none), as a palette does: colour, pattern, thickness.
+  SketchChange setRock(RockLegend rock);
+
   bool canUndo() const { return Done > 0; }
   bool canRedo() const { return Done < History.size(); }
   /// Undoes the last change (std::logic_error when there is none).
@@ -132,6 +146,8 @@ private:
     int index;
     std::optional<Stroke> strokeBefore, strokeAfter;
     std::optional<Structure> structureBefore, structureAfter;
+    std::vector<ColumnSeries> columnBefore = {}, columnAfter = {};
+    std::optional<RockLegend> rockBefore = {}, rockAfter = {};
   };
   void apply(const Edit& edit, bool forward, MapDocument& document) const;
   SketchChange perform(const Edit& edit, bool forward);
