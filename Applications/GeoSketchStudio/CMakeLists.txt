@@ -18,6 +18,7 @@ add_library(GeoSketchStudio STATIC
   SeriesTree.cxx
   SessionWorker.cxx
   SketchFiles.cxx
+  SketchMenus.cxx
   StrokeReplay.cxx
   StudioWindow.cxx)
 target_include_directories(GeoSketchStudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

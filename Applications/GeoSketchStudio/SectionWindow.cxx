@@ -4,6 +4,7 @@
 #include "Pictures.h"
 #include "LayerTable.h"
 #include "SketchFiles.h"
+#include "SketchMenus.h"
 
 #include "DocumentError.h"
 #include "LithologyPatterns.h"
@@ -185,39 +186,14 @@ void SectionWindow::buildActions()
   chooseDrawWidth(3);
 
   bar->addSeparator();
-  QAction* undoAction = bar->addAction(tr("Undo"));
-  undoAction->setShortcut(QKeySequence::Undo);
-  connect(undoAction, &QAction::triggered, this, [this] { request("undo"); });
-  QAction* redoAction = bar->addAction(tr("Redo"));
-  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
-  if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)))
-    redoKeys << QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
-  redoAction->setShortcuts(redoKeys);
-  connect(redoAction, &QAction::triggered, this, [this] { request("redo"); });
-  QAction* newMap = bar->addAction(tr("New map"));
-  newMap->setShortcut(QKeySequence::New);
-  newMap->setToolTip(tr("Sketch a new geologic map in a window of its own (Ctrl+N)"));
-  connect(newMap, &QAction::triggered, this, [] { openSketchWindow(SketchKind::Map, ""); });
-  QAction* newSection = bar->addAction(tr("New section"));
-  newSection->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
-  newSection->setToolTip(tr("Sketch a new section in a window of its own (Ctrl+Shift+N)"));
-  connect(newSection, &QAction::triggered, this, [] { openSketchWindow(SketchKind::Section, ""); });
-  QAction* openAction = bar->addAction(tr("Open"));
-  openAction->setShortcut(QKeySequence::Open);
-  connect(openAction, &QAction::triggered, this, &SectionWindow::open);
-  QAction* saveAction = bar->addAction(tr("Save"));
-  saveAction->setShortcut(QKeySequence::Save);
-  connect(saveAction, &QAction::triggered, this, &SectionWindow::save);
-  QAction* exportAction = bar->addAction(tr("Export"));
-  exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-  exportAction->setToolTip(tr("Export the block (.vtm, .gltf, or .obj with its patterns) as geosketch section writes it (Ctrl+E)"));
-  connect(exportAction, &QAction::triggered, this, &SectionWindow::exportAs);
-  QAction* pictureAction = bar->addAction(tr("Screenshot"));
-  pictureAction->setToolTip(tr("Save the window as a PNG picture"));
-  connect(pictureAction, &QAction::triggered, this, &SectionWindow::exportScreenshot);
-  QAction* backgroundAction = bar->addAction(tr("Background"));
-  backgroundAction->setToolTip(tr("A picture to trace over (a photograph of an outcrop, a scanned section) and its extent"));
-  connect(backgroundAction, &QAction::triggered, this, &SectionWindow::chooseBackground);
+  const SketchActions actions = addSketchMenus(this, bar, tr("Export the block (.vtm, .gltf, or .obj with its patterns) as geosketch section writes it (Ctrl+E)"), tr("A picture to trace over (a photograph of an outcrop, a scanned section) and its extent"));
+  connect(actions.undo, &QAction::triggered, this, [this] { request("undo"); });
+  connect(actions.redo, &QAction::triggered, this, [this] { request("redo"); });
+  connect(actions.open, &QAction::triggered, this, &SectionWindow::open);
+  connect(actions.save, &QAction::triggered, this, &SectionWindow::save);
+  connect(actions.exportModel, &QAction::triggered, this, &SectionWindow::exportAs);
+  connect(actions.screenshot, &QAction::triggered, this, &SectionWindow::exportScreenshot);
+  connect(actions.background, &QAction::triggered, this, &SectionWindow::chooseBackground);
   QAction* fitAction = bar->addAction(tr("Fit"));
   fitAction->setShortcut(QKeySequence(Qt::Key_Home));
   connect(fitAction, &QAction::triggered, Canvas, &SectionCanvas::fit);

@@ -100,6 +100,33 @@ void SessionWorker::correctDip(int symbol, double dip)
     });
 }
 
+void SessionWorker::setColumn(const std::vector<ColumnSeries>& column)
+{
+  guarded(
+    [&]
+    {
+      const SketchChange change = session().setColumn(column);
+      if (change.accepted) // (a refused column is not in the session's history)
+      {
+        Actions.push_back(1);
+        Undone.clear();
+      }
+      emitState(&change);
+    });
+}
+
+void SessionWorker::setRock(const RockLegend& rock)
+{
+  guarded(
+    [&]
+    {
+      const SketchChange change = session().setRock(rock);
+      Actions.push_back(1);
+      Undone.clear();
+      emitState(&change);
+    });
+}
+
 void SessionWorker::undo()
 {
   step(false);
@@ -198,12 +225,22 @@ void SessionWorker::emitState(const SketchChange* change, bool refined)
     const std::optional<CutLine> line = Session->document().cutLine();
     if (line && line->points.size() >= 2)
     {
-      const bool same = CutSolids && CutModel == Session->current().model && CutPoints == line->points;
+      auto sameLegend = [&]
+      {
+        if (CutLegend.size() != legend.size())
+          return false;
+        for (std::size_t k = 0; k < legend.size(); ++k)
+          if (CutLegend[k].name != legend[k].name || CutLegend[k].color != legend[k].color)
+            return false;
+        return true;
+      };
+      const bool same = CutSolids && CutModel == Session->current().model && CutPoints == line->points && sameLegend();
       if (!same)
       {
         CutSolids = solidsAt(Resolution, &line->points, legend);
         CutModel = Session->current().model;
         CutPoints = line->points;
+        CutLegend = legend;
       }
       state.cutSolids = CutSolids;
     }

@@ -61,6 +61,11 @@ public Q_SLOTS:
   /// The state now with its solids meshed at the high resolution (until the
   /// next change).
   void refine();
+  /// The stratigraphic column set (rocks dragged in the series tree): a
+  /// column the sketch disagrees with is refused (the state says the rule).
+  void setColumn(const std::vector<geosketch::ColumnSeries>& column);
+  /// A rock's legend entry set (the palette's colour and pattern).
+  void setRock(const geosketch::RockLegend& rock);
   /// Starts again from `document` (another document opened): nothing to undo.
   void reset(const geosketch::MapDocument& document);
 
@@ -90,6 +95,7 @@ private:
   // The cut solids of the last state, and what they were made of.
   vtkSmartPointer<vtkMultiBlockDataSet> CutSolids;
   std::shared_ptr<const GeologicModel> CutModel;
+  std::vector<LegendRock> CutLegend;
   Polyline2 CutPoints;
   MapDocument Start;
   std::array<int, 3> Resolution;
@@ -99,4 +105,6 @@ private:
 
 Q_DECLARE_METATYPE(geosketch::Stroke)
 Q_DECLARE_METATYPE(geosketch::MapDocument)
+Q_DECLARE_METATYPE(geosketch::RockLegend)
+Q_DECLARE_METATYPE(std::vector<geosketch::ColumnSeries>)
 Q_DECLARE_METATYPE(geosketch::studio::SketchState)

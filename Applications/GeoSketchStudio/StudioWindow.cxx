@@ -6,6 +6,10 @@
 #include "ModelGltf.h"
 #include "SeriesTree.h"
 #include "SketchFiles.h"
+#include "SketchMenus.h"
+
+#include "Lithology.h"
+#include "RockColors.h"
 
 #include "MapDocumentIO.h"
 #include "OutputFiles.h"
@@ -30,7 +34,9 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QColorDialog>
 #include <QComboBox>
+#include <QPushButton>
 #include <QDoubleSpinBox>
 #include <QInputDialog>
 #include <QDateTime>
@@ -54,6 +60,8 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   qRegisterMetaType<geosketch::Stroke>();
   qRegisterMetaType<geosketch::MapDocument>();
   qRegisterMetaType<geosketch::studio::SketchState>();
+  qRegisterMetaType<geosketch::RockLegend>();
+  qRegisterMetaType<std::vector<geosketch::ColumnSeries>>();
   setWindowTitle(tr("GeoSketch Studio"));
 
   Canvas = new MapCanvas;
@@ -148,6 +156,9 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
         Hidden.insert(rock);
       showModel();
     });
+  connect(Tree, &SeriesTree::columnRequested, this,
+    [this](const std::vector<ColumnSeries>& column)
+    { request("setColumn", Q_ARG(std::vector<geosketch::ColumnSeries>, column)); });
   WorkerThread.start();
   request("publish");
   resize(1280, 800);
@@ -202,6 +213,40 @@ void StudioWindow::buildActions()
         Canvas->setRock(text.toStdString());
     });
   bar->addWidget(Rock);
+  // The rock's look in the legend: its colour and pattern.
+  RockColor = new QPushButton;
+  RockColor->setToolTip(tr("The rock's colour (click to change)"));
+  RockColor->setMinimumWidth(32);
+  connect(RockColor, &QPushButton::clicked, this,
+    [this]
+    {
+      const std::optional<RockLegend> rock = paletteRock();
+      if (!rock)
+        return;
+      const QColor c = QColorDialog::getColor(RockColor->palette().button().color(), this,
+        tr("The colour of %1").arg(QString::fromStdString(rock->name)));
+      if (c.isValid())
+        chooseRockLook(c.name().toStdString(), rock->pattern);
+    });
+  bar->addWidget(RockColor);
+  RockPattern = new QComboBox;
+  RockPattern->addItem(tr("(no pattern)"));
+  for (const std::string& n : lithologyNames())
+    RockPattern->addItem(QString::fromStdString(n));
+  RockPattern->setToolTip(tr("The rock's pattern (lithology)"));
+  connect(RockPattern, qOverload<int>(&QComboBox::activated), this,
+    [this](int index)
+    {
+      const std::optional<RockLegend> rock = paletteRock();
+      if (!rock)
+        return;
+      std::optional<std::string> pattern;
+      if (index > 0)
+        pattern = RockPattern->itemText(index).toStdString();
+      chooseRockLook(rock->color, pattern);
+    });
+  bar->addWidget(RockPattern);
+  connect(Rock, &QComboBox::currentTextChanged, this, [this] { showPaletteRock(); });
   SidePicker = new QComboBox;
   SidePicker->addItems({ tr("smaller side"), tr("left"), tr("right") });
   SidePicker->setToolTip(tr("Which region of the stroke gets the rock: the smaller, or the one left or right of the drawing direction"));
@@ -209,44 +254,18 @@ void StudioWindow::buildActions()
     [this](int index) { Canvas->setSide(index == 1 ? Side::Left : index == 2 ? Side::Right : Side::Unspecified); });
   bar->addWidget(SidePicker);
   bar->addSeparator();
-  QAction* undoAction = bar->addAction(tr("Undo"));
-  undoAction->setShortcut(QKeySequence::Undo);
-  connect(undoAction, &QAction::triggered, this, &StudioWindow::undo);
-  QAction* redoAction = bar->addAction(tr("Redo"));
-  // (The platform's redo keys, and Ctrl+Shift+Z everywhere.)
-  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
-  if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)))
-    redoKeys << QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
-  redoAction->setShortcuts(redoKeys);
-  connect(redoAction, &QAction::triggered, this, &StudioWindow::redo);
-  QAction* newMap = bar->addAction(tr("New map"));
-  newMap->setShortcut(QKeySequence::New);
-  newMap->setToolTip(tr("Sketch a new geologic map in a window of its own (Ctrl+N)"));
-  connect(newMap, &QAction::triggered, this, [] { openSketchWindow(SketchKind::Map, ""); });
-  QAction* newSection = bar->addAction(tr("New section"));
-  newSection->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
-  newSection->setToolTip(tr("Sketch a new section (the layer-cake block) in a window of its own (Ctrl+Shift+N)"));
-  connect(newSection, &QAction::triggered, this, [] { openSketchWindow(SketchKind::Section, ""); });
-  QAction* openAction = bar->addAction(tr("Open"));
-  openAction->setShortcut(QKeySequence::Open);
-  connect(openAction, &QAction::triggered, this, &StudioWindow::open);
-  QAction* saveAction = bar->addAction(tr("Save"));
-  saveAction->setShortcut(QKeySequence::Save);
-  connect(saveAction, &QAction::triggered, this, &StudioWindow::save);
+  const SketchActions actions = addSketchMenus(this, bar, tr("Export the model (.vtm, .ts or .obj as geosketch build writes it, or .gltf) (Ctrl+E)"), tr("A picture to trace over (a scanned map, a photograph of an outcrop) and its extent"));
+  connect(actions.undo, &QAction::triggered, this, &StudioWindow::undo);
+  connect(actions.redo, &QAction::triggered, this, &StudioWindow::redo);
+  connect(actions.open, &QAction::triggered, this, &StudioWindow::open);
+  connect(actions.save, &QAction::triggered, this, &StudioWindow::save);
+  connect(actions.exportModel, &QAction::triggered, this, &StudioWindow::exportAs);
+  connect(actions.screenshot, &QAction::triggered, this, &StudioWindow::exportScreenshot);
+  connect(actions.background, &QAction::triggered, this, &StudioWindow::chooseBackground);
   QAction* refineAction = bar->addAction(tr("Refine"));
   refineAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   refineAction->setToolTip(tr("Mesh the model at 100 x 100 x 36 for a closer look (until the next stroke; Ctrl+R)"));
   connect(refineAction, &QAction::triggered, this, &StudioWindow::refine);
-  QAction* exportAction = bar->addAction(tr("Export"));
-  exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-  exportAction->setToolTip(tr("Export the model (.vtm, .ts or .obj as geosketch build writes it, or .gltf) (Ctrl+E)"));
-  connect(exportAction, &QAction::triggered, this, &StudioWindow::exportAs);
-  QAction* pictureAction = bar->addAction(tr("Screenshot"));
-  pictureAction->setToolTip(tr("Save the window as a PNG picture"));
-  connect(pictureAction, &QAction::triggered, this, &StudioWindow::exportScreenshot);
-  QAction* backgroundAction = bar->addAction(tr("Background"));
-  backgroundAction->setToolTip(tr("A picture to trace over (a scanned map, a photograph of an outcrop) and its extent"));
-  connect(backgroundAction, &QAction::triggered, this, &StudioWindow::chooseBackground);
   QAction* fitAction = bar->addAction(tr("Fit"));
   fitAction->setShortcut(QKeySequence(Qt::Key_Home));
   connect(fitAction, &QAction::triggered, Canvas, &MapCanvas::fit);
@@ -309,6 +328,64 @@ void StudioWindow::chooseRock(const std::optional<std::string>& rock)
 void StudioWindow::chooseSide(Side side)
 {
   SidePicker->setCurrentIndex(side == Side::Left ? 1 : side == Side::Right ? 2 : 0);
+}
+
+std::optional<RockLegend> StudioWindow::paletteRock() const
+{
+  const QString text = Rock->currentText();
+  if (!State.document || !State.interpretation || text.isEmpty() || text == tr("(new rock)"))
+    return std::nullopt;
+  const std::string name = text.toStdString();
+  if (const RockLegend* entry = State.document->findRock(name))
+    return *entry;
+  for (const RockOutcome& r : State.interpretation->rocks)
+    if (r.name == name)
+    {
+      RockLegend rock;
+      rock.name = name;
+      return rock;
+    }
+  return std::nullopt; // (a name typed for the next contact: no rock yet)
+}
+
+void StudioWindow::showPaletteRock()
+{
+  const std::optional<RockLegend> rock = paletteRock();
+  RockColor->setEnabled(rock.has_value());
+  RockPattern->setEnabled(rock.has_value());
+  QColor shown = palette().button().color();
+  if (rock)
+  {
+    // (The colour the model gives it: the legend's, else the palette's.)
+    for (const RockOutcome& r : State.interpretation->rocks)
+      if (r.name == rock->name)
+      {
+        int index = 0;
+        for (const RockOutcome& o : State.interpretation->rocks)
+        {
+          if (o.name == r.name)
+            break;
+          ++index;
+        }
+        const Rgb c = rockColor(*State.document, rock->name, index);
+        shown = QColor::fromRgbF(c[0], c[1], c[2]);
+      }
+    if (rock->color)
+      shown = QColor(QString::fromStdString(*rock->color));
+  }
+  RockColor->setStyleSheet(rock ? QString("background-color: %1").arg(shown.name()) : QString());
+  RockColor->setText(rock ? QString() : tr("-"));
+  RockPattern->setCurrentIndex(rock && rock->pattern ? std::max(0, RockPattern->findText(QString::fromStdString(*rock->pattern))) : 0);
+}
+
+void StudioWindow::chooseRockLook(const std::optional<std::string>& color, const std::optional<std::string>& pattern)
+{
+  std::optional<RockLegend> rock = paletteRock();
+  if (!rock)
+    return;
+  rock->color = color;
+  rock->pattern = pattern;
+  request("setRock", Q_ARG(geosketch::RockLegend, *rock));
 }
 
 void StudioWindow::say(const QString& message)
@@ -430,7 +507,7 @@ void StudioWindow::sketchUpdated(const SketchState& state)
     }
     Canvas->setStructures(structures, drawnFrom, missing);
   }
-  Tree->setInterpretation(*state.interpretation, Hidden);
+  Tree->setInterpretation(*state.interpretation, Hidden, state.document->column);
   for (const RockOutcome& rock : state.interpretation->rocks)
     if (Rock->findText(QString::fromStdString(rock.name)) < 0)
       Rock->addItem(QString::fromStdString(rock.name));
@@ -450,7 +527,21 @@ void StudioWindow::sketchUpdated(const SketchState& state)
     PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - requested));
   if (state.refined)
     Status->setText(tr("The model at 100 x 100 x 36 (until the next change)"));
-  if (state.changed)
+  showPaletteRock();
+  if (state.changed && state.change.kind == SketchChange::Kind::SetColumn)
+  {
+    const SketchChange& c = state.change;
+    if (c.undo || c.redo)
+      Status->setText(c.undo ? tr("The age order undone") : tr("The age order redone"));
+    else if (c.accepted)
+      Status->setText(tr("The age order set: %1 series modelled again").arg(c.seriesSolved.size()));
+    else
+      Status->setText(tr("The rock cannot go there (%1): %2")
+                        .arg(QString::fromStdString(c.rule), QString::fromStdString(c.message)));
+  }
+  else if (state.changed && state.change.kind == SketchChange::Kind::SetRock)
+    Status->setText(tr("The rock's look set"));
+  else if (state.changed)
   {
     const SketchChange& c = state.change;
     if (c.accepted)

@@ -24,6 +24,7 @@ class QAction;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QPushButton;
 class QSlider;
 class QVTKOpenGLNativeWidget;
 class vtkCallbackCommand;
@@ -55,6 +56,9 @@ public:
   void choosePen(Pen pen);
   void chooseRock(const std::optional<std::string>& rock);
   void chooseSide(Side side);
+  /// The look of the rock chosen in the palette (an existing rock), as its
+  /// colour button and pattern box set it: a change of the legend.
+  void chooseRockLook(const std::optional<std::string>& color, const std::optional<std::string>& pattern);
   ///@}
   /// Types the dip of recognized symbol `symbol` (an index into the
   /// interpretation's symbols): its strokes give way to the structure read,
@@ -120,6 +124,9 @@ private Q_SLOTS:
 
 private:
   void buildActions();
+  /// The rock chosen in the palette, with its legend entry (none: a new rock).
+  std::optional<RockLegend> paletteRock() const;
+  void showPaletteRock();
   /// Asks the worker for `method` (a change, or the state): answered by
   /// `updated` or `failed`, in order.
   void request(const char* method, QGenericArgument first = QGenericArgument(), QGenericArgument second = QGenericArgument());
@@ -143,6 +150,8 @@ private:
   std::vector<std::pair<Pen, QAction*>> PenActions;
   QComboBox* Rock = nullptr;
   QComboBox* SidePicker = nullptr;
+  QPushButton* RockColor = nullptr;
+  QComboBox* RockPattern = nullptr;
   QSlider* Explode = nullptr;
   QDoubleSpinBox* ZScale = nullptr;
   bool CameraPlaced = false;

@@ -12,7 +12,10 @@
 #include "MapInterpretation.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkXMLMultiBlockDataReader.h"
@@ -20,6 +23,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QInputDialog>
+#include <QMimeData>
 #include <QTimer>
 #include <nlohmann/json.hpp>
 #include <QSurfaceFormat>
@@ -322,6 +326,128 @@ private Q_SLOTS:
     QTest::qWait(200);
     QVERIFY(waitForModel());
     QCOMPARE(strokesNow(), std::size_t(0));
+  }
+
+  /// Drops the rock `rock` of the series tree on `target` (its upper or
+  /// lower half), as a drag ends.
+  void dropRock(const QString& rock, QTreeWidgetItem* target, bool lowerHalf)
+  {
+    SeriesTree* tree = Window->seriesTree();
+    QTreeWidgetItem* item = tree->rockItem(rock);
+    QVERIFY(item && target);
+    tree->setCurrentItem(item);
+    const QRect r = tree->visualItemRect(target);
+    const QPoint at(r.center().x(), lowerHalf ? r.bottom() - 2 : r.top() + 2);
+    // (As a drag delivers them: enter, move, drop, with the item's data.)
+    std::unique_ptr<QMimeData> data(tree->model()->mimeData({ tree->currentIndex() }));
+    QDragEnterEvent enter(at, Qt::MoveAction, data.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(tree->viewport(), &enter);
+    QDragMoveEvent move(at, Qt::MoveAction, data.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(tree->viewport(), &move);
+    QDropEvent drop(at, Qt::MoveAction, data.get(), Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(tree->viewport(), &drop);
+  }
+
+  void rocksDraggedInTheSeriesTreeSetTheAgeOrder()
+  {
+    // Three rocks in bands, no structure: their order is open until the
+    // geologist drags them into it.
+    MapDocument bands = Fig11;
+    bands.strokes.clear();
+    bands.structures.clear();
+    bands.rocks.clear();
+    bands.map.baseRock = "A";
+    Window = std::make_unique<StudioWindow>(bands, std::string());
+    Window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(Window.get()));
+    QApplication::setActiveWindow(Window.get());
+    QVERIFY(waitForModel());
+    const double w = bands.map.bounds.width(), h = bands.map.bounds.height();
+    for (const auto& [rock, y] : { std::pair<std::string, double>{ "B", 0.4 }, { "C", 0.7 } })
+    {
+      Stroke s;
+      s.pen = Pen::Contact;
+      s.rock = rock;
+      s.points = { { bands.map.bounds.xmin, bands.map.bounds.ymin + y * h },
+        { bands.map.bounds.xmin + 0.5 * w, bands.map.bounds.ymin + y * h + 0.02 * h },
+        { bands.map.bounds.xmax, bands.map.bounds.ymin + y * h } };
+      Window->rockPalette()->setCurrentText(QString::fromStdString(rock));
+      draw(s);
+      QVERIFY(waitForModel());
+    }
+    const MapInterpretation* in = Window->state().interpretation.get();
+    QCOMPARE(in->series.size(), std::size_t(1));
+    QVERIFY(!in->series[0].ordered);
+    // A dropped on its series: the youngest.
+    dropRock("A", Window->seriesTree()->seriesItem(in->series[0].id), false);
+    QVERIFY(waitForModel());
+    QVERIFY(Window->state().change.accepted);
+    QCOMPARE(Window->state().document->column.size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(Window->state().document->column[0].rocks.back()), QString("A"));
+    QVERIFY(Window->state().interpretation->series[0].ordered);
+    QCOMPARE(Window->seriesTree()->rocksShown().front(), QString("A"));
+    // B dropped below the lower half of the oldest: now the oldest.
+    const QStringList shown = Window->seriesTree()->rocksShown();
+    const QString oldest = shown.back(), moved = shown[1] == oldest ? shown[0] : shown[1];
+    dropRock(moved, Window->seriesTree()->rockItem(oldest), true);
+    QVERIFY(waitForModel());
+    QVERIFY(Window->state().change.accepted);
+    QCOMPARE(Window->seriesTree()->rocksShown().back(), moved);
+    QCOMPARE(QString::fromStdString(Window->state().document->column[0].rocks.front()), moved);
+
+    // Ctrl+Z: the order before.
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(waitForModel());
+    QCOMPARE(Window->seriesTree()->rocksShown().back(), oldest);
+  }
+
+  void aDragTheSketchDisagreesWithIsRefused()
+  {
+    // Fig. 11: two series ordered by their dips. A rock of the upper series
+    // dragged into the lower one, or an order the dips contradict: refused,
+    // the column left as it was. Then a rock's look set in the palette.
+    for (const Stroke& s : Fig11.strokes)
+    {
+      Window->rockPalette()->setCurrentText(QString::fromStdString(*s.rock));
+      Window->sidePicker()->setCurrentIndex(s.side == Side::Left ? 1 : s.side == Side::Right ? 2 : 0);
+      draw(s);
+      QVERIFY(waitForModel());
+    }
+    const MapInterpretation* in = Window->state().interpretation.get();
+    QCOMPARE(in->series.size(), std::size_t(2));
+    // (Copies: the interpretation goes with the next state.)
+    const SeriesOutcome lower = in->series[0].parent ? in->series[1] : in->series[0];
+    const SeriesOutcome upper = in->series[0].parent ? in->series[0] : in->series[1];
+    dropRock(QString::fromStdString(upper.rocks.front()), Window->seriesTree()->seriesItem(lower.id), false);
+    QVERIFY(waitForModel());
+    QVERIFY(!Window->state().change.accepted);
+    QCOMPARE(QString::fromStdString(Window->state().change.rule), QString("column-disagreement"));
+    QVERIFY(Window->state().document->column.empty());
+    // The oldest of the lower series made its youngest: the dips say otherwise.
+    dropRock(QString::fromStdString(lower.rocks.front()), Window->seriesTree()->seriesItem(lower.id), false);
+    QVERIFY(waitForModel());
+    QVERIFY(!Window->state().change.accepted);
+    QVERIFY(Window->state().document->column.empty());
+
+    // The palette: Shale's colour and pattern, which the model's block
+    // takes; undone with Ctrl+Z.
+    Window->chooseRock(std::string("Shale"));
+    Window->chooseRockLook(std::string("#204080"), std::string("sandstone"));
+    QVERIFY(waitForModel());
+    const RockLegend* b = Window->state().document->findRock("Shale");
+    QVERIFY(b && b->color == std::optional<std::string>("#204080") && b->pattern == std::optional<std::string>("sandstone"));
+    vtkMultiBlockDataSet* solids = Window->state().solids;
+    bool coloured = false;
+    for (unsigned int k = 0; solids && k < solids->GetNumberOfBlocks(); ++k)
+      if (solids->HasMetaData(k) && std::string(solids->GetMetaData(k)->Get(vtkCompositeDataSet::NAME())) == "Shale")
+        if (vtkDataArray* c = vtkDataSet::SafeDownCast(solids->GetBlock(k))->GetFieldData()->GetArray("Color"))
+          coloured = std::abs(c->GetComponent(0, 0) - 0x20 / 255.0) < 1e-6 && std::abs(c->GetComponent(0, 2) - 0x80 / 255.0) < 1e-6;
+    QVERIFY(coloured);
+    const std::optional<std::string> before = Fig11.findRock("Shale") ? Fig11.findRock("Shale")->color : std::nullopt;
+    QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(waitForModel());
+    const RockLegend* undone = Window->state().document->findRock("Shale");
+    QCOMPARE(undone ? undone->color : std::optional<std::string>(), before);
   }
 
   void wheelZoomsAndMiddleDragPans()
