@@ -9,6 +9,8 @@
 #include "DocumentError.h"
 #include "LithologyPatterns.h"
 #include "RockColors.h"
+#include "OutputFiles.h"
+#include "RockSolidFiles.h"
 #include "SectionModelFiles.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -186,7 +188,7 @@ void SectionWindow::buildActions()
   chooseDrawWidth(3);
 
   bar->addSeparator();
-  const SketchActions actions = addSketchMenus(this, bar, tr("Export the block (.vtm, .gltf, or .obj with its patterns) as geosketch section writes it (Ctrl+E)"), tr("A picture to trace over (a photograph of an outcrop, a scanned section) and its extent"));
+  const SketchActions actions = addSketchMenus(this, bar, tr("Export the block (.vtm, .gltf, or .obj with its patterns, as geosketch section writes it; or .ts, a TSURF per layer block) (Ctrl+E)"), tr("A picture to trace over (a photograph of an outcrop, a scanned section) and its extent"));
   connect(actions.undo, &QAction::triggered, this, [this] { request("undo"); });
   connect(actions.redo, &QAction::triggered, this, [this] { request("redo"); });
   connect(actions.open, &QAction::triggered, this, &SectionWindow::open);
@@ -434,13 +436,18 @@ void SectionWindow::exportModel(const std::string& path) const
 {
   if (!State.block)
     throw std::runtime_error("there is no block yet");
-  cli::writeSectionModel(State.block, path);
+  // (GOCAD TSurf: a TSURF per layer block, as `geosketch build` writes a
+  // map's rocks; the others as `geosketch section` writes them.)
+  if (cli::extensionOf(path) == ".ts")
+    cli::writeRockSolids(vtkMultiBlockDataSet::SafeDownCast(State.block->GetBlock(0)), path);
+  else
+    cli::writeSectionModel(State.block, path);
 }
 
 void SectionWindow::exportAs()
 {
   const QString path = QFileDialog::getSaveFileName(
-    this, tr("Export the block"), QString(), tr("VTK multiblock (*.vtm);;glTF (*.gltf);;Wavefront OBJ (*.obj)"));
+    this, tr("Export the block"), QString(), tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;glTF (*.gltf);;Wavefront OBJ (*.obj)"));
   if (path.isEmpty())
     return;
   try

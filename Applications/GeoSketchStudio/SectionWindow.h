@@ -68,7 +68,9 @@ public:
   /// Writes the document (a temporary file renamed; throws on failure).
   void saveTo(const std::string& path) const;
   /// Writes the block as `geosketch section -o` writes it (.vtm, .gltf or
-  /// .obj with its .mtl and pattern images). Throws on failure.
+  /// .obj with its .mtl and pattern images), or as GOCAD TSurf (.ts, a
+  /// TSURF per layer block in its colour). Throws on failure (DocumentError
+  /// for another extension).
   void exportModel(const std::string& path) const;
   /// The screenshot as a PNG file (a temporary name renamed); false when
   /// it cannot be written.

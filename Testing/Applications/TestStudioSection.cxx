@@ -25,6 +25,7 @@
 #include <QtTest/QtTest>
 
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 using namespace geosketch;
@@ -217,6 +218,31 @@ private Q_SLOTS:
     QCOMPARE(Window->layerTable()->cellWidget(Window->layerTable()->rowOf(2), 2)->property("currentText").toString(),
       QString("limestone"));
 
+    // The block exported in each format, every layer block in it.
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / "studio-section-export";
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    for (const char* name : { "block.vtm", "block.ts", "block.obj", "block.gltf" })
+    {
+      const std::string path = (folder / name).string();
+      Window->exportModel(path);
+      std::ifstream in(path);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      QVERIFY2(!text.empty(), name);
+      for (const QString& block : Window->blocksInView())
+        QVERIFY2(text.find(block.toStdString()) != std::string::npos, qPrintable(block + " in " + name));
+    }
+    {
+      std::ifstream in((folder / "block.ts").string());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::size_t surfaces = 0;
+      for (std::size_t at = text.find("GOCAD TSurf"); at != std::string::npos; at = text.find("GOCAD TSurf", at + 1))
+        ++surfaces;
+      QCOMPARE(surfaces, static_cast<std::size_t>(Window->blocksInView().size()));
+    }
+    QVERIFY_EXCEPTION_THROWN(Window->exportModel((folder / "block.stl").string()), std::exception);
+    std::filesystem::remove_all(folder);
+
     // The document saved and opened again in a new window: the same.
     const std::string saved = (std::filesystem::temp_directory_path() / "studio-section-session.json").string();
     Window->saveTo(saved);
@@ -256,6 +282,53 @@ private Q_SLOTS:
     QCOMPARE(document().layers.size(), std::size_t(2));
     QVERIFY(Window->state().change.redo);
     QVERIFY(!Window->state().canRedo);
+  }
+
+  void memoryHoldsNoMoreThanTheHistory()
+  {
+    // Three boundaries, a fold and a fault drawn, all undone, over and over
+    // (GEOSKETCH_STUDIO_MEMORY_STROKES strokes drawn, 60 unless told): the
+    // history holds at most one round, so the memory after the first
+    // rounds stays where it was.
+    const int strokes = qEnvironmentVariableIsSet("GEOSKETCH_STUDIO_MEMORY_STROKES")
+      ? qEnvironmentVariableIntValue("GEOSKETCH_STUDIO_MEMORY_STROKES")
+      : 60;
+    auto residentKb = []
+    {
+      std::ifstream status("/proc/self/status");
+      std::string line;
+      while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0)
+          return std::stol(line.substr(6));
+      return 0L;
+    };
+    int drawn = 0, rounds = 0;
+    long warm = 0;
+    while (drawn < strokes)
+    {
+      sketchThreeBoundaries();
+      Window->choosePen(SectionPen::Fold);
+      draw({ { 250, 330 }, { 500, 370 }, { 750, 330 } });
+      QVERIFY(waitForModel());
+      Window->choosePen(SectionPen::Fault);
+      draw({ { 380, 400 }, { 520, 0 } });
+      draw({ { 780, 250 }, { 620, 250 } });
+      QVERIFY(waitForModel());
+      drawn += 6; // (a fault is two strokes)
+      QCOMPARE(document().strokes.size(), std::size_t(5));
+      for (int k = 0; k < 5; ++k)
+      {
+        QTest::keyClick(Window.get(), Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(waitForModel());
+      }
+      QCOMPARE(document().strokes.size(), std::size_t(0));
+      if (++rounds == 3)
+        warm = residentKb();
+    }
+    const long end = residentKb();
+    qInfo("memory after %d strokes drawn and undone: %.1f MB; after the first 18: %.1f MB", drawn, end / 1024.0,
+      warm / 1024.0);
+    QVERIFY2(end - warm < 48 * 1024, "the memory grows with the changes made, not with the history");
   }
 
   void escapeDropsAFaultWaitingForItsForce()

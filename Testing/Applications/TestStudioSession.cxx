@@ -450,6 +450,59 @@ private Q_SLOTS:
     QCOMPARE(undone ? undone->color : std::optional<std::string>(), before);
   }
 
+  void memoryHoldsNoMoreThanTheHistory()
+  {
+    // The Fig. 11 map drawn, undone, partly redone and undone again, over
+    // and over (GEOSKETCH_STUDIO_MEMORY_STROKES strokes drawn, 300 unless
+    // told): the history holds at most the map's five strokes, so the
+    // memory after the first rounds stays where it was.
+    const int strokes = qEnvironmentVariableIsSet("GEOSKETCH_STUDIO_MEMORY_STROKES")
+      ? qEnvironmentVariableIntValue("GEOSKETCH_STUDIO_MEMORY_STROKES")
+      : 300;
+    auto residentKb = []
+    {
+      std::ifstream status("/proc/self/status");
+      std::string line;
+      while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0)
+          return std::stol(line.substr(6));
+      return 0L;
+    };
+    auto key = [this](Qt::KeyboardModifiers modifiers)
+    {
+      QTest::keyClick(Window.get(), Qt::Key_Z, modifiers);
+      QVERIFY(waitForModel());
+    };
+    int drawn = 0, rounds = 0;
+    long warm = 0;
+    while (drawn < strokes)
+    {
+      for (const Stroke& s : Fig11.strokes)
+      {
+        Window->rockPalette()->setCurrentText(QString::fromStdString(*s.rock));
+        Window->sidePicker()->setCurrentIndex(s.side == Side::Left ? 1 : s.side == Side::Right ? 2 : 0);
+        draw(s);
+        QVERIFY(waitForModel());
+        ++drawn;
+      }
+      QCOMPARE(strokesNow(), Fig11.strokes.size());
+      for (std::size_t k = 0; k < Fig11.strokes.size(); ++k)
+        key(Qt::ControlModifier);
+      key(Qt::ControlModifier | Qt::ShiftModifier);
+      key(Qt::ControlModifier | Qt::ShiftModifier);
+      QCOMPARE(strokesNow(), std::size_t(2));
+      key(Qt::ControlModifier);
+      key(Qt::ControlModifier);
+      QCOMPARE(strokesNow(), std::size_t(0));
+      if (++rounds == 6)
+        warm = residentKb();
+    }
+    const long end = residentKb();
+    qInfo("memory after %d strokes drawn, each undone (and some redone): %.1f MB; after the first %d: %.1f MB", drawn,
+      end / 1024.0, 6 * static_cast<int>(Fig11.strokes.size()), warm / 1024.0);
+    QVERIFY2(end - warm < 48 * 1024, "the memory grows with the changes made, not with the history");
+  }
+
   void wheelZoomsAndMiddleDragPans()
   {
     MapCanvas* canvas = Window->canvas();
