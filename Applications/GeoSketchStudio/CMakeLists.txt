@@ -19,6 +19,7 @@ add_library(GeoSketchStudio STATIC
   SessionWorker.cxx
   SketchFiles.cxx
   SketchMenus.cxx
+  SketchWindow.cxx
   StrokeReplay.cxx
   StudioWindow.cxx)
 target_include_directories(GeoSketchStudio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

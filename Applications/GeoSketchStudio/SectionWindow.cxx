@@ -17,17 +17,14 @@
 #include "vtkCamera.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkInformation.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkLayerCakeScene.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QColorDialog>
 #include <QComboBox>
-#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QKeySequence>
@@ -35,7 +32,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSplitter>
-#include <QStatusBar>
 #include <QToolBar>
 
 #include <stdexcept>
@@ -43,7 +39,8 @@
 namespace geosketch::studio
 {
 SectionWindow::SectionWindow(SectionDocument document, std::string path)
-  : Path(std::move(path))
+  : SketchWindow(std::move(path), tr("Section sketches (*.json)"),
+      tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;glTF (*.gltf);;Wavefront OBJ (*.obj)"), true)
 {
   qRegisterMetaType<geosketch::SectionStroke>();
   qRegisterMetaType<geosketch::SectionDocument>();
@@ -54,18 +51,9 @@ SectionWindow::SectionWindow(SectionDocument document, std::string path)
   Canvas = new SectionCanvas;
   Canvas->setSection(document.section);
   Layers = new LayerTable;
-  View = new QVTKOpenGLNativeWidget;
-  RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  Renderer = vtkSmartPointer<vtkRenderer>::New();
-  Renderer->SetBackground(1, 1, 1);
-  RenderWindow->AddRenderer(Renderer);
   // (Translucent layers are drawn by depth peeling, which multisampled
   // framebuffers do not take.)
   RenderWindow->SetMultiSamples(0);
-  View->setRenderWindow(RenderWindow);
-  vtkNew<vtkInteractorStyleTrackballCamera> style; // (drag rotates, wheel zooms)
-  RenderWindow->GetInteractor()->SetInteractorStyle(style);
-  View->setMinimumSize(320, 240);
 
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(View);
@@ -80,22 +68,10 @@ SectionWindow::SectionWindow(SectionDocument document, std::string path)
   split->setStretchFactor(1, 1);
   split->setSizes({ 640, 640 });
   setCentralWidget(split);
-  Status = new QLabel;
-  statusBar()->addWidget(Status, 1);
   buildActions();
 
   Worker = new SectionWorker(std::move(document));
-  Worker->moveToThread(&WorkerThread);
-  connect(&WorkerThread, &QThread::finished, Worker, &QObject::deleteLater);
   connect(Worker, &SectionWorker::updated, this, &SectionWindow::sketchUpdated);
-  connect(Worker, &SectionWorker::failed, this,
-    [this](const QString& message)
-    {
-      Requested.pop_front();
-      Status->setText(tr("The change could not be modelled: %1").arg(message));
-      if (Requested.empty())
-        Q_EMIT modelUpToDate();
-    });
   connect(Canvas, &SectionCanvas::strokeDrawn, this, &SectionWindow::strokeDrawn);
   connect(Canvas, &SectionCanvas::stateChanged, this,
     [this]
@@ -117,15 +93,9 @@ SectionWindow::SectionWindow(SectionDocument document, std::string path)
   connect(Layers, &LayerTable::layerChanged, this,
     [this](int layer, const SectionLayer& look)
     { request("setLayer", Q_ARG(int, layer), Q_ARG(geosketch::SectionLayer, look)); });
-  WorkerThread.start();
+  startWorker(Worker);
   request("publish");
   resize(1280, 800);
-}
-
-SectionWindow::~SectionWindow()
-{
-  WorkerThread.quit();
-  WorkerThread.wait();
 }
 
 void SectionWindow::buildActions()
@@ -215,17 +185,6 @@ void SectionWindow::buildActions()
   connect(OutlinesAction, &QAction::toggled, this, [this] { showModel(); });
 }
 
-void SectionWindow::request(const char* method, QGenericArgument first, QGenericArgument second)
-{
-  Requested.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, method, Qt::QueuedConnection, first, second);
-}
-
-void SectionWindow::setAutosave(std::string documentPath)
-{
-  AutosaveKey = std::move(documentPath);
-}
-
 void SectionWindow::choosePen(SectionPen pen)
 {
   for (const auto& [p, action] : PenActions)
@@ -253,11 +212,6 @@ void SectionWindow::chooseDrawWidth(double width)
   Canvas->setDrawWidth(width); // (a value the box rounds is still drawn as given)
 }
 
-void SectionWindow::say(const QString& message)
-{
-  Status->setText(message);
-}
-
 void SectionWindow::strokeDrawn(const SectionStroke& stroke)
 {
   request("addStroke", Q_ARG(geosketch::SectionStroke, stroke));
@@ -265,8 +219,7 @@ void SectionWindow::strokeDrawn(const SectionStroke& stroke)
 
 void SectionWindow::sketchUpdated(const SectionState& state)
 {
-  const qint64 requested = Requested.front();
-  Requested.pop_front();
+  const qint64 requested = answered();
   const bool first = !State.document;
   State = state;
   Canvas->setSketch(state.document, state.model, Requested.empty());
@@ -295,8 +248,6 @@ void SectionWindow::sketchUpdated(const SectionState& state)
       Status->setText(tr("The sketch could not be autosaved: %1").arg(QString::fromStdString(e.what())));
     }
   }
-  if (!first)
-    PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - requested));
   if (state.changed)
   {
     const SectionChange& c = state.change;
@@ -316,8 +267,7 @@ void SectionWindow::sketchUpdated(const SectionState& state)
       Canvas->flash(c.index);
     }
   }
-  if (Requested.empty())
-    Q_EMIT modelUpToDate();
+  modelShown(requested, first);
 }
 
 void SectionWindow::showModel()
@@ -410,28 +360,6 @@ void SectionWindow::saveTo(const std::string& path) const
   writeSectionDocument(*State.document, path);
 }
 
-void SectionWindow::save()
-{
-  std::string path = Path;
-  if (path.empty())
-    path = QFileDialog::getSaveFileName(this, tr("Save the section"), QString(), tr("Section sketches (*.json)")).toStdString();
-  if (path.empty())
-    return;
-  try
-  {
-    saveTo(path);
-    if (AutosaveKey)
-      discardAutosave(*AutosaveKey, true);
-    Path = path;
-    AutosaveKey = path;
-    Status->setText(tr("Saved %1").arg(QString::fromStdString(path)));
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Save"), QString::fromStdString(e.what()));
-  }
-}
-
 void SectionWindow::exportModel(const std::string& path) const
 {
   if (!State.block)
@@ -442,44 +370,5 @@ void SectionWindow::exportModel(const std::string& path) const
     cli::writeRockSolids(vtkMultiBlockDataSet::SafeDownCast(State.block->GetBlock(0)), path);
   else
     cli::writeSectionModel(State.block, path);
-}
-
-void SectionWindow::exportAs()
-{
-  const QString path = QFileDialog::getSaveFileName(
-    this, tr("Export the block"), QString(), tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;glTF (*.gltf);;Wavefront OBJ (*.obj)"));
-  if (path.isEmpty())
-    return;
-  try
-  {
-    exportModel(path.toStdString());
-    Status->setText(tr("Exported %1").arg(path));
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Export"), QString::fromStdString(e.what()));
-  }
-}
-
-void SectionWindow::exportScreenshot()
-{
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save a screenshot"), QString(), tr("PNG pictures (*.png)"));
-  if (path.isEmpty())
-    return;
-  if (saveScreenshot(path.toStdString()))
-    Status->setText(tr("Saved %1").arg(path));
-  else
-    QMessageBox::warning(this, tr("Screenshot"), tr("%1 cannot be written").arg(path));
-}
-
-bool SectionWindow::saveScreenshot(const std::string& path)
-{
-  return writePng(screenshot(), path);
-}
-
-QImage SectionWindow::screenshot()
-{
-  RenderWindow->Render();
-  return grab().toImage();
 }
 }

@@ -7,14 +7,12 @@
 
 #include "SectionCanvas.h"
 #include "SectionWorker.h"
+#include "SketchWindow.h"
 
 #include "vtkSmartPointer.h"
 
-#include <QMainWindow>
 #include <QStringList>
-#include <QThread>
 
-#include <deque>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,17 +30,13 @@ namespace geosketch::studio
 {
 class LayerTable;
 
-class SectionWindow : public QMainWindow
+class SectionWindow : public SketchWindow
 {
   Q_OBJECT
 public:
   /// A window on `document` (its strokes applied), saved to `path` by Save
   /// (empty: Save asks).
   SectionWindow(SectionDocument document, std::string path);
-  ~SectionWindow() override;
-  /// Autosaves after every change as the sketch of the document at
-  /// `documentPath` (Autosave.h; empty: a new section); off until set.
-  void setAutosave(std::string documentPath);
   ///@{
   /// What a user picks in the toolbar: the pen, the face the Draw pen draws
   /// on, its colour ("#rrggbb") and width.
@@ -57,55 +51,34 @@ public:
   /// Opens the section document at `path` in this window (its autosaved
   /// sketch when there is one). Throws DocumentError for one that cannot be used.
   void openDocument(const std::string& path);
-  void say(const QString& message);
 
   SectionCanvas* canvas() const { return Canvas; }
   LayerTable* layerTable() const { return Layers; }
   /// The sketch as the last block made shows it (null document before the first).
   const SectionState& state() const { return State; }
-  /// Whether every change asked has its block.
-  bool upToDate() const { return Requested.empty() && State.document != nullptr; }
   /// Writes the document (a temporary file renamed; throws on failure).
-  void saveTo(const std::string& path) const;
+  void saveTo(const std::string& path) const override;
   /// Writes the block as `geosketch section -o` writes it (.vtm, .gltf or
   /// .obj with its .mtl and pattern images), or as GOCAD TSurf (.ts, a
   /// TSURF per layer block in its colour). Throws on failure (DocumentError
   /// for another extension).
-  void exportModel(const std::string& path) const;
-  /// The screenshot as a PNG file (a temporary name renamed); false when
-  /// it cannot be written.
-  bool saveScreenshot(const std::string& path);
-  /// The window as it is shown, the 3D view rendered first.
-  QImage screenshot();
+  void exportModel(const std::string& path) const override;
   /// The layer blocks the 3D view shows (by name, in block order).
   const QStringList& blocksInView() const { return InView; }
-  /// The per-change times (ms, pen lifted to block shown), in order.
-  const std::vector<double>& penToModelTimes() const { return PenToModel; }
-
-Q_SIGNALS:
-  /// Every change asked so far has its block.
-  void modelUpToDate();
 
 private Q_SLOTS:
   void strokeDrawn(const geosketch::SectionStroke& stroke);
   void sketchUpdated(const geosketch::studio::SectionState& state);
-  void save();
-  void exportAs();
-  void exportScreenshot();
   void chooseBackground();
   void open();
 
 private:
+  bool hasSketch() const override { return State.document != nullptr; }
   void buildActions();
-  void request(const char* method, QGenericArgument first = QGenericArgument(), QGenericArgument second = QGenericArgument());
   void showModel();
 
   SectionCanvas* Canvas = nullptr;
   LayerTable* Layers = nullptr;
-  QVTKOpenGLNativeWidget* View = nullptr;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
-  vtkSmartPointer<vtkRenderer> Renderer;
-  QLabel* Status = nullptr;
   std::vector<std::pair<SectionPen, QAction*>> PenActions;
   QComboBox* FacePicker = nullptr;
   QPushButton* ColorButton = nullptr;
@@ -115,13 +88,8 @@ private:
   bool CameraPlaced = false;
   int ShownView = -1;
 
-  QThread WorkerThread;
   SectionWorker* Worker = nullptr;
   SectionState State;
-  std::string Path;
-  std::optional<std::string> AutosaveKey;
   QStringList InView;
-  std::deque<qint64> Requested; // each change asked and not answered: when (ms since the epoch)
-  std::vector<double> PenToModel;
 };
 }

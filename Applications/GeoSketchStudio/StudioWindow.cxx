@@ -24,8 +24,6 @@
 #include "vtkImplicitPlaneRepresentation.h"
 #include "vtkImplicitPlaneWidget2.h"
 #include "vtkProperty.h"
-#include "vtkInteractorStyleTrackballCamera.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkCutBlockScene.h"
 #include "vtkGeologicBlockScene.h"
 #include "vtkInformation.h"
@@ -39,14 +37,12 @@
 #include <QPushButton>
 #include <QDoubleSpinBox>
 #include <QInputDialog>
-#include <QDateTime>
 #include <QFileDialog>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMessageBox>
 #include <QSlider>
 #include <QSplitter>
-#include <QStatusBar>
 #include <QToolBar>
 
 #include <cmath>
@@ -55,7 +51,8 @@
 namespace geosketch::studio
 {
 StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<int, 3> resolution)
-  : Path(std::move(path))
+  : SketchWindow(std::move(path), tr("Map sketches (*.json)"),
+      tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;Wavefront OBJ (*.obj);;glTF (*.gltf)"), false)
 {
   qRegisterMetaType<geosketch::Stroke>();
   qRegisterMetaType<geosketch::MapDocument>();
@@ -67,14 +64,6 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   Canvas = new MapCanvas;
   Canvas->setMap(document.map);
   Tree = new SeriesTree;
-  View = new QVTKOpenGLNativeWidget;
-  RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  Renderer = vtkSmartPointer<vtkRenderer>::New();
-  Renderer->SetBackground(1, 1, 1);
-  RenderWindow->AddRenderer(Renderer);
-  View->setRenderWindow(RenderWindow);
-  vtkNew<vtkInteractorStyleTrackballCamera> style; // (drag rotates, wheel zooms)
-  RenderWindow->GetInteractor()->SetInteractorStyle(style);
   // The cut-plane widget (drag the plane, its arrow points to the part
   // removed), as `geosketch view` has it.
   Plane = vtkSmartPointer<vtkImplicitPlaneRepresentation>::New();
@@ -99,7 +88,6 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
         self->CutScene->SetCutPlane(self->PlaneOrigin.data(), self->PlaneNormal.data());
     });
   PlaneWidget->AddObserver(vtkCommand::InteractionEvent, OnPlane);
-  View->setMinimumSize(320, 240);
 
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(View);
@@ -114,22 +102,10 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   split->setStretchFactor(1, 1);
   split->setSizes({ 600, 680 });
   setCentralWidget(split);
-  Status = new QLabel;
-  statusBar()->addWidget(Status, 1);
   buildActions();
 
   Worker = new SessionWorker(std::move(document), resolution);
-  Worker->moveToThread(&WorkerThread);
-  connect(&WorkerThread, &QThread::finished, Worker, &QObject::deleteLater);
   connect(Worker, &SessionWorker::updated, this, &StudioWindow::sketchUpdated);
-  connect(Worker, &SessionWorker::failed, this,
-    [this](const QString& message)
-    {
-      Requested.pop_front();
-      Status->setText(tr("The change could not be modelled: %1").arg(message));
-      if (Requested.empty())
-        Q_EMIT modelUpToDate();
-    });
   connect(Canvas, &MapCanvas::strokeDrawn, this, &StudioWindow::strokeDrawn);
   connect(Canvas, &MapCanvas::structureActivated, this,
     [this](int symbol)
@@ -159,15 +135,9 @@ StudioWindow::StudioWindow(MapDocument document, std::string path, std::array<in
   connect(Tree, &SeriesTree::columnRequested, this,
     [this](const std::vector<ColumnSeries>& column)
     { request("setColumn", Q_ARG(std::vector<geosketch::ColumnSeries>, column)); });
-  WorkerThread.start();
+  startWorker(Worker);
   request("publish");
   resize(1280, 800);
-}
-
-StudioWindow::~StudioWindow()
-{
-  WorkerThread.quit();
-  WorkerThread.wait();
 }
 
 void StudioWindow::buildActions()
@@ -301,17 +271,6 @@ void StudioWindow::buildActions()
   view->addWidget(ZScale);
 }
 
-void StudioWindow::request(const char* method, QGenericArgument first, QGenericArgument second)
-{
-  Requested.push_back(QDateTime::currentMSecsSinceEpoch());
-  QMetaObject::invokeMethod(Worker, method, Qt::QueuedConnection, first, second);
-}
-
-void StudioWindow::setAutosave(std::string documentPath)
-{
-  AutosaveKey = std::move(documentPath);
-}
-
 void StudioWindow::choosePen(Pen pen)
 {
   for (const auto& [p, action] : PenActions)
@@ -386,11 +345,6 @@ void StudioWindow::chooseRockLook(const std::optional<std::string>& color, const
   rock->color = color;
   rock->pattern = pattern;
   request("setRock", Q_ARG(geosketch::RockLegend, *rock));
-}
-
-void StudioWindow::say(const QString& message)
-{
-  Status->setText(message);
 }
 
 void StudioWindow::strokeDrawn(const Stroke& stroke)
@@ -481,8 +435,7 @@ void StudioWindow::redo()
 
 void StudioWindow::sketchUpdated(const SketchState& state)
 {
-  const qint64 requested = Requested.front();
-  Requested.pop_front();
+  const qint64 requested = answered();
   const bool first = !State.document;
   State = state;
   if (Requested.empty())
@@ -523,8 +476,6 @@ void StudioWindow::sketchUpdated(const SketchState& state)
       Status->setText(tr("The sketch could not be autosaved: %1").arg(QString::fromStdString(e.what())));
     }
   }
-  if (!first)
-    PenToModel.push_back(static_cast<double>(QDateTime::currentMSecsSinceEpoch() - requested));
   if (state.refined)
     Status->setText(tr("The model at 100 x 100 x 36 (until the next change)"));
   showPaletteRock();
@@ -554,8 +505,7 @@ void StudioWindow::sketchUpdated(const SketchState& state)
       Canvas->flash(c.index);
     }
   }
-  if (Requested.empty())
-    Q_EMIT modelUpToDate();
+  modelShown(requested, first);
 }
 
 void StudioWindow::showModel()
@@ -651,28 +601,6 @@ void StudioWindow::saveTo(const std::string& path) const
   writeMapDocument(*State.document, path);
 }
 
-void StudioWindow::save()
-{
-  std::string path = Path;
-  if (path.empty())
-    path = QFileDialog::getSaveFileName(this, tr("Save the map"), QString(), tr("Map sketches (*.json)")).toStdString();
-  if (path.empty())
-    return;
-  try
-  {
-    saveTo(path);
-    if (AutosaveKey)
-      discardAutosave(*AutosaveKey);
-    Path = path;
-    AutosaveKey = path;
-    Status->setText(tr("Saved %1").arg(QString::fromStdString(path)));
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Save"), QString::fromStdString(e.what()));
-  }
-}
-
 void StudioWindow::exportModel(const std::string& path) const
 {
   vtkMultiBlockDataSet* solids = CutAction->isChecked() && State.cutSolids ? State.cutSolids.Get() : State.solids.Get();
@@ -682,44 +610,5 @@ void StudioWindow::exportModel(const std::string& path) const
     cli::writeFilesAtomically({ { path, modelGltf(solids) } });
   else
     cli::writeRockSolids(solids, path);
-}
-
-void StudioWindow::exportAs()
-{
-  const QString path = QFileDialog::getSaveFileName(
-    this, tr("Export the model"), QString(), tr("VTK multiblock (*.vtm);;GOCAD TSurf (*.ts);;Wavefront OBJ (*.obj);;glTF (*.gltf)"));
-  if (path.isEmpty())
-    return;
-  try
-  {
-    exportModel(path.toStdString());
-    Status->setText(tr("Exported %1").arg(path));
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Export"), QString::fromStdString(e.what()));
-  }
-}
-
-void StudioWindow::exportScreenshot()
-{
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save a screenshot"), QString(), tr("PNG pictures (*.png)"));
-  if (path.isEmpty())
-    return;
-  if (saveScreenshot(path.toStdString()))
-    Status->setText(tr("Saved %1").arg(path));
-  else
-    QMessageBox::warning(this, tr("Screenshot"), tr("%1 cannot be written").arg(path));
-}
-
-bool StudioWindow::saveScreenshot(const std::string& path)
-{
-  return writePng(screenshot(), path);
-}
-
-QImage StudioWindow::screenshot()
-{
-  RenderWindow->Render();
-  return grab().toImage();
 }
 }

@@ -7,16 +7,14 @@
 
 #include "MapDocument.h"
 #include "SessionWorker.h"
+#include "SketchWindow.h"
 
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
-#include <QMainWindow>
 #include <QSet>
-#include <QThread>
 
 #include <array>
-#include <deque>
 #include <optional>
 #include <string>
 
@@ -40,16 +38,13 @@ namespace geosketch::studio
 class MapCanvas;
 class SeriesTree;
 
-class StudioWindow : public QMainWindow
+class StudioWindow : public SketchWindow
 {
   Q_OBJECT
 public:
   /// A window on `document` (its strokes shown and modelled), saved to
   /// `path` by Save (empty: Save asks).
   StudioWindow(MapDocument document, std::string path, std::array<int, 3> resolution = { 50, 50, 18 });
-  /// Autosaves after every change as the sketch of the document at
-  /// `documentPath` (Autosave.h; empty: a new map); off until set.
-  void setAutosave(std::string documentPath);
   ///@{
   /// What a user picks in the toolbar: the pen, the rock of the next
   /// contact (none: a new rock), its side.
@@ -71,9 +66,6 @@ public:
   /// when there is one, Autosave.h): the sketch before is left as saved.
   /// Throws DocumentError for a document that cannot be used.
   void openDocument(const std::string& path);
-  /// Says `message` in the status bar.
-  void say(const QString& message);
-  ~StudioWindow() override;
 
   MapCanvas* canvas() const { return Canvas; }
   SeriesTree* seriesTree() const { return Tree; }
@@ -83,38 +75,22 @@ public:
   QComboBox* sidePicker() const { return SidePicker; }
   /// The sketch as the last model made shows it (null before the first).
   const SketchState& state() const { return State; }
-  /// Whether every stroke drawn has its model.
-  bool upToDate() const { return Requested.empty() && State.document != nullptr; }
   /// Writes the document (a temporary file renamed; throws on failure).
-  void saveTo(const std::string& path) const;
+  void saveTo(const std::string& path) const override;
   /// Writes the model's solids as `geosketch build` writes them (.vtm, .ts
   /// or .obj, by the extension), or as glTF (.gltf, ModelGltf.h); the whole
   /// block, or the block cut along the line when the 3D view shows that.
   /// Throws on failure (DocumentError for another extension).
-  void exportModel(const std::string& path) const;
-  /// The screenshot as a PNG file (a temporary name renamed); false when
-  /// it cannot be written.
-  bool saveScreenshot(const std::string& path);
-  /// The window as it is shown, the 3D view rendered first.
-  QImage screenshot();
+  void exportModel(const std::string& path) const override;
   /// The least corner of what the 3D view shows (the rocks as drawn:
   /// exploded, exaggerated, cut).
   std::array<double, 3> viewLow() const;
   /// The rocks the 3D view shows (by name, in block order).
   const QStringList& rocksInView() const { return InView; }
-  /// The per-change times (ms, pen lifted to model shown), in order.
-  const std::vector<double>& penToModelTimes() const { return PenToModel; }
-
-Q_SIGNALS:
-  /// Every stroke drawn so far has its model.
-  void modelUpToDate();
 
 private Q_SLOTS:
   void strokeDrawn(const geosketch::Stroke& stroke);
   void sketchUpdated(const geosketch::studio::SketchState& state);
-  void save();
-  void exportAs();
-  void exportScreenshot();
   void undo();
   void redo();
   /// The model meshed at the high resolution, on demand (until the next change).
@@ -123,21 +99,15 @@ private Q_SLOTS:
   void open();
 
 private:
+  bool hasSketch() const override { return State.document != nullptr; }
   void buildActions();
   /// The rock chosen in the palette, with its legend entry (none: a new rock).
   std::optional<RockLegend> paletteRock() const;
   void showPaletteRock();
-  /// Asks the worker for `method` (a change, or the state): answered by
-  /// `updated` or `failed`, in order.
-  void request(const char* method, QGenericArgument first = QGenericArgument(), QGenericArgument second = QGenericArgument());
   void showModel();
 
   MapCanvas* Canvas = nullptr;
   SeriesTree* Tree = nullptr;
-  QVTKOpenGLNativeWidget* View = nullptr;
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
-  vtkSmartPointer<vtkRenderer> Renderer;
-  QLabel* Status = nullptr;
   QAction* CutAction = nullptr;
   QAction* PlaneAction = nullptr;
   vtkSmartPointer<vtkCutBlockScene> CutScene; // (when the block goes through filters)
@@ -156,18 +126,11 @@ private:
   QDoubleSpinBox* ZScale = nullptr;
   bool CameraPlaced = false;
 
-  QThread WorkerThread;
   SessionWorker* Worker = nullptr;
   SketchState State;
-  std::string Path;
-  std::optional<std::string> AutosaveKey;
   QSet<QString> Hidden; // rocks unticked in the tree
   QStringList InView;
   std::vector<Stroke> Shown; // on the canvas: the document's and those drawn since
   std::vector<bool> ShownAccepted;
-  /// Each change asked of the worker and not answered yet: when it was
-  /// asked (ms since the epoch; the pen lifted, for a stroke).
-  std::deque<qint64> Requested;
-  std::vector<double> PenToModel;
 };
 }
