@@ -9,7 +9,9 @@
 #include "vtkFeatureEdges.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkXMLMultiBlockDataReader.h"
@@ -17,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -180,12 +183,76 @@ TEST(SectionCommand, WritesGltfWithEmbeddedTextures)
 
 TEST(SectionCommand, DrawsAPicture)
 {
+  // Fig. 8's section from the front: two normal faults drop a graben
+  // between them (and a third fault inside it), each layer in its colour
+  // (its pattern's ground), the fault traces and the two drawn arrows red.
   const std::string png = tempPath("faults.png");
   const Outcome r = run("section " + Faults + " --png " + png + " --size 320x200 --view front");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string bytes = slurp(png);
   ASSERT_GT(bytes.size(), 1000u);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  ASSERT_EQ(dims[0], 320);
+  ASSERT_EQ(dims[1], 200);
+  auto at = [&](int x, int y) // (y from the top)
+  {
+    std::array<double, 3> c{};
+    for (int k = 0; k < 3; ++k)
+      c[static_cast<std::size_t>(k)] = image->GetScalarComponentAsDouble(x, dims[1] - 1 - y, 0, k) / 255.0;
+    return c;
+  };
+  // The layers' colours, bottom-up (the document's).
+  const std::vector<std::array<double, 3>> layers = { { 0x9a / 255.0, 0xa6 / 255.0, 0x9a / 255.0 },
+    { 0xe3 / 255.0, 0xb0 / 255.0, 0x7e / 255.0 }, { 0xe8 / 255.0, 0xcf / 255.0, 0x8a / 255.0 },
+    { 0xb7 / 255.0, 0xbf / 255.0, 0xa4 / 255.0 }, { 0xf0 / 255.0, 0xef / 255.0, 0xe4 / 255.0 } };
+  auto layerOf = [&](const std::array<double, 3>& c)
+  {
+    int best = -1;
+    double nearest = 0.035;
+    for (std::size_t k = 0; k < layers.size(); ++k)
+    {
+      const double d = std::sqrt(std::pow(c[0] - layers[k][0], 2) + std::pow(c[1] - layers[k][1], 2) + std::pow(c[2] - layers[k][2], 2));
+      if (d < nearest)
+        nearest = d, best = static_cast<int>(k);
+    }
+    return best;
+  };
+  std::vector<int> seen(layers.size(), 0);
+  int red = 0, left = dims[0], right = -1;
+  for (int y = 0; y < dims[1]; ++y)
+    for (int x = 0; x < dims[0]; ++x)
+    {
+      const auto c = at(x, y);
+      if (const int k = layerOf(c); k >= 0)
+      {
+        ++seen[static_cast<std::size_t>(k)];
+        left = std::min(left, x), right = std::max(right, x);
+      }
+      red += c[0] > 0.6 && c[1] < 0.35 && c[2] < 0.35;
+    }
+  for (std::size_t k = 0; k < layers.size(); ++k)
+    EXPECT_GT(seen[k], 150) << "layer " << k;
+  EXPECT_GT(red, 150) << "the fault traces and the drawings";
+  // The front view fills the picture's width with the section.
+  EXPECT_LT(left, dims[0] / 20);
+  EXPECT_GT(right, dims[0] - dims[0] / 20);
+  // The graben: down the middle column the top layer (chalk) reaches
+  // lower than down a column of the footwall on the left.
+  auto chalkDepth = [&](int x)
+  {
+    int lowest = -1;
+    for (int y = 0; y < dims[1]; ++y)
+      if (layerOf(at(x, y)) == 4)
+        lowest = y;
+    return lowest;
+  };
+  EXPECT_GT(chalkDepth(dims[0] / 2 - 12), chalkDepth(dims[0] / 10) + 3);
 }
 
 TEST(SectionCommand, APictureWithoutADisplayIsExit1AndWritesNothing)

@@ -3,7 +3,9 @@
 // observations and the column there from the start), the solids made again
 // after each stroke at the resolution given. Counters: the median and the
 // largest time per stroke (ms), and the share of the rocks meshed again per
-// stroke (of the rocks the model has after the stroke). Threads:
+// stroke (of the rocks the model has after the stroke), and the mean time
+// per stroke of each part of the change: the interpretation, the model (its
+// solves), the sampling of the functions and the meshing. Threads:
 // VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS.
 #include "MapDocumentIO.h"
 #include "SMPParallelFor.h"
@@ -33,6 +35,7 @@ void BM_ReplayFig14(benchmark::State& state)
   std::vector<double> times;
   double rebuiltShare = 0;
   std::size_t changes = 0;
+  double interpretationMs = 0, modelMs = 0, samplingMs = 0, meshingMs = 0;
   for (auto _ : state)
   {
     vtkSMPTools::LocalScope(
@@ -44,6 +47,10 @@ void BM_ReplayFig14(benchmark::State& state)
         {
           const SketchChange change = session.addStroke(stroke);
           times.push_back(change.milliseconds);
+          interpretationMs += change.interpretationMs;
+          modelMs += change.modelMs;
+          samplingMs += change.samplingMs;
+          meshingMs += change.meshingMs;
           const std::size_t rocks = change.rocksRebuilt.size() + change.rocksKept.size();
           if (rocks)
             rebuiltShare += double(change.rocksRebuilt.size()) / double(rocks);
@@ -58,6 +65,11 @@ void BM_ReplayFig14(benchmark::State& state)
   state.counters["max_ms"] = sorted.empty() ? 0.0 : sorted.back();
   state.counters["rebuilt_share"] = changes ? rebuiltShare / double(changes) : 0.0;
   state.counters["strokes"] = static_cast<double>(document.strokes.size());
+  const double n = changes ? double(changes) : 1.0;
+  state.counters["interpret_ms"] = interpretationMs / n;
+  state.counters["model_ms"] = modelMs / n;
+  state.counters["sample_ms"] = samplingMs / n;
+  state.counters["mesh_ms"] = meshingMs / n;
 }
 }
 
