@@ -6,7 +6,6 @@
 #include "SketchFiles.h"
 #include "SketchMenus.h"
 
-#include "DocumentError.h"
 #include "LithologyPatterns.h"
 #include "RockColors.h"
 #include "OutputFiles.h"

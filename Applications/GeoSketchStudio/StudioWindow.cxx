@@ -9,7 +9,6 @@
 #include "SketchMenus.h"
 
 #include "Lithology.h"
-#include "RockColors.h"
 
 #include "MapDocumentIO.h"
 #include "OutputFiles.h"
@@ -19,7 +18,9 @@
 #include "vtkCamera.h"
 #include "vtkBoundingBox.h"
 #include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkImplicitPlaneRepresentation.h"
 #include "vtkImplicitPlaneWidget2.h"
@@ -315,20 +316,15 @@ void StudioWindow::showPaletteRock()
   QColor shown = palette().button().color();
   if (rock)
   {
-    // (The colour the model gives it: the legend's, else the palette's.)
-    for (const RockOutcome& r : State.interpretation->rocks)
-      if (r.name == rock->name)
-      {
-        int index = 0;
-        for (const RockOutcome& o : State.interpretation->rocks)
-        {
-          if (o.name == r.name)
-            break;
-          ++index;
-        }
-        const Rgb c = rockColor(*State.document, rock->name, index);
-        shown = QColor::fromRgbF(c[0], c[1], c[2]);
-      }
+    // (The colour the model gives it, as its block carries it; the
+    // legend's when the rock has no solid yet.)
+    vtkMultiBlockDataSet* solids = State.solids;
+    for (unsigned int b = 0; solids && b < solids->GetNumberOfBlocks(); ++b)
+      if (const char* name = solids->HasMetaData(b) ? solids->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+          name && rock->name == name)
+        if (auto* block = vtkDataSet::SafeDownCast(solids->GetBlock(b)))
+          if (vtkDataArray* c = block->GetFieldData()->GetArray("Color"); c && c->GetNumberOfComponents() == 3)
+            shown = QColor::fromRgbF(c->GetComponent(0, 0), c->GetComponent(0, 1), c->GetComponent(0, 2));
     if (rock->color)
       shown = QColor(QString::fromStdString(*rock->color));
   }
