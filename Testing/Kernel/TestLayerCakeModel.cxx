@@ -205,3 +205,35 @@ TEST(LayerCakeModel, TwoTextureGuidesThatCrossAreRejected)
   ASSERT_EQ(m.textures.size(), 1u);
   EXPECT_EQ(m.textures[0].stroke, 3);
 }
+
+TEST(LayerCakeModel, CurvesCrossOnlyWhereOneHasVerticesOnBothSidesOfTheOther)
+{
+  const double w = 1000, tol = 1e-6;
+  // Apart in height (the quick answer), touching, and crossing.
+  const Polyline2 low{ { 0, 100 }, { 500, 140 }, { 1000, 100 } };
+  const Polyline2 high{ { 0, 200 }, { 500, 260 }, { 1000, 210 } };
+  EXPECT_FALSE(curvesCross(low, high, w, tol));
+  EXPECT_FALSE(curvesCross(high, low, w, tol));
+  const Polyline2 touching{ { 0, 140 }, { 500, 140 }, { 1000, 150 } };
+  EXPECT_FALSE(curvesCross(low, touching, w, tol));
+  const Polyline2 across{ { 0, 90 }, { 100, 96 }, { 500, 150 }, { 900, 96 }, { 1000, 90 } };
+  EXPECT_TRUE(curvesCross(low, across, w, tol));
+  EXPECT_TRUE(curvesCross(across, low, w, tol));
+  // Overlapping in height without crossing: the full test says no.
+  const Polyline2 nested{ { 0, 130 }, { 500, 170 }, { 1000, 130 } };
+  EXPECT_FALSE(curvesCross(low, nested, w, tol));
+  // A fold of many stacked boundaries builds as before: each stays apart
+  // from the others, and a fold that makes two of them cross is refused.
+  std::string strokes;
+  for (int k = 0; k < 30; ++k)
+    strokes += R"({"op": "boundary", "points": [[0, )" + std::to_string(20 + 12 * k) + R"(], [1000, )" +
+      std::to_string(22 + 12 * k) + "]]},";
+  strokes += R"({"op": "fold", "points": [[200, 200], [500, 230], [800, 200]]},)";
+  strokes += R"({"op": "fold", "boundaries": [3], "points": [[300, 200], [500, 260], [700, 200]]})";
+  const LayerCakeModel m = buildLayerCake(sectionWith(strokes));
+  ASSERT_EQ(m.boundaries.size(), 30u);
+  EXPECT_TRUE(m.strokes[30].accepted) << m.strokes[30].message;
+  EXPECT_FALSE(m.strokes[31].accepted);
+  EXPECT_EQ(m.strokes[31].rule, "boundaries-cross");
+  EXPECT_NEAR(heightAt(m.boundaries[0], 500), 21 + 30, 1e-9);
+}

@@ -3,6 +3,7 @@
 #include "SegmentPredicates.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <limits>
 
@@ -166,6 +167,26 @@ int sideOfCurve(const Polyline2& curve, const Point2& p, double tolerance)
 
 bool curvesCross(const Polyline2& a, const Polyline2& b, double width, double tolerance)
 {
+  // Two curves across the section apart in height (every vertex of one
+  // above every vertex of the other) do not cross: what the test below
+  // finds too (each vertex of the upper one is above the lower, each of
+  // the lower below the upper), without a side test per vertex. A section
+  // of many boundaries, folded, asks this of every pair after every fold.
+  auto spans = [&](const Polyline2& c) { return !c.empty() && c.front().x() <= 0.0 && c.back().x() >= width; };
+  if (spans(a) && spans(b))
+  {
+    auto range = [](const Polyline2& c)
+    {
+      double low = c.front().y(), high = low;
+      for (const Point2& p : c)
+        low = std::min(low, p.y()), high = std::max(high, p.y());
+      return std::pair<double, double>(low, high);
+    };
+    const auto [aLow, aHigh] = range(a);
+    const auto [bLow, bHigh] = range(b);
+    if (aLow > bHigh || bLow > aHigh)
+      return false;
+  }
   auto straddles = [&](const Polyline2& points, const Polyline2& curve) {
     bool above = false, below = false;
     for (const Point2& p : points)
