@@ -186,7 +186,13 @@ void SeriesTree::moveRock(const QString& rock, int series, int place)
     }
     column.push_back(std::move(entry));
   }
-  if (found && into)
+  if (!found || !into)
+    return;
+  // (A rock dropped back where it was, under a column already there: no change.)
+  bool same = !Column.empty();
+  for (std::size_t k = 0; same && k < Series.size(); ++k)
+    same = column[k].rocks == Series[k].rocks;
+  if (!same)
     Q_EMIT columnRequested(column);
 }
 }
