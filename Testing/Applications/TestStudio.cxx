@@ -297,6 +297,13 @@ TEST(Studio, AnUnusableDocumentIsRefused)
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
   EXPECT_EQ(studio("--replay --quit").code, 2);
+  // A section with an unknown pattern: refused, the place named.
+  const std::string section = writeTemp("broken-section.json",
+    R"({"format": "geosketch-section/1", "section": {"width": 1000, "height": 400, "depth": 600},
+        "layers": [{"pattern": "marble"}], "strokes": []})");
+  const Outcome s = studio(section + " --quit");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.err.find("/layers/0/pattern"), std::string::npos) << s.err;
 }
 
 TEST(Studio, ASessionKilledMidwayComesBackFromItsAutosave)
