@@ -1,7 +1,6 @@
 #include "SectionWindow.h"
 
 #include "Autosave.h"
-#include "Pictures.h"
 #include "LayerTable.h"
 #include "SketchFiles.h"
 #include "SketchMenus.h"
@@ -25,10 +24,8 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QKeySequence>
 #include <QLabel>
-#include <QMessageBox>
 #include <QPushButton>
 #include <QSplitter>
 #include <QToolBar>
@@ -314,42 +311,14 @@ void SectionWindow::openDocument(const std::string& path)
   request("reset", Q_ARG(geosketch::SectionDocument, document));
 }
 
-void SectionWindow::open()
+Box2 SectionWindow::sketchBox() const
 {
-  const QString path =
-    QFileDialog::getOpenFileName(this, tr("Open a section or a map"), QString(), tr("Sketches (*.json)"));
-  if (path.isEmpty())
-    return;
-  try
-  {
-    // (A map opens in a map window of its own.)
-    if (sketchKindOf(path.toStdString()) == SketchKind::Map)
-      openSketchWindow(SketchKind::Map, path.toStdString());
-    else
-      openDocument(path.toStdString());
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Open"), QString::fromStdString(e.what()));
-  }
+  return Box2{ 0, 0, State.document->section.width, State.document->section.height };
 }
 
-bool SectionWindow::setBackground(const std::string& path, const Box2& extent)
+void SectionWindow::showBackground(const QImage& image, const Box2& extent)
 {
-  QImage image;
-  if (!path.empty() && !image.load(QString::fromStdString(path)))
-    return false;
   Canvas->setBackground(image, extent);
-  return true;
-}
-
-void SectionWindow::chooseBackground()
-{
-  if (!State.document)
-    return;
-  const SectionFrame& f = State.document->section;
-  if (auto picture = askTracingPicture(this, Box2{ 0, 0, f.width, f.height }, tr("section")))
-    Canvas->setBackground(picture->image, picture->extent);
 }
 
 void SectionWindow::saveTo(const std::string& path) const

@@ -45,12 +45,9 @@ public:
   void chooseDrawColor(const std::string& color);
   void chooseDrawWidth(double width);
   ///@}
-  /// Shows the picture at `path` under the section over `extent` (section
-  /// coordinates); an empty path removes it. False when it cannot be read.
-  bool setBackground(const std::string& path, const Box2& extent);
   /// Opens the section document at `path` in this window (its autosaved
   /// sketch when there is one). Throws DocumentError for one that cannot be used.
-  void openDocument(const std::string& path);
+  void openDocument(const std::string& path) override;
 
   SectionCanvas* canvas() const { return Canvas; }
   LayerTable* layerTable() const { return Layers; }
@@ -69,11 +66,11 @@ public:
 private Q_SLOTS:
   void strokeDrawn(const geosketch::SectionStroke& stroke);
   void sketchUpdated(const geosketch::studio::SectionState& state);
-  void chooseBackground();
-  void open();
 
 private:
   bool hasSketch() const override { return State.document != nullptr; }
+  Box2 sketchBox() const override;
+  void showBackground(const QImage& image, const Box2& extent) override;
   void buildActions();
   void showModel();
 

@@ -2,6 +2,7 @@
 
 #include "Autosave.h"
 #include "Pictures.h"
+#include "SketchFiles.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkGenericOpenGLRenderWindow.h"
@@ -146,5 +147,42 @@ QImage SketchWindow::screenshot()
 {
   RenderWindow->Render();
   return grab().toImage();
+}
+
+void SketchWindow::open()
+{
+  const QString path =
+    QFileDialog::getOpenFileName(this, tr("Open a map or a section"), QString(), tr("Sketches (*.json)"));
+  if (path.isEmpty())
+    return;
+  try
+  {
+    const SketchKind kind = sketchKindOf(path.toStdString());
+    if ((kind == SketchKind::Section) != Section)
+      openSketchWindow(kind, path.toStdString());
+    else
+      openDocument(path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    QMessageBox::warning(this, tr("Open"), QString::fromStdString(e.what()));
+  }
+}
+
+bool SketchWindow::setBackground(const std::string& path, const Box2& extent)
+{
+  QImage image;
+  if (!path.empty() && !image.load(QString::fromStdString(path)))
+    return false;
+  showBackground(image, extent);
+  return true;
+}
+
+void SketchWindow::chooseBackground()
+{
+  if (!hasSketch())
+    return;
+  if (auto picture = askTracingPicture(this, sketchBox(), Section ? tr("section") : tr("map")))
+    showBackground(picture->image, picture->extent);
 }
 }

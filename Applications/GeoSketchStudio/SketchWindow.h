@@ -3,9 +3,13 @@
 // QVTKOpenGLNativeWidget, dragged to rotate), the status bar, the worker
 // thread that holds the sketch's session, the queue of changes asked of it
 // and not answered yet (with when each was asked: the pen-to-model times),
-// the document's file and its autosave, and Save, Export and Screenshot.
+// the document's file and its autosave, Open (a document of the other kind
+// in a window of its own), Save, Export, Screenshot and the picture to trace
+// over.
 // The window of each kind makes its canvas, its worker and its model.
 #pragma once
+
+#include "Geometry2.h"
 
 #include "vtkSmartPointer.h"
 
@@ -37,6 +41,14 @@ public:
   void setAutosave(std::string documentPath) { AutosaveKey = std::move(documentPath); }
   /// Says `message` in the status bar.
   void say(const QString& message);
+  /// Opens the document at `path` in this window (its autosaved sketch when
+  /// there is one, Autosave.h): the sketch before is left as saved. Throws
+  /// DocumentError for a document that cannot be used.
+  virtual void openDocument(const std::string& path) = 0;
+  /// Shows the picture at `path` under the sketch over `extent` (the
+  /// sketch's plane: map or section coordinates); an empty path removes it.
+  /// False when it cannot be read.
+  bool setBackground(const std::string& path, const Box2& extent);
   /// Whether every change asked has its model.
   bool upToDate() const { return Requested.empty() && hasSketch(); }
   /// Writes the document (a temporary file renamed; throws on failure).
@@ -62,6 +74,10 @@ protected:
   SketchWindow(std::string path, QString documents, QString exports, bool section);
   /// Whether a first state of the sketch has come.
   virtual bool hasSketch() const = 0;
+  /// The sketch's extent on its plane (a map's bounds, a section's frame).
+  virtual Box2 sketchBox() const = 0;
+  /// Puts `image` under the canvas over `extent` (a null image: none).
+  virtual void showBackground(const QImage& image, const Box2& extent) = 0;
   /// Runs `worker` on the worker thread (its `failed(QString)` said in the
   /// status bar); the window's changes go to its slots through request().
   void startWorker(QObject* worker);
@@ -78,6 +94,11 @@ protected:
   void save();
   void exportAs();
   void exportScreenshot();
+  /// Asks for a document: of this window's kind, opened here; of the other,
+  /// in a window of its own.
+  void open();
+  /// Asks for a picture to trace over and its extent.
+  void chooseBackground();
 
   QVTKOpenGLNativeWidget* View = nullptr;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;

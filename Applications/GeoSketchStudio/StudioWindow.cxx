@@ -1,7 +1,6 @@
 #include "StudioWindow.h"
 
 #include "Autosave.h"
-#include "Pictures.h"
 #include "MapCanvas.h"
 #include "ModelGltf.h"
 #include "SeriesTree.h"
@@ -38,10 +37,8 @@
 #include <QPushButton>
 #include <QDoubleSpinBox>
 #include <QInputDialog>
-#include <QFileDialog>
 #include <QKeySequence>
 #include <QLabel>
-#include <QMessageBox>
 #include <QSlider>
 #include <QSplitter>
 #include <QToolBar>
@@ -377,42 +374,6 @@ void StudioWindow::openDocument(const std::string& path)
   request("reset", Q_ARG(geosketch::MapDocument, document));
 }
 
-void StudioWindow::open()
-{
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a map or a section"), QString(), tr("Sketches (*.json)"));
-  if (path.isEmpty())
-    return;
-  try
-  {
-    // (A section opens in a section window of its own.)
-    if (sketchKindOf(path.toStdString()) == SketchKind::Section)
-      openSketchWindow(SketchKind::Section, path.toStdString());
-    else
-      openDocument(path.toStdString());
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Open"), QString::fromStdString(e.what()));
-  }
-}
-
-bool StudioWindow::setBackground(const std::string& path, const Box2& extent)
-{
-  QImage image;
-  if (!path.empty() && !image.load(QString::fromStdString(path)))
-    return false;
-  Canvas->setBackground(image, extent);
-  return true;
-}
-
-void StudioWindow::chooseBackground()
-{
-  if (!State.document)
-    return;
-  if (auto picture = askTracingPicture(this, State.document->map.bounds, tr("map")))
-    Canvas->setBackground(picture->image, picture->extent);
-}
-
 void StudioWindow::refine()
 {
   Status->setText(tr("Meshing the model at 100 x 100 x 36 ..."));
@@ -588,6 +549,16 @@ std::array<double, 3> StudioWindow::viewLow() const
       box.AddBounds(block->GetBounds());
   const double* low = box.GetMinPoint();
   return { low[0], low[1], low[2] };
+}
+
+Box2 StudioWindow::sketchBox() const
+{
+  return State.document->map.bounds;
+}
+
+void StudioWindow::showBackground(const QImage& image, const Box2& extent)
+{
+  Canvas->setBackground(image, extent);
 }
 
 void StudioWindow::saveTo(const std::string& path) const

@@ -59,13 +59,10 @@ public:
   /// interpretation's symbols): its strokes give way to the structure read,
   /// with that dip (as double-clicking its symbol on the canvas asks).
   void correctDip(int symbol, double dip);
-  /// Shows the picture at `path` under the sketch over `extent` (map
-  /// coordinates); an empty path removes it. False when it cannot be read.
-  bool setBackground(const std::string& path, const Box2& extent);
   /// Opens the map document at `path` in this window (its autosaved sketch
   /// when there is one, Autosave.h): the sketch before is left as saved.
   /// Throws DocumentError for a document that cannot be used.
-  void openDocument(const std::string& path);
+  void openDocument(const std::string& path) override;
 
   MapCanvas* canvas() const { return Canvas; }
   SeriesTree* seriesTree() const { return Tree; }
@@ -95,11 +92,11 @@ private Q_SLOTS:
   void redo();
   /// The model meshed at the high resolution, on demand (until the next change).
   void refine();
-  void chooseBackground();
-  void open();
 
 private:
   bool hasSketch() const override { return State.document != nullptr; }
+  Box2 sketchBox() const override;
+  void showBackground(const QImage& image, const Box2& extent) override;
   void buildActions();
   /// The rock chosen in the palette, with its legend entry (none: a new rock).
   std::optional<RockLegend> paletteRock() const;

@@ -13,6 +13,8 @@
 #include "SectionCurves.h"
 #include "SectionDocument.h"
 
+#include "ResidentMemory.h"
+
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
@@ -293,15 +295,7 @@ private Q_SLOTS:
     const int strokes = qEnvironmentVariableIsSet("GEOSKETCH_STUDIO_MEMORY_STROKES")
       ? qEnvironmentVariableIntValue("GEOSKETCH_STUDIO_MEMORY_STROKES")
       : 60;
-    auto residentKb = []
-    {
-      std::ifstream status("/proc/self/status");
-      std::string line;
-      while (std::getline(status, line))
-        if (line.rfind("VmRSS:", 0) == 0)
-          return std::stol(line.substr(6));
-      return 0L;
-    };
+    using geosketch::studiotest::residentKb;
     int drawn = 0, rounds = 0;
     long warm = 0;
     while (drawn < strokes)

@@ -11,6 +11,8 @@
 #include "MapDocumentIO.h"
 #include "MapInterpretation.h"
 
+#include "ResidentMemory.h"
+
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -459,15 +461,7 @@ private Q_SLOTS:
     const int strokes = qEnvironmentVariableIsSet("GEOSKETCH_STUDIO_MEMORY_STROKES")
       ? qEnvironmentVariableIntValue("GEOSKETCH_STUDIO_MEMORY_STROKES")
       : 300;
-    auto residentKb = []
-    {
-      std::ifstream status("/proc/self/status");
-      std::string line;
-      while (std::getline(status, line))
-        if (line.rfind("VmRSS:", 0) == 0)
-          return std::stol(line.substr(6));
-      return 0L;
-    };
+    using geosketch::studiotest::residentKb;
     auto key = [this](Qt::KeyboardModifiers modifiers)
     {
       QTest::keyClick(Window.get(), Qt::Key_Z, modifiers);
