@@ -80,6 +80,47 @@ TEST(FaultSurface, CurvedTraceIsHonoured)
   EXPECT_LT(f.value(Point3(700, 500, -10)), 0.0);
 }
 
+TEST(FaultSurface, TraceFarBeyondTheMapIsSampledNearItOnly)
+{
+  // A 60-degree fault: the map grown by half its diagonal (707) and the
+  // fault's sideways travel to the base (400 / tan 60 = 231) is what is sampled.
+  const MapFrame map = frame();
+  const double reach = 0.5 * map.bounds.diagonal() + 400.0 / std::tan(60.0 * 3.14159265358979323846 / 180.0);
+  const Structure far = normalFault({ { 500, -1e6 }, { 500, 2e6 } }, 60, Side::Right);
+  const Structure clipped = normalFault({ { 500, -reach }, { 500, 1000 + reach } }, 60, Side::Right);
+  const FaultConstraints a = faultConstraints(far, map, 50.0);
+  const FaultConstraints b = faultConstraints(clipped, map, 50.0);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  EXPECT_EQ(a.values.size(), 3u * (static_cast<std::size_t>(std::ceil((1000 + 2 * reach) / 50.0)) + 1));
+  for (std::size_t i = 0; i < a.values.size(); ++i)
+    EXPECT_LT((a.values[i].position - b.values[i].position).norm(), 1e-6);
+  // A corner cut twice: the part between is dropped, the pieces near the map kept.
+  const Structure out = normalFault({ { 500, 500 }, { 500, 1e7 }, { 600, 1e7 }, { 600, 500 } }, 60, Side::Right);
+  const FaultConstraints c = faultConstraints(out, map, 50.0);
+  EXPECT_EQ(c.gradients.size(), 2u);
+  for (const auto& v : c.values)
+    EXPECT_LT(v.position.y(), 1000 + reach + 400.0);
+  // A very low dip reaches far; the trace is then sampled at most 600 times.
+  const Structure low = normalFault({ { 500, -1e9 }, { 500, 1e9 } }, 1e-4, Side::Right);
+  EXPECT_LE(faultConstraints(low, map, 50.0).values.size(), 3u * 601);
+}
+
+TEST(FaultSurface, TraceNowhereNearTheMapIsNamed)
+{
+  const MapFrame map = frame();
+  const Structure away = normalFault({ { 1e6, 0 }, { 1e6, 1000 } }, 60, Side::Left);
+  try
+  {
+    faultConstraints(away, map, 10.0, 2);
+    FAIL() << "a fault 1000 km away was sampled";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("structure 2"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("nowhere near the map"), std::string::npos);
+  }
+}
+
 TEST(FaultSurface, BadFaultsAreNamed)
 {
   const MapFrame map = frame();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace geosketch
 {
@@ -40,19 +41,53 @@ FaultConstraints faultConstraints(
   const double height = map.top - map.bottom;
   // Horizontal distance the fault travels per unit of depth toward the hanging wall.
   const double run = std::cos(dip) / std::sin(dip);
-  FaultConstraints out;
+  // Only the part of the trace near the model shapes the surface in it: the
+  // map grown by half its diagonal and by the distance the fault travels
+  // sideways from the surface to the base. Farther parts are not sampled (a
+  // trace reaching kilometres past a small map would otherwise give the
+  // solver thousands of points that decide nothing in the box).
+  const double reach = 0.5 * map.bounds.diagonal() + height * run;
+  const Box2 near{ map.bounds.xmin - reach, map.bounds.ymin - reach, map.bounds.xmax + reach,
+    map.bounds.ymax + reach };
+  struct Piece
+  {
+    Point2 a, b;         // the part of a trace segment near the map
+    Eigen::Vector3d n;   // the segment's normal
+    bool continues;      // the next segment starts at b
+  };
+  std::vector<Piece> pieces;
+  double total = 0.0;
+  bool hasLength = false;
   for (std::size_t i = 0; i + 1 < fault.trace.size(); ++i)
   {
-    const Point2 a = fault.trace[i], b = fault.trace[i + 1];
-    const double length = (b - a).norm();
-    if (length == 0.0)
+    const Point2 a0 = fault.trace[i], b0 = fault.trace[i + 1];
+    if ((b0 - a0).norm() == 0.0)
       continue;
-    const Eigen::Vector3d n = faultNormal(b - a, fault.hangingWall, fault.dip);
+    hasLength = true;
+    double t0 = 0.0, t1 = 1.0;
+    if (!clipSegment(near, a0, b0, t0, t1) || !(t1 > t0))
+      continue;
+    const Point2 a = t0 == 0.0 ? a0 : Point2(a0 + (b0 - a0) * t0);
+    const Point2 b = t1 == 1.0 ? b0 : Point2(a0 + (b0 - a0) * t1);
+    if ((b - a).norm() == 0.0)
+      continue;
+    pieces.push_back({ a, b, faultNormal(b0 - a0, fault.hangingWall, fault.dip),
+      t1 == 1.0 && i + 2 < fault.trace.size() });
+    total += (b - a).norm();
+  }
+  // At most MaxTraceSamples points along the trace (a very low dip reaches far).
+  constexpr double MaxTraceSamples = 600.0;
+  const double step = std::max(spacing, total / MaxTraceSamples);
+  FaultConstraints out;
+  for (const Piece& piece : pieces)
+  {
+    const Point2 a = piece.a, b = piece.b;
+    const Eigen::Vector3d& n = piece.n;
     const Point2 m = Point2(n.x(), n.y()) / std::max(std::sin(dip), 1e-300);
-    const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
     for (int k = 0; k <= steps; ++k)
     {
-      if (k == steps && i + 2 < fault.trace.size())
+      if (k == steps && piece.continues)
         break; // the next segment starts here
       const Point2 p = a + (b - a) * (double(k) / steps);
       for (double depth : { 0.0, 0.5 * height, height })
@@ -65,7 +100,8 @@ FaultConstraints faultConstraints(
     out.gradients.push_back({ Point3(mid.x(), mid.y(), map.top), n });
   }
   if (out.gradients.empty())
-    throw std::invalid_argument(name(fault, structureIndex) + ": the trace has no length");
+    throw std::invalid_argument(name(fault, structureIndex) +
+      (hasLength ? ": the trace passes nowhere near the map" : ": the trace has no length"));
   return out;
 }
 

@@ -23,9 +23,12 @@ Eigen::Vector3d faultNormal(const Point2& along, Side hangingWall, double dipDeg
 /// Constraints from the fault's trace (on the map surface, z = map.top) and
 /// dip: points along the trace every `spacing` and the same points carried
 /// down the dip to mid-depth and to the model's base, all at value 0, and the
-/// normal at the middle of every trace segment. Throws std::invalid_argument
-/// (naming the structure) for a fault that is not a fault, dips 0 degrees, or
-/// has no hanging wall.
+/// normal at the middle of every trace segment. Only the trace within half
+/// the map's diagonal plus the fault's sideways travel to the base of the map
+/// is sampled, at most 600 points along it (wider apart than `spacing` when
+/// that would give more). Throws std::invalid_argument (naming the structure)
+/// for a fault that is not a fault, dips 0 degrees, has no hanging wall, or
+/// whose trace has no length or none near the map.
 FaultConstraints faultConstraints(
   const Structure& fault, const MapFrame& map, double spacing, int structureIndex = -1);
 
