@@ -4,25 +4,14 @@
 #include "SectionWindow.h"
 #include "StudioWindow.h"
 
+#include "DocumentFormat.h"
 #include "MapDocumentIO.h"
-
-#include <nlohmann/json.hpp>
-
-#include <fstream>
-#include <sstream>
 
 namespace geosketch::studio
 {
 SketchKind sketchKindOf(const std::string& path)
 {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
-  if (j.is_object() && j.contains("format") && j["format"].is_string() &&
-    j["format"].get<std::string>().rfind("geosketch-section/", 0) == 0)
-    return SketchKind::Section;
-  return SketchKind::Map;
+  return isSectionFormat(documentFormatOf(path)) ? SketchKind::Section : SketchKind::Map;
 }
 
 MapDocument newMapDocument()

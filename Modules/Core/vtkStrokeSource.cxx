@@ -1,6 +1,7 @@
 #include "vtkStrokeSource.h"
 
 #include "DocumentError.h"
+#include "DocumentFormat.h"
 #include "MapDocumentIO.h"
 
 #include "StrokePolyData.h"
@@ -11,6 +12,11 @@
 #include "vtkPolyData.h"
 
 vtkStandardNewMacro(vtkStrokeSource);
+
+int vtkStrokeSource::CanReadFile(const char* fileName)
+{
+  return fileName && geosketch::isMapFormat(geosketch::documentFormatOf(fileName)) ? 1 : 0;
+}
 
 vtkStrokeSource::vtkStrokeSource()
 {

@@ -57,6 +57,13 @@ public:
   ///@}
 
   /**
+   * Whether the file is a map sketch document (JSON whose `format` is
+   * geosketch-map/...): 1, else 0. (How ParaView tells it from a section
+   * sketch, both being .json.)
+   */
+  static int CanReadFile(const char* fileName);
+
+  /**
    * The message of the last failure ("" after a successful update).
    */
   const char* GetLastError() { return this->LastError.c_str(); }
