@@ -3,6 +3,8 @@ set(classes
   vtkGeologicModelFilter
   vtkMarchingTetrahedra
   vtkPolylineCutFunction
+  vtkPolylineCutRocks
+  vtkRockSolidsFilter
   vtkSampledModel
   vtkSeriesCSG)
 vtk_module_add_module(GeoSketch::Meshing

@@ -1,0 +1,107 @@
+#include "vtkRockSolidsFilter.h"
+
+#include "vtkGeologicModelFilter.h"
+#include "vtkSampledModel.h"
+#include "vtkSeriesCSG.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTrivialProducer.h"
+
+vtkStandardNewMacro(vtkRockSolidsFilter);
+
+vtkRockSolidsFilter::vtkRockSolidsFilter()
+{
+  this->SetNumberOfInputPorts(1);
+  this->Model->SetInputConnection(this->Strokes->GetOutputPort());
+  this->Solids->SetInputConnection(this->Model->GetOutputPort());
+}
+
+vtkRockSolidsFilter::~vtkRockSolidsFilter() = default;
+
+int vtkRockSolidsFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkRockSolidsFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole document on every process: the map is small, and the model
+  // needs all of it.
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  return 1;
+}
+
+int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
+  this->LastError.clear();
+  // The strokes as they are (a shallow copy would drop the interpretation a
+  // contacts graph hands down on them).
+  if (this->Strokes->GetOutputDataObject(0) != input || input->GetMTime() > this->Strokes->GetMTime())
+    this->Strokes->SetOutput(input);
+  this->Model->SetResolution(this->Resolution);
+  this->Model->SetCoarseStep(this->CoarseStep);
+  this->Solids->SetVolume(this->Volume);
+  // The stages' own errors fail this request; their messages say why.
+  // The solids' progress is this filter's.
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(this);
+  progress->SetCallback([](vtkObject*, unsigned long, void* self, void* amount)
+    { static_cast<vtkRockSolidsFilter*>(self)->UpdateProgress(*static_cast<double*>(amount)); });
+  const unsigned long observer = this->Solids->AddObserver(vtkCommand::ProgressEvent, progress);
+  this->Solids->Update();
+  this->Solids->RemoveObserver(observer);
+  if (*this->Model->GetLastError())
+    this->LastError = this->Model->GetLastError();
+  else if (*this->Solids->GetLastError())
+    this->LastError = this->Solids->GetLastError();
+  if (!this->LastError.empty())
+  {
+    vtkErrorMacro(<< this->LastError);
+    return 0;
+  }
+  output->ShallowCopy(this->Solids->GetOutput());
+  vtkSampledModel::SetOn(output, vtkSampledModel::GetFrom(this->Model->GetOutput()));
+  return 1;
+}
+
+vtkSampledModel* vtkRockSolidsFilter::GetSampledModel()
+{
+  return vtkSampledModel::GetFrom(this->Model->GetOutput());
+}
+
+int vtkRockSolidsFilter::GetNumberOfRocksMeshed()
+{
+  return this->Solids->GetNumberOfRocksMeshed();
+}
+
+int vtkRockSolidsFilter::GetNumberOfRocksKept()
+{
+  return this->Solids->GetNumberOfRocksKept();
+}
+
+int vtkRockSolidsFilter::GetNumberOfSeriesSolved()
+{
+  return this->Model->GetNumberOfSeriesSolved();
+}
+
+void vtkRockSolidsFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Resolution: " << this->Resolution[0] << " x " << this->Resolution[1] << " x " << this->Resolution[2]
+     << "\n";
+  os << indent << "CoarseStep: " << this->CoarseStep << "\n";
+  os << indent << "Volume: " << (this->Volume ? "on" : "off") << "\n";
+}
