@@ -51,6 +51,12 @@ add_subdirectory(Modules/Meshing/Kernel)
 add_subdirectory(Modules/IO/Kernel)
 add_subdirectory(Modules/LayerCake/Kernel)
 add_subdirectory(Modules/Session/Kernel)
+# The kernel's targets for other builds on this tree: the ParaView plugin
+# (Plugins/ParaView) compiles the VTK modules again against ParaView's own VTK
+# and links these libraries, which do not depend on VTK.
+get_property(geosketch_kernel_targets GLOBAL PROPERTY GEOSKETCH_KERNEL_TARGETS)
+export(TARGETS ${geosketch_kernel_targets} NAMESPACE GeoSketch::
+  FILE "${CMAKE_BINARY_DIR}/GeoSketchKernelTargets.cmake")
 
 if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   set(geosketch_vtk_components
@@ -102,6 +108,52 @@ if (NOT GEOSKETCH_KERNEL_ONLY AND NOT GEOSKETCH_FUZZ)
   endif ()
 
   add_subdirectory(Applications)
+
+  # The ParaView plugin (Plugins/ParaView): the same VTK modules built again
+  # against ParaView's own VTK, as a project of its own on this build's
+  # kernel libraries, with bin/geosketch-pvbatch and bin/geosketch-pvpython.
+  option(GEOSKETCH_PARAVIEW
+    "Build the ParaView plugin GeoSketchParaView (Debian's paraview-dev, python3-paraview unpacked)" OFF)
+  set(GEOSKETCH_PARAVIEW_PYTHON_ROOT "" CACHE PATH
+    "Where python3-paraview is unpacked (dpkg-deb -x): it conflicts with python3-vtk9")
+  if (GEOSKETCH_PARAVIEW)
+    if (NOT EXISTS "${GEOSKETCH_PARAVIEW_PYTHON_ROOT}/usr/lib/python3/dist-packages/paraview")
+      message(FATAL_ERROR "GEOSKETCH_PARAVIEW needs GEOSKETCH_PARAVIEW_PYTHON_ROOT: the folder python3-paraview is "
+        "unpacked into (apt-get download python3-paraview; dpkg-deb -x python3-paraview_*.deb FOLDER)")
+    endif ()
+    include(ExternalProject)
+    set(geosketch_paraview_build "${CMAKE_BINARY_DIR}/paraview")
+    ExternalProject_Add(GeoSketchParaViewPlugin
+      SOURCE_DIR "${CMAKE_SOURCE_DIR}/Plugins/ParaView"
+      BINARY_DIR "${geosketch_paraview_build}"
+      CMAKE_ARGS
+        "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+        "-DGEOSKETCH_BUILD_DIR=${CMAKE_BINARY_DIR}"
+        "-DGEOSKETCH_PARAVIEW_PYTHON_ROOT=${GEOSKETCH_PARAVIEW_PYTHON_ROOT}"
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON
+      DEPENDS ${geosketch_kernel_targets})
+    set(GEOSKETCH_PARAVIEW_PLUGIN_DIR "${geosketch_paraview_build}/lib/paraview-5.11/plugins")
+    set(GEOSKETCH_PARAVIEW_PLUGIN "${GEOSKETCH_PARAVIEW_PLUGIN_DIR}/GeoSketchParaView/GeoSketchParaView.so")
+    foreach (program pvbatch pvpython)
+      set(PROGRAM ${program})
+      set(WRAPPER geosketch-${program})
+      set(PYTHON_ROOT "${GEOSKETCH_PARAVIEW_PYTHON_ROOT}")
+      set(PLUGIN_DIR "${GEOSKETCH_PARAVIEW_PLUGIN_DIR}")
+      set(PLUGIN_LIBRARY "${GEOSKETCH_PARAVIEW_PLUGIN}")
+      # (pvpython comes with python3-paraview, pvbatch with paraview.)
+      if (program STREQUAL "pvpython")
+        set(EXECUTABLE "${GEOSKETCH_PARAVIEW_PYTHON_ROOT}/usr/bin/pvpython")
+      else ()
+        set(EXECUTABLE "/usr/bin/pvbatch")
+      endif ()
+      configure_file(Plugins/ParaView/Scripts/geosketch-pvbatch.in "${CMAKE_BINARY_DIR}/geosketch-${program}.sh" @ONLY)
+      file(COPY "${CMAKE_BINARY_DIR}/geosketch-${program}.sh" DESTINATION "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
+        FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+      file(RENAME "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/geosketch-${program}.sh"
+        "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/geosketch-${program}")
+    endforeach ()
+  endif ()
 endif ()
 
 add_subdirectory(Testing)

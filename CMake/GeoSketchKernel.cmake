@@ -7,6 +7,10 @@ function (geosketch_add_kernel name)
   set(target GeoSketch${name}Kernel)
   add_library(${target} ${arg_SOURCES})
   add_library(GeoSketch::${name}Kernel ALIAS ${target})
+  # Exported (installed, and for the ParaView plugin's build from the build
+  # tree) as GeoSketch::<Name>Kernel, the name the VTK modules link.
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name}Kernel)
+  set_property(GLOBAL APPEND PROPERTY GEOSKETCH_KERNEL_TARGETS ${target})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/geosketch>)

@@ -3,8 +3,8 @@
 # and then either runs the main job on a bundled sample (`sample`) or runs
 # the whole test suite (`test`): every test that draws nothing under
 # AddressSanitizer and UndefinedBehaviorSanitizer, the fuzzers on a fixed
-# seed and number of inputs, and every unit, pipeline, Python and rendering
-# test under xvfb-run.
+# seed and number of inputs, and every unit, pipeline, Python, ParaView and
+# rendering test under xvfb-run.
 set -euo pipefail
 
 mode="${1:-sample}"
@@ -20,22 +20,38 @@ packages=(
   qtbase5-dev libvtk9-qt-dev
   clang libclang-rt-14-dev
   xvfb xauth
+  paraview paraview-dev openmpi-bin
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
 if [ "${#missing[@]}" -gt 0 ]; then
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo="sudo"
   echo "== installing: ${missing[*]}"
   $sudo apt-get update
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
 fi
 
+# ParaView's Python modules (python3-paraview) conflict with python3-vtk9:
+# unpacked into a folder of the build instead of installed (the plugin's
+# build and bin/geosketch-pvbatch use them from there).
+pvpython_root="$top/build/python3-paraview"
+if [ ! -d "$pvpython_root/usr/lib/python3/dist-packages/paraview" ]; then
+  echo "== unpacking python3-paraview into $pvpython_root"
+  download="$(mktemp -d)"
+  (cd "$download" && { apt-get download python3-paraview || { $sudo apt-get update && apt-get download python3-paraview; }; })
+  rm -rf "$pvpython_root.partial"
+  dpkg-deb -x "$download"/python3-paraview_*.deb "$pvpython_root.partial"
+  mv "$pvpython_root.partial" "$pvpython_root"
+  rm -rf "$download"
+fi
+
 echo "== building GeoSketch"
-cmake -S "$top" -B "$top/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake -S "$top" -B "$top/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DGEOSKETCH_PARAVIEW=ON -DGEOSKETCH_PARAVIEW_PYTHON_ROOT="$pvpython_root"
 cmake --build "$top/build" -j "$jobs"
 
 case "$mode" in

@@ -1,0 +1,23 @@
+"""Run by geosketch-pvbatch: the GeoSketch plugin's chain (Map Reader ->
+Rock Solids) on each map given, at one resolution; prints one line per rock,
+`MAP<TAB>ROCK<TAB>VOLUME`, and `MAP<TAB>box<TAB>VOLUME` for the model box."""
+import os
+import sys
+
+from paraview.simple import *
+
+LoadPlugin(os.environ["GEOSKETCH_PARAVIEW_PLUGIN"], ns=globals())
+nx, ny, nz = (int(n) for n in sys.argv[1].split("x"))
+for document in sys.argv[2:]:
+    strokes = GeoSketchMapReader(FileName=document)
+    solids = GeoSketchRockSolids(Input=strokes, Resolution=[nx, ny, nz])
+    rocks = servermanager.Fetch(solids)
+    box = 0.0
+    for b in range(rocks.GetNumberOfBlocks()):
+        block = rocks.GetBlock(b)
+        name = rocks.GetMetaData(b).Get(rocks.NAME())
+        volume = block.GetFieldData().GetArray("Volume").GetValue(0)
+        box += volume
+        print("%s\t%s\t%.17g" % (document, name, volume))
+    Delete(solids)
+    Delete(strokes)

@@ -1,0 +1,132 @@
+"""The ParaView plugin against the command line, run with Debian's
+/usr/bin/python3 (its vtk reads the command line's files):
+
+1. every bundled map: the rocks the plugin's chain (Map Reader -> Rock
+   Solids, in pvbatch) builds are the rocks of `geosketch build`, in the
+   same order, their volumes equal within 1e-6 of the model box's;
+2. Documentation/examples/paraview_pipeline.py on Fig. 14 (the solids cut
+   along the map's cut stroke and exploded, coloured by rock, with a colour
+   legend): its rocks and volumes are those of (1) at its resolution, the
+   legend shows every rock's own colour, the cut removed part of the model,
+   and the picture matches its baseline.
+
+Arguments: geosketch-pvbatch, geosketch, the maps' folder, the example, the
+baseline."""
+import glob
+import os
+import subprocess
+import sys
+import tempfile
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+pvbatch, geosketch, maps, example, baseline = sys.argv[1:6]
+here = os.path.dirname(os.path.abspath(__file__))
+out = tempfile.mkdtemp(prefix="paraview-plugin-")
+resolution = "40x40x16"
+
+
+def run(command):
+    done = subprocess.run(command, capture_output=True, text=True)
+    assert done.returncode == 0, "%s failed (%d):\n%s" % (command, done.returncode, done.stderr[-4000:])
+    return done.stdout
+
+
+def cli_rocks(document, grid):
+    """The rocks of `geosketch build`, or None when it builds nothing (exit 1)."""
+    vtm = os.path.join(out, os.path.basename(document) + "." + grid + ".vtm")
+    done = subprocess.run([geosketch, "build", document, "-o", vtm, "--resolution", grid], capture_output=True, text=True)
+    if done.returncode == 1 and "no series of the map could be modelled" in done.stderr:
+        return None
+    assert done.returncode == 0, done.stderr[-4000:]
+    reader = vtkXMLMultiBlockDataReader()
+    reader.SetFileName(vtm)
+    reader.Update()
+    data = reader.GetOutput()
+    return [(data.GetMetaData(b).Get(data.NAME()), data.GetBlock(b).GetFieldData().GetArray("Volume").GetValue(0))
+            for b in range(data.GetNumberOfBlocks())]
+
+
+def box_volume(document):
+    import json
+    with open(document) as f:
+        m = json.load(f)["map"]
+    x0, y0, x1, y1 = m["bounds"]
+    return (x1 - x0) * (y1 - y0) * (m["top"] - m["bottom"])
+
+
+def same_rocks(document, plugin, cli):
+    assert [n for n, _ in plugin] == [n for n, _ in cli], (document, plugin, cli)
+    box = box_volume(document)
+    for (name, a), (_, b) in zip(plugin, cli):
+        assert abs(a - b) <= 1e-6 * box, "%s: %s %.9g in ParaView, %.9g from geosketch build" % (document, name, a, b)
+    total = sum(v for _, v in plugin)
+    assert abs(total - box) <= 1e-6 * box, (document, total, box)
+
+
+# 1. Every bundled map.
+documents = sorted(glob.glob(os.path.join(maps, "*.json")))
+assert len(documents) >= 10, documents
+plugin = {}
+for line in run([pvbatch, "--force-offscreen-rendering", os.path.join(here, "RockVolumes.py"), resolution] + documents).splitlines():
+    parts = line.split("\t")
+    if len(parts) == 3:
+        plugin.setdefault(parts[0], []).append((parts[1], float(parts[2])))
+unbuilt = 0
+for document in documents:
+    cli = cli_rocks(document, resolution)
+    if cli is None:
+        # (A map whose order no symbol decides: no solid either way.)
+        assert document not in plugin, "rocks from the plugin for %s, none from geosketch build" % document
+        unbuilt += 1
+        continue
+    assert document in plugin, "no rocks from the plugin for " + document
+    same_rocks(document, plugin[document], cli)
+assert unbuilt < len(documents) / 2, unbuilt
+print("rock solids: %d maps (%d with nothing to build), %d rocks, the same as geosketch build"
+      % (len(documents), unbuilt, sum(len(r) for r in plugin.values())))
+
+# 2. The documented example.
+fig14 = os.path.join(maps, "fig14-complex.json")
+picture = os.path.join(out, "fig14-paraview.png")
+lines = run([pvbatch, "--force-offscreen-rendering", example, fig14, picture]).splitlines()
+assert lines[-1] == picture, lines
+rocks = [(l.split(" ")[0], float(l.split(" ")[1])) for l in lines[:-1] if len(l.split(" ")) == 2]
+same_rocks(fig14, rocks, cli_rocks(fig14, "60x60x24"))
+
+reader = vtkPNGReader()
+reader.SetFileName(picture)
+reader.Update()
+image = reader.GetOutput()
+width, height = image.GetDimensions()[:2]
+pixels = image.GetPointData().GetScalars()
+colours = {}
+for i in range(pixels.GetNumberOfTuples()):
+    c = tuple(int(v) for v in pixels.GetTuple(i)[:3])
+    colours[c] = colours.get(c, 0) + 1
+# The legend's swatches are drawn unlit: each rock's colour (the model's
+# legend, as `geosketch build` writes it), exactly within a step of rounding,
+# over a patch of pixels.
+reader_cli = vtkXMLMultiBlockDataReader()
+reader_cli.SetFileName(os.path.join(out, os.path.basename(fig14) + ".60x60x24.vtm"))
+reader_cli.Update()
+data = reader_cli.GetOutput()
+legend = {}
+for b in range(data.GetNumberOfBlocks()):
+    colour = data.GetBlock(b).GetFieldData().GetArray("Color")
+    legend[data.GetMetaData(b).Get(data.NAME())] = tuple(int(round(255 * colour.GetValue(k))) for k in range(3))
+for name, _ in rocks:
+    want = legend[name]
+    near = sum(n for c, n in colours.items() if max(abs(c[k] - want[k]) for k in range(3)) <= 2)
+    assert near >= 80, "%s's colour %s is not in the legend (%d pixels)" % (name, want, near)
+# Not a blank or a one-colour picture: the white background and the rocks.
+assert colours.get((255, 255, 255), 0) > 0.3 * width * height, "no white background"
+assert len(colours) > 200, "too few colours: %d" % len(colours)
+
+testing = vtkTesting()
+for argument in ("-V", baseline, "-T", out):
+    testing.AddArgument(argument)
+assert testing.RegressionTest(reader, 0.15) == vtkTesting.PASSED, "the picture differs from " + baseline
+print("paraview_pipeline.py OK: %d rocks, legend colours present" % len(rocks))
