@@ -16,12 +16,13 @@ from paraview.simple import *
 document, picture = sys.argv[1], sys.argv[2]
 resolution = [int(n) for n in sys.argv[3:6]] if len(sys.argv) >= 6 else [60, 60, 24]
 
-# The plugin: by its path when geosketch-pvbatch gives it, else by name
-# through PV_PLUGIN_PATH.
-if os.environ.get("GEOSKETCH_PARAVIEW_PLUGIN"):
-    LoadPlugin(os.environ["GEOSKETCH_PARAVIEW_PLUGIN"], ns=globals())
-else:
-    LoadDistributedPlugin("GeoSketchParaView", ns=globals())
+# The plugin: ParaView loads it at start-up from PV_PLUGIN_PATH (as
+# geosketch-pvbatch sets it); otherwise by its path, or by its name.
+if "GeoSketchMapReader" not in globals():
+    if os.environ.get("GEOSKETCH_PARAVIEW_PLUGIN"):
+        LoadPlugin(os.environ["GEOSKETCH_PARAVIEW_PLUGIN"], ns=globals())
+    else:
+        LoadDistributedPlugin("GeoSketchParaView", ns=globals())
 
 # The chain: strokes -> rock solids -> cut -> exploded view.
 strokes = GeoSketchMapReader(FileName=document)
@@ -29,8 +30,11 @@ solids = GeoSketchRockSolids(Input=strokes, Resolution=resolution)
 cut = GeoSketchPolylineCut(Input=solids)  # no points: the map's own cut stroke
 exploded = GeoSketchExplodeRocks(Input=cut, Gap=60.0, ZScale=1.0)
 
-# Each rock's name and volume (field data of its block).
-rocks = servermanager.Fetch(solids)
+# Each rock's name, colour and volume (field data of its block). (Under
+# mpiexec every rank meshes a piece of the grid and a block's Volume is its
+# share: the volumes are printed on one process only.)
+one_process = servermanager.ActiveConnection.GetNumberOfDataPartitions() == 1
+rocks = servermanager.Fetch(solids) if one_process else servermanager.Fetch(solids, 0)  # (rank 0's piece: every rock's block)
 names, colours = [], []
 for b in range(rocks.GetNumberOfBlocks()):
     block = rocks.GetBlock(b)
@@ -38,7 +42,8 @@ for b in range(rocks.GetNumberOfBlocks()):
     field = block.GetFieldData()
     names.append(name)
     colours.append([field.GetArray("Color").GetValue(k) for k in range(3)])
-    print("%s %.6f" % (name, field.GetArray("Volume").GetValue(0)))
+    if one_process:
+        print("%s %.6f" % (name, field.GetArray("Volume").GetValue(0)))
 
 view = CreateView("RenderView")
 view.ViewSize = [800, 600]

@@ -53,7 +53,20 @@ int vtkGeologicModelFilter::RequestInformation(vtkInformation*, vtkInformationVe
   const int extent[6] = { 0, std::max(this->Resolution[0], 2) - 1, 0, std::max(this->Resolution[1], 2) - 1, 0,
     std::max(this->Resolution[2], 2) - 1 };
   out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  // A request for piece k of N (several processes) is answered with that
+  // piece of the grid (GridPiece.h), not with an extent the pipeline chose.
+  out->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   vtkDataObject::SetPointDataActiveScalarInfo(out, VTK_INT, 1);
+  return 1;
+}
+
+int vtkGeologicModelFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole document on every process: the model needs all of it (it is small).
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   return 1;
 }
 
@@ -93,13 +106,33 @@ int vtkGeologicModelFilter::RequestData(vtkInformation*, vtkInformationVector** 
     this->UpdateProgress(0.3);
     // (Nested parallelism on: the series and blocks are sampled at once,
     // each in parallel within. The thread count and backend stay the caller's.)
+    // The piece asked for (the whole grid on one process).
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    int piece = 0, pieces = 1;
+    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+    {
+      pieces = std::max(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 1);
+      piece = std::clamp(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), 0, pieces - 1);
+    }
+    const geosketch::GridPiece part = geosketch::gridPiece(
+      this->Resolution[0], this->Resolution[1], this->Resolution[2], this->CoarseStep, piece, pieces);
+    if (part.empty())
+    {
+      // (More processes than coarse cells across the grid: nothing here.)
+      output->SetExtent(0, -1, 0, -1, 0, -1);
+      output->GetPointData()->Initialize();
+      carried->Model = std::move(model);
+      carried->Legend = std::make_shared<const std::vector<geosketch::LegendRock>>(
+        geosketch::modelLegend(*document, *interpretation, *carried->Model->model));
+      vtkSampledModel::SetOn(output, carried);
+      return 1;
+    }
     std::shared_ptr<const geosketch::ModelSamples> samples;
     vtkSMPTools::LocalScope(
       vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
       [&]()
       {
-        samples = this->Internal->Sampler.sample(*model->model, this->Resolution[0], this->Resolution[1],
-          this->Resolution[2], this->CoarseStep, geosketch::smpFor);
+        samples = this->Internal->Sampler.sample(*model->model, part, this->CoarseStep, geosketch::smpFor);
       });
     this->NumberOfSeriesSampled = static_cast<int>(this->Internal->Sampler.lastSampling().seriesSampled);
     this->UpdateProgress(0.9);
@@ -108,8 +141,11 @@ int vtkGeologicModelFilter::RequestData(vtkInformation*, vtkInformationVector** 
 
     // The grid over the box.
     const geosketch::ModelGrid& grid = samples->grid;
-    output->SetExtent(0, grid.resolution[0] - 1, 0, grid.resolution[1] - 1, 0, grid.resolution[2] - 1);
-    output->SetOrigin(grid.box.min.data());
+    // (The piece's nodes in the whole grid's extent, the origin the whole
+    // grid's: the pieces of several processes fit together.)
+    output->SetExtent(part.nodes[0], part.nodes[1], part.nodes[2], part.nodes[3], part.nodes[4], part.nodes[5]);
+    const Eigen::Vector3d origin = model->model->box().min;
+    output->SetOrigin(origin.data());
     output->SetSpacing(grid.spacing.data());
     const vtkIdType n = static_cast<vtkIdType>(grid.boxNodes.size());
     const geosketch::GeologicModel& geology = *model->model;

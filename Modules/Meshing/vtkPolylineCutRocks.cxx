@@ -7,12 +7,15 @@
 #include "vtkSampledModel.h"
 #include "vtkSeriesCSG.h"
 
+#include "vtkCompositeDataSet.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <exception>
 
@@ -118,7 +121,28 @@ int vtkPolylineCutRocks::RequestData(vtkInformation*, vtkInformationVector** inp
     vtkErrorMacro(<< this->LastError);
     return 0;
   }
-  output->ShallowCopy(this->Solids->GetOutput());
+  // The input's blocks, in its order, each cut (an empty block for a rock
+  // the cut removes): so that the output has the input's structure, on
+  // every process alike when the input is a piece of several.
+  vtkMultiBlockDataSet* made = this->Solids->GetOutput();
+  output->Initialize();
+  output->SetNumberOfBlocks(input->GetNumberOfBlocks());
+  for (unsigned int b = 0; b < input->GetNumberOfBlocks(); ++b)
+  {
+    const char* name = input->HasMetaData(b) ? input->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+    vtkSmartPointer<vtkDataObject> block;
+    for (unsigned int c = 0; name && c < made->GetNumberOfBlocks() && !block; ++c)
+    {
+      const char* other = made->HasMetaData(c) ? made->GetMetaData(c)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+      if (other && std::string(other) == name)
+        block = made->GetBlock(c);
+    }
+    if (!block)
+      block = vtkSmartPointer<vtkPolyData>::New();
+    output->SetBlock(b, block);
+    if (name)
+      output->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), name);
+  }
   vtkSampledModel::SetOn(output, carried);
   this->Cut = true;
   return 1;

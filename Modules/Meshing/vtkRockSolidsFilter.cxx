@@ -1,18 +1,24 @@
 #include "vtkRockSolidsFilter.h"
 
 #include "vtkGeologicModelFilter.h"
+#include "ModelLegend.h"
+#include "RockSolidBlocks.h"
 #include "vtkSampledModel.h"
 #include "vtkSeriesCSG.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTrivialProducer.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkRockSolidsFilter);
 
@@ -28,6 +34,14 @@ vtkRockSolidsFilter::~vtkRockSolidsFilter() = default;
 int vtkRockSolidsFilter::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkRockSolidsFilter::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Piece k of N (several processes): that piece of the grid, sampled and
+  // meshed (GridPiece.h).
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   return 1;
 }
 
@@ -61,7 +75,14 @@ int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   progress->SetCallback([](vtkObject*, unsigned long, void* self, void* amount)
     { static_cast<vtkRockSolidsFilter*>(self)->UpdateProgress(*static_cast<double*>(amount)); });
   const unsigned long observer = this->Solids->AddObserver(vtkCommand::ProgressEvent, progress);
-  this->Solids->Update();
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int piece = 0, pieces = 1;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+  {
+    pieces = std::max(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 1);
+    piece = std::clamp(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), 0, pieces - 1);
+  }
+  this->Solids->UpdatePiece(piece, pieces, 0);
   this->Solids->RemoveObserver(observer);
   if (*this->Model->GetLastError())
     this->LastError = this->Model->GetLastError();
@@ -72,8 +93,37 @@ int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     vtkErrorMacro(<< this->LastError);
     return 0;
   }
-  output->ShallowCopy(this->Solids->GetOutput());
-  vtkSampledModel::SetOn(output, vtkSampledModel::GetFrom(this->Model->GetOutput()));
+  vtkSampledModel* model = vtkSampledModel::GetFrom(this->Model->GetOutput());
+  if (pieces == 1 || !model || !model->Legend)
+    output->ShallowCopy(this->Solids->GetOutput());
+  else
+  {
+    // Every process has the same blocks, one per rock of the model in its
+    // order (as ParaView merges the pieces' structures): a rock this piece
+    // does not reach is an empty block under its name.
+    vtkMultiBlockDataSet* made = this->Solids->GetOutput();
+    const std::vector<geosketch::LegendRock>& legend = *model->Legend;
+    output->Initialize();
+    output->SetNumberOfBlocks(static_cast<unsigned int>(legend.size()));
+    for (unsigned int r = 0; r < legend.size(); ++r)
+    {
+      vtkSmartPointer<vtkDataObject> block;
+      for (unsigned int b = 0; b < made->GetNumberOfBlocks() && !block; ++b)
+        if (made->HasMetaData(b) && legend[r].name == made->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()))
+          block = made->GetBlock(b);
+      if (!block)
+      {
+        // (Its arrays too, with no cells and a volume of 0 here, so that a
+        // reader of the pieces finds every rock's colour and name.)
+        auto empty = vtkSmartPointer<vtkPolyData>::New();
+        geosketch::addRockArrays(empty, legend[r], 0.0);
+        block = empty;
+      }
+      output->SetBlock(r, block);
+      output->GetMetaData(r)->Set(vtkCompositeDataSet::NAME(), legend[r].name.c_str());
+    }
+  }
+  vtkSampledModel::SetOn(output, model);
   return 1;
 }
 

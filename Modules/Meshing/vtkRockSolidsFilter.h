@@ -16,6 +16,13 @@
  * two-stage pipeline. The output carries the model (vtkSampledModel), so a
  * vtkPolylineCutRocks downstream cuts the same model exactly.
  *
+ * Several processes (MPI: pvbatch, pvserver): a request for piece k of N
+ * is answered with the solids of that piece of the grid (GridPiece.h: the
+ * grid split along its longer horizontal axis at coarse cells), each rock
+ * open where the next piece goes on, its field data Volume the piece's share;
+ * the pieces together are the one-process solids. The strokes are asked
+ * for whole on every process.
+ *
  * Errors (an unusable document, a resolution out of range, a map of which
  * no series can be modelled) fail the request with the reason in
  * GetLastError().
@@ -76,6 +83,7 @@ protected:
   ~vtkRockSolidsFilter() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

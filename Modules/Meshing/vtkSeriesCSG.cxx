@@ -1,5 +1,7 @@
 #include "vtkSeriesCSG.h"
 
+#include "GridPiece.h"
+
 #include "MapModeller.h"
 #include "ModelLegend.h"
 #include "ModelSampler.h"
@@ -64,8 +66,15 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector** inputVecto
   try
   {
     vtkSampledModel* carried = vtkSampledModel::GetFrom(input);
-    if (!carried || !carried->Model || !carried->Samples)
+    if (!carried || !carried->Model)
       throw std::runtime_error("the input carries no geologic model: connect a vtkGeologicModelFilter");
+    if (!carried->Samples)
+    {
+      // (A piece of the grid with no nodes: more processes than it has room for.)
+      output->Initialize();
+      this->UpdateProgress(1.0);
+      return 1;
+    }
     const geosketch::MapModel& map = *carried->Model;
     if (!map.anythingBuilt())
       throw std::runtime_error("no series of the map could be modelled");
@@ -130,6 +139,18 @@ int vtkSeriesCSG::RequestData(vtkInformation*, vtkInformationVector** inputVecto
         if (!errors[b].empty())
           throw std::runtime_error("rock " + model.rockNames()[static_cast<std::size_t>(solids[b]->rock)] + ": " + errors[b]);
     }
+    // A piece of the grid (one process of several): its solids are closed
+    // at the piece's faces too; the caps inside the model box are dropped,
+    // so that the pieces' surfaces together are the whole grid's. (Volume
+    // stays the piece's share of the rock: the pieces' volumes add up.)
+    const geosketch::GridPiece& piece = carried->Samples->piece;
+    if (!piece.isWhole())
+      for (auto& solid : solids)
+      {
+        auto open = std::make_shared<geosketch::RockSolid>(*solid);
+        geosketch::dropInnerCaps(open->mesh, piece, model.box());
+        solid = std::move(open);
+      }
     geosketch::rockSolidBlocks(solids, *carried->Legend, output, this->Volume ? &volumes : nullptr);
   }
   catch (const std::exception& e)

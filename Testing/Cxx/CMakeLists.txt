@@ -8,6 +8,7 @@ set(geosketch_cxx_tests
   TestMapSymbolFilter.cxx
   TestMarchingTetrahedra.cxx
   TestPolylineCutFunction.cxx
+  TestRockSolidsFilter.cxx
   TestSeriesCSG.cxx
   TestStrokePolyData.cxx
   TestStrokeSource.cxx)

@@ -20,6 +20,7 @@ add_executable(GeoSketchKernelTests
   TestEdgeGrid.cxx
   TestFaultBlocksBetweenNodes.cxx
   TestFaultSurface.cxx
+  TestGridPiece.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx
   TestGeologicModeller.cxx

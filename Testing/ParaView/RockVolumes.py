@@ -6,7 +6,8 @@ import sys
 
 from paraview.simple import *
 
-LoadPlugin(os.environ["GEOSKETCH_PARAVIEW_PLUGIN"], ns=globals())
+if "GeoSketchMapReader" not in globals():  # (loaded at start-up from PV_PLUGIN_PATH)
+    LoadPlugin(os.environ["GEOSKETCH_PARAVIEW_PLUGIN"], ns=globals())
 nx, ny, nz = (int(n) for n in sys.argv[1].split("x"))
 for document in sys.argv[2:]:
     strokes = GeoSketchMapReader(FileName=document)

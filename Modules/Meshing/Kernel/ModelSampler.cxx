@@ -1,5 +1,7 @@
 #include "ModelSampler.h"
 
+#include <stdexcept>
+
 #include "RockSolids.h"
 
 #include <atomic>
@@ -86,10 +88,20 @@ void ModelSamples::rockLabels(const GeologicModel& model, int* labels, const Par
 std::shared_ptr<const ModelSamples> ModelSampler::sample(const GeologicModel& model, int nx, int ny, int nz, int coarseStep,
   const ParallelFor& parallel)
 {
+  return sample(model, gridPiece(nx, ny, nz, coarseStep, 0, 1), coarseStep, parallel);
+}
+
+std::shared_ptr<const ModelSamples> ModelSampler::sample(const GeologicModel& model, const GridPiece& piece, int coarseStep,
+  const ParallelFor& parallel)
+{
   Last = {};
-  checkRockSolidsMemory(model, nx, ny, nz); // (a grid too large refused before any work)
+  if (piece.empty())
+    throw std::invalid_argument("model sampling: an empty piece of the grid");
+  const std::array<int, 3> n = piece.resolution();
+  checkRockSolidsMemory(model, n[0], n[1], n[2]); // (a grid too large refused before any work)
   auto out = std::make_shared<ModelSamples>();
-  out->grid = makeModelGrid(model.box(), nx, ny, nz);
+  out->grid = makeModelGrid(piece.box(model.box()), n[0], n[1], n[2]);
+  out->piece = piece;
   out->coarseStep = coarseStep;
   const ModelSamples* previous = Previous && Previous->grid.sameAs(out->grid) && Previous->coarseStep == coarseStep
     ? Previous.get() : nullptr;

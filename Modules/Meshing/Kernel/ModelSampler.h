@@ -12,6 +12,7 @@
 #pragma once
 
 #include "FaultBlocks.h"
+#include "GridPiece.h"
 #include "SeriesSamples.h"
 
 #include <memory>
@@ -21,7 +22,8 @@ namespace geosketch
 {
 struct ModelSamples
 {
-  ModelGrid grid;
+  ModelGrid grid;   // over the piece's box (the model box for the whole grid)
+  GridPiece piece;  // which nodes of the whole grid these are
   int coarseStep = 8;
   std::shared_ptr<const FaultBlocks> blocks;
   std::uint64_t blocksUid = 0;
@@ -44,6 +46,11 @@ public:
   /// an axis or more than 64 faults, std::length_error for a grid too large
   /// for the machine's memory (checkRockSolidsMemory).
   std::shared_ptr<const ModelSamples> sample(const GeologicModel& model, int nx, int ny, int nz, int coarseStep,
+    const ParallelFor& parallel);
+  /// The same for one piece of that grid (GridPiece.h; gridPiece gives
+  /// them): the nodes of the piece only, with the values the whole grid's
+  /// sampling gives them. A piece that is the whole grid is sample().
+  std::shared_ptr<const ModelSamples> sample(const GeologicModel& model, const GridPiece& piece, int coarseStep,
     const ParallelFor& parallel);
 
   /// What the last sampling made and what it kept.
