@@ -1,5 +1,7 @@
 #include "vtkLayerCakeSource.h"
 
+#include "SectionStrokePolyData.h"
+
 #include "DocumentError.h"
 #include "LayerSolids.h"
 #include "LithologyPatterns.h"
@@ -44,7 +46,16 @@ struct vtkLayerCakeSource::Internals
 vtkLayerCakeSource::vtkLayerCakeSource()
   : Model(new Internals)
 {
-  this->SetNumberOfInputPorts(0);
+  // (An optional input: the section's strokes, as vtkSectionStrokeSource
+  // makes them; without one, FileName or DocumentText.)
+  this->SetNumberOfInputPorts(1);
+}
+
+int vtkLayerCakeSource::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 vtkLayerCakeSource::~vtkLayerCakeSource()
@@ -60,6 +71,7 @@ void vtkLayerCakeSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EdgeLength: " << this->EdgeLength << "\n";
   os << indent << "TileSize: " << this->TileSize << "\n";
   os << indent << "ArcLengthPins: " << this->ArcLengthPins << "\n";
+  os << indent << "Depth: " << this->Depth << "\n";
 }
 
 namespace
@@ -128,16 +140,19 @@ void addField(vtkDataObject* object, const char* name, std::initializer_list<T> 
 }
 }
 
-int vtkLayerCakeSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkLayerCakeSource::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   this->LastError.clear();
   this->Model->built = false;
   const std::string name = this->FileName ? this->FileName : "section";
   geosketch::SectionDocument document;
+  vtkPolyData* strokes = this->GetNumberOfInputConnections(0) ? vtkPolyData::GetData(inputVector[0], 0) : nullptr;
   try
   {
-    if (!this->DocumentText.empty())
+    if (strokes)
+      document = geosketch::sectionDocumentFromPolyData(strokes, name == "section" ? "section strokes" : name);
+    else if (!this->DocumentText.empty())
       document = geosketch::parseSectionDocument(this->DocumentText, name);
     else if (this->FileName && *this->FileName)
       document = geosketch::readSectionDocument(this->FileName);
@@ -150,6 +165,9 @@ int vtkLayerCakeSource::RequestData(vtkInformation*, vtkInformationVector**, vtk
     vtkErrorMacro(<< this->LastError);
     return 0;
   }
+
+  if (this->Depth > 0.0)
+    document.section.depth = this->Depth;
 
   Internals& m = *this->Model;
   geosketch::SectionMesh mesh;

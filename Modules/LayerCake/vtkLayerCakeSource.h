@@ -89,6 +89,15 @@ public:
   const char* GetLastError() { return this->LastError.c_str(); }
 
   ///@{
+  /**
+   * The extrusion's depth (the block's extent along z), instead of the
+   * document's `section.depth`; 0 (the default) keeps the document's.
+   */
+  vtkSetClampMacro(Depth, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Depth, double);
+  ///@}
+
+  ///@{
   /** What became of the document's strokes (after an update). */
   int GetNumberOfStrokes();
   std::string GetStrokeOperation(int stroke);
@@ -120,9 +129,11 @@ protected:
   vtkLayerCakeSource();
   ~vtkLayerCakeSource() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  double Depth = 0.0;
   std::string DocumentText;
   double EdgeLength = 0.0;
   double TileSize = 0.0;

@@ -1,11 +1,17 @@
-// vtkLayerCakeSource and vtkLithologyPatternSource in a pipeline: a section
-// sketch read from a file and from text, the blocks' names and arrays, closed
-// solids whose volumes are the section's area times the depth, the strokes'
-// outcomes, LayerAt, the texture map's quality; errors name the place.
+// vtkLayerCakeSource, vtkSectionStrokeSource and vtkLithologyPatternSource in
+// a pipeline: a section sketch read from a file, from text and from its
+// strokes' polydata (the same layers; Depth replacing the document's), the
+// blocks' names and arrays, closed solids whose volumes are the section's area
+// times the depth, the strokes' outcomes, LayerAt, the texture map's quality;
+// errors name the place.
 #include "OpenEdges.h"
 #include "TestArguments.h"
 #include "vtkLayerCakeSource.h"
 #include "vtkLithologyPatternSource.h"
+#include "vtkSectionStrokeSource.h"
+#include "vtkStrokeSource.h"
+
+#include "vtkCellData.h"
 
 #include "vtkCleanPolyData.h"
 #include "vtkCompositeDataSet.h"
@@ -98,6 +104,55 @@ int TestLayerCakeSource(int argc, char* argv[])
   text->Update();
   check(std::string(text->GetLastError()).find("/strokes/0/points") != std::string::npos,
     std::string("error names the place: ") + text->GetLastError());
+
+  // The section's strokes as polydata (vtkSectionStrokeSource) into the
+  // layer cake's input: the same layers, point for point; Depth replaces
+  // the document's.
+  const std::string file = args.data + "/sections/fig14-illustrative.json";
+  vtkNew<vtkSectionStrokeSource> strokes;
+  strokes->SetFileName(file.c_str());
+  strokes->Update();
+  vtkPolyData* lines = strokes->GetOutput();
+  check(std::string(strokes->GetLastError()).empty(), "strokes read");
+  check(lines->GetNumberOfCells() >= 9, "a polyline per stroke (and a fault's force): " + std::to_string(lines->GetNumberOfCells()));
+  auto* operation = vtkStringArray::SafeDownCast(lines->GetCellData()->GetAbstractArray("Operation"));
+  check(operation && operation->GetValue(0) == "boundary", "cell data Operation");
+  double bounds[6];
+  lines->GetBounds(bounds);
+  check(bounds[4] == 700 && bounds[5] == 700, "on the face at z = depth");
+  vtkNew<vtkLayerCakeSource> piped;
+  piped->SetInputConnection(strokes->GetOutputPort());
+  piped->Update();
+  check(std::string(piped->GetLastError()).empty(), std::string("layer cake from the strokes: ") + piped->GetLastError());
+  auto* pipedLayers = vtkMultiBlockDataSet::SafeDownCast(piped->GetOutput()->GetBlock(0));
+  check(pipedLayers && layers && pipedLayers->GetNumberOfBlocks() == layers->GetNumberOfBlocks(), "the same blocks");
+  for (unsigned int b = 0; pipedLayers && layers && b < layers->GetNumberOfBlocks() && b < pipedLayers->GetNumberOfBlocks(); ++b)
+  {
+    auto* x = vtkPolyData::SafeDownCast(layers->GetBlock(b));
+    auto* y = vtkPolyData::SafeDownCast(pipedLayers->GetBlock(b));
+    bool same = x && y && x->GetNumberOfPoints() == y->GetNumberOfPoints();
+    for (vtkIdType i = 0; same && i < x->GetNumberOfPoints(); ++i)
+    {
+      double p[3], q[3];
+      x->GetPoint(i, p);
+      y->GetPoint(i, q);
+      same = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+    }
+    check(same, "layer block " + std::to_string(b) + " point for point");
+  }
+  piped->SetDepth(50);
+  piped->Update();
+  double extent[6];
+  vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(piped->GetOutput()->GetBlock(0))->GetBlock(0))->GetBounds(extent);
+  check(extent[4] == 0 && extent[5] == 50, "Depth 50: the block 50 deep (" + std::to_string(extent[5]) + ")");
+  vtkNew<vtkPolyData> bare;
+  vtkNew<vtkLayerCakeSource> noDocument;
+  noDocument->SetInputData(bare);
+  noDocument->Update();
+  check(std::string(noDocument->GetLastError()).find("SectionDocument") != std::string::npos,
+    std::string("polydata without a document is refused: ") + noDocument->GetLastError());
+  check(vtkSectionStrokeSource::CanReadFile(file.c_str()) == 1 && vtkStrokeSource::CanReadFile(file.c_str()) == 0,
+    "the section reader reads a section, the map reader does not");
 
   vtkNew<vtkLithologyPatternSource> tile;
   tile->SetPattern("limestone");

@@ -4,14 +4,17 @@
 1. every bundled map: the rocks the plugin's chain (Map Reader -> Rock
    Solids, in pvbatch) builds are the rocks of `geosketch build`, in the
    same order, their volumes equal within 1e-6 of the model box's;
-2. Documentation/examples/paraview_pipeline.py on Fig. 14 (the solids cut
+2. every bundled map and section opened as a user opens it (ParaView's
+   reader factory) gets its own reader, and each section's Layer Cake has
+   the layer blocks of `geosketch section -o .vtm` (names, points, cells);
+3. Documentation/examples/paraview_pipeline.py on Fig. 14 (the solids cut
    along the map's cut stroke and exploded, coloured by rock, with a colour
    legend): its rocks and volumes are those of (1) at its resolution, the
    legend shows every rock's own colour, the cut removed part of the model,
    and the picture matches its baseline.
 
-Arguments: geosketch-pvbatch, geosketch, the maps' folder, the example, the
-baseline."""
+Arguments: geosketch-pvbatch, geosketch, the maps' folder, the sections'
+folder, the example, the baseline."""
 import glob
 import os
 import subprocess
@@ -22,7 +25,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-pvbatch, geosketch, maps, example, baseline = sys.argv[1:6]
+pvbatch, geosketch, maps, sections, example, baseline = sys.argv[1:7]
 here = os.path.dirname(os.path.abspath(__file__))
 out = tempfile.mkdtemp(prefix="paraview-plugin-")
 resolution = "40x40x16"
@@ -88,7 +91,32 @@ assert unbuilt < len(documents) / 2, unbuilt
 print("rock solids: %d maps (%d with nothing to build), %d rocks, the same as geosketch build"
       % (len(documents), unbuilt, sum(len(r) for r in plugin.values())))
 
-# 2. The documented example.
+# 2. The readers, and the layer cakes.
+section_files = sorted(glob.glob(os.path.join(sections, "*.json")))
+assert len(section_files) >= 5, section_files
+readers, cakes = {}, {}
+for line in run([pvbatch, "--force-offscreen-rendering", os.path.join(here, "SectionBlocks.py")] + documents + section_files).splitlines():
+    parts = line.split("\t")
+    if len(parts) == 3 and parts[1] == "reader":
+        readers[parts[0]] = parts[2]
+    elif len(parts) == 5 and parts[1] == "layer":
+        cakes.setdefault(parts[0], []).append((parts[2], int(parts[3]), int(parts[4])))
+for document in documents:
+    assert readers.get(document) == "GeoSketch Map Reader", (document, readers.get(document))
+for section in section_files:
+    assert readers.get(section) == "GeoSketch Section Reader", (section, readers.get(section))
+    vtm = os.path.join(out, os.path.basename(section) + ".vtm")
+    run([geosketch, "section", section, "-o", vtm])
+    reader = vtkXMLMultiBlockDataReader()
+    reader.SetFileName(vtm)
+    reader.Update()
+    layers = reader.GetOutput().GetBlock(0)
+    cli = [(layers.GetMetaData(b).Get(layers.NAME()), layers.GetBlock(b).GetNumberOfPoints(), layers.GetBlock(b).GetNumberOfCells())
+           for b in range(layers.GetNumberOfBlocks())]
+    assert cakes.get(section) == cli, (section, cakes.get(section), cli)
+print("readers: %d maps and %d sections; layer cakes as geosketch section" % (len(documents), len(section_files)))
+
+# 3. The documented example.
 fig14 = os.path.join(maps, "fig14-complex.json")
 picture = os.path.join(out, "fig14-paraview.png")
 lines = run([pvbatch, "--force-offscreen-rendering", example, fig14, picture]).splitlines()

@@ -18,9 +18,43 @@
         <ReaderFactory extensions="json" file_description="GeoSketch Map Sketch"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="GeoSketchSectionReader" class="vtkSectionStrokeSource" label="GeoSketch Section Reader">
+      <Documentation short_help="Reads a GeoSketch section sketch (geosketch-section/1)."
+        long_help="Reads a GeoSketch section sketch document (JSON, format geosketch-section/1).">
+        The strokes of the section as polydata: one polyline per stroke on the section's face (x along the section, y
+        up, at z = depth), with the operation of each stroke as cell data and the whole document as field data
+        (SectionDocument), which GeoSketch Layer Cake reads.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
+        panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The section sketch document (.json, format geosketch-section/1).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="json" file_description="GeoSketch Section Sketch"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="filters">
+    <SourceProxy name="GeoSketchLayerCake" class="vtkLayerCakeSource" label="GeoSketch Layer Cake">
+      <Documentation short_help="The textured layer blocks of a sketched section.">
+        The section's layers triangulated, extruded to a block and textured with rock patterns that follow the
+        layers: blocks "layers" (one closed surface per layer block, with texture coordinates), "drawings" and
+        "faults", as geosketch section -o .vtm writes them.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The section strokes (a GeoSketch Section Reader's output).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Depth" command="SetDepth" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The block's depth (its extent along z); 0 keeps the document's section depth.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="GeoSketch"/></Hints>
+    </SourceProxy>
+
     <SourceProxy name="GeoSketchContactsGraph" class="vtkContactGraphFilter" label="GeoSketch Contacts Graph">
       <Documentation short_help="The contacts graph of a sketched map: regions and contacts.">
         The map's strokes interpreted: the regions of the map (port 0, polygons with their rock) and the contacts
