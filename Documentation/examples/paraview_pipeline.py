@@ -12,6 +12,7 @@ import os
 import sys
 
 from paraview.simple import *
+from geosketch_paraview import ShowRocks
 
 document, picture = sys.argv[1], sys.argv[2]
 resolution = [int(n) for n in sys.argv[3:6]] if len(sys.argv) >= 6 else [60, 60, 24]
@@ -30,38 +31,25 @@ solids = GeoSketchRockSolids(Input=strokes, Resolution=resolution)
 cut = GeoSketchPolylineCut(Input=solids)  # no points: the map's own cut stroke
 exploded = GeoSketchExplodeRocks(Input=cut, Gap=60.0, ZScale=1.0)
 
-# Each rock's name, colour and volume (field data of its block). (Under
-# mpiexec every rank meshes a piece of the grid and a block's Volume is its
-# share: the volumes are printed on one process only.)
-one_process = servermanager.ActiveConnection.GetNumberOfDataPartitions() == 1
-rocks = servermanager.Fetch(solids) if one_process else servermanager.Fetch(solids, 0)  # (rank 0's piece: every rock's block)
-names, colours = [], []
-for b in range(rocks.GetNumberOfBlocks()):
-    block = rocks.GetBlock(b)
-    name = rocks.GetMetaData(b).Get(rocks.NAME())
-    field = block.GetFieldData()
-    names.append(name)
-    colours.append([field.GetArray("Color").GetValue(k) for k in range(3)])
-    if one_process:
-        print("%s %.6f" % (name, field.GetArray("Volume").GetValue(0)))
+# Each rock's volume (field data of its block). (Under mpiexec every rank
+# meshes a piece of the grid and a block's Volume is its share: the volumes
+# are printed on one process only.)
+if servermanager.ActiveConnection.GetNumberOfDataPartitions() == 1:
+    rocks = servermanager.Fetch(solids)
+    for b in range(rocks.GetNumberOfBlocks()):
+        volume = rocks.GetBlock(b).GetFieldData().GetArray("Volume").GetValue(0)
+        print("%s %.6f" % (rocks.GetMetaData(b).Get(rocks.NAME()), volume))
 
 view = CreateView("RenderView")
 view.ViewSize = [800, 600]
 view.OrientationAxesVisibility = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [1.0, 1.0, 1.0]
-display = Show(exploded, view)
-# The rocks in their colours: the categorical colour map of the cell array
-# `rock` (the rock's name), one annotation and colour per rock.
-ColorBy(display, ("CELLS", "rock"))
-lut = GetColorTransferFunction("rock")
-lut.InterpretValuesAsCategories = 1
-lut.Annotations = [v for name in names for v in (name, name)]
-lut.IndexedColors = [c for colour in colours for c in colour]
-display.SetScalarBarVisibility(view, True)
-bar = GetScalarBar(lut, view)
-bar.Title = "Rocks"
-bar.ComponentTitle = ""
+# The rocks in their colours, their names in the colour legend (a
+# categorical colour map of the cell array `rock`: geosketch_paraview.py,
+# beside the plugin).
+display = ShowRocks(exploded, view)
+bar = GetScalarBar(GetColorTransferFunction("rock"), view)
 bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
 
 # From the south-west, above.

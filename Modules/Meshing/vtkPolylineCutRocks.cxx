@@ -7,7 +7,10 @@
 #include "vtkSampledModel.h"
 #include "vtkSeriesCSG.h"
 
+#include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -138,7 +141,18 @@ int vtkPolylineCutRocks::RequestData(vtkInformation*, vtkInformationVector** inp
         block = made->GetBlock(c);
     }
     if (!block)
-      block = vtkSmartPointer<vtkPolyData>::New();
+    {
+      // (A rock the cut removes: its arrays kept, no cells, a volume of 0.)
+      auto empty = vtkSmartPointer<vtkPolyData>::New();
+      if (auto* given = vtkDataSet::SafeDownCast(input->GetBlock(b)))
+      {
+        empty->GetCellData()->CopyAllocate(given->GetCellData(), 0);
+        empty->GetFieldData()->DeepCopy(given->GetFieldData());
+        if (vtkDataArray* volume = empty->GetFieldData()->GetArray("Volume"))
+          volume->SetTuple1(0, 0.0);
+      }
+      block = empty;
+    }
     output->SetBlock(b, block);
     if (name)
       output->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), name);

@@ -60,11 +60,15 @@ def box_volume(document):
     return (x1 - x0) * (y1 - y0) * (m["top"] - m["bottom"])
 
 
+worst_difference = [0.0]
+
+
 def same_rocks(document, plugin, cli):
     assert [n for n, _ in plugin] == [n for n, _ in cli], (document, plugin, cli)
     box = box_volume(document)
     for (name, a), (_, b) in zip(plugin, cli):
         assert abs(a - b) <= 1e-6 * box, "%s: %s %.9g in ParaView, %.9g from geosketch build" % (document, name, a, b)
+        worst_difference[0] = max(worst_difference[0], abs(a - b) / box)
     total = sum(v for _, v in plugin)
     assert abs(total - box) <= 1e-6 * box, (document, total, box)
 
@@ -88,8 +92,8 @@ for document in documents:
     assert document in plugin, "no rocks from the plugin for " + document
     same_rocks(document, plugin[document], cli)
 assert unbuilt < len(documents) / 2, unbuilt
-print("rock solids: %d maps (%d with nothing to build), %d rocks, the same as geosketch build"
-      % (len(documents), unbuilt, sum(len(r) for r in plugin.values())))
+print("rock solids: %d maps (%d with nothing to build), %d rocks, the same as geosketch build "
+      "(largest difference %.2g of the box)" % (len(documents), unbuilt, sum(len(r) for r in plugin.values()), worst_difference[0]))
 
 # 2. The readers, and the layer cakes.
 section_files = sorted(glob.glob(os.path.join(sections, "*.json")))
