@@ -6,6 +6,7 @@
 #include "SMPParallelFor.h"
 #include "StrokePolyData.h"
 #include "vtkMapInterpretation.h"
+#include "PieceRequests.h"
 #include "vtkSampledModel.h"
 
 #include "vtkDoubleArray.h"
@@ -63,10 +64,7 @@ int vtkGeologicModelFilter::RequestInformation(vtkInformation*, vtkInformationVe
 int vtkGeologicModelFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // The whole document on every process: the model needs all of it (it is small).
-  vtkInformation* in = inputVector[0]->GetInformationObject(0);
-  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  geosketch::askForWholeInput(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
@@ -107,13 +105,7 @@ int vtkGeologicModelFilter::RequestData(vtkInformation*, vtkInformationVector** 
     // (Nested parallelism on: the series and blocks are sampled at once,
     // each in parallel within. The thread count and backend stay the caller's.)
     // The piece asked for (the whole grid on one process).
-    vtkInformation* outInfo = outputVector->GetInformationObject(0);
-    int piece = 0, pieces = 1;
-    if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
-    {
-      pieces = std::max(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 1);
-      piece = std::clamp(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), 0, pieces - 1);
-    }
+    const auto [piece, pieces] = geosketch::requestedPiece(outputVector->GetInformationObject(0));
     const geosketch::GridPiece part = geosketch::gridPiece(
       this->Resolution[0], this->Resolution[1], this->Resolution[2], this->CoarseStep, piece, pieces);
     if (part.empty())

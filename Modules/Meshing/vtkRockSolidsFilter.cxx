@@ -3,6 +3,7 @@
 #include "vtkGeologicModelFilter.h"
 #include "ModelLegend.h"
 #include "RockSolidBlocks.h"
+#include "PieceRequests.h"
 #include "vtkSampledModel.h"
 #include "vtkSeriesCSG.h"
 
@@ -49,10 +50,7 @@ int vtkRockSolidsFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVect
 {
   // The whole document on every process: the map is small, and the model
   // needs all of it.
-  vtkInformation* in = inputVector[0]->GetInformationObject(0);
-  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  geosketch::askForWholeInput(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
@@ -75,13 +73,7 @@ int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   progress->SetCallback([](vtkObject*, unsigned long, void* self, void* amount)
     { static_cast<vtkRockSolidsFilter*>(self)->UpdateProgress(*static_cast<double*>(amount)); });
   const unsigned long observer = this->Solids->AddObserver(vtkCommand::ProgressEvent, progress);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  int piece = 0, pieces = 1;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
-  {
-    pieces = std::max(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()), 1);
-    piece = std::clamp(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), 0, pieces - 1);
-  }
+  const auto [piece, pieces] = geosketch::requestedPiece(outputVector->GetInformationObject(0));
   this->Solids->UpdatePiece(piece, pieces, 0);
   this->Solids->RemoveObserver(observer);
   if (*this->Model->GetLastError())
