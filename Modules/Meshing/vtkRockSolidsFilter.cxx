@@ -18,8 +18,10 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTrivialProducer.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <string>
 
 vtkStandardNewMacro(vtkRockSolidsFilter);
 
@@ -61,7 +63,9 @@ int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   this->LastError.clear();
   // The strokes as they are (a shallow copy would drop the interpretation a
   // contacts graph hands down on them).
-  if (this->Strokes->GetOutputDataObject(0) != input || input->GetMTime() > this->Strokes->GetMTime())
+  // (The producer's MTime includes its output's: a stroke appended to the
+  // same polydata reaches the stages inside.)
+  if (this->Strokes->GetOutputDataObject(0) != input)
     this->Strokes->SetOutput(input);
   this->Model->SetResolution(this->Resolution);
   this->Model->SetCoarseStep(this->CoarseStep);
@@ -93,26 +97,35 @@ int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inp
     // Every process has the same blocks, one per rock of the model in its
     // order (as ParaView merges the pieces' structures): a rock this piece
     // does not reach is an empty block under its name.
+    // (With Volume, the rocks' "(volume)" blocks after them alike.)
     vtkMultiBlockDataSet* made = this->Solids->GetOutput();
     const std::vector<geosketch::LegendRock>& legend = *model->Legend;
+    const unsigned int rocks = static_cast<unsigned int>(legend.size());
     output->Initialize();
-    output->SetNumberOfBlocks(static_cast<unsigned int>(legend.size()));
-    for (unsigned int r = 0; r < legend.size(); ++r)
+    output->SetNumberOfBlocks(this->Volume ? 2 * rocks : rocks);
+    for (unsigned int k = 0; k < output->GetNumberOfBlocks(); ++k)
     {
+      const geosketch::LegendRock& rock = legend[k % rocks];
+      const bool volume = k >= rocks;
+      const std::string name = volume ? rock.name + " (volume)" : rock.name;
       vtkSmartPointer<vtkDataObject> block;
       for (unsigned int b = 0; b < made->GetNumberOfBlocks() && !block; ++b)
-        if (made->HasMetaData(b) && legend[r].name == made->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()))
+        if (made->HasMetaData(b) && name == made->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()))
           block = made->GetBlock(b);
       if (!block)
       {
         // (Its arrays too, with no cells and a volume of 0 here, so that a
         // reader of the pieces finds every rock's colour and name.)
-        auto empty = vtkSmartPointer<vtkPolyData>::New();
-        geosketch::addRockArrays(empty, legend[r], 0.0);
+        vtkSmartPointer<vtkDataSet> empty;
+        if (volume)
+          empty = vtkSmartPointer<vtkUnstructuredGrid>::New();
+        else
+          empty = vtkSmartPointer<vtkPolyData>::New();
+        geosketch::addRockArrays(empty, rock, 0.0);
         block = empty;
       }
-      output->SetBlock(r, block);
-      output->GetMetaData(r)->Set(vtkCompositeDataSet::NAME(), legend[r].name.c_str());
+      output->SetBlock(k, block);
+      output->GetMetaData(k)->Set(vtkCompositeDataSet::NAME(), name.c_str());
     }
   }
   vtkSampledModel::SetOn(output, model);

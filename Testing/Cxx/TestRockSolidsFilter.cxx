@@ -3,7 +3,7 @@
 // - strokes -> vtkRockSolidsFilter gives the blocks of strokes ->
 //   vtkGeologicModelFilter -> vtkSeriesCSG, point for point;
 // - a piece request (k of N, as MPI ranks ask) gives one block per rock of
-//   the model on every piece, the pieces' volumes adding up to the whole
+//   the model on every piece (and one "(volume)" block each with Volume), the pieces' volumes adding up to the whole
 //   grid's rocks within 1e-6 of the box, each piece a part of the box, and
 //   no triangle left on a face between pieces;
 // - vtkPolylineCutRocks cuts along the map's own cut stroke as vtkSeriesCSG
@@ -134,6 +134,32 @@ int TestRockSolidsFilter(int argc, char* argv[])
     for (const auto& [name, v] : whole)
       failures += check(std::abs(sum[name] - v) <= 1e-6 * box,
         name + ": the pieces' volumes add up to the whole (" + std::to_string(pieces) + " pieces)");
+  }
+
+  // Pieces with the tetrahedral solids: the surfaces, then the "(volume)"
+  // blocks, one per rock each, on every piece.
+  {
+    vtkNew<vtkStrokeSource> fault;
+    fault->SetFileName((args.data + "/maps/fig10-normal-fault.json").c_str());
+    for (int k = 0; k < 2; ++k)
+    {
+      vtkNew<vtkRockSolidsFilter> part;
+      part->SetInputConnection(fault->GetOutputPort());
+      part->SetResolution(30, 30, 12);
+      part->VolumeOn();
+      part->UpdatePiece(k, 2, 0);
+      vtkMultiBlockDataSet* blocks = part->GetOutput();
+      const unsigned int n = blocks->GetNumberOfBlocks();
+      failures += check(n == 8, "piece " + std::to_string(k) + " with Volume: 4 rocks, surfaces and volumes (" + std::to_string(n) + ")");
+      for (unsigned int b = 0; b < n; ++b)
+      {
+        const std::string name = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+        const bool volume = name.size() > 9 && name.compare(name.size() - 9, 9, " (volume)") == 0;
+        failures += check(volume == (b >= n / 2), name + ": surfaces first, then volumes");
+        failures += check(volume ? blocks->GetBlock(b)->IsA("vtkUnstructuredGrid") : blocks->GetBlock(b)->IsA("vtkPolyData"),
+          name + ": its kind of block");
+      }
+    }
   }
 
   // The cut along the map's cut stroke = vtkSeriesCSG with that function.
