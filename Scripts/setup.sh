@@ -44,6 +44,7 @@ if [ ! -d "$pvpython_root/usr/lib/python3/dist-packages/paraview" ]; then
   download="$(mktemp -d)"
   (cd "$download" && { apt-get download python3-paraview || { $sudo apt-get update && apt-get download python3-paraview; }; })
   rm -rf "$pvpython_root.partial"
+  mkdir -p "$pvpython_root.partial"
   dpkg-deb -x "$download"/python3-paraview_*.deb "$pvpython_root.partial"
   mv "$pvpython_root.partial" "$pvpython_root"
   rm -rf "$download"
