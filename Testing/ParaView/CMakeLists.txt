@@ -10,7 +10,8 @@ add_test(NAME GeoSketch.ParaViewPlugin
     "${GEOSKETCH_DATA_DIR}/maps"
     "${GEOSKETCH_DATA_DIR}/sections"
     "${CMAKE_SOURCE_DIR}/Documentation/examples/paraview_pipeline.py"
-    "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/ParaViewFig14Cut.png")
+    "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/ParaViewFig14Cut.png"
+    "${CMAKE_BINARY_DIR}/${GEOSKETCH_PYTHON_DESTINATION}")
 set_tests_properties(GeoSketch.ParaViewPlugin PROPERTIES LABELS "paraview;render" TIMEOUT 900)
 
 # Under MPI: 1, 2 and 4 ranks give the same rocks and volumes, and the

@@ -1,6 +1,6 @@
 """Run by geosketch-pvbatch: the GeoSketch plugin's chain (Map Reader ->
 Rock Solids) on each map given, at one resolution; prints one line per rock,
-`MAP<TAB>ROCK<TAB>VOLUME`, and `MAP<TAB>box<TAB>VOLUME` for the model box."""
+`MAP<TAB>ROCK<TAB>VOLUME<TAB>TRIANGLES`."""
 import os
 import sys
 
@@ -13,12 +13,10 @@ for document in sys.argv[2:]:
     strokes = GeoSketchMapReader(FileName=document)
     solids = GeoSketchRockSolids(Input=strokes, Resolution=[nx, ny, nz])
     rocks = servermanager.Fetch(solids)
-    box = 0.0
     for b in range(rocks.GetNumberOfBlocks()):
         block = rocks.GetBlock(b)
         name = rocks.GetMetaData(b).Get(rocks.NAME())
         volume = block.GetFieldData().GetArray("Volume").GetValue(0)
-        box += volume
-        print("%s\t%s\t%.17g" % (document, name, volume))
+        print("%s\t%s\t%.17g\t%d" % (document, name, volume, block.GetNumberOfCells()))
     Delete(solids)
     Delete(strokes)

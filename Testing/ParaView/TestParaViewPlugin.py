@@ -3,7 +3,10 @@
 
 1. every bundled map: the rocks the plugin's chain (Map Reader -> Rock
    Solids, in pvbatch) builds are the rocks of `geosketch build`, in the
-   same order, their volumes equal within 1e-6 of the model box's;
+   same order, with the same number of triangles, their volumes equal
+   within 1e-6 of the model box's; and so are those of the same chain in
+   Python with Debian's VTK (`import geosketch`: vtkStrokeSource ->
+   vtkRockSolidsFilter);
 2. every bundled map and section opened as a user opens it (ParaView's
    reader factory) gets its own reader, and each section's Layer Cake has
    the layer blocks of `geosketch section -o .vtm` (names, points, cells);
@@ -14,7 +17,8 @@
    and the picture matches its baseline.
 
 Arguments: geosketch-pvbatch, geosketch, the maps' folder, the sections'
-folder, the example, the baseline."""
+folder, the example, the baseline, the folder of the `geosketch` Python
+package."""
 import glob
 import os
 import subprocess
@@ -25,7 +29,9 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-pvbatch, geosketch, maps, sections, example, baseline = sys.argv[1:7]
+pvbatch, geosketch, maps, sections, example, baseline, python_package = sys.argv[1:8]
+sys.path.insert(0, python_package)
+import geosketch as geosketch_vtk  # (Debian's VTK 9.1, the main build's wrapping)
 here = os.path.dirname(os.path.abspath(__file__))
 out = tempfile.mkdtemp(prefix="paraview-plugin-")
 resolution = "40x40x16"
@@ -48,8 +54,23 @@ def cli_rocks(document, grid):
     reader.SetFileName(vtm)
     reader.Update()
     data = reader.GetOutput()
-    return [(data.GetMetaData(b).Get(data.NAME()), data.GetBlock(b).GetFieldData().GetArray("Volume").GetValue(0))
-            for b in range(data.GetNumberOfBlocks())]
+    return [(data.GetMetaData(b).Get(data.NAME()), data.GetBlock(b).GetFieldData().GetArray("Volume").GetValue(0),
+             data.GetBlock(b).GetNumberOfCells()) for b in range(data.GetNumberOfBlocks())]
+
+
+def python_rocks(document, grid):
+    """The rocks of the chain in Python (Debian's VTK), or None when nothing is built."""
+    strokes = geosketch_vtk.vtkStrokeSource()
+    strokes.SetFileName(document)
+    solids = geosketch_vtk.vtkRockSolidsFilter()
+    solids.SetInputConnection(strokes.GetOutputPort())
+    solids.SetResolution(*[int(n) for n in grid.split("x")])
+    solids.Update()
+    if solids.GetLastError():
+        return None
+    data = solids.GetOutput()
+    return [(data.GetMetaData(b).Get(data.NAME()), data.GetBlock(b).GetFieldData().GetArray("Volume").GetValue(0),
+             data.GetBlock(b).GetNumberOfCells()) for b in range(data.GetNumberOfBlocks())]
 
 
 def box_volume(document):
@@ -63,13 +84,18 @@ def box_volume(document):
 worst_difference = [0.0]
 
 
-def same_rocks(document, plugin, cli):
-    assert [n for n, _ in plugin] == [n for n, _ in cli], (document, plugin, cli)
+def same_rocks(document, plugin, cli, what="ParaView"):
+    """Rocks as (name, volume[, triangles]): the same names in the same order,
+    volumes within 1e-6 of the box, the same triangles where both have them."""
+    assert [r[0] for r in plugin] == [r[0] for r in cli], (document, what, plugin, cli)
     box = box_volume(document)
-    for (name, a), (_, b) in zip(plugin, cli):
-        assert abs(a - b) <= 1e-6 * box, "%s: %s %.9g in ParaView, %.9g from geosketch build" % (document, name, a, b)
+    for p, c in zip(plugin, cli):
+        name, a, b = p[0], p[1], c[1]
+        assert abs(a - b) <= 1e-6 * box, "%s: %s %.9g in %s, %.9g from geosketch build" % (document, name, a, what, b)
+        if len(p) > 2 and len(c) > 2:
+            assert p[2] == c[2], "%s: %s has %d triangles in %s, %d from geosketch build" % (document, name, p[2], what, c[2])
         worst_difference[0] = max(worst_difference[0], abs(a - b) / box)
-    total = sum(v for _, v in plugin)
+    total = sum(r[1] for r in plugin)
     assert abs(total - box) <= 1e-6 * box, (document, total, box)
 
 
@@ -79,20 +105,22 @@ assert len(documents) >= 10, documents
 plugin = {}
 for line in run([pvbatch, "--force-offscreen-rendering", os.path.join(here, "RockVolumes.py"), resolution] + documents).splitlines():
     parts = line.split("\t")
-    if len(parts) == 3:
-        plugin.setdefault(parts[0], []).append((parts[1], float(parts[2])))
+    if len(parts) == 4:
+        plugin.setdefault(parts[0], []).append((parts[1], float(parts[2]), int(parts[3])))
 unbuilt = 0
 for document in documents:
     cli = cli_rocks(document, resolution)
     if cli is None:
         # (A map whose order no symbol decides: no solid either way.)
         assert document not in plugin, "rocks from the plugin for %s, none from geosketch build" % document
+        assert python_rocks(document, resolution) is None, "rocks from Python for %s, none from geosketch build" % document
         unbuilt += 1
         continue
     assert document in plugin, "no rocks from the plugin for " + document
     same_rocks(document, plugin[document], cli)
+    same_rocks(document, python_rocks(document, resolution), cli, "Python")
 assert unbuilt < len(documents) / 2, unbuilt
-print("rock solids: %d maps (%d with nothing to build), %d rocks, the same as geosketch build "
+print("rock solids: %d maps (%d with nothing to build), %d rocks, the same from the plugin, Python and geosketch build "
       "(largest difference %.2g of the box)" % (len(documents), unbuilt, sum(len(r) for r in plugin.values()), worst_difference[0]))
 
 # 2. The readers, and the layer cakes.
