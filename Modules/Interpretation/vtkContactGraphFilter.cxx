@@ -53,6 +53,7 @@ int vtkContactGraphFilter::RequestData(
   this->LastError.clear();
   vtkMapInterpretation::SetOn(regionsOut, nullptr);
   vtkMapInterpretation::SetOn(contactsOut, nullptr);
+  this->Interpretation = nullptr;
   vtkNew<vtkMapInterpretation> carried;
   try
   {
@@ -161,7 +162,13 @@ int vtkContactGraphFilter::RequestData(
   contactsOut->GetFieldData()->AddArray(rejectedRules);
   vtkMapInterpretation::SetOn(regionsOut, carried);
   vtkMapInterpretation::SetOn(contactsOut, carried);
+  this->Interpretation = carried.Get();
   return 1;
+}
+
+vtkMapInterpretation* vtkContactGraphFilter::GetInterpretation()
+{
+  return this->Interpretation;
 }
 
 void vtkContactGraphFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -29,9 +29,12 @@
 
 #include "GeoSketchInterpretationModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
+
+class vtkMapInterpretation;
 
 class GEOSKETCHINTERPRETATION_EXPORT vtkContactGraphFilter : public vtkPolyDataAlgorithm
 {
@@ -61,6 +64,13 @@ public:
   /** Why the last update failed (empty when it did not). */
   const char* GetLastError() { return this->LastError.c_str(); }
 
+  /**
+   * The interpretation of the last update, as the outputs carry it (null
+   * before one, or after a failure): for filters downstream in pipelines
+   * that do not hand a data object's information on (ParaView's).
+   */
+  vtkMapInterpretation* GetInterpretation();
+
 protected:
   vtkContactGraphFilter();
   ~vtkContactGraphFilter() override;
@@ -71,6 +81,7 @@ protected:
   int NumberOfContactsInserted = 0;
   int NumberOfContactsKept = 0;
   std::string LastError;
+  vtkSmartPointer<vtkMapInterpretation> Interpretation;
 
 private:
   struct Internals;

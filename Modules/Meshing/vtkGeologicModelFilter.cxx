@@ -5,10 +5,13 @@
 #include "ModelSampler.h"
 #include "SMPParallelFor.h"
 #include "StrokePolyData.h"
+#include "UpstreamFilter.h"
+#include "vtkContactGraphFilter.h"
 #include "vtkMapInterpretation.h"
 #include "PieceRequests.h"
 #include "vtkSampledModel.h"
 
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -86,7 +89,12 @@ int vtkGeologicModelFilter::RequestData(vtkInformation*, vtkInformationVector** 
     // else from the strokes.
     std::shared_ptr<const geosketch::MapDocument> document;
     std::shared_ptr<const geosketch::MapInterpretation> interpretation;
-    if (vtkMapInterpretation* given = vtkMapInterpretation::GetFrom(input))
+    vtkMapInterpretation* given = vtkMapInterpretation::GetFrom(input);
+    if (!given && !input->GetCellData()->GetAbstractArray("Pen"))
+      // (Regions or contacts whose interpretation the pipeline did not hand on.)
+      if (auto* contacts = geosketch::upstreamFilter<vtkContactGraphFilter>(this))
+        given = contacts->GetInterpretation();
+    if (given)
     {
       document = given->Document;
       interpretation = given->Interpretation;

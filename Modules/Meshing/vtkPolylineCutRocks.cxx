@@ -3,6 +3,7 @@
 #include "MapModeller.h"
 #include "PolylineCut.h"
 #include "vtkPolylineCutFunction.h"
+#include "UpstreamFilter.h"
 #include "vtkRockSolidsFilter.h"
 #include "vtkSampledModel.h"
 #include "vtkSeriesCSG.h"
@@ -56,9 +57,8 @@ int vtkPolylineCutRocks::RequestData(vtkInformation*, vtkInformationVector** inp
   // (Where the pipeline does not hand the data object's information down,
   // as ParaView's does not, the model is asked of the filter that made it,
   // upstream through any filters in between.)
-  for (vtkAlgorithm* up = this->GetNumberOfInputConnections(0) ? this->GetInputAlgorithm(0, 0) : nullptr;
-       !carried && up; up = up->GetNumberOfInputPorts() && up->GetNumberOfInputConnections(0) ? up->GetInputAlgorithm(0, 0) : nullptr)
-    if (auto* solids = vtkRockSolidsFilter::SafeDownCast(up))
+  if (!carried)
+    if (auto* solids = geosketch::upstreamFilter<vtkRockSolidsFilter>(this))
       carried = solids->GetSampledModel();
   if (!carried || !carried->Model)
   {

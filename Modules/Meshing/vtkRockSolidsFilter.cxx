@@ -1,6 +1,9 @@
 #include "vtkRockSolidsFilter.h"
 
 #include "vtkGeologicModelFilter.h"
+#include "UpstreamFilter.h"
+#include "vtkContactGraphFilter.h"
+#include "vtkMapInterpretation.h"
 #include "ModelLegend.h"
 #include "RockSolidBlocks.h"
 #include "PieceRequests.h"
@@ -8,6 +11,7 @@
 #include "vtkSeriesCSG.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -67,6 +71,11 @@ int vtkRockSolidsFilter::RequestData(vtkInformation*, vtkInformationVector** inp
   // same polydata reaches the stages inside.)
   if (this->Strokes->GetOutputDataObject(0) != input)
     this->Strokes->SetOutput(input);
+  // A contacts graph's output whose interpretation the pipeline did not hand
+  // on (ParaView's): the graph's own, put back where it put it.
+  if (!vtkMapInterpretation::GetFrom(input) && !input->GetCellData()->GetAbstractArray("Pen"))
+    if (auto* contacts = geosketch::upstreamFilter<vtkContactGraphFilter>(this))
+      vtkMapInterpretation::SetOn(input, contacts->GetInterpretation());
   this->Model->SetResolution(this->Resolution);
   this->Model->SetCoarseStep(this->CoarseStep);
   this->Solids->SetVolume(this->Volume);

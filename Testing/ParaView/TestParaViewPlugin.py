@@ -123,6 +123,17 @@ assert unbuilt < len(documents) / 2, unbuilt
 print("rock solids: %d maps (%d with nothing to build), %d rocks, the same from the plugin, Python and geosketch build "
       "(largest difference %.2g of the box)" % (len(documents), unbuilt, sum(len(r) for r in plugin.values()), worst_difference[0]))
 
+# ... and through the contacts graph (Map Reader -> Contacts Graph -> Geologic
+# Field, and -> Rock Solids): the field has every node and rock, the solids
+# are those from the strokes.
+fig14_document = os.path.join(maps, "fig14-complex.json")
+through = [l.split("\t") for l in run([pvbatch, "--force-offscreen-rendering", os.path.join(here, "ContactsGraphChain.py"),
+                                       fig14_document, resolution]).splitlines()]
+field_line = [l for l in through if l[0] == "field"]
+assert field_line and field_line[0][1:] == ["25600", "0", str(len(plugin[fig14_document]) - 1)], field_line
+same_rocks(fig14_document, [(l[0], float(l[1])) for l in through if len(l) == 2], plugin[fig14_document], "the contacts graph's chain")
+print("through the contacts graph: the field's 40 x 40 x 16 nodes, the same rocks")
+
 # 2. The readers, and the layer cakes.
 section_files = sorted(glob.glob(os.path.join(sections, "*.json")))
 assert len(section_files) >= 5, section_files
