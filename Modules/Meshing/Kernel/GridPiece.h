@@ -11,8 +11,11 @@
 // on the side of every surface the whole grid puts it (near a face between
 // pieces, a node far from any surface may be interpolated from other
 // nodes). Neighbouring pieces share one plane of nodes. The rock volumes of
-// the pieces add up to the whole grid's within about 3e-7 of the box (Fig.
-// 14, whose faults cross the faces between pieces), 1e-9 elsewhere.
+// the pieces add up to the whole grid's within about 3e-7 of the box where a
+// face between pieces crosses a fault block near a rock's edge (Fig. 14 in 3
+// pieces at 40 x 40 x 16), within 1e-10 to 2e-9 in the cases measured
+// otherwise (Fig. 14 and Hamersley in 2 pieces); Hamersley in 4 pieces at 50 x
+// 50 x 18, pieces one or two coarse cells wide, differs by 1.2e-5.
 #pragma once
 
 #include "Hbrbf.h" // Box3
