@@ -70,7 +70,8 @@ case "$mode" in
   test)
     echo "== kernel, VTK adapters and command line with AddressSanitizer and UndefinedBehaviorSanitizer"
     # Everything but the Python wrapping (Debian's python3 is not
-    # instrumented) and the benchmarks; every test but those labelled
+    # instrumented), the benchmarks and GeoSketch Studio (its tests all
+    # open windows); every test but those labelled
     # `render` (they open a window), with no display. (Line tables only,
     # -g1: enough for the sanitizers' reports, and a third less compile time
     # for the CGAL units, RockVolumes.cxx alone 7 minutes of a core with -g.)
@@ -79,7 +80,7 @@ case "$mode" in
     cmake -S "$top" -B "$top/build-sanitize" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
       -DGEOSKETCH_KERNEL_ONLY=OFF -DGEOSKETCH_SANITIZE=address,undefined -DGEOSKETCH_WRAP_PYTHON=OFF \
-      -DGEOSKETCH_BENCHMARKS=OFF
+      -DGEOSKETCH_BENCHMARKS=OFF -DGEOSKETCH_STUDIO=OFF
     cmake --build "$top/build-sanitize" -j "$jobs"
     (cd "$top/build-sanitize" &&
       env -u DISPLAY ASAN_OPTIONS=exitcode=86 UBSAN_OPTIONS=exitcode=86:print_stacktrace=1 \

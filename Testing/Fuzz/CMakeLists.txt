@@ -244,3 +244,7 @@ foreach (name IN ITEMS FuzzDocumentReader FuzzInterpret FuzzModel FuzzLayerCake 
   set_tests_properties(${name}.run PROPERTIES
     LABELS "fuzz;fuzz-run" TIMEOUT ${geosketch_fuzz_test_timeout})
 endforeach ()
+# The longest run first (ctest -j starts the costliest tests first), so that
+# the others run beside it instead of after it: FuzzRockSolids.run meshes a
+# model per input and takes about five minutes, the others one or less.
+set_tests_properties(FuzzRockSolids.run PROPERTIES COST 1000)
