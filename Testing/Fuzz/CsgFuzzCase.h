@@ -26,9 +26,6 @@
 // a layout whose rows overlap): then csgTetrahedra must throw
 // std::invalid_argument.
 //
-// One open bug of the kernel is recognised and let pass (knownCapsBug), so
-// that a run finds what is new; it goes when the bug is fixed.
-//
 // csgFuzzCase returns "" when all holds, or what failed; given a stream, it
 // also writes the case there in full (every value, every clause, the
 // surfaces), to look into a failure.
@@ -47,9 +44,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <limits>
-#include <mutex>
 #include <ostream>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -70,47 +65,6 @@ inline std::string sameSurfaceProblem(const CsgSurface& a, const CsgSurface& b)
     if (a.mesh.triangles[i] != b.mesh.triangles[i] || a.function[i] != b.function[i])
       return "triangle " + std::to_string(i) + " differs";
   return {};
-}
-
-/// Prints a note the first time it is given.
-inline void noteOnce(const std::string& note)
-{
-  static std::mutex lock;
-  static std::set<std::string> seen;
-  std::lock_guard<std::mutex> hold(lock);
-  if (seen.insert(note).second)
-    std::fprintf(stderr, "FuzzCsgTetrahedra: %s\n", note.c_str());
-}
-
-/// The open bug of Testing/Data/FuzzCrashes/open/csgtetrahedra-caps-of-nearly-equal-functions.bin:
-/// where two functions are equal to 1e-6 of their range at every node, the
-/// caps on the box's faces are cut so that a few of their edges are not
-/// matched. True when that is what went wrong: every unmatched edge is a
-/// cap's, and two of the functions are that close. (Not a new finding; to
-/// be removed with the fix. GEOSKETCH_FUZZ_KNOWN_BUGS set: reported.)
-inline bool knownCapsBug(const CsgSurface& surface, const std::vector<std::vector<double>>& base)
-{
-  if (std::getenv("GEOSKETCH_FUZZ_KNOWN_BUGS")) // report the open bugs too
-    return false;
-  const auto edges = unmatchedEdges(surface.mesh);
-  if (edges.empty())
-    return false;
-  for (const auto& e : edges)
-    if (surface.function[e.second] != CsgSurface::NoFunction)
-      return false;
-  for (std::size_t f = 0; f < base.size(); ++f)
-    for (std::size_t g = f + 1; g < base.size(); ++g)
-    {
-      double difference = 0, range = 0;
-      for (std::size_t p = 0; p < base[f].size(); ++p)
-      {
-        difference = std::max(difference, std::abs(base[f][p] - base[g][p]));
-        range = std::max({ range, std::abs(base[f][p]), std::abs(base[g][p]) });
-      }
-      if (difference <= 1e-6 * range)
-        return true;
-    }
-  return false;
 }
 
 enum class BadInput
@@ -458,14 +412,7 @@ inline std::string csgFuzzCase(const std::uint8_t* data, std::size_t size, std::
     if (surface.pointFunctions.size() != surface.mesh.points.size() || surface.function.size() != surface.mesh.triangles.size())
       return "the functions of the points or triangles do not match them: " + set;
     if (std::string problem = closedSurfaceProblem(surface.mesh); !problem.empty())
-    {
-      if (knownCapsBug(surface, base))
-      {
-        noteOnce("the open bug of FuzzCrashes/open/csgtetrahedra-caps-of-nearly-equal-functions.bin (not a new finding)");
-        return {};
-      }
       return problem + ": " + set;
-    }
     if (std::string problem = outsideProblem(surface.mesh, lo, hi, 1e-9 * extent.norm()); !problem.empty())
       return problem + ": " + set;
     const double v = volumeAbout(surface.mesh, centre);
@@ -493,14 +440,7 @@ inline std::string csgFuzzCase(const std::uint8_t* data, std::size_t size, std::
   }
   const CsgSurface whole = csgTetrahedra(grid, values, everything, sequentialFor, CsgPath::Fastest, layout);
   if (std::string problem = closedSurfaceProblem(whole.mesh); !problem.empty())
-  {
-    if (knownCapsBug(whole, base))
-    {
-      noteOnce("the open bug of FuzzCrashes/open/csgtetrahedra-caps-of-nearly-equal-functions.bin (not a new finding)");
-      return {};
-    }
     return problem + ": the union of all sets of " + what.str();
-  }
   for (std::uint32_t f : whole.function)
     if (f != CsgSurface::NoFunction)
       return "the union of all sets has a face on function " + std::to_string(f) + ": " + what.str();

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -129,6 +130,73 @@ TEST(CsgTouchingSheets, WedgesTouchingAlongAnEdgeComeApart)
         EXPECT_EQ(s.pointFunctions[is], before.pointFunctions[was]);
       }
     EXPECT_EQ(s.function, before.function);
+  }
+}
+
+TEST(CsgTouchingSheets, ACreaseTheAnglesCannotPartComesApartTheOtherWay)
+{
+  // Two tetrahedral holes touching along an edge (the wedges' triangles
+  // turned inward): around the edge the angles pair each hole's triangle
+  // with the other hole's, which leaves each end one fan and the edge
+  // shared by four triangles. Where the extractor meets this (slivers of
+  // nearly equal functions turn the angles' pairing), the other pairing
+  // is the one that gives a closed surface: each hole its own points.
+  for (int turn = 0; turn < 12; ++turn)
+  {
+    SCOPED_TRACE("turn " + std::to_string(turn));
+    const double angle = 0.53 * turn;
+    CsgSurface s = withPoints({ Point3(0, 0, 0), Point3(0, 0, 1), turned(Point3(1, 0, 0.5), angle), turned(Point3(0, 1, 0.4), angle),
+      turned(Point3(-1, 0, 0.6), angle), turned(Point3(0, -1, 0.5), angle) });
+    addTetrahedron(s, 0, 1, 2, 3);
+    addTetrahedron(s, 0, 1, 4, 5);
+    for (auto& t : s.mesh.triangles)
+      std::swap(t[1], t[2]);
+    csg::separateTouchingSheets(s, { 0, 1 });
+    ASSERT_EQ(s.mesh.points.size(), 8u);
+    expectManifold(s.mesh);
+    const std::set<std::int64_t> first = pointsOf(s.mesh, 0, 4), second = pointsOf(s.mesh, 4, 4);
+    for (std::int64_t v : first)
+      EXPECT_EQ(second.count(v), 0u) << v;
+  }
+}
+
+TEST(CsgTouchingSheets, ALineOfCreasesTheAnglesCannotPartComesApart)
+{
+  // The same two holes touching along an edge through a third point (two
+  // creases in a line, p0-p1 and p1-p2): both creases take the other
+  // pairing, and each hole has its own copies of the three points.
+  for (int turn = 0; turn < 12; ++turn)
+  {
+    SCOPED_TRACE("turn " + std::to_string(turn));
+    const double angle = 0.53 * turn;
+    CsgSurface s = withPoints({ Point3(0, 0, 0), Point3(0, 0, 1), turned(Point3(1, 0, 0.5), angle), turned(Point3(0, 1, 0.4), angle),
+      turned(Point3(-1, 0, 0.6), angle), turned(Point3(0, -1, 0.5), angle), Point3(0, 0, 0.45) });
+    addTetrahedron(s, 0, 1, 2, 3);
+    addTetrahedron(s, 0, 1, 4, 5);
+    // Each triangle on the edge 0-1 split at point 6.
+    decltype(s.mesh.triangles) split;
+    for (const auto& t : s.mesh.triangles)
+    {
+      const auto has = [&](std::int64_t v) { return std::find(t.begin(), t.end(), v) != t.end(); };
+      if (!(has(0) && has(1)))
+      {
+        split.push_back(t);
+        continue;
+      }
+      for (std::int64_t end : { 0, 1 })
+      {
+        auto half = t;
+        std::replace(half.begin(), half.end(), static_cast<std::int64_t>(1 - end), static_cast<std::int64_t>(6));
+        split.push_back(half);
+      }
+    }
+    s.mesh.triangles = split;
+    s.function.assign(split.size(), 0);
+    for (auto& t : s.mesh.triangles)
+      std::swap(t[1], t[2]);
+    csg::separateTouchingSheets(s, { 0, 6, 1 });
+    ASSERT_EQ(s.mesh.points.size(), 10u);
+    expectManifold(s.mesh);
   }
 }
 
