@@ -14,6 +14,8 @@ width, slant, rotation, spacing), the others as the scans are; all normalised as
 the reader normalises. Then: Tesseract's LSTM training files, the unicharset of
 the ten digits, the starter traineddata (combine_lang_model), a small network
 trained from scratch (lstmtraining), and the model written with --stop_training.
+Last, the reader's second opinion: five small convolutional networks trained on
+the same traced digits by TrainDigitNetwork (Data/tessdata/digits.network).
 
 Usage: Scripts/angle-model/train.py [--build BUILD_DIR] [--work DIR] [--cache DIR]
        [--lines N] [--schedule RATE:N,...] [--output Data/tessdata/digits.traineddata]
@@ -130,7 +132,9 @@ def main():
     parser.add_argument("--output", default=os.path.join(TOP, "Data", "tessdata", "digits.traineddata"))
     parser.add_argument("--checkpoints", help="lstmtraining's checkpoints (default WORK/checkpoints); "
                         "a training whose checkpoint is there goes on from it")
-    parser.add_argument("--stage", choices=["all", "data", "train", "finish"], default="all")
+    parser.add_argument("--network-output", default=os.path.join(TOP, "Data", "tessdata", "digits.network"),
+                        help="the digit network (the reader's second opinion)")
+    parser.add_argument("--stage", choices=["all", "data", "train", "finish", "network"], default="all")
     args = parser.parse_args()
 
     tool = os.path.join(args.build, "bin", "RenderAngleLines")
@@ -187,6 +191,16 @@ def main():
              "--model_output", args.output])
         run(["lstmeval", "--model", args.output, "--eval_listfile", eval_list])
         print("model: %s, %d bytes" % (args.output, os.path.getsize(args.output)))
+
+    # The digit network (DigitNetwork.h): five small convolutional networks,
+    # 60 epochs each on the traced training digits, about three minutes.
+    if args.stage in ("all", "network"):
+        if not os.path.exists(digits):
+            write_digits(fetch_mnist(args.cache), digits)
+        trainer = os.path.join(args.build, "bin", "TrainDigitNetwork")
+        if not os.access(trainer, os.X_OK):
+            sys.exit("train.py: %s is missing: build the project first (cmake --build %s)" % (trainer, args.build))
+        run(nice([trainer, digits, args.network_output, "60", str(args.seed), "5"]))
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@ add_executable(GeoSketchKernelTests
   TestCsgShortPaths.cxx
   TestCsgTetrahedra.cxx
   TestCsgTouchingSheets.cxx
+  TestDigitNetwork.cxx
   TestDocuments.cxx
   TestDrawnMaps.cxx
   TestEdgeGrid.cxx

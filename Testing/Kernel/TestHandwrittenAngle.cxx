@@ -23,12 +23,14 @@ namespace
 {
 const std::string Atlas = GEOSKETCH_TESTING_DATA_DIR "/mnist-heldout.png";
 // The shares read exactly must not fall below these. The target for the pen
-// is 97%; the shipped model reads 90.2% of the held-out pen numbers (903 of
-// 1001) and 94.3% of the scanned ones (944 of 1001): the floors are those
-// figures less about one percent, so that a retrained model that reads worse
-// fails here (Documentation/handwritten-angles.md).
+// is 97%; the shipped models read 93.1% of the held-out pen numbers (932 of
+// 1001, 33 of them read as another angle) and 94.3% of the scanned ones (944
+// of 1001): the floors are those figures less about one percent, and the
+// wrong values may grow by about a third, so that a retrained model that
+// reads worse fails here (Documentation/handwritten-angles.md).
 constexpr double PenTarget = 0.97;
-constexpr double PenFloor = 0.89;
+constexpr double PenFloor = 0.92;
+constexpr int PenWrongCeiling = 45;
 constexpr double ScanFloor = 0.93;
 
 const DigitSamples& heldOut()
@@ -68,7 +70,7 @@ TEST(HandwrittenAngle, HeldOutNumbersDrawnWithThePen)
     if (reading.value == n.value)
       ++exact;
     else if (misread.size() < 400)
-      misread += std::to_string(n.value) + "->" + (reading.text.empty() ? "?" : reading.text) + " ";
+      misread += std::to_string(n.value) + "->" + (reading.text.empty() ? "?" : reading.text) + (reading.value ? " " : "(no value) ");
     wrongValue += reading.value.has_value() && *reading.value != n.value;
     // A value is always in 0-90 and agrees with the text read.
     if (reading.value)
@@ -87,6 +89,7 @@ TEST(HandwrittenAngle, HeldOutNumbersDrawnWithThePen)
   std::cout << "held-out numbers drawn with the pen: " << exact << " of " << numbers.size() << " read exactly ("
             << 100.0 * share << "%), " << wrongValue << " read as another angle\n";
   EXPECT_GE(share, PenFloor) << "misread: " << misread;
+  EXPECT_LE(wrongValue, PenWrongCeiling) << "misread: " << misread;
   if (share < PenTarget)
     std::cout << "(below the target of " << 100.0 * PenTarget << "%; misread: " << misread << ")\n";
 }
@@ -177,6 +180,23 @@ TEST(HandwrittenAngle, MissingModelIsAClearError)
   catch (const std::runtime_error& e)
   {
     EXPECT_NE(std::string(e.what()).find((empty / "digits.traineddata").string()), std::string::npos) << e.what();
+  }
+  if (before)
+    ::setenv("GEOSKETCH_TESSDATA", previous.c_str(), 1);
+  else
+    ::unsetenv("GEOSKETCH_TESSDATA");
+  // Tesseract's model without the digit network beside it.
+  std::filesystem::copy_file(std::filesystem::path(GEOSKETCH_DATA_DIR) / "tessdata/digits.traineddata", empty / "digits.traineddata",
+    std::filesystem::copy_options::overwrite_existing);
+  ::setenv("GEOSKETCH_TESSDATA", empty.c_str(), 1);
+  try
+  {
+    readHandwrittenAngle({ { Point2(0, 0), Point2(0, 1) } });
+    ADD_FAILURE() << "no error without the digit network";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find((empty / "digits.network").string()), std::string::npos) << e.what();
   }
   if (before)
     ::setenv("GEOSKETCH_TESSDATA", previous.c_str(), 1);

@@ -14,3 +14,8 @@ target_link_libraries(RenderAngleLines PRIVATE GeoSketchDigitCorpus GeoSketch::I
 add_executable(SketchStructures SketchStructures.cxx)
 target_include_directories(SketchStructures PRIVATE ${CMAKE_SOURCE_DIR}/Testing/Kernel)
 target_link_libraries(SketchStructures PRIVATE GeoSketchDigitCorpus GeoSketch::InterpretationKernel)
+
+# The angle reader's second opinion, a small network (DigitNetwork.h),
+# trained on traced MNIST digits (Scripts/angle-model).
+add_executable(TrainDigitNetwork TrainDigitNetwork.cxx)
+target_link_libraries(TrainDigitNetwork PRIVATE GeoSketchDigitCorpus GeoSketch::InterpretationKernel)

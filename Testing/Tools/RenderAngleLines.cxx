@@ -253,8 +253,10 @@ int main(int argc, char** argv)
         std::string text;
         if (!stock && k < penLines.size())
         {
+          // (Read exactly: the value, not only the digits; a reading the
+          // reader doubts has digits but no value.)
           const AngleReading reading = readHandwrittenAngle(penLines[k]);
-          text = reading.text;
+          text = reading.value ? reading.text : (reading.text.empty() ? "?" : reading.text) + "(no value)";
           wrong += reading.value.has_value() && *reading.value != value;
         }
         else if (stock)

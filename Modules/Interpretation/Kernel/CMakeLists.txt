@@ -5,9 +5,9 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TESSERACT REQUIRED IMPORTED_TARGET GLOBAL tesseract lept)
 geosketch_add_kernel(Interpretation
-  SOURCES AgeOrder.cxx AngleImage.cxx ContactGraph.cxx EdgeGrid.cxx HandwrittenAngle.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
+  SOURCES AgeOrder.cxx AngleImage.cxx ContactGraph.cxx DigitNetwork.cxx EdgeGrid.cxx HandwrittenAngle.cxx MapInterpretation.cxx MapInterpreter.cxx RockNames.cxx SeriesLabels.cxx
     SeriesTree.cxx SymbolDrawings.cxx SymbolFeatures.cxx SymbolGroups.cxx SymbolInterpretation.cxx SymbolRecognizer.cxx
-  HEADERS AgeOrder.h AngleImage.h ContactGraph.h HandwrittenAngle.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolDrawings.h SymbolFeatures.h
+  HEADERS AgeOrder.h AngleImage.h ContactGraph.h DigitNetwork.h HandwrittenAngle.h MapInterpretation.h MapInterpreter.h RockNames.h SymbolDrawings.h SymbolFeatures.h
     SymbolGroups.h SymbolInterpretation.h SymbolRecognizer.h
   PUBLIC_LINK GeoSketchCoreKernel
   PRIVATE_LINK CGAL::CGAL PkgConfig::TESSERACT)
@@ -16,7 +16,7 @@ geosketch_add_kernel(Interpretation
 set_property(SOURCE HandwrittenAngle.cxx APPEND PROPERTY COMPILE_DEFINITIONS
   GEOSKETCH_TESSDATA_DIR="${CMAKE_SOURCE_DIR}/Data/tessdata")
 # Installed where an installed program looks (<bin>/../share/geosketch/tessdata).
-install(FILES "${CMAKE_SOURCE_DIR}/Data/tessdata/digits.traineddata"
+install(FILES "${CMAKE_SOURCE_DIR}/Data/tessdata/digits.traineddata" "${CMAKE_SOURCE_DIR}/Data/tessdata/digits.network"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/geosketch/tessdata")
 # (ContactArrangement.h, EdgeGrid.h, SeriesLabels.h and SeriesTree.h are the
 # contacts graph's own: not installed.)

@@ -1,14 +1,20 @@
 #include "HandwrittenAngle.h"
 
 #include "AngleImage.h"
+#include "DigitNetwork.h"
 
 #include <tesseract/baseapi.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 namespace geosketch
@@ -17,6 +23,10 @@ namespace
 {
 namespace fs = std::filesystem;
 constexpr const char* kModel = "digits";
+// The digit network's probability below which its digit needs Tesseract's
+// agreement (chosen on the validation split: numbers read exactly 94.0%,
+// another angle 2.4%, against 94.9% and 4.7% without it).
+constexpr float kSure = 0.7f;
 
 // The folder that holds digits.traineddata, or an error naming where it looked.
 fs::path modelFolder()
@@ -85,6 +95,87 @@ tesseract::TessBaseAPI& engine()
   return *current.api;
 }
 
+// The second opinion, read once per model folder (shared: it is only read).
+const std::vector<DigitNetwork>& networks()
+{
+  static std::mutex lock;
+  static std::map<fs::path, std::unique_ptr<const std::vector<DigitNetwork>>> loaded;
+  const fs::path folder = modelFolder();
+  std::lock_guard<std::mutex> hold(lock);
+  std::unique_ptr<const std::vector<DigitNetwork>>& n = loaded[folder];
+  if (!n)
+  {
+    const fs::path file = folder / (std::string(kModel) + ".network");
+    if (!fs::is_regular_file(file))
+      throw std::runtime_error("the digits network " + file.string() + " (beside the Tesseract model) does not exist");
+    n = std::make_unique<const std::vector<DigitNetwork>>(DigitNetwork::read(file.string()));
+  }
+  return *n;
+}
+
+// The strokes of each digit, left to right: strokes whose horizontal
+// extents overlap (or nearly touch: within 1/20 of the ink's height) belong
+// to one digit.
+std::vector<std::vector<Polyline2>> digitsOf(const std::vector<Polyline2>& strokes)
+{
+  struct Extent
+  {
+    double lo, hi;
+    std::size_t stroke;
+  };
+  std::vector<Extent> extents;
+  double ymin = std::numeric_limits<double>::infinity(), ymax = -ymin;
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+  {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Point2& p : strokes[i])
+      if (std::isfinite(p.x()) && std::isfinite(p.y()))
+      {
+        lo = std::min(lo, p.x());
+        hi = std::max(hi, p.x());
+        ymin = std::min(ymin, p.y());
+        ymax = std::max(ymax, p.y());
+      }
+    if (lo <= hi)
+      extents.push_back({ lo, hi, i });
+  }
+  std::sort(extents.begin(), extents.end(), [](const Extent& a, const Extent& b) { return a.lo < b.lo; });
+  const double touch = 0.05 * (ymax - ymin);
+  std::vector<std::vector<Polyline2>> digits;
+  std::vector<std::array<double, 2>> spans; // each digit's left and right
+  for (const Extent& e : extents)
+  {
+    if (digits.empty() || e.lo > spans.back()[1] + touch)
+    {
+      digits.emplace_back();
+      spans.push_back({ e.lo, e.hi });
+    }
+    digits.back().push_back(strokes[e.stroke]);
+    spans.back()[1] = std::max(spans.back()[1], e.hi);
+  }
+  // A piece far nearer one neighbour than the digits are to each other
+  // (a bar drawn apart) joins it.
+  while (digits.size() > 2)
+  {
+    std::size_t nearest = 0;
+    double smallest = std::numeric_limits<double>::infinity(), largest = 0;
+    for (std::size_t k = 0; k + 1 < digits.size(); ++k)
+    {
+      const double gap = spans[k + 1][0] - spans[k][1];
+      if (gap < smallest)
+        smallest = gap, nearest = k;
+      largest = std::max(largest, gap);
+    }
+    if (smallest >= 0.35 * largest)
+      break;
+    digits[nearest].insert(digits[nearest].end(), digits[nearest + 1].begin(), digits[nearest + 1].end());
+    spans[nearest][1] = std::max(spans[nearest][1], spans[nearest + 1][1]);
+    digits.erase(digits.begin() + static_cast<std::ptrdiff_t>(nearest) + 1);
+    spans.erase(spans.begin() + static_cast<std::ptrdiff_t>(nearest) + 1);
+  }
+  return digits;
+}
+
 AngleReading readNormalised(const GrayImage& image)
 {
   AngleReading reading;
@@ -123,7 +214,50 @@ AngleReading readNormalised(const GrayImage& image)
 
 AngleReading readHandwrittenAngle(const std::vector<Polyline2>& strokes)
 {
-  return readNormalised(normaliseAngleImage(renderAngleImage(strokes)));
+  const AngleReading line = readNormalised(normaliseAngleImage(renderAngleImage(strokes)));
+  // Where the pen wrote one or two digits apart, the network reads each
+  // (the mean of its ensemble's probabilities); Tesseract's line reading
+  // stands where it did not.
+  const std::vector<std::vector<Polyline2>> digits = digitsOf(strokes);
+  if (digits.empty() || digits.size() > 2)
+    return line;
+  const std::vector<DigitNetwork>& ensemble = networks();
+  AngleReading reading;
+  double least = 1.0;
+  bool doubt = false;
+  for (std::size_t k = 0; k < digits.size(); ++k)
+  {
+    const DigitInput input = digitInput(digits[k]);
+    std::array<float, 10> p{};
+    for (const DigitNetwork& network : ensemble)
+    {
+      const std::array<float, 10> q = network.classify(input);
+      for (std::size_t d = 0; d < 10; ++d)
+        p[d] += q[d] / static_cast<float>(ensemble.size());
+    }
+    const auto best = static_cast<std::size_t>(std::max_element(p.begin(), p.end()) - p.begin());
+    const char digit = static_cast<char>('0' + best);
+    reading.text += digit;
+    least = std::min(least, static_cast<double>(p[best]));
+    // A digit the network is not sure of stands only where Tesseract read
+    // it too: a wrong dip taken silently is worse than one not read.
+    doubt = doubt || (p[best] < kSure && (line.text.size() != digits.size() || line.text[k] != digit));
+  }
+  reading.confidence = 100.0 * least;
+  if (doubt)
+  {
+    reading.problem = "the digits are uncertain (" + reading.text + " by the digit network, " +
+      (line.text.empty() ? std::string("nothing") : line.text) + " by Tesseract)";
+    return reading;
+  }
+  const int value = std::stoi(reading.text);
+  if (value > 90)
+  {
+    reading.problem = reading.text + " is outside 0-90";
+    return reading;
+  }
+  reading.value = value;
+  return reading;
 }
 
 AngleReading readAngleImage(const std::vector<unsigned char>& gray, int width, int height)
