@@ -168,6 +168,7 @@ TEST(HandwrittenAngle, ReadsTheSameFromSeveralThreads)
 TEST(HandwrittenAngle, MissingModelIsAClearError)
 {
   const std::filesystem::path empty = std::filesystem::path(testing::TempDir()) / "geosketch-no-tessdata";
+  std::filesystem::remove_all(empty); // (a model copied in by an earlier run)
   std::filesystem::create_directories(empty);
   const char* before = std::getenv("GEOSKETCH_TESSDATA");
   const std::string previous = before ? before : "";
