@@ -95,6 +95,18 @@ Point3 turned(const Point3& p, double angle)
 {
   return Point3(std::cos(angle) * p.x() - std::sin(angle) * p.y(), std::sin(angle) * p.x() + std::cos(angle) * p.y(), p.z());
 }
+
+/// Two tetrahedra sharing the edge from point 0 to point 1 (and nothing
+/// else): one between 0 and 90 degrees about it, the other between 180
+/// and 270, the whole turned about the edge by `angle`.
+CsgSurface wedgesTouchingAlongAnEdge(double angle)
+{
+  CsgSurface s = withPoints({ Point3(0, 0, 0), Point3(0, 0, 1), turned(Point3(1, 0, 0.5), angle), turned(Point3(0, 1, 0.4), angle),
+    turned(Point3(-1, 0, 0.6), angle), turned(Point3(0, -1, 0.5), angle) });
+  addTetrahedron(s, 0, 1, 2, 3);
+  addTetrahedron(s, 0, 1, 4, 5);
+  return s;
+}
 }
 
 TEST(CsgTouchingSheets, WedgesTouchingAlongAnEdgeComeApart)
@@ -105,10 +117,7 @@ TEST(CsgTouchingSheets, WedgesTouchingAlongAnEdgeComeApart)
   {
     SCOPED_TRACE("turn " + std::to_string(turn));
     const double angle = 0.53 * turn;
-    CsgSurface s = withPoints({ Point3(0, 0, 0), Point3(0, 0, 1), turned(Point3(1, 0, 0.5), angle), turned(Point3(0, 1, 0.4), angle),
-      turned(Point3(-1, 0, 0.6), angle), turned(Point3(0, -1, 0.5), angle) });
-    addTetrahedron(s, 0, 1, 2, 3);
-    addTetrahedron(s, 0, 1, 4, 5);
+    CsgSurface s = wedgesTouchingAlongAnEdge(angle);
     const CsgSurface before = s;
     csg::separateTouchingSheets(s, { 1, 0, 1 }); // (in any order, repeated)
     ASSERT_EQ(s.mesh.points.size(), 8u);
@@ -145,10 +154,7 @@ TEST(CsgTouchingSheets, ACreaseTheAnglesCannotPartComesApartTheOtherWay)
   {
     SCOPED_TRACE("turn " + std::to_string(turn));
     const double angle = 0.53 * turn;
-    CsgSurface s = withPoints({ Point3(0, 0, 0), Point3(0, 0, 1), turned(Point3(1, 0, 0.5), angle), turned(Point3(0, 1, 0.4), angle),
-      turned(Point3(-1, 0, 0.6), angle), turned(Point3(0, -1, 0.5), angle) });
-    addTetrahedron(s, 0, 1, 2, 3);
-    addTetrahedron(s, 0, 1, 4, 5);
+    CsgSurface s = wedgesTouchingAlongAnEdge(angle);
     for (auto& t : s.mesh.triangles)
       std::swap(t[1], t[2]);
     csg::separateTouchingSheets(s, { 0, 1 });
@@ -169,10 +175,9 @@ TEST(CsgTouchingSheets, ALineOfCreasesTheAnglesCannotPartComesApart)
   {
     SCOPED_TRACE("turn " + std::to_string(turn));
     const double angle = 0.53 * turn;
-    CsgSurface s = withPoints({ Point3(0, 0, 0), Point3(0, 0, 1), turned(Point3(1, 0, 0.5), angle), turned(Point3(0, 1, 0.4), angle),
-      turned(Point3(-1, 0, 0.6), angle), turned(Point3(0, -1, 0.5), angle), Point3(0, 0, 0.45) });
-    addTetrahedron(s, 0, 1, 2, 3);
-    addTetrahedron(s, 0, 1, 4, 5);
+    CsgSurface s = wedgesTouchingAlongAnEdge(angle);
+    s.mesh.points.push_back(Point3(0, 0, 0.45));
+    s.pointFunctions.push_back({ 6, CsgSurface::NoFunction, CsgSurface::NoFunction });
     // Each triangle on the edge 0-1 split at point 6.
     decltype(s.mesh.triangles) split;
     for (const auto& t : s.mesh.triangles)

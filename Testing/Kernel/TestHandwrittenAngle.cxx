@@ -170,39 +170,31 @@ TEST(HandwrittenAngle, MissingModelIsAClearError)
   const std::filesystem::path empty = std::filesystem::path(testing::TempDir()) / "geosketch-no-tessdata";
   std::filesystem::remove_all(empty); // (a model copied in by an earlier run)
   std::filesystem::create_directories(empty);
-  const char* before = std::getenv("GEOSKETCH_TESSDATA");
-  const std::string previous = before ? before : "";
-  ::setenv("GEOSKETCH_TESSDATA", empty.c_str(), 1);
-  try
+  // Reading from `folder` fails with an error naming `missing` there.
+  auto expectNamed = [](const std::filesystem::path& folder, const std::string& missing)
   {
-    readHandwrittenAngle({ { Point2(0, 0), Point2(0, 1) } });
-    ADD_FAILURE() << "no error without the model";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find((empty / "digits.traineddata").string()), std::string::npos) << e.what();
-  }
-  if (before)
-    ::setenv("GEOSKETCH_TESSDATA", previous.c_str(), 1);
-  else
-    ::unsetenv("GEOSKETCH_TESSDATA");
+    const char* before = std::getenv("GEOSKETCH_TESSDATA");
+    const std::string previous = before ? before : "";
+    ::setenv("GEOSKETCH_TESSDATA", folder.c_str(), 1);
+    try
+    {
+      readHandwrittenAngle({ { Point2(0, 0), Point2(0, 1) } });
+      ADD_FAILURE() << "no error without " << missing;
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find((folder / missing).string()), std::string::npos) << e.what();
+    }
+    if (before)
+      ::setenv("GEOSKETCH_TESSDATA", previous.c_str(), 1);
+    else
+      ::unsetenv("GEOSKETCH_TESSDATA");
+  };
+  expectNamed(empty, "digits.traineddata");
   // Tesseract's model without the digit network beside it.
   std::filesystem::copy_file(std::filesystem::path(GEOSKETCH_DATA_DIR) / "tessdata/digits.traineddata", empty / "digits.traineddata",
     std::filesystem::copy_options::overwrite_existing);
-  ::setenv("GEOSKETCH_TESSDATA", empty.c_str(), 1);
-  try
-  {
-    readHandwrittenAngle({ { Point2(0, 0), Point2(0, 1) } });
-    ADD_FAILURE() << "no error without the digit network";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find((empty / "digits.network").string()), std::string::npos) << e.what();
-  }
-  if (before)
-    ::setenv("GEOSKETCH_TESSDATA", previous.c_str(), 1);
-  else
-    ::unsetenv("GEOSKETCH_TESSDATA");
+  expectNamed(empty, "digits.network");
   // The model found again.
   EXPECT_NO_THROW(readHandwrittenAngle({ { Point2(0, 0), Point2(0, 1) } }));
 }
