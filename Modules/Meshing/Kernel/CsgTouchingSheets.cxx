@@ -47,13 +47,6 @@ struct Crease
   std::int64_t a = 0, b = 0;
   std::array<std::size_t, 4> ring{};
   std::size_t first = 0;
-  bool paired(std::size_t s, std::size_t t) const
-  {
-    for (std::size_t k : { first, first + 2 })
-      if ((ring[k % 4] == s && ring[(k + 1) % 4] == t) || (ring[k % 4] == t && ring[(k + 1) % 4] == s))
-        return true;
-    return false;
-  }
 };
 }
 

@@ -39,9 +39,13 @@ void markTouchingSuspects(const std::vector<Piece>& pieces, const std::vector<Ve
 /// wedge's pair: the two with the wedge between them, around the edge),
 /// and every fan but the first gets a copy of the point (appended to the
 /// points, with the same point functions): each wedge or corner has its own
-/// points there. (Each end of a crease decides alike, so the crease's
-/// points part consistently.) A suspect whose triangles make one fan is
-/// left as it is; suspects may repeat.
+/// points there. Each crease's pairing is decided once, for both its ends.
+/// Where slivers of nearly equal functions turn the angles about an edge,
+/// their pairing may leave the crease whole (one fan at each end): the
+/// creases joined by their points then take, together, the pairings that
+/// part the most of them and give their points the most fans (the angles'
+/// pairing where that is as good). A suspect whose triangles make one fan
+/// is left as it is; suspects may repeat.
 void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspects);
 }
 }
