@@ -58,7 +58,7 @@ from vtkmodules.vtkTestingRendering import vtkTesting
 
 out = tempfile.mkdtemp(prefix="paraview-mpi-")
 picture = os.path.join(out, "fig14-2-ranks.png")
-done = subprocess.run([mpiexec, "-n", "2", pvbatch, "--force-offscreen-rendering", example, example_map, picture],
+done = subprocess.run([mpiexec, "--oversubscribe", "-n", "2", pvbatch, "--force-offscreen-rendering", example, example_map, picture],
                       capture_output=True, text=True, env=env, timeout=600)
 assert done.returncode == 0 and os.path.exists(picture), done.stderr[-4000:]
 testing = vtkTesting()
