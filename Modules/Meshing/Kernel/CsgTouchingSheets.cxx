@@ -48,6 +48,30 @@ struct Crease
   std::array<std::size_t, 4> ring{};
   std::size_t first = 0;
 };
+
+/// Disjoint sets of 0 .. n-1 (union-find with path halving).
+struct Sets
+{
+  std::vector<std::size_t> parent;
+  explicit Sets(std::size_t n) : parent(n)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+      parent[i] = i;
+  }
+  std::size_t find(std::size_t x)
+  {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
+};
+
+/// Where triangle t is in the ascending list ts (which holds it).
+std::size_t indexIn(const std::vector<std::size_t>& ts, std::size_t t)
+{
+  return static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), t) - ts.begin());
+}
 }
 
 void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspects)
@@ -133,16 +157,7 @@ void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspe
   auto fans = [&](std::size_t s)
   {
     const std::vector<std::size_t>& ts = around[s];
-    std::vector<std::size_t> parent(ts.size());
-    for (std::size_t i = 0; i < parent.size(); ++i)
-      parent[i] = i;
-    auto find = [&](std::size_t x)
-    {
-      while (parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    auto local = [&](std::size_t t) { return static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), t) - ts.begin()); };
+    Sets sets(ts.size());
     const auto& e = ends[s];
     for (std::size_t i = 0; i < e.size();)
     {
@@ -150,16 +165,16 @@ void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspe
       while (j < e.size() && e[j].first == e[i].first)
         ++j;
       if (j - i == 2)
-        parent[find(local(e[i].second))] = find(local(e[i + 1].second));
+        sets.join(indexIn(ts, e[i].second), indexIn(ts, e[i + 1].second));
       else if (j - i == 4)
         if (const Crease* c = creaseOf(suspects[s], e[i].first))
           for (std::size_t k : { c->first, c->first + 2 })
-            parent[find(local(c->ring[k % 4]))] = find(local(c->ring[(k + 1) % 4]));
+            sets.join(indexIn(ts, c->ring[k % 4]), indexIn(ts, c->ring[(k + 1) % 4]));
       i = j;
     }
-    for (std::size_t i = 0; i < parent.size(); ++i)
-      parent[i] = find(i);
-    return parent;
+    for (std::size_t i = 0; i < ts.size(); ++i)
+      sets.parent[i] = sets.find(i);
+    return sets.parent;
   };
   std::vector<std::vector<std::size_t>> fan(suspects.size());
   for (std::size_t s = 0; s < suspects.size(); ++s)
@@ -182,22 +197,13 @@ void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspe
       if (s < 0)
         continue;
       const auto& ts = around[static_cast<std::size_t>(s)];
-      auto fanOf = [&](std::size_t t)
-      { return fan[static_cast<std::size_t>(s)][static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), t) - ts.begin())]; };
-      if (fanOf(c.ring[c.first]) != fanOf(c.ring[(c.first + 2) % 4]))
+      const auto& f = fan[static_cast<std::size_t>(s)];
+      if (f[indexIn(ts, c.ring[c.first])] != f[indexIn(ts, c.ring[(c.first + 2) % 4])])
         return true;
     }
     return false;
   };
-  std::vector<std::size_t> group(creases.size());
-  for (std::size_t i = 0; i < group.size(); ++i)
-    group[i] = i;
-  auto findGroup = [&](std::size_t x)
-  {
-    while (group[x] != x)
-      x = group[x] = group[group[x]];
-    return x;
-  };
+  Sets group(creases.size());
   {
     std::vector<std::pair<std::int64_t, std::size_t>> byPoint;
     for (std::size_t i = 0; i < creases.size(); ++i)
@@ -208,11 +214,11 @@ void separateTouchingSheets(CsgSurface& surface, std::vector<std::int64_t> suspe
     std::sort(byPoint.begin(), byPoint.end());
     for (std::size_t i = 1; i < byPoint.size(); ++i)
       if (byPoint[i].first == byPoint[i - 1].first)
-        group[findGroup(byPoint[i].second)] = findGroup(byPoint[i - 1].second);
+        group.join(byPoint[i].second, byPoint[i - 1].second);
   }
   std::vector<std::vector<std::size_t>> groups(creases.size());
   for (std::size_t i = 0; i < creases.size(); ++i)
-    groups[findGroup(i)].push_back(i);
+    groups[group.find(i)].push_back(i);
   for (const std::vector<std::size_t>& members : groups)
   {
     if (members.empty())
