@@ -103,11 +103,13 @@ DigitNetwork trainOne(const std::vector<Example>& training, const std::vector<Ex
       const float scale = 1.0f / static_cast<float>(end - start);
       DigitNetwork::Parameters& p = network.parameters();
       // velocity = momentum * velocity - rate * (gradient + decay * weights)
-      for (std::size_t i = 0; i < p.size(); ++i)
-      {
-        float& v = *velocity.at(i);
-        v = momentum * v - rate * (scale * *g0.at(i) + decay * *p.at(i));
-      }
+      const auto vs = velocity.vectors(), gs = g0.vectors(), ps = p.vectors();
+      for (std::size_t k = 0; k < vs.size(); ++k)
+        for (std::size_t i = 0; i < vs[k]->size(); ++i)
+        {
+          float& v = (*vs[k])[i];
+          v = momentum * v - rate * (scale * (*gs[k])[i] + decay * (*ps[k])[i]);
+        }
       p.scaleAdd(velocity, 1.0f);
     }
     int read = 0;

@@ -54,14 +54,27 @@ DigitInput digitInput(const std::vector<Polyline2>& strokes)
   return input;
 }
 
+std::array<std::vector<float>*, 8> DigitNetwork::Parameters::vectors()
+{
+  return { &w1, &b1, &w2, &b2, &w3, &b3, &w4, &b4 };
+}
+
+std::array<const std::vector<float>*, 8> DigitNetwork::Parameters::vectors() const
+{
+  return { &w1, &b1, &w2, &b2, &w3, &b3, &w4, &b4 };
+}
+
 std::size_t DigitNetwork::Parameters::size() const
 {
-  return w1.size() + b1.size() + w2.size() + b2.size() + w3.size() + b3.size() + w4.size() + b4.size();
+  std::size_t n = 0;
+  for (const std::vector<float>* v : vectors())
+    n += v->size();
+  return n;
 }
 
 float* DigitNetwork::Parameters::at(std::size_t i)
 {
-  for (std::vector<float>* v : { &w1, &b1, &w2, &b2, &w3, &b3, &w4, &b4 })
+  for (std::vector<float>* v : vectors())
   {
     if (i < v->size())
       return v->data() + i;
@@ -72,39 +85,46 @@ float* DigitNetwork::Parameters::at(std::size_t i)
 
 void DigitNetwork::Parameters::scaleAdd(const Parameters& other, float factor)
 {
-  auto add = [factor](std::vector<float>& a, const std::vector<float>& b)
-  {
-    for (std::size_t i = 0; i < a.size(); ++i)
-      a[i] += factor * b[i];
-  };
-  add(w1, other.w1), add(b1, other.b1), add(w2, other.w2), add(b2, other.b2);
-  add(w3, other.w3), add(b3, other.b3), add(w4, other.w4), add(b4, other.b4);
+  const auto theirs = other.vectors();
+  const auto mine = vectors();
+  for (std::size_t k = 0; k < mine.size(); ++k)
+    for (std::size_t i = 0; i < mine[k]->size(); ++i)
+      (*mine[k])[i] += factor * (*theirs[k])[i];
 }
 
 void DigitNetwork::Parameters::zero()
 {
-  for (std::vector<float>* v : { &w1, &b1, &w2, &b2, &w3, &b3, &w4, &b4 })
+  for (std::vector<float>* v : vectors())
     std::fill(v->begin(), v->end(), 0.0f);
+}
+
+DigitNetwork DigitNetwork::zeros()
+{
+  DigitNetwork n;
+  n.P.w1.assign(Maps1 * Kernel * Kernel, 0.0f);
+  n.P.b1.assign(Maps1, 0.0f);
+  n.P.w2.assign(Maps2 * Maps1 * Kernel * Kernel, 0.0f);
+  n.P.b2.assign(Maps2, 0.0f);
+  n.P.w3.assign(Hidden * Flat, 0.0f);
+  n.P.b3.assign(Hidden, 0.0f);
+  n.P.w4.assign(Classes * Hidden, 0.0f);
+  n.P.b4.assign(Classes, 0.0f);
+  return n;
 }
 
 DigitNetwork DigitNetwork::random(std::mt19937& random)
 {
-  DigitNetwork n;
-  auto fill = [&random](std::vector<float>& v, std::size_t count, int fanIn)
+  DigitNetwork n = zeros();
+  auto fill = [&random](std::vector<float>& v, int fanIn)
   {
     std::normal_distribution<float> normal(0.0f, std::sqrt(2.0f / static_cast<float>(fanIn)));
-    v.resize(count);
     for (float& x : v)
       x = normal(random);
   };
-  fill(n.P.w1, Maps1 * Kernel * Kernel, Kernel * Kernel);
-  n.P.b1.assign(Maps1, 0.0f);
-  fill(n.P.w2, Maps2 * Maps1 * Kernel * Kernel, Maps1 * Kernel * Kernel);
-  n.P.b2.assign(Maps2, 0.0f);
-  fill(n.P.w3, Hidden * Flat, Flat);
-  n.P.b3.assign(Hidden, 0.0f);
-  fill(n.P.w4, Classes * Hidden, Hidden);
-  n.P.b4.assign(Classes, 0.0f);
+  fill(n.P.w1, Kernel * Kernel);
+  fill(n.P.w2, Maps1 * Kernel * Kernel);
+  fill(n.P.w3, Flat);
+  fill(n.P.w4, Hidden);
   return n;
 }
 
@@ -121,8 +141,7 @@ std::vector<DigitNetwork> DigitNetwork::read(const std::string& path)
   in.read(reinterpret_cast<char*>(&count), 4);
   if (!in || std::memcmp(magic, Magic, 8) != 0 || version != Version)
     throw std::runtime_error(path + " is not a digits network (version " + std::to_string(Version) + ")");
-  std::mt19937 unused(0);
-  const std::size_t expected = random(unused).P.size();
+  const std::size_t expected = zeros().P.size();
   if (count != expected)
     throw std::runtime_error(path + ": " + std::to_string(count) + " weights a network, this one has " + std::to_string(expected));
   if (networks < 1 || networks > 64)
@@ -130,15 +149,15 @@ std::vector<DigitNetwork> DigitNetwork::read(const std::string& path)
   std::vector<DigitNetwork> out;
   for (std::uint32_t k = 0; k < networks; ++k)
   {
-    DigitNetwork n = random(unused);
-    for (std::vector<float>* v : { &n.P.w1, &n.P.b1, &n.P.w2, &n.P.b2, &n.P.w3, &n.P.b3, &n.P.w4, &n.P.b4 })
+    DigitNetwork n = zeros();
+    for (std::vector<float>* v : n.P.vectors())
       in.read(reinterpret_cast<char*>(v->data()), static_cast<std::streamsize>(v->size() * sizeof(float)));
     if (!in)
       throw std::runtime_error(path + " ends before the weights of its network " + std::to_string(k + 1) + " of " +
         std::to_string(networks));
-    for (std::size_t i = 0; i < n.P.size(); ++i)
-      if (!std::isfinite(*n.P.at(i)))
-        throw std::runtime_error(path + ": weight " + std::to_string(i) + " of network " + std::to_string(k + 1) + " is not finite");
+    for (const std::vector<float>* v : n.P.vectors())
+      if (!std::all_of(v->begin(), v->end(), [](float x) { return std::isfinite(x); }))
+        throw std::runtime_error(path + ": network " + std::to_string(k + 1) + " has a weight that is not finite");
     out.push_back(std::move(n));
   }
   return out;
@@ -156,7 +175,7 @@ void DigitNetwork::write(const std::string& path, const std::vector<DigitNetwork
     out.write(reinterpret_cast<const char*>(&many), 4);
     out.write(reinterpret_cast<const char*>(&count), 4);
     for (const DigitNetwork& n : networks)
-      for (const std::vector<float>* v : { &n.P.w1, &n.P.b1, &n.P.w2, &n.P.b2, &n.P.w3, &n.P.b3, &n.P.w4, &n.P.b4 })
+      for (const std::vector<float>* v : n.P.vectors())
         out.write(reinterpret_cast<const char*>(v->data()), static_cast<std::streamsize>(v->size() * sizeof(float)));
     out.close();
     if (!out)

@@ -50,6 +50,9 @@ public:
   struct Parameters
   {
     std::vector<float> w1, b1, w2, b2, w3, b3, w4, b4;
+    /// The vectors above, in that order (the order they are stored in).
+    std::array<std::vector<float>*, 8> vectors();
+    std::array<const std::vector<float>*, 8> vectors() const;
     std::size_t size() const;
     float* at(std::size_t i); // (the i-th value over all the vectors in order)
     void scaleAdd(const Parameters& other, float factor); // this += factor * other
@@ -77,6 +80,8 @@ public:
   const Parameters& parameters() const { return P; }
 
 private:
+  /// The layers' weights, all 0.
+  static DigitNetwork zeros();
   struct Activations;
   void forward(const DigitInput& input, Activations& a) const;
   Parameters P;
