@@ -24,8 +24,8 @@ namespace
 namespace fs = std::filesystem;
 constexpr const char* kModel = "digits";
 // The digit network's probability below which its digit needs Tesseract's
-// agreement (chosen on the validation split: numbers read exactly 94.0%,
-// another angle 2.4%, against 94.9% and 4.7% without it).
+// agreement (on the validation split: numbers read exactly 93.8%, another
+// angle 2.5%, against 94.7% and 4.7% without it).
 constexpr float kSure = 0.7f;
 
 // The folder that holds digits.traineddata, or an error naming where it looked.
@@ -142,36 +142,13 @@ std::vector<std::vector<Polyline2>> digitsOf(const std::vector<Polyline2>& strok
   std::sort(extents.begin(), extents.end(), [](const Extent& a, const Extent& b) { return a.lo < b.lo; });
   const double touch = 0.05 * (ymax - ymin);
   std::vector<std::vector<Polyline2>> digits;
-  std::vector<std::array<double, 2>> spans; // each digit's left and right
+  double right = -std::numeric_limits<double>::infinity(); // of the digit so far
   for (const Extent& e : extents)
   {
-    if (digits.empty() || e.lo > spans.back()[1] + touch)
-    {
+    if (digits.empty() || e.lo > right + touch)
       digits.emplace_back();
-      spans.push_back({ e.lo, e.hi });
-    }
     digits.back().push_back(strokes[e.stroke]);
-    spans.back()[1] = std::max(spans.back()[1], e.hi);
-  }
-  // A piece far nearer one neighbour than the digits are to each other
-  // (a bar drawn apart) joins it.
-  while (digits.size() > 2)
-  {
-    std::size_t nearest = 0;
-    double smallest = std::numeric_limits<double>::infinity(), largest = 0;
-    for (std::size_t k = 0; k + 1 < digits.size(); ++k)
-    {
-      const double gap = spans[k + 1][0] - spans[k][1];
-      if (gap < smallest)
-        smallest = gap, nearest = k;
-      largest = std::max(largest, gap);
-    }
-    if (smallest >= 0.35 * largest)
-      break;
-    digits[nearest].insert(digits[nearest].end(), digits[nearest + 1].begin(), digits[nearest + 1].end());
-    spans[nearest][1] = std::max(spans[nearest][1], spans[nearest + 1][1]);
-    digits.erase(digits.begin() + static_cast<std::ptrdiff_t>(nearest) + 1);
-    spans.erase(spans.begin() + static_cast<std::ptrdiff_t>(nearest) + 1);
+    right = std::max(right, e.hi);
   }
   return digits;
 }
