@@ -390,9 +390,12 @@ private:
   struct BrickClauses;
   void relevance(const std::array<std::size_t, 4>& nodes, Relevance& r, const BrickClauses* only = nullptr) const;
   /// The point of a face (three nodes) where f and g are both zero.
-  Vertex faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g) const;
+  /// (valueAt(f, node): f at a node of the tetrahedron, as value() gives it.)
+  template <class ValueAt>
+  Vertex faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g, ValueAt& valueAt) const;
   /// The point of a tetrahedron where f, g and h are all zero.
-  Vertex tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h) const;
+  template <class ValueAt>
+  Vertex tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h, ValueAt& valueAt) const;
   // What an edge of a cell lies on: a face of its tetrahedron (the one
   // opposite corner k), a grid edge (corners i < j), or a function.
   static std::int32_t onFace(int k) { return -(k + 1); }

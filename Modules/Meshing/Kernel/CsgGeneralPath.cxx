@@ -73,7 +73,8 @@ void Extractor::relevance(const std::array<std::size_t, 4>& nodes, Relevance& r,
 }
 
 /// The point of a face (three nodes) where f and g are both zero.
-Vertex Extractor::faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g) const
+template <class ValueAt>
+Vertex Extractor::faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std::uint32_t g, ValueAt& valueAt) const
 {
   std::sort(nodes.begin(), nodes.end(), [](const NodeRef& a, const NodeRef& b) { return a.n < b.n; });
   if (g < f)
@@ -85,8 +86,8 @@ Vertex Extractor::faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std:
   for (int i = 0; i < 3; ++i)
   {
     m(0, i) = 1;
-    m(1, i) = value(f, nodes[static_cast<std::size_t>(i)]);
-    m(2, i) = value(g, nodes[static_cast<std::size_t>(i)]);
+    m(1, i) = valueAt(f, nodes[static_cast<std::size_t>(i)].n);
+    m(2, i) = valueAt(g, nodes[static_cast<std::size_t>(i)].n);
   }
   Eigen::Vector3d w = m.partialPivLu().solve(Eigen::Vector3d(1, 0, 0));
   if (!w.allFinite())
@@ -98,7 +99,8 @@ Vertex Extractor::faceVertex(std::array<NodeRef, 3> nodes, std::uint32_t f, std:
 }
 
 /// The point of a tetrahedron where f, g and h are all zero.
-Vertex Extractor::tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h) const
+template <class ValueAt>
+Vertex Extractor::tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f, std::uint32_t g, std::uint32_t h, ValueAt& valueAt) const
 {
   std::uint32_t fn[3] = { f, g, h };
   std::sort(fn, fn + 3);
@@ -111,7 +113,7 @@ Vertex Extractor::tetVertex(const std::array<NodeRef, 4>& nodes, std::uint32_t f
   {
     m(0, i) = 1;
     for (int k = 0; k < 3; ++k)
-      m(k + 1, i) = value(fn[k], nodes[static_cast<std::size_t>(i)]);
+      m(k + 1, i) = valueAt(fn[k], nodes[static_cast<std::size_t>(i)].n);
   }
   Eigen::Vector4d w = m.partialPivLu().solve(Eigen::Vector4d(1, 0, 0, 0));
   if (!w.allFinite())
@@ -369,15 +371,16 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
     if (plane.function != None)
     {
       if (isFace(support))
-        return faceVertex(faceNodes(static_cast<int>(-support - 1)), plane.function, p);
-      return tetVertex(tn, plane.function, static_cast<std::uint32_t>(support), p);
+        return faceVertex(faceNodes(static_cast<int>(-support - 1)), plane.function, p, valueAt);
+      return tetVertex(tn, plane.function, static_cast<std::uint32_t>(support), p, valueAt);
     }
     if (isGridEdge(support))
     {
       const int code = static_cast<int>(-support - 10);
-      return edgeVertex(tn[static_cast<std::size_t>(code / 4)], tn[static_cast<std::size_t>(code % 4)], p);
+      const NodeRef &a = tn[static_cast<std::size_t>(code / 4)], &b = tn[static_cast<std::size_t>(code % 4)];
+      return edgeVertex(a, b, p, valueAt(p, a.n), valueAt(p, b.n));
     }
-    return faceVertex(faceNodes(plane.face), static_cast<std::uint32_t>(support), p);
+    return faceVertex(faceNodes(plane.face), static_cast<std::uint32_t>(support), p, valueAt);
   };
   // (The cells in reused buffers: the result is valid until the next call.)
   std::vector<Cell>& cells = z.cells;
@@ -431,11 +434,17 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
     }
     return normal;
   };
-  auto gradient = [&](std::uint32_t f)
+  // (Each cutting function's values at the corners read once, in the
+  // order valueAt keeps them: the cutting set's first.)
+  for (std::uint32_t f : R)
+    valueAt(f, n[0]);
+  auto cornerValuesOf = [&](std::size_t rp) -> const std::array<double, 4>& { return cornerValues[rp].second; };
+  auto gradient = [&](std::size_t rp)
   {
+    const std::array<double, 4>& v = cornerValuesOf(rp);
     Eigen::Vector3d dv;
     for (int i = 0; i < 3; ++i)
-      dv[i] = value(f, tn[static_cast<std::size_t>(i + 1)]) - value(f, tn[0]);
+      dv[i] = v[static_cast<std::size_t>(i + 1)] - v[0];
     return Eigen::Vector3d(inverse * dv);
   };
 
@@ -444,17 +453,22 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
   for (std::size_t rp = 0; rp < R.size(); ++rp)
   {
     const std::uint32_t pi = R[rp];
+    const std::array<double, 4> piAt = cornerValuesOf(rp); // (a copy: the cache grows below)
     // The plane's polygon in the tetrahedron.
     int positive[4], negative[4], np = 0, nn = 0;
     for (int i = 0; i < 4; ++i)
     {
-      if (value(pi, tn[static_cast<std::size_t>(i)]) >= 0)
+      if (piAt[static_cast<std::size_t>(i)] >= 0)
         positive[np++] = i;
       else
         negative[nn++] = i;
     }
     Cell first;
-    auto edgeAt = [&](int i, int j) { return static_cast<std::int16_t>(addVertex(edgeVertex(tn[static_cast<std::size_t>(i)], tn[static_cast<std::size_t>(j)], pi))); };
+    auto edgeAt = [&](int i, int j)
+    {
+      const std::size_t a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+      return static_cast<std::int16_t>(addVertex(edgeVertex(tn[a], tn[b], pi, piAt[a], piAt[b])));
+    };
     if (np == 1 || nn == 1)
     {
       const int a = np == 1 ? positive[0] : negative[0];
@@ -474,7 +488,7 @@ void Extractor::tetrahedron(const Int3& base, int type, bool onBoundary, LayerOu
     const Plane plane{ pi, -1 };
     // The way the first polygon turns about the gradient; a piece where the
     // set lies above the plane faces down it.
-    const bool againstGradient = turn(first).dot(gradient(pi)) < 0;
+    const bool againstGradient = turn(first).dot(gradient(rp)) < 0;
     for (Cell& cell : cutByAll(first, plane, rp))
     {
       const bool below = holds(cell, rp, false), above = holds(cell, rp, true);
