@@ -1,5 +1,6 @@
 #include "SessionWorker.h"
 
+#include "LargeBuffer.h"
 #include "ModelLegend.h"
 #include "PolylineCut.h"
 #include "RockSolids.h"
@@ -29,6 +30,9 @@ SketchSession& SessionWorker::session()
     SketchSessionOptions options;
     options.solids = Resolution;
     options.parallel = smpFor;
+    // (The pen answered at full speed from the first stroke: the
+    // session's working memory taken from the system once, LargeBuffer.h.)
+    reserveMemory(workingMemoryPerThread(options), smpFor);
     Session = std::make_unique<SketchSession>(Start, options);
   }
   return *Session;

@@ -11,6 +11,7 @@
 #include "RockSolidFiles.h"
 
 #include "DocumentError.h"
+#include "LargeBuffer.h"
 #include "MapDocumentIO.h"
 #include "MapModeller.h"
 #include "ModelLegend.h"
@@ -85,6 +86,10 @@ void addReplayCommand(CLI::App& app, std::function<int()>& run)
           vtkSMPTools::Config(vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend(), true),
           [&]()
           {
+            // (The pen answered at full speed from the first stroke: the
+            // session's working memory taken from the system once, before
+            // it, on the threads the session runs on.)
+            reserveMemory(workingMemoryPerThread(options), smpFor);
             SketchSession session(start, options);
             for (std::size_t i = 0; i < document.strokes.size(); ++i)
             {

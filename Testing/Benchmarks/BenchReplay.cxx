@@ -6,7 +6,10 @@
 // stroke (of the rocks the model has after the stroke), and the mean time
 // per stroke of each part of the change: the interpretation, the model (its
 // solves), the sampling of the functions and the meshing. Threads:
-// VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS.
+// VTK_SMP_BACKEND_IN_USE / VTK_SMP_MAX_THREADS. Freed memory is kept for
+// the next strokes, and the session's working memory reserved before the
+// first, as `geosketch replay` does (keepFreedMemory, reserveMemory).
+#include "LargeBuffer.h"
 #include "MapDocumentIO.h"
 #include "SMPParallelFor.h"
 #include "SketchSession.h"
@@ -25,6 +28,7 @@ namespace
 {
 void BM_ReplayFig14(benchmark::State& state)
 {
+  keepFreedMemory();
   const MapDocument document = readMapDocument(GEOSKETCH_DATA_DIR "/maps/fig14-complex.json");
   MapDocument start = document;
   start.strokes.clear();
@@ -32,6 +36,7 @@ void BM_ReplayFig14(benchmark::State& state)
   options.solids = std::array<int, 3>{ static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
     static_cast<int>(state.range(2)) };
   options.parallel = smpFor;
+  reserveMemory(workingMemoryPerThread(options), smpFor);
   std::vector<double> times;
   double rebuiltShare = 0;
   std::size_t changes = 0;

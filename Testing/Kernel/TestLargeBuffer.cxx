@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <vector>
+
+#include <sys/resource.h>
 
 using namespace geosketch;
 
@@ -69,4 +73,36 @@ TEST(LargeBuffer, SmallBlocksAreOrdinaryAllocations)
   void* q = allocateLarge(0); // (zero bytes: still a block to free)
   ASSERT_NE(q, nullptr);
   releaseLarge(q, 0);
+}
+
+// Memory reserved is in the thread's allocator afterwards: allocations of
+// that much take pages already faulted in (glibc keeping freed memory; under
+// AddressSanitizer, whose allocator ignores that, the reservation only runs).
+TEST(LargeBuffer, ReservedMemoryTakesNoFreshPages)
+{
+  const bool kept = keepFreedMemory();
+  const std::size_t reserved = 24 * MiB;
+  reserveMemory(reserved, sequentialFor);
+  reserveMemory(reserved, sequentialFor); // (a second time: nothing more)
+  if (!kept)
+    return;
+  auto faults = []()
+  {
+    rusage usage{};
+    getrusage(RUSAGE_THREAD, &usage);
+    return usage.ru_minflt;
+  };
+  const long before = faults();
+  std::vector<char*> chunks;
+  for (std::size_t taken = 0; taken < reserved / 2; taken += 256 * 1024)
+  {
+    chunks.push_back(static_cast<char*>(std::malloc(256 * 1024)));
+    ASSERT_NE(chunks.back(), nullptr);
+    std::memset(chunks.back(), 1, 256 * 1024);
+  }
+  const long taken = faults() - before;
+  for (char* p : chunks)
+    std::free(p);
+  // (12 MiB of fresh pages would be 3,072 faults; a few for the vector.)
+  EXPECT_LT(taken, 100) << "the reserved pages were not reused";
 }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -140,6 +141,42 @@ void releaseLarge(void* p, std::size_t bytes) noexcept
 #endif
   (void)bytes;
   std::free(p);
+}
+
+void reserveMemory(std::size_t bytesPerThread, const ParallelFor& parallel)
+{
+  constexpr std::size_t Chunk = std::size_t(1) << 20; // (below glibc's mmap threshold: from the thread's arena)
+  constexpr std::size_t Page = 4096;
+  // (More items than threads, so that every thread takes some; each
+  // thread reserves once, on its first.)
+  parallel(64,
+    [&](std::size_t begin, std::size_t end)
+    {
+      static thread_local bool reserved = false;
+      if (reserved || begin == end)
+        return;
+      reserved = true;
+      std::vector<char*> chunks;
+      for (std::size_t taken = 0; taken < bytesPerThread; taken += Chunk)
+      {
+        char* p = static_cast<char*>(std::malloc(Chunk));
+        if (!p)
+          break; // (less memory than asked: as much as there is)
+        for (std::size_t at = 0; at < Chunk; at += Page)
+          static_cast<volatile char*>(p)[at] = 0;
+        try
+        {
+          chunks.push_back(p);
+        }
+        catch (...)
+        {
+          std::free(p);
+          break;
+        }
+      }
+      for (char* p : chunks)
+        std::free(p);
+    });
 }
 
 bool keepFreedMemory()

@@ -10,6 +10,8 @@
 // allocations. Smaller ones are plain malloc.
 #pragma once
 
+#include "ParallelFor.h"
+
 #include <cstddef>
 #include <new>
 #include <utility>
@@ -35,6 +37,18 @@ void releaseLarge(void* p, std::size_t bytes) noexcept;
 /// took effect (not under AddressSanitizer, whose allocator ignores them);
 /// the large blocks are kept either way (on Linux).
 bool keepFreedMemory();
+
+/// Takes `bytesPerThread` of memory on each thread that runs items of
+/// `parallel`, writes to every page of it, and frees it again. Kept by
+/// keepFreedMemory's policy (call that first: without it glibc hands the
+/// pages back), those pages stay in each thread's allocator, and the first
+/// models a session builds take them instead of faulting fresh pages in
+/// one by one: a fault costs some microseconds, and the first strokes of a
+/// sketch grow the process by tens of megabytes. What a process that must
+/// answer the pen at full speed from its first stroke calls once, at start
+/// (so the applications call it, not the library). A thread that runs none
+/// of the items, or has reserved before, takes nothing.
+void reserveMemory(std::size_t bytesPerThread, const ParallelFor& parallel);
 
 /// A standard allocator over allocateLarge.
 template <class T>

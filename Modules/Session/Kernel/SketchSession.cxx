@@ -8,6 +8,16 @@
 
 namespace geosketch
 {
+std::size_t workingMemoryPerThread(const SketchSessionOptions& options)
+{
+  constexpr std::size_t MiB = std::size_t(1) << 20;
+  if (!options.solids)
+    return 16 * MiB;
+  const auto& r = *options.solids;
+  const double nodes = std::max(0.0, double(r[0])) * std::max(0.0, double(r[1])) * std::max(0.0, double(r[2]));
+  return static_cast<std::size_t>(std::clamp(200.0 * nodes, 16.0 * MiB, 256.0 * MiB));
+}
+
 SketchSession::SketchSession(MapDocument document, SketchSessionOptions options)
   : Options(std::move(options))
   , Modeller(true, Options.model)

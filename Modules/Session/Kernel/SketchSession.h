@@ -82,6 +82,13 @@ struct SketchSessionOptions
   ParallelFor parallel = sequentialFor;
 };
 
+/// The memory a session with these options works in per thread, for an
+/// application to reserve at start (reserveMemory, LargeBuffer.h): 200
+/// bytes per node of the solids' grid, from 16 MiB to 256 MiB (16 MiB
+/// without solids). (The replay of Fig. 14 grows the process by 35 MB at
+/// 50 x 50 x 18 and by 155 MB at 100 x 100 x 36, on two threads.)
+std::size_t workingMemoryPerThread(const SketchSessionOptions& options);
+
 class SketchSession
 {
 public:
