@@ -48,6 +48,7 @@ add_executable(GeoSketchKernelTests
   TestSectionSession.cxx
   TestSketchSession.cxx
   TestSeriesTree.cxx
+  TestSurfaceOrientations.cxx
   TestSymbolGroups.cxx
   TestSymbolInterpretation.cxx
   TestSymbolRecognizer.cxx)

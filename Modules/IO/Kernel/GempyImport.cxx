@@ -1,5 +1,7 @@
 #include "GempyImport.h"
 
+#include "SurfaceOrientations.h"
+
 #include "CsvTable.h"
 #include "DocumentError.h"
 #include "GeologicModel.h"
@@ -233,6 +235,7 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
       doc.rocks.push_back({ r, std::nullopt, std::nullopt, std::nullopt });
 
   // Faults, in the order named (the last is the youngest).
+  std::vector<std::pair<Point3, Eigen::Vector3d>> faultPlanes;
   for (const auto& name : options.faults)
   {
     const auto& pts = faultPoints[name];
@@ -271,7 +274,21 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
       throw DocumentError(orientationsPath, "", "fault \"" + name + "\": " + e.what());
     }
     doc.structures.push_back(st);
+    faultPlanes.emplace_back(centre, normal);
   }
+  // Dense surfaces (horizons picked from seismic): their local planes as
+  // orientations, each fault's walls apart.
+  for (const SurfaceOrientationReport& r : addSurfaceOrientations(doc, faultPlanes))
+    if (warnings)
+    {
+      std::ostringstream line;
+      line.precision(0);
+      line << std::fixed << pointsPath << ": surface \"" << r.rock << "\": " << r.added
+           << " orientations inferred from its " << r.points << " points (their local planes, one per " << r.cell
+           << " m cell, neighbours within " << r.radius << " m; turned towards the next younger surface " << r.byYounger
+           << ", away from the next older " << r.byOlder << ", upwards " << r.upwards << ")";
+      warnings->push_back(line.str());
+    }
   inferThrows(doc, warnings);
   return doc;
 }

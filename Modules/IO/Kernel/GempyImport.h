@@ -14,6 +14,9 @@
 //   plane of its points when it has no orientation) traced on the map top.
 //   Its throw is inferred from the data on both sides (inferFaultThrows);
 //   a negative inference makes it a reverse fault.
+// - A surface of many points also gets orientations from its own local
+//   planes (SurfaceOrientations.h), each fault's walls fitted apart;
+//   `warnings` says what was added.
 #pragma once
 
 #include "MapDocument.h"
