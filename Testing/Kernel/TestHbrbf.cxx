@@ -225,7 +225,8 @@ TEST(Hbrbf, DriftTakesAStep)
 TEST(Hbrbf, GreedySelectionMeetsEveryConstraintToTheTolerance)
 {
   // 3,000 points on a smooth folded surface and its normals: above the
-  // dense limit the greedy solve uses fewer centres and still meets them all.
+  // dense limit the greedy solve, its subsets kept to 1,500 unknowns, uses
+  // fewer centres than that and still meets them all.
   auto z = [](double x, double y) { return -200 + 30 * std::sin(x / 150) * std::cos(y / 200); };
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(0.0, 1000.0);
@@ -244,6 +245,7 @@ TEST(Hbrbf, GreedySelectionMeetsEveryConstraintToTheTolerance)
   }
   HbrbfOptions options;
   options.denseLimit = 1500;
+  options.greedyLimit = 1500;
   HbrbfReport report;
   const Hbrbf f = Hbrbf::solve(values, gradients, Box, options, &report);
   EXPECT_TRUE(report.greedy);

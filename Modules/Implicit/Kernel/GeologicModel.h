@@ -76,6 +76,8 @@ struct GeologicModelOptions
   /// Unknowns above which a series is solved by greedy centre selection
   /// (HbrbfOptions::denseLimit).
   std::size_t denseLimit = HbrbfOptions().denseLimit;
+  /// The largest subset greedy selection solves (HbrbfOptions::greedyLimit).
+  std::size_t greedyLimit = HbrbfOptions().greedyLimit;
 };
 
 /// The model box of a map frame: its bounds from bottom to top.

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <iomanip>
 #include <optional>
+#include <sstream>
 
 namespace geosketch
 {
@@ -201,6 +203,17 @@ GeologicModel GeologicModeller::build(const MapDocument& given, const MapInterpr
     sr.contactPoints = constraints[s].points.size();
     sr.gradients = constraints[s].gradients.size();
     sr.solve = solution.report;
+    if (solution.ok && sr.solve.greedy)
+    {
+      // (Dense data: what the solve could meet, said with the build.)
+      std::ostringstream line;
+      line << label << ": " << sr.solve.valueConstraints << " contact points and " << sr.solve.gradientConstraints
+           << " orientations are more than one dense solve takes (" << Options.denseLimit
+           << " unknowns): solved by greedy centre selection on " << sr.solve.valueCentres << " of the points and "
+           << sr.solve.gradientCentres << " of the orientations; the largest miss is " << std::setprecision(3)
+           << sr.solve.maxValueResidual << " m at a point and " << sr.solve.maxGradientResidual << " at an orientation";
+      report.warnings.push_back(line.str());
+    }
     sr.surfaceValues = solution.base;
     sr.surfaceFromData = solution.fromData;
     sr.built = solution.ok;

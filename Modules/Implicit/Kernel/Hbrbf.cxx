@@ -336,6 +336,7 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   double rcond = 0.0;
   bool greedy = false;
   const std::size_t limit = std::max<std::size_t>(options.denseLimit, 64);
+  const std::size_t greedyLimit = std::max(limit, options.greedyLimit);
   if (n + 3 * m + extra <= limit)
   {
     for (std::size_t i = 0; i < n; ++i)
@@ -348,7 +349,7 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   {
     // Greedy centre selection (Carr et al. 2001): solve on a spread subset,
     // add the constraints the solution misses most, repeat until every
-    // constraint is met to the tolerance or the subset reaches the limit.
+    // constraint is met to the tolerance or the subset reaches greedyLimit.
     greedy = true;
     std::vector<char> chosen(n, 0), chosenG(m, 0);
     auto takeValue = [&](std::size_t i)
@@ -416,9 +417,9 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
             misses.emplace_back(r, n + j);
         }
       const std::size_t size = vi.size() + 3 * gi.size() + extra;
-      if (misses.empty() || size >= limit)
+      if (misses.empty() || size >= greedyLimit)
         break;
-      const std::size_t room = limit - size;
+      const std::size_t room = greedyLimit - size;
       std::size_t add = std::min({ misses.size(), std::max<std::size_t>(64, size / 2), room });
       std::partial_sort(misses.begin(), misses.begin() + static_cast<std::ptrdiff_t>(add), misses.end(),
         [](const auto& a, const auto& b) { return a.first > b.first; });

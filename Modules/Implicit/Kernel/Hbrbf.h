@@ -66,10 +66,16 @@ struct HbrbfOptions
   std::vector<std::vector<double>> drifts;
   /// Above this many unknowns (about 4,000: a 128 MB system solved in a few
   /// seconds) the dense solve gives way to greedy centre selection: the
-  /// system is solved on a spread subset of the constraints, the ones the
-  /// solution misses most are added, and so on until every constraint is met
-  /// to the tolerances below or the subset reaches this size.
+  /// system is solved on a spread subset of the constraints (a quarter of
+  /// this many), the ones the solution misses most are added, and so on
+  /// until every constraint is met to the tolerances below or the subset
+  /// reaches greedyLimit unknowns.
   std::size_t denseLimit = 4000;
+  /// The largest subset greedy selection solves (8,000 unknowns: a 512 MB
+  /// system, some 20 s): dense data (20,000 points picked from seismic and
+  /// their surfaces' orientations) need about that many centres to be met
+  /// everywhere. At least denseLimit.
+  std::size_t greedyLimit = 8000;
   /// Greedy selection: value residual allowed, as a fraction of the box's
   /// larger side (values in units of length, as a series' field is), and
   /// gradient residual allowed (the gradients being unit normals).

@@ -126,6 +126,7 @@ SeriesSolution solveSeries(const std::string& label, const SeriesOutcome& series
   HbrbfOptions options;
   options.mergeDistance = modelOptions.mergeDistance;
   options.denseLimit = modelOptions.denseLimit;
+  options.greedyLimit = modelOptions.greedyLimit;
   options.unknowns = unknowns;
   for (const auto& d : drifts)
   {
