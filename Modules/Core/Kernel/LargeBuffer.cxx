@@ -157,6 +157,7 @@ void reserveMemory(std::size_t bytesPerThread, const ParallelFor& parallel)
         return;
       reserved = true;
       std::vector<char*> chunks;
+      chunks.reserve((bytesPerThread + Chunk - 1) / Chunk);
       for (std::size_t taken = 0; taken < bytesPerThread; taken += Chunk)
       {
         char* p = static_cast<char*>(std::malloc(Chunk));
@@ -164,15 +165,7 @@ void reserveMemory(std::size_t bytesPerThread, const ParallelFor& parallel)
           break; // (less memory than asked: as much as there is)
         for (std::size_t at = 0; at < Chunk; at += Page)
           static_cast<volatile char*>(p)[at] = 0;
-        try
-        {
-          chunks.push_back(p);
-        }
-        catch (...)
-        {
-          std::free(p);
-          break;
-        }
+        chunks.push_back(p); // (room reserved above: no throw)
       }
       for (char* p : chunks)
         std::free(p);

@@ -116,7 +116,6 @@ std::vector<SurfaceOrientationReport> addSurfaceOrientations(MapDocument& docume
         if (!fresh && distance(i) < distance(at->second))
           at->second = i;
       }
-      report.sites = site.size();
       const PointGrid grid(points, report.radius);
       const auto& [younger, older] = neighbours[rock];
       const std::vector<Point3> none;

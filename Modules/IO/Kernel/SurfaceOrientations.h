@@ -47,7 +47,6 @@ struct SurfaceOrientationReport
 {
   std::string rock;
   std::size_t points = 0;
-  std::size_t sites = 0;    // cells with points
   std::size_t added = 0;    // orientations added
   double cell = 0, radius = 0;
   std::size_t byYounger = 0, byOlder = 0, upwards = 0; // how each was turned
