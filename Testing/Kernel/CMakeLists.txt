@@ -31,6 +31,7 @@ add_executable(GeoSketchKernelTests
   TestKuhnTetrahedra.cxx
   TestLayerCakeMeshing.cxx
   TestLayerCakeModel.cxx
+  TestLocalCorrection.cxx
   TestLargeBuffer.cxx
   TestMapConstraints.cxx
   TestMapInterpretation.cxx

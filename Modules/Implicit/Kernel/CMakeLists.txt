@@ -2,9 +2,9 @@
 # fault surfaces and displacements, the geologic model (rock at a point).
 geosketch_add_kernel(Implicit
   SOURCES DisplacedSeries.cxx FaultDisplacement.cxx FaultSolution.cxx FaultSurface.cxx GeologicModel.cxx
-    GeologicModeller.cxx Hbrbf.cxx MapConstraints.cxx MapModeller.cxx ModelLegend.cxx SeriesSolution.cxx
+    GeologicModeller.cxx Hbrbf.cxx LocalCorrection.cxx MapConstraints.cxx MapModeller.cxx ModelLegend.cxx SeriesSolution.cxx
   HEADERS DisplacedSeries.h FaultDisplacement.h FaultSolution.h FaultSurface.h GeologicModel.h GeologicModeller.h
-    Hbrbf.h MapConstraints.h MapModeller.h ModelLegend.h SeriesSolution.h
+    Hbrbf.h LocalCorrection.h MapConstraints.h MapModeller.h ModelLegend.h SeriesSolution.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchInterpretationKernel)
 # Eigen runs its dense products (the bulk of the LU of a large system) on
 # OpenMP threads when it is compiled with OpenMP.

@@ -210,8 +210,14 @@ GeologicModel GeologicModeller::build(const MapDocument& given, const MapInterpr
       line << label << ": " << sr.solve.valueConstraints << " contact points and " << sr.solve.gradientConstraints
            << " orientations are more than one dense solve takes (" << Options.denseLimit
            << " unknowns): solved by greedy centre selection on " << sr.solve.valueCentres << " of the points and "
-           << sr.solve.gradientCentres << " of the orientations; the largest miss is " << std::setprecision(3)
-           << sr.solve.maxValueResidual << " m at a point and " << sr.solve.maxGradientResidual << " at an orientation";
+           << sr.solve.gradientCentres << " of the orientations";
+      line << std::setprecision(3);
+      if (sr.solve.correctionPoints > 0)
+        line << ", missing points by up to " << sr.solve.maxValueResidualBeforeCorrection
+             << " m, then corrected locally through all " << sr.solve.correctionPoints << " points (support "
+             << sr.solve.correctionRadius << " m)";
+      line << "; the largest miss is " << sr.solve.maxValueResidual << " m at a point and "
+           << sr.solve.maxGradientResidual << " at an orientation";
       report.warnings.push_back(line.str());
     }
     sr.surfaceValues = solution.base;

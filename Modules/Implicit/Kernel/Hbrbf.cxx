@@ -444,8 +444,49 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     }
   }
 
+  // Dense data the greedy subset still misses: a local correction through
+  // every value constraint (the subset's own, met already, included so
+  // that it keeps them), added to the global field.
+  double beforeCorrection = 0.0;
+  if (greedy && options.correctionNeighbours > 0)
+  {
+    const double valueTolerance = options.greedyTolerance * scale;
+    std::vector<double> residuals(n);
+    bool missed = false;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double target = values[i].value;
+      if (values[i].unknown >= 0)
+        target += h.UnknownValues[static_cast<std::size_t>(values[i].unknown)];
+      for (std::size_t d = 0; d < nDrifts; ++d)
+        target -= h.DriftCoefficients[d] * options.drifts[d][values[i].origin];
+      residuals[i] = target - h.value(h.Centre + values[i].position * scale);
+      beforeCorrection = std::max(beforeCorrection, std::abs(residuals[i]));
+      missed = missed || std::abs(residuals[i]) > valueTolerance;
+    }
+    if (missed)
+    {
+      std::vector<Point3> positions(n);
+      for (std::size_t i = 0; i < n; ++i)
+        positions[i] = values[i].position;
+      const double radius = LocalCorrection::supportRadius(positions, options.correctionNeighbours);
+      if (radius > 0)
+        try
+        {
+          h.Correction = std::make_shared<const LocalCorrection>(LocalCorrection::fit(positions, residuals, radius));
+        }
+        catch (const std::runtime_error&)
+        {
+          h.Correction.reset(); // (the greedy field, its misses reported)
+        }
+    }
+  }
+
   if (report)
   {
+    report->maxValueResidualBeforeCorrection = beforeCorrection;
+    report->correctionRadius = h.Correction ? h.Correction->radius() * scale : 0.0;
+    report->correctionPoints = h.Correction ? h.Correction->size() : 0;
     report->valueConstraints = n;
     report->gradientConstraints = m;
     report->valueCentres = vi.size();
@@ -514,6 +555,12 @@ double Hbrbf::valueAndGradient(const Point3& xIn, Eigen::Vector3d& gradient) con
     gy -= 3.0 * (r * by[j] + dy * q);
     gz -= 3.0 * (r * bz[j] + dz * q);
   }
+  if (Correction)
+  {
+    Eigen::Vector3d gc;
+    f += Correction->valueAndGradient(x, gc);
+    gx += gc.x(), gy += gc.y(), gz += gc.z();
+  }
   gradient = Eigen::Vector3d(gx, gy, gz) * InverseScale;
   return f;
 }
@@ -544,7 +591,8 @@ double Hbrbf::value(const Point3& xIn) const
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     fg += r * (bx[j] * dx + by[j] * dy + bz[j] * dz);
   }
-  return f + fv - 3.0 * fg;
+  const double global = f + fv - 3.0 * fg;
+  return Correction ? global + Correction->value(x) : global;
 }
 
 // The gradient alone: valueAndGradient's loops without the value (the
@@ -580,6 +628,12 @@ Eigen::Vector3d Hbrbf::gradient(const Point3& xIn) const
     gx -= 3.0 * (r * bx[j] + dx * q);
     gy -= 3.0 * (r * by[j] + dy * q);
     gz -= 3.0 * (r * bz[j] + dz * q);
+  }
+  if (Correction)
+  {
+    Eigen::Vector3d gc;
+    Correction->valueAndGradient(x, gc);
+    gx += gc.x(), gy += gc.y(), gz += gc.z();
   }
   return Eigen::Vector3d(gx, gy, gz) * InverseScale;
 }
@@ -622,8 +676,17 @@ double Hbrbf::valueAndGradientMatching(const Point3& xIn, Eigen::Vector3d& gradi
     gy -= 3.0 * (r * by[j] + dy * q);
     gz -= 3.0 * (r * bz[j] + dz * q);
   }
+  const double global = f + fv - 3.0 * fg;
+  if (!Correction)
+  {
+    gradient = Eigen::Vector3d(gx, gy, gz) * InverseScale;
+    return global;
+  }
+  Eigen::Vector3d gc;
+  const double fc = Correction->valueAndGradient(x, gc);
+  gx += gc.x(), gy += gc.y(), gz += gc.z();
   gradient = Eigen::Vector3d(gx, gy, gz) * InverseScale;
-  return f + fv - 3.0 * fg;
+  return global + fc;
 }
 
 void Hbrbf::evaluate(

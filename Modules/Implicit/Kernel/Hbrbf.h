@@ -27,10 +27,12 @@
 #pragma once
 
 #include "Geometry2.h"
+#include "LocalCorrection.h"
 
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace geosketch
@@ -81,6 +83,11 @@ struct HbrbfOptions
   /// gradient residual allowed (the gradients being unit normals).
   double greedyTolerance = 1e-5;
   double greedyGradientTolerance = 1e-2;
+  /// When greedy selection stops at greedyLimit with points still missed,
+  /// a local correction (LocalCorrection.h) through every value constraint
+  /// is added, its support wide enough for a point to see about this many
+  /// others; 0: none (the misses stay, and are reported).
+  std::size_t correctionNeighbours = 24;
 };
 
 /// What a solve says about itself.
@@ -93,6 +100,12 @@ struct HbrbfReport
   bool greedy = false;                 // greedy centre selection was used
   std::size_t merged = 0;              // constraints merged into a near-duplicate
   double maxValueResidual = 0.0;       // |f(p) - v| at every value constraint
+  // The local correction, when greedy selection left points missed: the
+  // largest miss before it, its support radius (caller's units) and the
+  // number of points it passes through (0: no correction).
+  double maxValueResidualBeforeCorrection = 0.0;
+  double correctionRadius = 0.0;
+  std::size_t correctionPoints = 0;
   double maxGradientResidual = 0.0;    // |grad f(q) - g| at every gradient constraint
   double reciprocalCondition = 0.0;    // LU estimate of 1 / cond_1 of the system
 };
@@ -140,6 +153,8 @@ public:
     Eigen::Vector3d* gradients = nullptr) const;
 
   std::size_t numberOfCentres() const { return VW.size() + BX.size(); }
+  /// Whether a local correction was added (greedy selection on dense data).
+  bool corrected() const { return Correction != nullptr; }
 
 private:
   Point3 normalise(const Point3& x) const { return (x - Centre) * InverseScale; }
@@ -153,5 +168,8 @@ private:
   Eigen::Vector3d Linear = Eigen::Vector3d::Zero();
   std::vector<double> UnknownValues;
   std::vector<double> DriftCoefficients;
+  // In normalised coordinates, values in the caller's units (shared: an
+  // interpolant is copied freely).
+  std::shared_ptr<const LocalCorrection> Correction;
 };
 }
