@@ -21,6 +21,7 @@ add_executable(GeoSketchKernelTests
   TestEdgeGrid.cxx
   TestFaultBlocksBetweenNodes.cxx
   TestFaultSurface.cxx
+  TestFaultThrows.cxx
   TestGridPiece.cxx
   TestFuzzRegressions.cxx
   TestGeologicModel.cxx

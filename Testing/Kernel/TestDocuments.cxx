@@ -292,6 +292,26 @@ std::vector<MalformedCase> malformedMapCases()
       withStructures(
         R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left", "throw": 1e300})"),
       "/structures/0/throw" },
+    { "throw_profile_one_entry",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "throw_profile": [[-50, 10]]})"),
+      "/structures/0/throw_profile", { "two" } },
+    { "throw_profile_not_a_pair",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "throw_profile": [[-50, 10], [-20, 12, 1]]})"),
+      "/structures/0/throw_profile/1", { "[z, throw]" } },
+    { "throw_profile_negative",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "throw_profile": [[-50, 10], [-20, -1]]})"),
+      "/structures/0/throw_profile/1/1", { "negative" } },
+    { "throw_profile_depths_not_increasing",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "throw_profile": [[-50, 10], [-50, 12]]})"),
+      "/structures/0/throw_profile/1/0", { "increase" } },
+    { "throw_profile_folds_the_wall",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "throw_profile": [[-50, 40], [-40, 10]]})"),
+      "/structures/0/throw_profile/1/1", { "depth" } },
     // 1e400 overflows a double: nlohmann rejects it while parsing (out_of_range 406),
     // so the reader reports it for the whole document.
     { "overflow_1e400", mapFrame(R"({"bounds": [0, 0, 1e400, 1], "bottom": -1})"), "", { "1e400" } },
@@ -626,7 +646,8 @@ const std::string FullMapText = R"({
     {"type": "syncline", "trace": [[0, 100], [100, 0], [200, 50]]},
     {"type": "dome", "at": [50, 60], "limb_dip": 15},
     {"type": "basin", "at": [70, 80]},
-    {"type": "normal-fault", "trace": [[500, 0], [500, 1000]], "dip": 60, "hanging_wall": "right", "throw": 40},
+    {"type": "normal-fault", "trace": [[500, 0], [500, 1000]], "dip": 60, "hanging_wall": "right", "throw": 40,
+     "throw_profile": [[-400, 40], [-100.5, 2.25]]},
     {"type": "reverse-fault", "trace": [[0, 500], [900, 520]], "dip": 35, "hanging_wall": "left"}
   ],
   "column": [
@@ -685,6 +706,7 @@ void expectSameMap(const MapDocument& a, const MapDocument& b)
     EXPECT_EQ(s.limbDip, t.limbDip);
     EXPECT_EQ(s.hangingWall, t.hangingWall);
     EXPECT_EQ(s.throwValue, t.throwValue);
+    EXPECT_EQ(s.throwProfile, t.throwProfile);
   }
   ASSERT_EQ(a.column.size(), b.column.size());
   for (std::size_t i = 0; i < a.column.size(); ++i)
@@ -757,6 +779,9 @@ TEST(DocumentsMapRoundTrip, EveryKeySurvivesFormatAndParse)
   EXPECT_EQ(first.structures[6].type, StructureType::NormalFault);
   EXPECT_EQ(first.structures[6].hangingWall, Side::Right);
   EXPECT_EQ(first.structures[6].throwValue.value_or(0), 40.0);
+  EXPECT_EQ(first.structures[6].throwProfile,
+    (std::vector<std::array<double, 2>>{ { -400.0, 40.0 }, { -100.5, 2.25 } }));
+  EXPECT_TRUE(first.structures[7].throwProfile.empty());
   EXPECT_EQ(first.structures[7].type, StructureType::ReverseFault);
   EXPECT_EQ(first.structures[7].dip, 35.0);
   EXPECT_EQ(first.structures[7].hangingWall, Side::Left);

@@ -3,6 +3,7 @@
 
 #include "Geometry2.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,6 +82,11 @@ struct Structure
   double limbDip = 30.0;           // folds, dome, basin
   Side hangingWall = Side::Unspecified; // faults
   std::optional<double> throwValue;     // faults
+  // Faults whose throw changes with depth (a growth fault, inferred from
+  // horizons on both walls): (z, throw) by increasing z, the throw at a
+  // hanging-wall point interpolated linearly in its z and constant beyond
+  // the ends (`throw_profile`; see map-sketch.md and implicit-model.md).
+  std::vector<std::array<double, 2>> throwProfile;
 };
 
 struct ColumnSeries

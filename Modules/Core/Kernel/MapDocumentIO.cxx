@@ -236,7 +236,7 @@ void readStructures(const JsonFields& f, const json& root, MapDocument& doc)
       case StructureType::NormalFault:
       case StructureType::ReverseFault:
       {
-        f.warnUnknownKeys(s, ptr, { "type", "trace", "dip", "hanging_wall", "throw" });
+        f.warnUnknownKeys(s, ptr, { "type", "trace", "dip", "hanging_wall", "throw", "throw_profile" });
         st.trace = f.polyline(f.required(s, ptr, "trace"), ptr + "/trace", 2);
         st.dip = f.numberIn(f.required(s, ptr, "dip"), ptr + "/dip", 0.0, 90.0);
         st.hangingWall = readSide(f, f.required(s, ptr, "hanging_wall"), ptr + "/hanging_wall");
@@ -246,6 +246,35 @@ void readStructures(const JsonFields& f, const json& root, MapDocument& doc)
           if (value < 0)
             f.fail(ptr + "/throw", "throw must not be negative (the fault type gives the sense)");
           st.throwValue = value;
+        }
+        if (const json* t = f.optional(s, "throw_profile"))
+        {
+          // [[z, throw], ...] by increasing z; the throw changing by less
+          // than the depth between two entries (else the restoration would
+          // fold the hanging wall onto itself).
+          const std::string at = ptr + "/throw_profile";
+          const json& entries = f.array(*t, at);
+          if (entries.size() < 2)
+            f.fail(at, "a throw profile needs at least two [z, throw] entries");
+          for (std::size_t e = 0; e < entries.size(); ++e)
+          {
+            const std::string here = at + "/" + std::to_string(e);
+            const json& pair = f.array(entries[e], here);
+            if (pair.size() != 2)
+              f.fail(here, "expected [z, throw]");
+            const double z = f.number(pair[0], here + "/0"), value = f.number(pair[1], here + "/1");
+            if (value < 0)
+              f.fail(here + "/1", "throw must not be negative (the fault type gives the sense)");
+            if (!st.throwProfile.empty())
+            {
+              const auto& [z0, t0] = st.throwProfile.back();
+              if (!(z > z0))
+                f.fail(here + "/0", "the profile's depths must increase");
+              if (!(std::abs(value - t0) < z - z0))
+                f.fail(here + "/1", "the throw may change by less than the depth between two entries");
+            }
+            st.throwProfile.push_back({ z, value });
+          }
         }
         break;
       }
@@ -433,6 +462,13 @@ json structureJson(const Structure& s)
       st["hanging_wall"] = sideName(s.hangingWall);
       if (s.throwValue)
         st["throw"] = *s.throwValue;
+      if (!s.throwProfile.empty())
+      {
+        json profile = json::array();
+        for (const auto& [z, t] : s.throwProfile)
+          profile.push_back({ z, t });
+        st["throw_profile"] = profile;
+      }
       break;
   }
   return st;

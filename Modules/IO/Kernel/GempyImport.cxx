@@ -1,5 +1,7 @@
 #include "GempyImport.h"
 
+#include "FaultThrows.h"
+
 #include "SurfaceOrientations.h"
 
 #include "CsvTable.h"
@@ -66,6 +68,63 @@ std::vector<std::vector<std::string>> parseColumnOption(const std::string& colum
   if (series.empty())
     throw std::invalid_argument("--column is empty");
   return series;
+}
+
+/// The fault's throw from the horizons measured across it (FaultThrows.h):
+/// one horizon gives the throw, several a profile with depth; the sense is
+/// the one most of them show. Nothing is set when no horizon is measured.
+void measureThrows(MapDocument& doc, std::size_t structure, const std::string& name, const Point3& centre,
+  const Eigen::Vector3d& normal, const std::vector<Point3>& points, std::vector<std::string>* warnings)
+{
+  const std::vector<HorizonThrow> horizons = measureFaultThrows(doc, centre, normal, points);
+  if (horizons.empty())
+    return;
+  Structure& st = doc.structures.at(structure);
+  std::vector<double> values;
+  for (const HorizonThrow& h : horizons)
+    values.push_back(h.measured);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+  const double sense = values[values.size() / 2] < 0 ? -1.0 : 1.0;
+  st.type = sense < 0 ? StructureType::ReverseFault : StructureType::NormalFault;
+  std::vector<std::array<double, 2>> profile;
+  bool folds = false; // a throw changing faster than the depth
+  for (const HorizonThrow& h : horizons)
+  {
+    const double t = std::max(0.0, sense * h.measured);
+    if (!profile.empty() && !(h.z > profile.back()[0]))
+      continue; // (two horizons cut the fault at one depth: the first kept)
+    folds = folds || (!profile.empty() && !(std::abs(t - profile.back()[1]) < h.z - profile.back()[0]));
+    profile.push_back({ h.z, t });
+  }
+  double largest = 0.0;
+  for (const auto& e : profile)
+    largest = std::max(largest, e[1]);
+  std::ostringstream line;
+  line.precision(1);
+  line << std::fixed << "fault \"" << name << "\" (structure " << structure << "): ";
+  if (profile.size() >= 2 && !folds)
+  {
+    st.throwProfile = profile;
+    st.throwValue = largest;
+    line << "throw measured at the fault on " << horizons.size() << " horizons, and taken with depth:";
+  }
+  else
+  {
+    std::sort(values.begin(), values.end());
+    st.throwValue = std::max(0.0, sense * values[values.size() / 2]);
+    line << "throw " << *st.throwValue << " (the median) measured at the fault on " << horizons.size()
+         << (horizons.size() == 1 ? " horizon:" : " horizons:");
+  }
+  for (const HorizonThrow& h : horizons)
+  {
+    line << " " << h.rock << " " << std::max(0.0, sense * h.measured) << " m at z " << h.z;
+    if (sense * h.measured < 0)
+      line << " (measured " << sense * h.measured << ")";
+    line << " (" << h.hangingWallPoints << " and " << h.footwallPoints << " points within " << h.band << " m);";
+  }
+  line << " " << structureTypeName(st.type);
+  if (warnings)
+    warnings->push_back(line.str());
 }
 
 void inferThrows(MapDocument& doc, std::vector<std::string>* warnings)
@@ -236,6 +295,7 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
 
   // Faults, in the order named (the last is the youngest).
   std::vector<std::pair<Point3, Eigen::Vector3d>> faultPlanes;
+  std::vector<std::pair<std::string, std::size_t>> faultStructures; // (name, structure)
   for (const auto& name : options.faults)
   {
     const auto& pts = faultPoints[name];
@@ -275,6 +335,7 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
     }
     doc.structures.push_back(st);
     faultPlanes.emplace_back(centre, normal);
+    faultStructures.emplace_back(name, doc.structures.size() - 1);
   }
   // Dense surfaces (horizons picked from seismic): their local planes as
   // orientations, each fault's walls apart.
@@ -289,6 +350,11 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
            << ", away from the next older " << r.byOlder << ", upwards " << r.upwards << ")";
       warnings->push_back(line.str());
     }
+  // Throws measured on the horizons across each fault where the data have
+  // them (the rest inferred from the whole series below).
+  for (std::size_t f = 0; f < faultStructures.size(); ++f)
+    measureThrows(doc, faultStructures[f].second, faultStructures[f].first, faultPlanes[f].first, faultPlanes[f].second,
+      faultPoints[faultStructures[f].first], warnings);
   inferThrows(doc, warnings);
   return doc;
 }

@@ -14,13 +14,20 @@ double smoothstep(double t)
 }
 }
 
-FaultDisplacement::FaultDisplacement(
-  const Structure& fault, const MapFrame& map, Hbrbf surface, double throwValue)
+FaultDisplacement::FaultDisplacement(const Structure& fault, const MapFrame& map, Hbrbf surface, double throwValue,
+  std::vector<std::array<double, 2>> profile)
   : Surface(std::move(surface))
   , Trace(fault.trace)
   , Throw(std::max(0.0, throwValue))
   , Sense(fault.type == StructureType::ReverseFault ? -1.0 : 1.0)
+  , Profile(std::move(profile))
 {
+  if (!Profile.empty())
+  {
+    Throw = 0.0;
+    for (auto& [z, t] : Profile)
+      Throw = std::max(Throw, t = std::max(0.0, t));
+  }
   Arc.push_back(0.0);
   for (std::size_t i = 0; i + 1 < Trace.size(); ++i)
     Arc.push_back(Arc.back() + (Trace[i + 1] - Trace[i]).norm());
@@ -102,24 +109,40 @@ Eigen::Vector3d FaultDisplacement::restorationAlong(const Point3& x, const Eigen
   return Sense * taper(x) * up;
 }
 
+double FaultDisplacement::throwAt(double z) const
+{
+  if (Profile.empty())
+    return Throw;
+  if (!(z > Profile.front()[0]))
+    return Profile.front()[1];
+  if (!(z < Profile.back()[0]))
+    return Profile.back()[1];
+  const auto above = std::upper_bound(Profile.begin(), Profile.end(), z,
+    [](double v, const std::array<double, 2>& e) { return v < e[0]; });
+  const auto& b = *above;
+  const auto& a = *(above - 1);
+  const double t = (z - a[0]) / (b[0] - a[0]);
+  return a[1] + t * (b[1] - a[1]);
+}
+
 Point3 FaultDisplacement::restore(const Point3& x) const
 {
   if (!(Throw > 0))
     return x;
-  return x + Throw * unitRestoration(x);
+  return x + throwAt(x.z()) * unitRestoration(x);
 }
 
 Point3 FaultDisplacement::restoreAs(const Point3& x, bool hangingWall) const
 {
   if (!hangingWall || !(Throw > 0))
     return x;
-  return x + Throw * hangingWallRestoration(x);
+  return x + throwAt(x.z()) * hangingWallRestoration(x);
 }
 
 Point3 FaultDisplacement::restoreHangingWall(const Point3& x, const Eigen::Vector3d& gradient) const
 {
   if (!(Throw > 0))
     return x;
-  return x + Throw * restorationAlong(x, gradient);
+  return x + throwAt(x.z()) * restorationAlong(x, gradient);
 }
 }

@@ -23,11 +23,17 @@ class FaultDisplacement
 public:
   FaultDisplacement() = default;
   /// `surface` is the fault's HBRBF (solveFaultSurface), `throwValue` >= 0.
-  FaultDisplacement(const Structure& fault, const MapFrame& map, Hbrbf surface, double throwValue);
+  /// With a `profile` ((z, throw) by increasing z, Structure::throwProfile)
+  /// the throw at a point is the profile's at its z instead.
+  FaultDisplacement(const Structure& fault, const MapFrame& map, Hbrbf surface, double throwValue,
+    std::vector<std::array<double, 2>> profile = {});
 
   /// The fault's function (> 0 on the hanging wall).
   const Hbrbf& surface() const { return Surface; }
+  /// The throw (the largest of the profile's, when there is one).
   double throwValue() const { return Throw; }
+  /// The throw at depth z (throwValue() without a profile).
+  double throwAt(double z) const;
   /// +1 for a normal fault (hanging wall down), -1 for a reverse fault.
   double sense() const { return Sense; }
 
@@ -58,6 +64,7 @@ private:
   Polyline2 Trace;
   std::vector<double> Arc; // arc length at each trace vertex
   double Length = 0.0;
+  std::vector<std::array<double, 2>> Profile;
   bool TaperStart = false, TaperEnd = false;
   double Throw = 0.0;
   double Sense = 1.0;

@@ -17,7 +17,8 @@ double faultThrow(const MapDocument& doc, int index)
   return st.throwValue ? *st.throwValue : doc.defaultThrow();
 }
 
-FaultSolution solveFault(const MapDocument& doc, int k, double throwValue, const std::vector<FaultDisplacement>& younger)
+FaultSolution solveFault(const MapDocument& doc, int k, double throwValue, const std::vector<FaultDisplacement>& younger,
+  bool useProfile)
 {
   FaultSolution out;
   const Structure& st = doc.structures.at(static_cast<std::size_t>(k));
@@ -34,7 +35,8 @@ FaultSolution solveFault(const MapDocument& doc, int k, double throwValue, const
         g.position = y.restore(g.position);
     }
     Hbrbf surface = Hbrbf::solve(c.values, c.gradients, modelBox(doc.map), 1e-9, &out.report.solve);
-    out.fault = FaultDisplacement(st, doc.map, std::move(surface), throwValue);
+    out.fault = FaultDisplacement(st, doc.map, std::move(surface), throwValue,
+      useProfile ? st.throwProfile : std::vector<std::array<double, 2>>());
     out.report.built = true;
     out.built = true;
   }
@@ -57,7 +59,7 @@ BuiltFaults buildFaults(const MapDocument& doc, const std::vector<std::optional<
     if (!isFault(doc.structures[static_cast<std::size_t>(k)].type))
       continue;
     const std::optional<double>& given = throws[static_cast<std::size_t>(k)];
-    FaultSolution s = solveFault(doc, k, given ? *given : faultThrow(doc, k), out.faults);
+    FaultSolution s = solveFault(doc, k, given ? *given : faultThrow(doc, k), out.faults, !given);
     if (s.built)
     {
       out.faults.push_back(std::move(s.fault));

@@ -24,10 +24,12 @@ struct FaultSolution
 };
 
 /// Solves fault structure `index` of `document` with throw `throwValue`,
-/// restored through `younger` (the younger faults, youngest first). Never
-/// throws: a fault that cannot be built says why in report.message.
+/// restored through `younger` (the younger faults, youngest first); with
+/// `useProfile`, the structure's throw profile, when it has one, gives the
+/// throw at each depth instead. Never throws: a fault that cannot be built
+/// says why in report.message.
 FaultSolution solveFault(const MapDocument& document, int index, double throwValue,
-  const std::vector<FaultDisplacement>& younger);
+  const std::vector<FaultDisplacement>& younger, bool useProfile = true);
 
 /// The throw of fault structure `index`: its own, else the default.
 double faultThrow(const MapDocument& document, int index);

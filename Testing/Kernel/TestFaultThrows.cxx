@@ -1,0 +1,172 @@
+// Throws that change with depth: the profile's throw at a point's depth
+// restores it, the throws measured on horizons across a fault are the ones
+// the data were made with, and a GemPy import of a growth fault writes them
+// as the fault's throw profile.
+#include "FaultDisplacement.h"
+#include "FaultSurface.h"
+#include "FaultThrows.h"
+#include "GempyImport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace geosketch;
+
+namespace
+{
+// A fault striking north through x = 500 at z = 0, dipping 60 degrees to
+// the east (its upward normal leans east: the hanging wall is east of it).
+const double Dip = 60.0 * M_PI / 180.0;
+const Eigen::Vector3d Normal(std::sin(Dip), 0.0, std::cos(Dip));
+const Point3 Centre(500.0, 500.0, 0.0);
+
+/// The throw (vertical separation of a horizon's two cutoffs on the fault)
+/// of horizons dipping 2% east whose hanging wall was lowered by `offset`
+/// at each map point: the cutoffs meet the fault at depths z with
+/// z = z0 + 0.02 x, x = 500 - z / tan(dip), and z0 - offset for the hanging
+/// wall, so they lie offset / (1 + 0.02 / tan(dip)) apart.
+double cutoffSeparation(double offset)
+{
+  return offset / (1.0 + 0.02 / std::tan(Dip));
+}
+
+/// Horizons at depths `depths` dipping gently east (2%) over 1000 x 1000,
+/// the hanging wall's lowered by `throws` (same order), about `count`
+/// points each: a footwall point where the horizon lies below the fault, a
+/// hanging-wall one where the lowered horizon lies above it (none between:
+/// the fault's heave).
+std::vector<ContactObservation> offsetHorizons(const std::vector<double>& depths, const std::vector<double>& throws,
+  int count, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  std::vector<ContactObservation> out;
+  for (std::size_t h = 0; h < depths.size(); ++h)
+    for (int i = 0; i < count; ++i)
+    {
+      const double x = u(rng), y = u(rng);
+      const Point3 footwall(x, y, depths[h] + 0.02 * x), hangingWall(x, y, footwall.z() - throws[h]);
+      if (Normal.dot(footwall - Centre) < 0)
+        out.push_back({ footwall, "R" + std::to_string(h) });
+      else if (Normal.dot(hangingWall - Centre) > 0)
+        out.push_back({ hangingWall, "R" + std::to_string(h) });
+    }
+  return out;
+}
+}
+
+TEST(FaultThrows, ProfileThrowAtEachDepth)
+{
+  MapFrame map;
+  map.bounds = { 0, 0, 1000, 1000 };
+  map.top = 0, map.bottom = -1000;
+  Structure st;
+  st.type = StructureType::NormalFault;
+  st.trace = { Point2(500, 0), Point2(500, 1000) };
+  st.dip = 60;
+  st.hangingWall = Side::Right; // east of a trace drawn north
+  const std::vector<std::array<double, 2>> profile{ { -800.0, 60.0 }, { -400.0, 20.0 }, { -100.0, 0.0 } };
+  const FaultDisplacement fault(st, map, solveFaultSurface(st, map), 10.0, profile);
+  EXPECT_EQ(fault.throwValue(), 60.0); // the largest
+  EXPECT_EQ(fault.throwAt(-900.0), 60.0);
+  EXPECT_EQ(fault.throwAt(-800.0), 60.0);
+  EXPECT_DOUBLE_EQ(fault.throwAt(-600.0), 40.0);
+  EXPECT_DOUBLE_EQ(fault.throwAt(-250.0), 10.0);
+  EXPECT_EQ(fault.throwAt(-50.0), 0.0);
+  // A hanging-wall point is carried up the dip by its depth's throw; a
+  // footwall point stays.
+  for (const double z : { -700.0, -400.0, -250.0 })
+  {
+    // (The fault lies at x = 500 - z / tan 60 at depth z.)
+    const double x = 500.0 - z / std::tan(Dip);
+    const Point3 east(x + 50.0, 500.0, z), west(x - 50.0, 500.0, z);
+    EXPECT_NEAR(fault.restore(east).z() - z, fault.throwAt(z), 1e-9);
+    EXPECT_EQ(fault.restore(west), west);
+  }
+  // Without a profile, the throw everywhere.
+  const FaultDisplacement constant(st, map, solveFaultSurface(st, map), 10.0);
+  EXPECT_EQ(constant.throwAt(-900.0), 10.0);
+  EXPECT_NEAR(constant.restore(Point3(990.0, 500.0, -700.0)).z(), -690.0, 1e-9);
+}
+
+TEST(FaultThrows, MeasuredOnEachHorizonAcrossTheFault)
+{
+  std::mt19937 rng(9);
+  MapDocument doc;
+  const std::vector<double> depths{ -200.0, -450.0, -700.0 }, throws{ 3.0, 25.0, 70.0 };
+  doc.contactObservations = offsetHorizons(depths, throws, 3000, rng);
+  // A horizon of ten points: too few near the fault to be measured.
+  for (int i = 0; i < 10; ++i)
+    doc.contactObservations.push_back({ Point3(100.0 * i, 300.0, -900.0), "Sparse" });
+  const std::vector<Point3> faultPoints{ Point3(500 + 200 / std::tan(Dip), 200, -200),
+    Point3(500 + 600 / std::tan(Dip), 800, -600) };
+  const std::vector<HorizonThrow> measured = measureFaultThrows(doc, Centre, -Normal, faultPoints);
+  ASSERT_EQ(measured.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    const HorizonThrow& h = measured[k];
+    const std::size_t horizon = 2 - k; // (by increasing z: the deepest first)
+    EXPECT_EQ(h.rock, "R" + std::to_string(horizon));
+    EXPECT_NEAR(h.measured, cutoffSeparation(throws[horizon]), 0.05) << h.rock;
+    EXPECT_GE(h.hangingWallPoints, 8u);
+    EXPECT_GE(h.footwallPoints, 8u);
+    // The hanging wall's cutoff on the fault, at the middle of the
+    // fault points' stretch (y = 500 there; x where the plane meets it).
+    const double x = 500.0 - Normal.z() / Normal.x() * (h.z - 0.0);
+    EXPECT_NEAR(h.z, depths[horizon] - throws[horizon] + 0.02 * x, 0.05) << h.rock;
+  }
+  // A reverse fault measures negative.
+  MapDocument reversed;
+  reversed.contactObservations = offsetHorizons(depths, { -3.0, -25.0, -70.0 }, 3000, rng);
+  const std::vector<HorizonThrow> up = measureFaultThrows(reversed, Centre, Normal, {});
+  ASSERT_EQ(up.size(), 3u);
+  EXPECT_NEAR(up[0].measured, cutoffSeparation(-70.0), 0.05);
+  EXPECT_NEAR(up[2].measured, cutoffSeparation(-3.0), 0.05);
+}
+
+TEST(FaultThrows, GempyImportOfAGrowthFaultWritesItsProfile)
+{
+  std::mt19937 rng(21);
+  const std::vector<double> depths{ -200.0, -450.0, -700.0 }, throws{ 3.0, 25.0, 70.0 };
+  const std::vector<ContactObservation> horizons = offsetHorizons(depths, throws, 1500, rng);
+  const auto folder = std::filesystem::temp_directory_path() / ("geosketch-fault-throws-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  {
+    std::ofstream points(folder / "points.csv"), orientations(folder / "orientations.csv");
+    points << "X,Y,Z,formation\n";
+    const char* names[] = { "Top", "Middle", "Deep" }; // R0, R1, R2
+    for (const ContactObservation& o : horizons)
+      points << o.position.x() << "," << o.position.y() << "," << o.position.z() << ","
+             << names[o.rock.back() - '0'] << "\n";
+    for (int i = 0; i < 12; ++i)
+    {
+      const double z = -80.0 * i;
+      points << 500 - z / std::tan(Dip) << "," << 80.0 * i + 40 << "," << z << ",F\n";
+    }
+    orientations << "X,Y,Z,G_x,G_y,G_z,formation\n500,500,-100,0.02,0,1,Top\n"
+                 << 500 + 300 / std::tan(Dip) << ",500,-300," << Normal.x() << ",0," << Normal.z() << ",F\n";
+  }
+  GempyImportOptions options;
+  options.column = "Deep,Middle,Top";
+  options.faults = { "F" };
+  options.bounds = std::array<double, 6>{ 0, 0, -1000, 1000, 1000, 0 };
+  std::vector<std::string> warnings;
+  const MapDocument doc = importGempy((folder / "points.csv").string(), (folder / "orientations.csv").string(), options, &warnings);
+  std::filesystem::remove_all(folder);
+  ASSERT_EQ(doc.structures.size(), 1u);
+  const Structure& st = doc.structures[0];
+  EXPECT_EQ(st.type, StructureType::NormalFault);
+  ASSERT_EQ(st.throwProfile.size(), 3u);
+  EXPECT_NEAR(st.throwProfile[0][1], cutoffSeparation(70.0), 0.05);
+  EXPECT_NEAR(st.throwProfile[1][1], cutoffSeparation(25.0), 0.05);
+  EXPECT_NEAR(st.throwProfile[2][1], cutoffSeparation(3.0), 0.05);
+  EXPECT_NEAR(st.throwValue.value_or(0), st.throwProfile[0][1], 1e-12);
+  bool reported = false;
+  for (const std::string& w : warnings)
+    reported = reported || (w.find("fault \"F\"") != std::string::npos && w.find("taken with depth") != std::string::npos &&
+                             w.find("Deep") != std::string::npos);
+  EXPECT_TRUE(reported);
+}
