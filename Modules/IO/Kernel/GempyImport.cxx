@@ -113,7 +113,8 @@ void measureThrows(MapDocument& doc, std::size_t structure, const std::string& n
     std::sort(values.begin(), values.end());
     st.throwValue = std::max(0.0, sense * values[values.size() / 2]);
     line << "throw " << *st.throwValue << " (the median) measured at the fault on " << horizons.size()
-         << (horizons.size() == 1 ? " horizon:" : " horizons:");
+         << (horizons.size() == 1 ? " horizon" : " horizons")
+         << (folds ? " (one throw: theirs change faster than the depth between them):" : ":");
   }
   for (const HorizonThrow& h : horizons)
   {
