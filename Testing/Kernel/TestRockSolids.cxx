@@ -8,6 +8,7 @@
 #include "PolylineCut.h"
 #include "RockSolids.h"
 #include "SolidProbes.h"
+#include "TextFile.h"
 #include "ThreadedFor.h"
 
 #include <Eigen/Geometry>
@@ -330,4 +331,45 @@ TEST(RockSolids, AWedgeThinnerThanTheGridKeepsItsEdge)
   ASSERT_FALSE(exact50.mesh.triangles.empty());
   EXPECT_NEAR(exact50.volume, exact100.volume, 1e-5 * exact100.volume);
   EXPECT_LT(pinchOut(exact50, h50), 0.03);
+}
+
+TEST(RockSolids, AnOlderRootSeriesHasNoSolidAsItHasNoRock)
+{
+  // A contacts graph in unconnected parts has several root series; the
+  // model's rock at a point looks from the youngest series down and stops at
+  // the youngest root, so an older root's rocks are nowhere. Their solids
+  // were meshed all the same, over the youngest root's, and the volumes
+  // added up to 1.5 boxes (a fuzzer's case: base rock A and a lone contact
+  // of B both roots, 400 x 400 x 80 far from the origin).
+  std::vector<std::string> warnings;
+  const auto m = buildModel(parseMapDocument(
+    readTextFile(GEOSKETCH_TESTING_DATA_DIR "/FuzzCrashes/rocksolids-two-root-series.json"), "two-roots.json", &warnings));
+  int roots = 0;
+  for (std::size_t s = 0; s < m.model.numberOfSeries(); ++s)
+    roots += m.model.seriesIsOldest(static_cast<int>(s));
+  ASSERT_GE(roots, 2);
+  RockSolidsOptions options;
+  options.nx = options.ny = options.nz = 6;
+  options.coarseStep = 1;
+  const auto solids = rockSolids(m.model, options);
+  double total = 0;
+  std::vector<double> count(m.model.rockNames().size(), 0.0);
+  const int n = 30;
+  const Point3 d = m.model.box().max - m.model.box().min;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+      {
+        const int r = m.model.rockAt(m.model.box().min + Point3((i + 0.5) * d.x() / n, (j + 0.5) * d.y() / n, (k + 0.5) * d.z() / n));
+        if (r >= 0)
+          count[static_cast<std::size_t>(r)] += boxVolume(m.model) / (n * n * n);
+      }
+  for (const auto& s : solids)
+  {
+    const std::string& name = m.model.rockNames()[static_cast<std::size_t>(s.rock)];
+    expectClosedAndOriented(s.mesh, name);
+    EXPECT_GT(count[static_cast<std::size_t>(s.rock)], 0.0) << name << ": a solid of a rock found nowhere";
+    total += s.volume;
+  }
+  EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model));
 }

@@ -23,11 +23,19 @@ std::vector<std::vector<RockTerm>> rockTerms(const GeologicModel& model, bool cu
   for (std::size_t r = 0; r < order.size(); ++r)
     rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
   const int rocks = static_cast<int>(model.rockNames().size());
+  // The oldest series is the youngest of the roots (a contacts graph of
+  // unconnected parts has several): GeologicModel::rockAt, which looks from
+  // the youngest series down, stops at it, so the rocks of an older root are
+  // nowhere, and have no solid.
+  int oldest = -1;
+  for (auto it = order.rbegin(); it != order.rend() && oldest < 0; ++it)
+    if (model.seriesIsOldest(*it))
+      oldest = *it;
   std::vector<std::vector<RockTerm>> out(static_cast<std::size_t>(rocks));
   for (int r = 0; r < rocks; ++r)
   {
     const int s = model.seriesOfRock(r), a = model.ageOfRock(r);
-    if (!model.seriesBuilt(s))
+    if (!model.seriesBuilt(s) || (model.seriesIsOldest(s) && s != oldest))
       continue;
     auto& terms = out[static_cast<std::size_t>(r)];
     int inSeries = 0;
