@@ -23,6 +23,26 @@
 using namespace geosketch;
 using namespace geosketch::testing;
 
+namespace
+{
+/// Each rock's volume by rockAt at the centres of n x n x n cells of the box.
+std::vector<double> classifiedVolumes(const GeologicModel& model, int n)
+{
+  std::vector<double> count(model.rockNames().size(), 0.0);
+  const Point3 d = model.box().max - model.box().min;
+  const double cell = d.x() * d.y() * d.z() / (double(n) * n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+      {
+        const int r = model.rockAt(model.box().min + Point3((i + 0.5) * d.x() / n, (j + 0.5) * d.y() / n, (k + 0.5) * d.z() / n));
+        if (r >= 0)
+          count[static_cast<std::size_t>(r)] += cell;
+      }
+  return count;
+}
+}
+
 TEST(RockSolids, PlanarDipTilesTheBoxWithTheAnalyticVolumes)
 {
   const auto m = planarDipModel();
@@ -131,18 +151,7 @@ TEST(RockSolids, FaultedAndUnconformableMapsGiveClosedSolidsThatTileTheBox)
     }
     EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model)) << file;
     // Each rock's volume against a count of rockAt at cell centres.
-    std::vector<double> count(m.model.rockNames().size(), 0.0);
-    const int n = 40;
-    const Point3 d = m.model.box().max - m.model.box().min;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k)
-        {
-          const Point3 p = m.model.box().min + Point3((i + 0.5) * d.x() / n, (j + 0.5) * d.y() / n, (k + 0.5) * d.z() / n);
-          const int r = m.model.rockAt(p);
-          if (r >= 0)
-            count[static_cast<std::size_t>(r)] += boxVolume(m.model) / (n * n * n);
-        }
+    const std::vector<double> count = classifiedVolumes(m.model, 40);
     for (const auto& s : solids)
       EXPECT_NEAR(s.volume, count[static_cast<std::size_t>(s.rock)], 0.02 * boxVolume(m.model))
         << file << " " << m.model.rockNames()[static_cast<std::size_t>(s.rock)];
@@ -353,17 +362,7 @@ TEST(RockSolids, AnOlderRootSeriesHasNoSolidAsItHasNoRock)
   options.coarseStep = 1;
   const auto solids = rockSolids(m.model, options);
   double total = 0;
-  std::vector<double> count(m.model.rockNames().size(), 0.0);
-  const int n = 30;
-  const Point3 d = m.model.box().max - m.model.box().min;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k)
-      {
-        const int r = m.model.rockAt(m.model.box().min + Point3((i + 0.5) * d.x() / n, (j + 0.5) * d.y() / n, (k + 0.5) * d.z() / n));
-        if (r >= 0)
-          count[static_cast<std::size_t>(r)] += boxVolume(m.model) / (n * n * n);
-      }
+  const std::vector<double> count = classifiedVolumes(m.model, 30);
   for (const auto& s : solids)
   {
     const std::string& name = m.model.rockNames()[static_cast<std::size_t>(s.rock)];
