@@ -320,15 +320,17 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   };
 
   // Residuals in the caller's units (gradients per unit length).
-  auto valueResidual = [&](const Value& v)
+  // What the value constraint asks minus what the solution gives.
+  auto signedResidual = [&](const Value& v)
   {
     double target = v.value;
     if (v.unknown >= 0)
       target += h.UnknownValues[static_cast<std::size_t>(v.unknown)];
     for (std::size_t d = 0; d < nDrifts; ++d)
       target -= h.DriftCoefficients[d] * options.drifts[d][v.origin];
-    return std::abs(h.value(h.Centre + v.position * scale) - target);
+    return target - h.value(h.Centre + v.position * scale);
   };
+  auto valueResidual = [&](const Value& v) { return std::abs(signedResidual(v)); };
   auto gradientResidual = [&](const GradientConstraint& g)
   { return (h.gradient(h.Centre + g.position * scale) - g.gradient / scale).norm(); };
 
@@ -455,12 +457,7 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     bool missed = false;
     for (std::size_t i = 0; i < n; ++i)
     {
-      double target = values[i].value;
-      if (values[i].unknown >= 0)
-        target += h.UnknownValues[static_cast<std::size_t>(values[i].unknown)];
-      for (std::size_t d = 0; d < nDrifts; ++d)
-        target -= h.DriftCoefficients[d] * options.drifts[d][values[i].origin];
-      residuals[i] = target - h.value(h.Centre + values[i].position * scale);
+      residuals[i] = signedResidual(values[i]);
       beforeCorrection = std::max(beforeCorrection, std::abs(residuals[i]));
       missed = missed || std::abs(residuals[i]) > valueTolerance;
     }

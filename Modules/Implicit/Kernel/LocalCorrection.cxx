@@ -18,12 +18,6 @@ void cellCounts(const Point3& lo, const Point3& hi, double side, int cells[3])
   for (int a = 0; a < 3; ++a)
     cells[a] = std::max(1, static_cast<int>(std::floor((hi(a) - lo(a)) / side)) + 1);
 }
-
-int cellAlong(double x, double lo, double side, int cells)
-{
-  const double c = std::floor((x - lo) / side);
-  return c < 0 ? -1 : c >= cells ? cells : static_cast<int>(c);
-}
 }
 
 double LocalCorrection::supportRadius(const std::vector<Point3>& points, std::size_t neighbours)
@@ -75,7 +69,8 @@ LocalCorrection LocalCorrection::fit(const std::vector<Point3>& points, const st
     std::size_t k = 0, stride = 1;
     for (int a = 0; a < 3; ++a)
     {
-      const int i = std::clamp(cellAlong(p(a), lo(a), side, c.Cells[a]), 0, c.Cells[a] - 1);
+      // (p within [lo, hi]: its cell is a number below Cells.)
+      const int i = std::clamp(static_cast<int>(std::floor((p(a) - lo(a)) / side)), 0, c.Cells[a] - 1);
       k += stride * static_cast<std::size_t>(i);
       stride *= static_cast<std::size_t>(c.Cells[a]);
     }
