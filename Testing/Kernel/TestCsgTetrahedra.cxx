@@ -441,6 +441,30 @@ TEST(CsgTetrahedra, ManyClausesAreExact)
   expectSame(surface, csgTetrahedra(g, s.values, clauses, sequentialFor, CsgPath::GeneralOnly));
 }
 
+TEST(CsgTetrahedra, ABedThinnerThanTheKeptDistanceIsClosed)
+{
+  // A bed 3e-6 thick, 0 <= f <= 3e-6, f = z - 0.5 tilted by 5e-5 across
+  // the cube: along the layer of nodes z = 0.5 both its functions lie
+  // within 1e-3 of a spacing's difference (1e-4) of 0. Pushed out to that
+  // distance both, they were equal at every such node, and both crossed
+  // each edge of the layer at one place: two named points there, edges
+  // without their opposite (a fuzzer's map: a series' two surfaces 2 cm
+  // apart under the box's top at 80 m a spacing).
+  const GridGeometry g = unitGrid();
+  const std::vector<Function> functions = { [](const Point3& p)
+    { return p.z() - 0.5 + 5e-5 * (p.x() + 0.7 * p.y() - 0.83); } };
+  const Sampled s = sample(g, functions);
+  std::vector<double> upper = s.samples[0];
+  for (double& v : upper)
+    v -= 3e-6;
+  const std::vector<const double*> values = { s.values[0], upper.data() };
+  const CsgSurface surface = csgTetrahedra(g, values, { { { 0, false }, { 1, true } } });
+  expectClosedAndOriented(surface.mesh);
+  EXPECT_GT(surface.mesh.triangles.size(), 200u);
+  EXPECT_NEAR(enclosedVolume(surface.mesh), 0.0, 1e-4);
+  expectSame(surface, csgTetrahedra(g, values, { { { 0, false }, { 1, true } } }, sequentialFor, CsgPath::GeneralOnly));
+}
+
 TEST(CsgTetrahedra, RefusesBadInput)
 {
   const GridGeometry g = unitGrid();

@@ -372,3 +372,31 @@ TEST(RockSolids, AnOlderRootSeriesHasNoSolidAsItHasNoRock)
   }
   EXPECT_NEAR(total, boxVolume(m.model), 1e-9 * boxVolume(m.model));
 }
+
+TEST(RockSolids, ARockThinnerThanTheKeptDistanceIsClosed)
+{
+  // A fuzzer's map: rock B is 2 cm thick (its series' surfaces 0 and 0.021
+  // apart) under the box's top at 80 m a spacing, where both its
+  // functions lie within 1e-3 of a spacing of 0 at the top's nodes. Its
+  // solid had 6 edges without their opposite (CsgTetrahedra's
+  // ABedThinnerThanTheKeptDistanceIsClosed).
+  std::vector<std::string> warnings;
+  const MapDocument doc = parseMapDocument(
+    readTextFile(GEOSKETCH_TESTING_DATA_DIR "/FuzzCrashes/rocksolids-thin-rock-under-the-top.json"), "thin.json", &warnings);
+  GeologicModelOptions modelOptions;
+  modelOptions.contactSpacing = 0.05 * doc.map.bounds.diagonal(); // as the fuzzer builds it
+  const GeologicModel model = GeologicModel::build(doc, interpretMap(doc), nullptr, modelOptions);
+  RockSolidsOptions options;
+  options.nx = options.ny = options.nz = 6;
+  options.coarseStep = 1;
+  const auto solids = rockSolids(model, options);
+  bool thin = false;
+  for (const auto& s : solids)
+  {
+    const std::string& name = model.rockNames()[static_cast<std::size_t>(s.rock)];
+    expectClosedAndOriented(s.mesh, name, false);
+    EXPECT_GT(s.volume, 0.0) << name;
+    thin = thin || name == "B";
+  }
+  EXPECT_TRUE(thin) << "rock B has no solid";
+}

@@ -45,9 +45,10 @@ namespace geosketch
 namespace csg
 {
 /// A value within this fraction of its node's largest difference to an
-/// axis neighbour is pushed out to it (keeping its side; 0 counts as
-/// positive): the interpolant's zero set then keeps that far from the node,
-/// and no two named points fall on one place.
+/// axis neighbour is pushed out to between half of it and it (keeping its
+/// side and the order of values; 0 counts as positive): the interpolant's
+/// zero set then keeps at least half that far from the node, and no two
+/// named points fall on one place.
 constexpr double Keep = 1e-3;
 
 using Int3 = std::array<int, 3>;
@@ -223,6 +224,16 @@ public:
         function.tilt[0] * (g[0] * function.step[0] - 1.0);
     return v;
   }
+  /// A value v within `keep` of 0 moved into [keep/2, keep) on its side
+  /// (0 counts as positive), in order: two functions that differ at a node
+  /// (one series' function shifted to two of its surfaces) stay apart
+  /// there. Pushed to keep itself, both became equal wherever both lay
+  /// within keep of 0, and their zero sets crossed the grid's edges at
+  /// one place.
+  static double keptOff(double v, double keep)
+  {
+    return std::abs(v) >= keep ? v : (v < 0 ? -0.5 : 0.5) * (keep + std::abs(v));
+  }
   /// Function f at node n, kept off 0 (Keep).
   double value(std::uint32_t f, std::size_t n) const
   {
@@ -243,8 +254,7 @@ public:
       if (c[axis] + 1 < size[axis])
         largest = std::max(largest, std::abs(sampled(f, n + step[axis]) - v));
     }
-    const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
-    return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
+    return keptOff(v, std::max(Keep * largest, std::numeric_limits<double>::min()));
   }
   /// The same at a node whose coordinates are known (no division to find
   /// them for a boxed function).
@@ -271,8 +281,7 @@ public:
           continue;
         largest = std::max(largest, std::abs(function.scale * (boxedValue(function, b) - function.shift) - v));
       }
-    const double keep = std::max(Keep * largest, std::numeric_limits<double>::min());
-    return std::abs(v) >= keep ? v : v < 0 ? -keep : keep;
+    return keptOff(v, std::max(Keep * largest, std::numeric_limits<double>::min()));
   }
 
   /// Per function, the threshold below which a value is pushed off 0, and

@@ -40,10 +40,12 @@
 //   three planes cross, each keeps its own points there, so every edge
 //   borders two triangles and every point one fan of them.
 // - A value of exactly 0 counts as positive (the grid point lies in the
-//   half-space f >= 0), and a value within 1e-3 of its node's largest
-//   difference to an axis neighbour is pushed out to that (keeping its
-//   side): the interpolant's zero set keeps off the grid's points, and no
-//   two named points fall on one place.
+//   half-space f >= 0), and a value v within k = 1e-3 of its node's largest
+//   difference to an axis neighbour is pushed out to (k + |v|) / 2 on its
+//   side: the interpolant's zero set keeps off the grid's points, two
+//   functions that differ at the node still differ there (a series'
+//   function taken at two close surfaces), and no two named points fall
+//   on one place.
 // - Points are numbered layer of voxels by layer, in the order each layer
 //   made them: the same surface on any threads.
 //
