@@ -59,6 +59,18 @@ inline bool literalDeadFor(bool negated, double scale, double shift, double size
   // A literal is false where scale * (v - shift) < 0 (negated: >= 0).
   return negated ? low > margin : high < -margin;
 }
+
+/// Whether a literal of scale * (v - shift) is true for every v in
+/// [least, greatest], with literalDeadFor's margin.
+inline bool literalTrueFor(bool negated, double scale, double shift, double size, double offset, double least, double greatest)
+{
+  const double margin = 1e-9 * size * (std::abs(least) + std::abs(greatest) + offset) + 1e-300;
+  double low = scale * (least - shift), high = scale * (greatest - shift);
+  if (low > high)
+    std::swap(low, high);
+  // A literal is true where scale * (v - shift) >= 0 (negated: < 0).
+  return negated ? high < -margin : low > margin;
+}
 }
 
 void Extractor::computeMasks(const ParallelFor& parallel)
@@ -144,11 +156,18 @@ void Extractor::computeMasks(const ParallelFor& parallel)
     bricked = bricked && ValuesSize[a] >= NodeOrigin[a] + size && size >= 2;
   }
   // dead[c][brick], the bricks meeting this grid, x fastest.
-  std::vector<std::vector<char>> dead;
+  std::vector<std::vector<char>> dead, deadRow; // (deadRow[c][by + bz * brickCount[1]]: dead in every brick of the row)
+  // Per literal (a function, negated or not) the bricks where it is true
+  // throughout, and per clause and literal that table (null: none): there
+  // its bits are left as cleared, the literal true, without evaluating it
+  // (a brick's bounds hold at its nodes, the faces' included).
+  std::vector<std::vector<char>> literalTrueIn;
+  std::vector<std::vector<const char*>> trueOf(Clauses.size());
   if (bricked)
   {
     const std::size_t brickTotal = static_cast<std::size_t>(brickCount[0]) * brickCount[1] * brickCount[2];
     dead.assign(Clauses.size(), std::vector<char>());
+    deadRow.assign(Clauses.size(), std::vector<char>());
     auto literalDead = [&](const CsgLiteral& l, int bx, int by, int bz)
     {
       const CsgFunction& f = Values[l.function];
@@ -183,6 +202,7 @@ void Extractor::computeMasks(const ParallelFor& parallel)
     std::sort(literals.begin(), literals.end());
     literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
     std::vector<std::vector<char>> literalDeadIn(literals.size());
+    literalTrueIn.assign(literals.size(), std::vector<char>());
     parallel(literals.size(),
       [&](std::size_t from, std::size_t to)
       {
@@ -198,6 +218,8 @@ void Extractor::computeMasks(const ParallelFor& parallel)
           const CsgBricks& b = f.bricks;
           std::vector<char>& d = literalDeadIn[k];
           d.resize(brickTotal);
+          std::vector<char>& alive = literalTrueIn[k];
+          alive.resize(brickTotal);
           const std::size_t rowLength = static_cast<std::size_t>(b.hi[0] - b.lo[0] + 1);
           const std::size_t planeSize = rowLength * static_cast<std::size_t>(b.hi[1] - b.lo[1] + 1);
           const std::size_t along[3] = { 1, rowLength, planeSize };
@@ -237,6 +259,7 @@ void Extractor::computeMasks(const ParallelFor& parallel)
                     least += tiltLow[a][index[a]];
                     greatest += tiltHigh[a][index[a]];
                   }
+                alive[at] = literalTrueFor(l.negated, scale, shift, size, offset, least, greatest);
                 d[at++] = literalDeadFor(l.negated, scale, shift, size, offset, least, greatest);
               }
             }
@@ -248,11 +271,16 @@ void Extractor::computeMasks(const ParallelFor& parallel)
         for (std::size_t c = from; c < to; ++c)
         {
           std::vector<const char*> mine;
-          for (const CsgLiteral& l : Clauses[c])
+          trueOf[c].assign(Clauses[c].size(), nullptr);
+          for (std::size_t k = 0; k < Clauses[c].size(); ++k)
           {
+            const CsgLiteral& l = Clauses[c][k];
             const auto it = std::lower_bound(literals.begin(), literals.end(), std::make_pair(l.function, l.negated));
             if (it != literals.end() && *it == std::make_pair(l.function, l.negated))
+            {
               mine.push_back(literalDeadIn[static_cast<std::size_t>(it - literals.begin())].data());
+              trueOf[c][k] = literalTrueIn[static_cast<std::size_t>(it - literals.begin())].data();
+            }
           }
           if (mine.empty())
             continue; // (empty: never dead by brick)
@@ -261,6 +289,13 @@ void Extractor::computeMasks(const ParallelFor& parallel)
           for (const char* literal : mine)
             for (std::size_t b = 0; b < brickTotal; ++b)
               d[b] |= literal[b];
+          // (And whether it is dead in every brick of a row of bricks.)
+          const std::size_t rowsOfBricks = static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(brickCount[2]);
+          std::vector<char>& r = deadRow[c];
+          r.assign(rowsOfBricks, 1);
+          for (std::size_t row = 0; row < rowsOfBricks; ++row)
+            for (std::size_t bx = 0; bx < static_cast<std::size_t>(brickCount[0]) && r[row]; ++bx)
+              r[row] = d[row * static_cast<std::size_t>(brickCount[0]) + bx];
         }
       });
   }
@@ -323,11 +358,16 @@ void Extractor::computeMasks(const ParallelFor& parallel)
       }
   };
 
+  // A node's own brick along an axis (local index): the brick whose
+  // voxels it is the lower corner of, or the last voxel's brick for the
+  // last node (a brick's bounds hold at its nodes, its far face's too).
+  auto ownBrick = [&](std::size_t a, int g) { return std::min(g, lastVoxel[a]) / B - brickLo[a]; };
+
   parallel(rows,
     [&](std::size_t firstRow, std::size_t lastRow)
     {
       // The row's live runs of nodes [first, last) per clause.
-      std::vector<std::pair<std::size_t, std::size_t>> runs;
+      std::vector<std::pair<std::size_t, std::size_t>> runs, literalRuns;
       std::vector<char> liveBrick(static_cast<std::size_t>(bricked ? brickCount[0] : 0));
       for (std::size_t row = firstRow; row < lastRow; ++row)
       {
@@ -339,10 +379,14 @@ void Extractor::computeMasks(const ParallelFor& parallel)
           for (std::size_t w = 0; w < Words; ++w)
             Masks[(p - Origin) * Words + w] = allNegative[w];
         int byOf[2] = { -1, -1 }, bzOf[2] = { -1, -1 };
+        std::size_t ownRow = 0; // the row of bricks of the row's nodes' own bricks
         if (bricked)
         {
           bricksOfNode(1, NodeOrigin[1] + j, byOf);
           bricksOfNode(2, NodeOrigin[2] + k, bzOf);
+          ownRow = static_cast<std::size_t>(brickCount[0]) *
+            (static_cast<std::size_t>(ownBrick(1, NodeOrigin[1] + j)) +
+              static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(ownBrick(2, NodeOrigin[2] + k)));
         }
         // (A literal at a time along the row: each function read in order.)
         for (std::size_t c = 0; c < Clauses.size(); ++c)
@@ -352,6 +396,16 @@ void Extractor::computeMasks(const ParallelFor& parallel)
           runs.assign(1, { std::size_t(0), nx });
           if (bricked && !dead[c].empty())
           {
+            // (Nothing to do in a row whose bricks the clause is dead in,
+            // every literal false there as set above: most clauses, a
+            // fault block's, in most rows.)
+            bool anyLive = false;
+            for (int by : byOf)
+              for (int bz : bzOf)
+                anyLive = anyLive ||
+                  (by >= 0 && bz >= 0 && !deadRow[c][static_cast<std::size_t>(by) + static_cast<std::size_t>(brickCount[1]) * static_cast<std::size_t>(bz)]);
+            if (!anyLive)
+              continue;
             // The x bricks where the clause may hold in one of the row's
             // bricks along y and z; a node is live when a brick on either
             // side of it is.
@@ -391,10 +445,35 @@ void Extractor::computeMasks(const ParallelFor& parallel)
             const double scale = f.scale, shift = f.shift;
             const std::uint64_t bit = std::uint64_t(1) << (Shift[c] + l);
             const bool negated = Clauses[c][l].negated;
+            // (The runs but the nodes whose own brick has the literal true
+            // throughout.)
+            const std::vector<std::pair<std::size_t, std::size_t>>* evaluated = &runs;
+            if (bricked && !trueOf[c].empty() && trueOf[c][l])
+            {
+              const char* aliveRow = trueOf[c][l] + ownRow;
+              literalRuns.clear();
+              for (const auto& [first, last] : runs)
+                for (std::size_t i = first; i < last;)
+                {
+                  const int bx = ownBrick(0, NodeOrigin[0] + static_cast<int>(i));
+                  const std::size_t end = bx + 1 == brickCount[0]
+                    ? last
+                    : std::min(last, static_cast<std::size_t>((bx + 1 + brickLo[0]) * B - NodeOrigin[0]));
+                  if (!aliveRow[bx])
+                  {
+                    if (!literalRuns.empty() && literalRuns.back().second == i)
+                      literalRuns.back().second = end;
+                    else
+                      literalRuns.emplace_back(i, end);
+                  }
+                  i = end;
+                }
+              evaluated = &literalRuns;
+            }
             if (!f.boxed)
             {
               const double* v = f.values + begin;
-              for (const auto& [first, last] : runs)
+              for (const auto& [first, last] : *evaluated)
               {
                 if (negated)
                   for (std::size_t i = first; i < last; ++i)
@@ -413,7 +492,7 @@ void Extractor::computeMasks(const ParallelFor& parallel)
               rowLength * (static_cast<std::size_t>(qj - f.lo[1]) + static_cast<std::size_t>(f.hi[1] - f.lo[1] + 1) * static_cast<std::size_t>(qk - f.lo[2]));
             const bool tilted = f.tilt[0] != 0 || f.tilt[1] != 0 || f.tilt[2] != 0;
             const double base = tilted ? f.tilt[1] * (gj * f.step[1] - 1.0) + f.tilt[2] * (gk * f.step[2] - 1.0) : 0.0;
-            for (const auto& [first, last] : runs)
+            for (const auto& [first, last] : *evaluated)
               for (std::size_t i = first; i < last; ++i)
               {
                 const int gi = NodeOrigin[0] + static_cast<int>(i);
