@@ -2,10 +2,10 @@
 # .vtm, .ts or .obj, layer-cake models as .vtm, .gltf or .obj, pictures,
 # each to a temporary name renamed): a library of their own, which GeoSketch
 # Studio's export writes with too.
-add_library(GeoSketchModelFiles STATIC OutputFiles.cxx RockSolidFiles.cxx SectionModelFiles.cxx)
+add_library(GeoSketchModelFiles STATIC OutputFiles.cxx RockSolidFiles.cxx RockSolidVtpFile.cxx SectionModelFiles.cxx)
 target_include_directories(GeoSketchModelFiles PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(GeoSketchModelFiles PUBLIC
-  GeoSketch::IOKernel GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::LayerCake VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  GeoSketch::IOKernel GeoSketch::ImplicitKernel GeoSketch::Meshing GeoSketch::LayerCake VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML
   VTK::IOImage VTK::RenderingCore)
 
 # The `geosketch` command line (../shared/spec/cli.md): one executable, one

@@ -1,6 +1,7 @@
 #include "RockSolidFiles.h"
 
 #include "OutputFiles.h"
+#include "RockSolidVtpFile.h"
 
 #include "DocumentError.h"
 #include "RockColors.h"
@@ -245,12 +246,18 @@ void RockSolidsWriter::Internals::write(Piece& piece)
 {
   // (Its blocks made, the kernel's mesh let go, the blocks written and let
   // go: one rock's blocks in memory.)
+  // (The surface written from the kernel's mesh, the file VTK's writer
+  // writes: RockSolidVtpFile.h.)
   const LegendRock& rock = legend->at(static_cast<std::size_t>(piece.solid.rock));
-  const vtkSmartPointer<vtkPolyData> surface = rockSolidBlock(piece.solid, rock);
-  vtkSmartPointer<vtkUnstructuredGrid> grid = piece.volume ? rockVolumeBlock(*piece.volume, rock) : nullptr;
   const int r = piece.solid.rock;
+  const std::filesystem::path surfaceFile = temporary / stem / (stem + "_r" + std::to_string(r) + ".vtp");
+  vtkSmartPointer<vtkPolyData> surface;
+  if (!writeRockSolidVtp(piece.solid, rock, surfaceFile))
+    surface = rockSolidBlock(piece.solid, rock);
+  vtkSmartPointer<vtkUnstructuredGrid> grid = piece.volume ? rockVolumeBlock(*piece.volume, rock) : nullptr;
   piece = Piece();
-  writePiece<vtkXMLPolyDataWriter>(surface.Get(), temporary / stem / (stem + "_r" + std::to_string(r) + ".vtp"));
+  if (surface)
+    writePiece<vtkXMLPolyDataWriter>(surface.Get(), surfaceFile);
   if (grid)
     writePiece<vtkXMLUnstructuredGridWriter>(grid.Get(), temporary / stem / (stem + "_v" + std::to_string(r) + ".vtu"));
   const std::lock_guard<std::mutex> lock(mutex);

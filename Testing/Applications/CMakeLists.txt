@@ -11,6 +11,12 @@ target_compile_definitions(GeoSketchCliTests PRIVATE
   GEOSKETCH_SHARED_DIR="${GEOSKETCH_SHARED_DIR}"
   GEOSKETCH_TESTING_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(GeoSketchCliTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
+# The files the commands write, in-process (no display).
+add_executable(GeoSketchModelFilesTests TestRockSolidVtpFile.cxx)
+target_link_libraries(GeoSketchModelFilesTests PRIVATE GTest::gtest GTest::gtest_main GeoSketchModelFiles
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_definitions(GeoSketchModelFilesTests PRIVATE GEOSKETCH_DATA_DIR="${GEOSKETCH_DATA_DIR}")
+gtest_discover_tests(GeoSketchModelFilesTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
 # The tests that open a window (a picture, the viewer) also carry the label
 # `render`: the sanitizer build runs everything else, with no display
 # (`ctest -LE render`). (Set after the discovery, by a script ctest reads
