@@ -45,31 +45,36 @@ Extractor::Extractor(const GridGeometry& grid, const std::vector<CsgFunction>& v
 
 namespace
 {
-/// Whether a literal of scale * (v - shift) is false for every v in
-/// [least, greatest] (size and offset: |scale| and |shift|), with a margin
-/// for the rounding of the tilt, so that only values clear of the
-/// literal's zero decide.
-inline bool literalDeadFor(bool negated, double scale, double shift, double size, double offset, double least, double greatest)
+/// scale * (v - shift) over v in [least, greatest] (size and offset:
+/// |scale| and |shift|) as [low, high], and a margin for the rounding of
+/// the tilt, so that only values clear of a literal's zero decide.
+struct ScaledRange
 {
-  const double margin = 1e-9 * size * (std::abs(least) + std::abs(greatest) + offset) + 1e-300;
-  // Scaled values: scale * (v - shift) over [least, greatest].
-  double low = scale * (least - shift), high = scale * (greatest - shift);
-  if (low > high)
-    std::swap(low, high);
-  // A literal is false where scale * (v - shift) < 0 (negated: >= 0).
-  return negated ? low > margin : high < -margin;
+  double low, high, margin;
+};
+
+inline ScaledRange scaledRange(double scale, double shift, double size, double offset, double least, double greatest)
+{
+  ScaledRange r{ scale * (least - shift), scale * (greatest - shift),
+    1e-9 * size * (std::abs(least) + std::abs(greatest) + offset) + 1e-300 };
+  if (r.low > r.high)
+    std::swap(r.low, r.high);
+  return r;
 }
 
-/// Whether a literal of scale * (v - shift) is true for every v in
-/// [least, greatest], with literalDeadFor's margin.
+/// Whether a literal of scale * (v - shift) is false for every v in
+/// [least, greatest] (false where scale * (v - shift) < 0; negated: >= 0).
+inline bool literalDeadFor(bool negated, double scale, double shift, double size, double offset, double least, double greatest)
+{
+  const ScaledRange r = scaledRange(scale, shift, size, offset, least, greatest);
+  return negated ? r.low > r.margin : r.high < -r.margin;
+}
+
+/// Whether it is true for every v in [least, greatest].
 inline bool literalTrueFor(bool negated, double scale, double shift, double size, double offset, double least, double greatest)
 {
-  const double margin = 1e-9 * size * (std::abs(least) + std::abs(greatest) + offset) + 1e-300;
-  double low = scale * (least - shift), high = scale * (greatest - shift);
-  if (low > high)
-    std::swap(low, high);
-  // A literal is true where scale * (v - shift) >= 0 (negated: < 0).
-  return negated ? high < -margin : low > margin;
+  const ScaledRange r = scaledRange(scale, shift, size, offset, least, greatest);
+  return negated ? r.high < -r.margin : r.low > r.margin;
 }
 }
 
