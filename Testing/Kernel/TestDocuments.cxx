@@ -312,6 +312,18 @@ std::vector<MalformedCase> malformedMapCases()
       withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
         "throw_profile": [[-50, 40], [-40, 10]]})"),
       "/structures/0/throw_profile/1/1", { "depth" } },
+    { "surface_points_empty",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "surface_points": []})"),
+      "/structures/0/surface_points", { "at least one" } },
+    { "surface_points_not_a_triple",
+      withStructures(R"({"type": "normal-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "surface_points": [[1, 2, 3], [1, 2]]})"),
+      "/structures/0/surface_points/1", { "[x, y, z]" } },
+    { "surface_points_not_a_number",
+      withStructures(R"({"type": "reverse-fault", "trace": [[0, 0], [5, 5]], "dip": 60, "hanging_wall": "left",
+        "surface_points": [[1, 2, 3], [1, "two", 3]]})"),
+      "/structures/0/surface_points/1/1" },
     // 1e400 overflows a double: nlohmann rejects it while parsing (out_of_range 406),
     // so the reader reports it for the whole document.
     { "overflow_1e400", mapFrame(R"({"bounds": [0, 0, 1e400, 1], "bottom": -1})"), "", { "1e400" } },
@@ -647,7 +659,7 @@ const std::string FullMapText = R"({
     {"type": "dome", "at": [50, 60], "limb_dip": 15},
     {"type": "basin", "at": [70, 80]},
     {"type": "normal-fault", "trace": [[500, 0], [500, 1000]], "dip": 60, "hanging_wall": "right", "throw": 40,
-     "throw_profile": [[-400, 40], [-100.5, 2.25]]},
+     "throw_profile": [[-400, 40], [-100.5, 2.25]], "surface_points": [[510.5, 20, -10.25], [560, 980, -120]]},
     {"type": "reverse-fault", "trace": [[0, 500], [900, 520]], "dip": 35, "hanging_wall": "left"}
   ],
   "column": [
@@ -707,6 +719,7 @@ void expectSameMap(const MapDocument& a, const MapDocument& b)
     EXPECT_EQ(s.hangingWall, t.hangingWall);
     EXPECT_EQ(s.throwValue, t.throwValue);
     EXPECT_EQ(s.throwProfile, t.throwProfile);
+    EXPECT_EQ(s.surfacePoints, t.surfacePoints);
   }
   ASSERT_EQ(a.column.size(), b.column.size());
   for (std::size_t i = 0; i < a.column.size(); ++i)
@@ -782,6 +795,9 @@ TEST(DocumentsMapRoundTrip, EveryKeySurvivesFormatAndParse)
   EXPECT_EQ(first.structures[6].throwProfile,
     (std::vector<std::array<double, 2>>{ { -400.0, 40.0 }, { -100.5, 2.25 } }));
   EXPECT_TRUE(first.structures[7].throwProfile.empty());
+  EXPECT_EQ(first.structures[6].surfacePoints,
+    (std::vector<Point3>{ Point3(510.5, 20, -10.25), Point3(560, 980, -120) }));
+  EXPECT_TRUE(first.structures[7].surfacePoints.empty());
   EXPECT_EQ(first.structures[7].type, StructureType::ReverseFault);
   EXPECT_EQ(first.structures[7].dip, 35.0);
   EXPECT_EQ(first.structures[7].hangingWall, Side::Left);

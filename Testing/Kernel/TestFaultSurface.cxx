@@ -185,3 +185,66 @@ TEST(FaultDisplacement, TapersTowardATipInsideTheMap)
   EXPECT_NEAR(half, 0.5, 1e-9);
   EXPECT_NEAR(f.restore(Point3(700, 650, -300)).z(), -300, 1e-12);
 }
+
+namespace
+{
+/// A listric fault: x = 500 + d cot 70 + d^2 / 800 at depth d = -z
+/// (steepening upwards, 70 degrees at the surface, 846 m east at the base).
+double listricX(double z)
+{
+  const double d = -z;
+  return 500 + d / std::tan(70 * M_PI / 180) + d * d / 800;
+}
+
+/// Where the fault function crosses 0 along x at (y, z), by bisection
+/// between x = 300 and 1000 (the footwall west, negative).
+double crossingX(const Hbrbf& f, double y, double z)
+{
+  double lo = 300, hi = 1000;
+  EXPECT_LT(f.value(Point3(lo, y, z)), 0.0) << y << " " << z;
+  EXPECT_GT(f.value(Point3(hi, y, z)), 0.0) << y << " " << z;
+  for (int k = 0; k < 60; ++k)
+  {
+    const double mid = 0.5 * (lo + hi);
+    (f.value(Point3(mid, y, z)) < 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}
+
+TEST(FaultSurface, SurfacePointsBendItAwayFromThePlane)
+{
+  // Points picked on a listric fault between y = 300 and 700, every 50 m
+  // and every 50 m of depth, and the plane a table's fit would give it
+  // (the trace at x = 500, 60 degrees: 114 m west of the fault at the
+  // base). The surface passes through the points, between them too, with
+  // the hanging wall east; beyond them (more than twice the constraints'
+  // spacing, 141 m, away along the plane) it is the plane again.
+  const MapFrame map = frame();
+  Structure fault = normalFault({ { 500, -50 }, { 500, 1050 } }, 60, Side::Right);
+  const Hbrbf plane = solveFaultSurface(fault, map);
+  for (double y = 300; y <= 700; y += 50)
+    for (double z = 0; z >= -400; z -= 50)
+      fault.surfacePoints.push_back(Point3(listricX(z), y, z));
+  EXPECT_GT(std::abs(crossingX(plane, 500, -400) - listricX(-400)), 100.0);
+
+  HbrbfReport report;
+  const Hbrbf bent = solveFaultSurface(fault, map, 0, &report);
+  for (const Point3& p : fault.surfacePoints)
+    EXPECT_NEAR(crossingX(bent, p.y(), p.z()), p.x(), 0.5) << p.transpose();
+  // Between the points.
+  for (double y : { 325.0, 475.0, 675.0 })
+    for (double z : { -25.0, -175.0, -375.0 })
+      EXPECT_NEAR(crossingX(bent, y, z), listricX(z), 3.0) << y << " " << z;
+  // The hanging wall east of it.
+  EXPECT_GT(bent.value(Point3(listricX(-200) + 20, 500, -200)), 0.0);
+  EXPECT_LT(bent.value(Point3(listricX(-200) - 20, 500, -200)), 0.0);
+  // Beyond the points, the plane: near the map's south and north edges the
+  // surface at the base lies nearer the plane's 731 m than the points' 846.
+  const double planeAtBase = 500 + 400 / std::tan(60 * M_PI / 180);
+  for (double y : { 20.0, 980.0 })
+  {
+    const double x = crossingX(bent, y, -400);
+    EXPECT_LT(std::abs(x - planeAtBase), std::abs(x - listricX(-400))) << y << ": " << x;
+  }
+}

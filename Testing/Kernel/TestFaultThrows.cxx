@@ -169,4 +169,12 @@ TEST(FaultThrows, GempyImportOfAGrowthFaultWritesItsProfile)
     reported = reported || (w.find("fault \"F\"") != std::string::npos && w.find("taken with depth") != std::string::npos &&
                              w.find("Deep") != std::string::npos);
   EXPECT_TRUE(reported);
+  // Its 12 points kept on the fault, and said so.
+  ASSERT_EQ(st.surfacePoints.size(), 12u);
+  EXPECT_NEAR(st.surfacePoints[3].z(), -240.0, 1e-9);
+  EXPECT_NEAR(st.surfacePoints[3].x(), 500 + 240 / std::tan(Dip), 1e-3); // (as the table writes it)
+  bool pointsReported = false;
+  for (const std::string& w : warnings)
+    pointsReported = pointsReported || w.find("its surface through its 12 points") != std::string::npos;
+  EXPECT_TRUE(pointsReported);
 }

@@ -236,7 +236,7 @@ void readStructures(const JsonFields& f, const json& root, MapDocument& doc)
       case StructureType::NormalFault:
       case StructureType::ReverseFault:
       {
-        f.warnUnknownKeys(s, ptr, { "type", "trace", "dip", "hanging_wall", "throw", "throw_profile" });
+        f.warnUnknownKeys(s, ptr, { "type", "trace", "dip", "hanging_wall", "throw", "throw_profile", "surface_points" });
         st.trace = f.polyline(f.required(s, ptr, "trace"), ptr + "/trace", 2);
         st.dip = f.numberIn(f.required(s, ptr, "dip"), ptr + "/dip", 0.0, 90.0);
         st.hangingWall = readSide(f, f.required(s, ptr, "hanging_wall"), ptr + "/hanging_wall");
@@ -274,6 +274,23 @@ void readStructures(const JsonFields& f, const json& root, MapDocument& doc)
                 f.fail(here + "/1", "the throw may change by less than the depth between two entries");
             }
             st.throwProfile.push_back({ z, value });
+          }
+        }
+        if (const json* t = f.optional(s, "surface_points"))
+        {
+          // [[x, y, z], ...]: points on the fault's surface.
+          const std::string at = ptr + "/surface_points";
+          const json& points = f.array(*t, at);
+          if (points.empty())
+            f.fail(at, "surface points, when given, need at least one [x, y, z]");
+          for (std::size_t e = 0; e < points.size(); ++e)
+          {
+            const std::string here = at + "/" + std::to_string(e);
+            const json& row = f.array(points[e], here);
+            if (row.size() != 3)
+              f.fail(here, "expected [x, y, z]");
+            st.surfacePoints.push_back(Point3(f.number(row[0], here + "/0"), f.number(row[1], here + "/1"),
+              f.number(row[2], here + "/2")));
           }
         }
         break;
@@ -468,6 +485,13 @@ json structureJson(const Structure& s)
         for (const auto& [z, t] : s.throwProfile)
           profile.push_back({ z, t });
         st["throw_profile"] = profile;
+      }
+      if (!s.surfacePoints.empty())
+      {
+        json points = json::array();
+        for (const Point3& p : s.surfacePoints)
+          points.push_back({ p.x(), p.y(), p.z() });
+        st["surface_points"] = points;
       }
       break;
   }

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <set>
@@ -334,9 +335,20 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
     {
       throw DocumentError(orientationsPath, "", "fault \"" + name + "\": " + e.what());
     }
+    // (Its points on the surface, which follows them; the plane, as trace
+    // and dip, beyond them.)
+    st.surfacePoints = pts;
     doc.structures.push_back(st);
     faultPlanes.emplace_back(centre, normal);
     faultStructures.emplace_back(name, doc.structures.size() - 1);
+    if (warnings && !pts.empty())
+    {
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(1) << "fault \"" << name << "\" (structure " << doc.structures.size() - 1
+           << "): its surface through its " << pts.size() << " points (surface_points), and beyond them the plane "
+           << (poles.empty() ? "fitted to them" : "of its orientations") << " (dip " << st.dip << ")";
+      warnings->push_back(line.str());
+    }
   }
   // Dense surfaces (horizons picked from seismic): their local planes as
   // orientations, each fault's walls apart.

@@ -79,6 +79,7 @@ FaultConstraints faultConstraints(
   constexpr double MaxTraceSamples = 600.0;
   const double step = std::max(spacing, total / MaxTraceSamples);
   FaultConstraints out;
+  std::vector<Eigen::Vector3d> planeNormal; // per value: its piece's normal
   for (const Piece& piece : pieces)
   {
     const Point2 a = piece.a, b = piece.b;
@@ -94,6 +95,7 @@ FaultConstraints faultConstraints(
       {
         const Point2 q = p + m * (depth * run);
         out.values.push_back({ Point3(q.x(), q.y(), map.top - depth), 0.0 });
+        planeNormal.push_back(n);
       }
     }
     const Point2 mid = 0.5 * (a + b);
@@ -102,6 +104,32 @@ FaultConstraints faultConstraints(
   if (out.gradients.empty())
     throw std::invalid_argument(name(fault, structureIndex) +
       (hasLength ? ": the trace passes nowhere near the map" : ": the trace has no length"));
+  if (!fault.surfacePoints.empty())
+  {
+    // Points on the fault itself: the surface passes through them, and the
+    // plane's points stand only where no point lies within twice `spacing`
+    // along the plane (measured in the plane: the points may lie a hundred
+    // metres off it, and a plane's point beside them would fold the
+    // surface). The normals on the trace still say which side is the
+    // hanging wall.
+    const double reachAlong = 2 * spacing;
+    std::vector<ValueConstraint> kept;
+    for (std::size_t k = 0; k < out.values.size(); ++k)
+    {
+      const Eigen::Vector3d& n = planeNormal[k];
+      bool near = false;
+      for (std::size_t i = 0; i < fault.surfacePoints.size() && !near; ++i)
+      {
+        const Eigen::Vector3d d = fault.surfacePoints[i] - out.values[k].position;
+        near = (d - d.dot(n) * n).squaredNorm() <= reachAlong * reachAlong;
+      }
+      if (!near)
+        kept.push_back(out.values[k]);
+    }
+    out.values = std::move(kept);
+    for (const Point3& p : fault.surfacePoints)
+      out.values.push_back({ p, 0.0 });
+  }
   return out;
 }
 

@@ -26,7 +26,12 @@ Eigen::Vector3d faultNormal(const Point2& along, Side hangingWall, double dipDeg
 /// normal at the middle of every trace segment. Only the trace within half
 /// the map's diagonal plus the fault's sideways travel to the base of the map
 /// is sampled, at most 600 points along it (wider apart than `spacing` when
-/// that would give more). Throws std::invalid_argument (naming the structure)
+/// that would give more). A fault with surface points (Structure::surfacePoints)
+/// has them as value constraints too, and keeps only the trace's points
+/// farther than twice `spacing` from every one of them along the plane: its
+/// surface passes through its points, and is the plane of its trace and dip
+/// beyond them. Throws
+/// std::invalid_argument (naming the structure)
 /// for a fault that is not a fault, dips 0 degrees, has no hanging wall, or
 /// whose trace has no length or none near the map.
 FaultConstraints faultConstraints(

@@ -23,7 +23,7 @@ bool sameStructure(const Structure& a, const Structure& b)
 {
   return a.type == b.type && a.at == b.at && a.trace == b.trace && a.dip == b.dip && a.dipDirection == b.dipDirection &&
     a.strike == b.strike && a.limbDip == b.limbDip && a.hangingWall == b.hangingWall && a.throwValue == b.throwValue &&
-    a.throwProfile == b.throwProfile;
+    a.throwProfile == b.throwProfile && a.surfacePoints == b.surfacePoints;
 }
 
 bool sameFrame(const MapFrame& a, const MapFrame& b)
