@@ -96,6 +96,7 @@ TEST(FaultThrows, MeasuredOnEachHorizonAcrossTheFault)
 {
   std::mt19937 rng(9);
   MapDocument doc;
+  doc.map.top = 0, doc.map.bottom = -1000;
   const std::vector<double> depths{ -200.0, -450.0, -700.0 }, throws{ 3.0, 25.0, 70.0 };
   doc.contactObservations = offsetHorizons(depths, throws, 3000, rng);
   // A horizon of ten points: too few near the fault to be measured.
@@ -120,6 +121,7 @@ TEST(FaultThrows, MeasuredOnEachHorizonAcrossTheFault)
   }
   // A reverse fault measures negative.
   MapDocument reversed;
+  reversed.map = doc.map;
   reversed.contactObservations = offsetHorizons(depths, { -3.0, -25.0, -70.0 }, 3000, rng);
   const std::vector<HorizonThrow> up = measureFaultThrows(reversed, Centre, Normal, {});
   ASSERT_EQ(up.size(), 3u);
@@ -177,4 +179,69 @@ TEST(FaultThrows, GempyImportOfAGrowthFaultWritesItsProfile)
   for (const std::string& w : warnings)
     pointsReported = pointsReported || w.find("its surface through its 12 points") != std::string::npos;
   EXPECT_TRUE(pointsReported);
+}
+
+TEST(FaultThrows, ARoughHorizonMeasuresAlikeDenseOrSparse)
+{
+  // Horizons with relief (25 m bumps some 900 m across, the same on both
+  // walls before the fault lowered the hanging wall by 70 m at depth and
+  // by a few metres up), picked at 6,000 points, then every 30th of them.
+  // The throw is measured over the same ground (half the fault points'
+  // stretch) at either density, and agrees within some 10 m; the
+  // relief near the fault biases it either way by less than its height;
+  // and the deep horizon's throw decides the sense, not the shallow
+  // ones' few metres of the other sign.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  const std::vector<double> depths{ -200.0, -450.0, -700.0 }, throws{ -2.0, -1.0, 70.0 };
+  std::vector<ContactObservation> dense;
+  for (std::size_t h = 0; h < depths.size(); ++h)
+    for (int i = 0; i < 6000; ++i)
+    {
+      const double x = u(rng), y = u(rng);
+      const double relief = 25.0 * std::sin(2 * M_PI * x / 900.0 + h) * std::cos(2 * M_PI * y / 1100.0);
+      const Point3 footwall(x, y, depths[h] + 0.02 * x + relief), hangingWall(x, y, footwall.z() - throws[h]);
+      if (Normal.dot(footwall - Centre) < 0)
+        dense.push_back({ footwall, "R" + std::to_string(h) });
+      else if (Normal.dot(hangingWall - Centre) > 0)
+        dense.push_back({ hangingWall, "R" + std::to_string(h) });
+    }
+  const std::vector<Point3> faultPoints{ Point3(500 + 100 / std::tan(Dip), 100, -100),
+    Point3(500 + 800 / std::tan(Dip), 900, -800) };
+  // And a horizon folded beside the fault on one wall (200 m waves on the
+  // hanging wall only): one set of slopes does not fit it (a misfit of a
+  // tenth of the model's height, though its many picks pin the fit's
+  // throw to a few metres), and it is not measured.
+  for (int i = 0; i < 6000; ++i)
+  {
+    const double x = u(rng), y = u(rng);
+    const Point3 footwall(x, y, -320.0 + 0.02 * x);
+    const Point3 hangingWall(x, y, -340.0 + 200.0 * std::sin(2 * M_PI * y / 700.0) * std::sin(2 * M_PI * x / 500.0));
+    if (Normal.dot(footwall - Centre) < 0)
+      dense.push_back({ footwall, "Folded" });
+    else if (Normal.dot(hangingWall - Centre) > 0)
+      dense.push_back({ hangingWall, "Folded" });
+  }
+  MapDocument all, sparse;
+  all.map.top = sparse.map.top = 0;
+  all.map.bottom = sparse.map.bottom = -1000;
+  all.contactObservations = dense;
+  for (std::size_t i = 0; i < dense.size(); i += 30)
+    sparse.contactObservations.push_back(dense[i]);
+  const std::vector<HorizonThrow> a = measureFaultThrows(all, Centre, Normal, faultPoints);
+  const std::vector<HorizonThrow> b = measureFaultThrows(sparse, Centre, Normal, faultPoints);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    const std::size_t horizon = 2 - k; // (the deepest first)
+    ASSERT_EQ(a[k].rock, "R" + std::to_string(horizon));
+    ASSERT_EQ(b[k].rock, a[k].rock);
+    EXPECT_NEAR(b[k].measured, a[k].measured, 12.0) << a[k].rock << ": sparse and dense";
+    EXPECT_NEAR(a[k].measured, cutoffSeparation(throws[horizon]), 25.0) << a[k].rock;
+    EXPECT_EQ(a[k].band, b[k].band) << "the same ground at either density";
+    EXPECT_GT(a[k].error, 0.0);
+    EXPECT_LT(a[k].error, b[k].error) << "more picks, a smaller error";
+  }
+  EXPECT_GT(a[0].measured, 40.0);
 }

@@ -1,5 +1,6 @@
 #include "FaultThrows.h"
 
+#include <Eigen/LU>
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -45,7 +46,11 @@ std::vector<HorizonThrow> measureFaultThrows(const MapDocument& doc, const Point
     for (const Point3& p : points)
       x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
     const double spacing = std::sqrt((x1 - x0) * (y1 - y0) / static_cast<double>(points.size()));
-    const double band = options.bandFactor * spacing;
+    // (Where the fault is known, the band is a share of its own stretch, at
+    // least a point spacing: the same band however densely the horizon is
+    // picked. Else a few spacings of the horizon's picks.)
+    const double band = faultPoints.empty() || !(to > from) ? options.bandFactor * spacing
+                                                            : std::max(options.stretchShare * (to - from), spacing);
     if (!(band > 0))
       continue;
     // The stretch: the fault's own, else where this horizon is near the plane.
@@ -63,52 +68,69 @@ std::vector<HorizonThrow> measureFaultThrows(const MapDocument& doc, const Point
         continue;
     }
     const double middle = 0.5 * (lo + hi);
+    // Both walls' points in one fit, z = a + b s + c d + t w (w = 1 on the
+    // hanging wall): the horizon's slopes shared by the walls, so that the
+    // relief of a rough horizon near the fault is not extrapolated twice.
     struct Wall
     {
-      std::vector<Eigen::Vector3d> rows; // (1, s, d)
-      std::vector<double> z;
+      std::size_t points = 0;
       double least = std::numeric_limits<double>::infinity(), most = -std::numeric_limits<double>::infinity();
     } walls[2]; // 0: hanging wall, 1: footwall
+    std::vector<Eigen::Vector4d> rows;
+    std::vector<double> z;
     for (const Point3& p : points)
     {
       const double d = n.dot(p - centre), s = strike.dot(p - centre);
       if (!(std::abs(d) < band) || s < lo || s > hi || d == 0.0)
         continue;
       Wall& w = walls[d > 0 ? 0 : 1];
-      w.rows.emplace_back(1.0, s - middle, d);
-      w.z.push_back(p.z());
+      rows.emplace_back(1.0, s - middle, d, d > 0 ? 1.0 : 0.0);
+      z.push_back(p.z());
+      ++w.points;
       w.least = std::min(w.least, s), w.most = std::max(w.most, s);
     }
-    double cutoff[2];
     bool measured = true;
-    for (int k = 0; k < 2 && measured; ++k)
-    {
-      const Wall& w = walls[k];
-      measured = w.rows.size() >= options.minimumPoints && w.most - w.least >= (hi - lo) / 3.0;
-      if (!measured)
-        break;
-      Eigen::MatrixXd A(static_cast<Eigen::Index>(w.rows.size()), 3);
-      Eigen::VectorXd b(static_cast<Eigen::Index>(w.rows.size()));
-      for (std::size_t i = 0; i < w.rows.size(); ++i)
-      {
-        A.row(static_cast<Eigen::Index>(i)) = w.rows[i].transpose();
-        b(static_cast<Eigen::Index>(i)) = w.z[i];
-      }
-      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-      measured = qr.rank() == 3;
-      if (measured)
-        cutoff[k] = qr.solve(b)(0); // (at s = middle, d = 0)
-      measured = measured && std::isfinite(cutoff[k]);
-    }
+    for (const Wall& w : walls)
+      measured = measured && w.points >= options.minimumPoints && w.most - w.least >= (hi - lo) / 3.0;
     if (!measured)
+      continue;
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(rows.size()), 4);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i)
+    {
+      A.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+      b(static_cast<Eigen::Index>(i)) = z[i];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    if (qr.rank() != 4)
+      continue;
+    const Eigen::Vector4d x = qr.solve(b);
+    // The fit's misfit (its residual's root mean square) and the throw's
+    // standard error: a horizon whose walls one set of slopes does not fit
+    // (a fold beside the fault) or too few picks pin down is not measured.
+    const double sigma2 = (A * x - b).squaredNorm() / std::max(1.0, static_cast<double>(rows.size()) - 4.0);
+    const Eigen::Matrix4d normal = A.transpose() * A;
+    const Eigen::FullPivLU<Eigen::Matrix4d> lu(normal);
+    if (!lu.isInvertible())
+      continue;
+    const double error = std::sqrt(std::max(0.0, sigma2 * lu.inverse()(3, 3))), misfit = std::sqrt(sigma2);
+    const double height = doc.map.top - doc.map.bottom;
+    if (!(error <= options.maximumError * height) || !(misfit <= options.maximumMisfit * height))
+      continue;
+    // (The cutoffs at s = middle, d = 0: the footwall's a, the hanging
+    // wall's a + t.)
+    const double cutoff[2] = { x(0) + x(3), x(0) };
+    if (!std::isfinite(cutoff[0]) || !std::isfinite(cutoff[1]))
       continue;
     HorizonThrow h;
     h.rock = rock;
     h.z = cutoff[0];
     h.measured = cutoff[1] - cutoff[0];
     h.band = band;
-    h.hangingWallPoints = walls[0].rows.size();
-    h.footwallPoints = walls[1].rows.size();
+    h.error = error;
+    h.misfit = misfit;
+    h.hangingWallPoints = walls[0].points;
+    h.footwallPoints = walls[1].points;
     out.push_back(h);
   }
   std::sort(out.begin(), out.end(), [](const HorizonThrow& a, const HorizonThrow& b) { return a.z < b.z; });

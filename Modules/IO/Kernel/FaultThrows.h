@@ -5,17 +5,28 @@
 // fault: Claudius' offsets its top horizon by a few metres and its deepest
 // by some 65 m).
 //
-// Per horizon (the contact observations of one rock) and per wall: the
-// points within `band` of the fault plane on that wall and, along the
-// strike, within the stretch where the fault's own points are (where the
-// fault is known; the whole trace when it has none), fitted by least squares
-// with z = a + b s + c d (s along the strike, d from the plane): the cutoff
-// line is that fit at d = 0, and the throw the footwall's cutoff minus the
-// hanging wall's at the middle of the stretch (positive: the hanging wall
-// down, a normal fault). A wall needs `minimumPoints` points spread over a
-// third of the stretch. The band is `bandFactor` times the horizon's point
-// spacing (the square root of its map area per point), so that a horizon
-// is measured as close to the fault as its picks allow.
+// Per horizon (the contact observations of one rock): the points within
+// `band` of the fault plane and, along the strike, within the stretch where
+// the fault's own points are (where the fault is known; the whole trace when
+// it has none), both walls fitted at once by least squares with
+// z = a + b s + c d + t w (s along the strike, d from the plane, w = 1 on
+// the hanging wall): the walls share the horizon's slopes, and the throw is
+// the footwall's cutoff (a, at d = 0 and the middle of the stretch) minus
+// the hanging wall's (a + t): positive when the hanging wall went down, a
+// normal fault. A wall needs `minimumPoints` points spread over a third of
+// the stretch. Where the fault is known the band is `stretchShare` of its
+// stretch (at least the horizon's point spacing, the square root of its map
+// area per point), so that a horizon picked every 30th point is measured
+// over the same ground as one picked densely (Claudius' deepest horizon:
+// 72, 78, 68 and 97 m with every point, every 4th, 10th and 30th; each wall
+// fitted alone over four spacings gave 68, 65, 87 and 188 m); else
+// `bandFactor` spacings. A horizon is measured only when the fit's misfit
+// (the root mean square of its residual) and the throw's standard error are
+// each at most 5% of the model's height: where one set of slopes does not
+// fit both walls (GemPy's model 7, folded beside its fault: misfits of 111
+// and 165 m in a 1000 m box, errors of 190 and 255 m; Claudius' horizons 6
+// to 26 m in 2610 m) or a few picks leave the throw loose, the throw is left
+// to the other horizons, or to the drift's inference.
 #pragma once
 
 #include "MapDocument.h"
@@ -33,13 +44,18 @@ struct HorizonThrow
   double z = 0.0;        // the hanging wall's cutoff at the middle of the stretch
   double measured = 0.0; // footwall cutoff - hanging-wall cutoff (> 0: normal)
   double band = 0.0;
+  double error = 0.0;    // the throw's standard error (the fit's)
+  double misfit = 0.0;   // the fit's residual, root mean square
   std::size_t hangingWallPoints = 0, footwallPoints = 0;
 };
 
 struct FaultThrowOptions
 {
-  double bandFactor = 4.0;
-  std::size_t minimumPoints = 8;
+  double stretchShare = 0.5;  // the band, as a share of the fault points' stretch
+  double bandFactor = 4.0;    // the band in point spacings, for a fault without points
+  std::size_t minimumPoints = 5;
+  double maximumError = 0.05;  // the throw's standard error, as a share of the model's height
+  double maximumMisfit = 0.05; // the fit's residual (root mean square), as a share of the model's height
 };
 
 /// The throws of the fault through `centre` with normal `normal` (either

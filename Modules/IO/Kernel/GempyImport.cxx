@@ -73,7 +73,9 @@ std::vector<std::vector<std::string>> parseColumnOption(const std::string& colum
 
 /// The fault's throw from the horizons measured across it (FaultThrows.h):
 /// one horizon gives the throw, several a profile with depth; the sense is
-/// the one most of them show. Nothing is set when no horizon is measured.
+/// that of their sum (a few metres either way on the shallow horizons, noise
+/// of their picks, do not outvote 70 m on a deep one). Nothing is set when no
+/// horizon is measured.
 void measureThrows(MapDocument& doc, std::size_t structure, const std::string& name, const Point3& centre,
   const Eigen::Vector3d& normal, const std::vector<Point3>& points, std::vector<std::string>* warnings)
 {
@@ -82,10 +84,13 @@ void measureThrows(MapDocument& doc, std::size_t structure, const std::string& n
     return;
   Structure& st = doc.structures.at(structure);
   std::vector<double> values;
+  double sum = 0.0;
   for (const HorizonThrow& h : horizons)
+  {
     values.push_back(h.measured);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-  const double sense = values[values.size() / 2] < 0 ? -1.0 : 1.0;
+    sum += h.measured;
+  }
+  const double sense = sum < 0 ? -1.0 : 1.0;
   st.type = sense < 0 ? StructureType::ReverseFault : StructureType::NormalFault;
   std::vector<std::array<double, 2>> profile;
   bool folds = false; // a throw changing faster than the depth
@@ -111,15 +116,19 @@ void measureThrows(MapDocument& doc, std::size_t structure, const std::string& n
   }
   else
   {
+    // (The median in the fault's sense: of two, their mean.)
+    for (double& v : values)
+      v *= sense;
     std::sort(values.begin(), values.end());
-    st.throwValue = std::max(0.0, sense * values[values.size() / 2]);
+    const std::size_t m = values.size() / 2;
+    st.throwValue = std::max(0.0, values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]));
     line << "throw " << *st.throwValue << " (the median) measured at the fault on " << horizons.size()
          << (horizons.size() == 1 ? " horizon" : " horizons")
          << (folds ? " (one throw: theirs change faster than the depth between them):" : ":");
   }
   for (const HorizonThrow& h : horizons)
   {
-    line << " " << h.rock << " " << std::max(0.0, sense * h.measured) << " m at z " << h.z;
+    line << " " << h.rock << " " << std::max(0.0, sense * h.measured) << " m (standard error " << h.error << " m, misfit " << h.misfit << " m) at z " << h.z;
     if (sense * h.measured < 0)
       line << " (measured " << sense * h.measured << ")";
     line << " (" << h.hangingWallPoints << " and " << h.footwallPoints << " points within " << h.band << " m);";
