@@ -89,9 +89,13 @@ TEST(SurfaceOrientations, SparseSurfacesAreLeftAlone)
 {
   std::mt19937 random(5);
   MapDocument doc = columnOf({ "basement", "Old" });
-  addHorizon(doc, "Old", -1000, 0.1, 200, random); // 121 points
+  addHorizon(doc, "Old", -1000, 0.1, 250, random); // 81 points (GemPy's sparse models give at most 57)
   EXPECT_TRUE(addSurfaceOrientations(doc).empty());
   EXPECT_TRUE(doc.orientationObservations.empty());
+  // 121 points (a horizon picked every 30th pick) are a dense surface.
+  MapDocument picked = columnOf({ "basement", "Old" });
+  addHorizon(picked, "Old", -1000, 0.1, 200, random);
+  EXPECT_FALSE(addSurfaceOrientations(picked).empty());
 }
 
 TEST(SurfaceOrientations, AFaultsWallsAreFittedApart)

@@ -36,7 +36,7 @@ namespace geosketch
 {
 struct SurfaceOrientationOptions
 {
-  std::size_t minimumPoints = 200;
+  std::size_t minimumPoints = 100;
   double cellFactor = 3.0;
   double radiusFactor = 4.0;
   std::size_t minimumNeighbours = 8;
