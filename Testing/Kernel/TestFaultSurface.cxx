@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace geosketch;
 
@@ -217,7 +218,9 @@ TEST(FaultSurface, SurfacePointsBendItAwayFromThePlane)
   // Points picked on a listric fault between y = 300 and 700, every 50 m
   // and every 50 m of depth, and the plane a table's fit would give it
   // (the trace at x = 500, 60 degrees: 114 m west of the fault at the
-  // base). The surface passes through the points, between them too, with
+  // base). The surface follows the points to within 5 m (their smooth fit,
+  // a quadric off their plane, which a listric fault nearly is), between
+  // them too, with
   // the hanging wall east; beyond them (more than twice the constraints'
   // spacing, 141 m, away along the plane) it is the plane again.
   const MapFrame map = frame();
@@ -231,11 +234,11 @@ TEST(FaultSurface, SurfacePointsBendItAwayFromThePlane)
   HbrbfReport report;
   const Hbrbf bent = solveFaultSurface(fault, map, 0, &report);
   for (const Point3& p : fault.surfacePoints)
-    EXPECT_NEAR(crossingX(bent, p.y(), p.z()), p.x(), 0.5) << p.transpose();
+    EXPECT_NEAR(crossingX(bent, p.y(), p.z()), p.x(), 5.0) << p.transpose();
   // Between the points.
   for (double y : { 325.0, 475.0, 675.0 })
     for (double z : { -25.0, -175.0, -375.0 })
-      EXPECT_NEAR(crossingX(bent, y, z), listricX(z), 3.0) << y << " " << z;
+      EXPECT_NEAR(crossingX(bent, y, z), listricX(z), 5.0) << y << " " << z;
   // The hanging wall east of it.
   EXPECT_GT(bent.value(Point3(listricX(-200) + 20, 500, -200)), 0.0);
   EXPECT_LT(bent.value(Point3(listricX(-200) - 20, 500, -200)), 0.0);
@@ -247,4 +250,38 @@ TEST(FaultSurface, SurfacePointsBendItAwayFromThePlane)
     const double x = crossingX(bent, y, -400);
     EXPECT_LT(std::abs(x - planeAtBase), std::abs(x - listricX(-400))) << y << ": " << x;
   }
+}
+
+TEST(FaultSurface, ScatteredPicksGiveASmoothSurface)
+{
+  // Picks on a plane dipping 60 degrees east, scattered by up to 30 m about
+  // it (seismic picks of a fault, as Claudius' are by 21 m root mean
+  // square): the surface keeps within half the scatter of the plane, and every
+  // vertical line through the picks' footprint crosses it once. (Through
+  // each pick it folded.)
+  const MapFrame map = frame();
+  Structure fault = normalFault({ { 500, -50 }, { 500, 1050 } }, 60, Side::Right);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> scatter(-30.0, 30.0);
+  const Eigen::Vector3d n = faultNormal({ 0, 1 }, Side::Right, 60);
+  for (double y = 300; y <= 700; y += 40)
+    for (double z = -20; z >= -380; z -= 40)
+      fault.surfacePoints.push_back(Point3(500 - z / std::tan(M_PI / 3), y, z) + scatter(rng) * n);
+  const Hbrbf f = solveFaultSurface(fault, map);
+  for (double y = 300; y <= 700; y += 25)
+    for (double z = -30; z >= -370; z -= 20)
+      EXPECT_NEAR(crossingX(f, y, z), 500 - z / std::tan(M_PI / 3), 15.0 / std::sin(M_PI / 3)) << y << " " << z;
+  for (double y = 300; y <= 700; y += 25)
+    for (double x = 520; x <= 700; x += 20)
+    {
+      int changes = 0;
+      double previous = f.value(Point3(x, y, 0));
+      for (double z = -4; z >= -400; z -= 4)
+      {
+        const double v = f.value(Point3(x, y, z));
+        changes += (v < 0) != (previous < 0);
+        previous = v;
+      }
+      EXPECT_EQ(changes, 1) << x << " " << y;
+    }
 }

@@ -109,16 +109,15 @@ std::vector<HorizonThrow> measureFaultThrows(const MapDocument& doc, const Point
     // standard error: a horizon whose walls one set of slopes does not fit
     // (a fold beside the fault) or too few picks pin down is not measured.
     const double sigma2 = (A * x - b).squaredNorm() / std::max(1.0, static_cast<double>(rows.size()) - 4.0);
-    const Eigen::Matrix4d normal = A.transpose() * A;
-    const Eigen::FullPivLU<Eigen::Matrix4d> lu(normal);
+    const Eigen::FullPivLU<Eigen::Matrix4d> lu(Eigen::Matrix4d(A.transpose() * A));
     if (!lu.isInvertible())
       continue;
     const double error = std::sqrt(std::max(0.0, sigma2 * lu.inverse()(3, 3))), misfit = std::sqrt(sigma2);
     const double height = doc.map.top - doc.map.bottom;
     if (!(error <= options.maximumError * height) || !(misfit <= options.maximumMisfit * height))
       continue;
-    // (The cutoffs at s = middle, d = 0: the footwall's a, the hanging
-    // wall's a + t.)
+    // (The cutoffs at s = middle, d = 0: the hanging wall's a + t, the
+    // footwall's a.)
     const double cutoff[2] = { x(0) + x(3), x(0) };
     if (!std::isfinite(cutoff[0]) || !std::isfinite(cutoff[1]))
       continue;

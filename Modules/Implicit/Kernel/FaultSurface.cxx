@@ -1,6 +1,11 @@
 #include "FaultSurface.h"
 
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -15,6 +20,82 @@ std::string name(const Structure& fault, int index)
   return std::string(structureTypeName(fault.type)) +
     (index >= 0 ? " (structure " + std::to_string(index) + ")" : std::string());
 }
+}
+
+std::vector<Point3> smoothedFaultPoints(const std::vector<Point3>& points, double step)
+{
+  if (points.size() < 6 || !(step > 0))
+    return points;
+  Point3 centre = Point3::Zero();
+  for (const Point3& p : points)
+    centre += p;
+  centre /= static_cast<double>(points.size());
+  Eigen::MatrixXd D(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    D.row(static_cast<Eigen::Index>(i)) = (points[i] - centre).transpose();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(D, Eigen::ComputeThinV);
+  const Eigen::Vector3d sv = svd.singularValues();
+  if (!(sv(1) > 1e-6 * sv(0)))
+    return points; // (on a line: no plane to fit over)
+  const Eigen::Vector3d e1 = svd.matrixV().col(0), e2 = svd.matrixV().col(1), m = svd.matrixV().col(2);
+  // Off the points' own plane, w = f(u, v): a quadric by least squares
+  // (a plane where the points do not pin one down), u and v scaled to the
+  // points' extent for the fit's conditioning.
+  std::vector<double> u(points.size()), v(points.size()), w(points.size());
+  double extent = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Vector3d d = points[i] - centre;
+    u[i] = d.dot(e1), v[i] = d.dot(e2), w[i] = d.dot(m);
+    extent = std::max({ extent, std::abs(u[i]), std::abs(v[i]) });
+  }
+  auto terms = [&](double a, double b, int count)
+  {
+    const double x = a / extent, y = b / extent;
+    Eigen::VectorXd t(count);
+    const double all[6] = { 1.0, x, y, x * x, x * y, y * y };
+    for (int k = 0; k < count; ++k)
+      t(k) = all[k];
+    return t;
+  };
+  int count = 6;
+  Eigen::VectorXd coefficients;
+  for (; count >= 3; count -= 3)
+  {
+    Eigen::MatrixXd A(static_cast<Eigen::Index>(points.size()), count);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      A.row(static_cast<Eigen::Index>(i)) = terms(u[i], v[i], count).transpose();
+      b(static_cast<Eigen::Index>(i)) = w[i];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    if (qr.rank() == count)
+    {
+      coefficients = qr.solve(b);
+      break;
+    }
+  }
+  if (coefficients.size() == 0)
+    return points;
+  // Sampled every `step` over the points' footprint on the plane (a node
+  // within `step` of a point).
+  double u0 = u[0], u1 = u[0], v0 = v[0], v1 = v[0];
+  for (std::size_t i = 0; i < points.size(); ++i)
+    u0 = std::min(u0, u[i]), u1 = std::max(u1, u[i]), v0 = std::min(v0, v[i]), v1 = std::max(v1, v[i]);
+  std::vector<Point3> out;
+  const int nu = static_cast<int>(std::ceil((u1 - u0) / step)), nv = static_cast<int>(std::ceil((v1 - v0) / step));
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j)
+    {
+      const double a = u0 + (u1 - u0) * (nu ? double(i) / nu : 0.0), b = v0 + (v1 - v0) * (nv ? double(j) / nv : 0.0);
+      bool near = false;
+      for (std::size_t k = 0; k < points.size() && !near; ++k)
+        near = (u[k] - a) * (u[k] - a) + (v[k] - b) * (v[k] - b) <= step * step;
+      if (near)
+        out.push_back(centre + a * e1 + b * e2 + terms(a, b, count).dot(coefficients) * m);
+    }
+  return out;
 }
 
 Eigen::Vector3d faultNormal(const Point2& along, Side hangingWall, double dipDegrees)
@@ -106,8 +187,9 @@ FaultConstraints faultConstraints(
       (hasLength ? ": the trace passes nowhere near the map" : ": the trace has no length"));
   if (!fault.surfacePoints.empty())
   {
-    // Points on the fault itself: the surface passes through them, and the
-    // plane's points stand only where no point lies within twice `spacing`
+    // Points on the fault itself: the surface follows them (their smooth
+    // fit, smoothedFaultPoints), and the plane's points stand only where no
+    // point lies within twice `spacing`
     // along the plane (measured in the plane: the points may lie a hundred
     // metres off it, and a plane's point beside them would fold the
     // surface). The normals on the trace still say which side is the
@@ -127,7 +209,7 @@ FaultConstraints faultConstraints(
         kept.push_back(out.values[k]);
     }
     out.values = std::move(kept);
-    for (const Point3& p : fault.surfacePoints)
+    for (const Point3& p : smoothedFaultPoints(fault.surfacePoints, 0.5 * spacing))
       out.values.push_back({ p, 0.0 });
   }
   return out;

@@ -27,15 +27,26 @@ Eigen::Vector3d faultNormal(const Point2& along, Side hangingWall, double dipDeg
 /// the map's diagonal plus the fault's sideways travel to the base of the map
 /// is sampled, at most 600 points along it (wider apart than `spacing` when
 /// that would give more). A fault with surface points (Structure::surfacePoints)
-/// has them as value constraints too, and keeps only the trace's points
+/// has their smooth fit (smoothedFaultPoints, every half `spacing`) as value
+/// constraints too, and keeps only the trace's points
 /// farther than twice `spacing` from every one of them along the plane: its
-/// surface passes through its points, and is the plane of its trace and dip
-/// beyond them. Throws
+/// surface follows its points, and is the plane of its trace and dip beyond
+/// them. Throws
 /// std::invalid_argument (naming the structure)
 /// for a fault that is not a fault, dips 0 degrees, has no hanging wall, or
 /// whose trace has no length or none near the map.
 FaultConstraints faultConstraints(
   const Structure& fault, const MapFrame& map, double spacing, int structureIndex = -1);
+
+/// Points picked on a fault smoothed: the least-squares quadric off their
+/// own plane (w = f(u, v), u and v along the plane; a plane where six points
+/// do not pin a quadric down), sampled every `step` over their footprint on
+/// the plane (the nodes within `step` of a point). Seismic picks of a fault
+/// scatter by tens of metres about its surface, and an interpolant through
+/// each of them folds (a vertical line crossing it three times); the fit
+/// keeps the fault's curvature (a listric fault) without the scatter.
+/// Fewer than six points, or points on a line: the points themselves.
+std::vector<Point3> smoothedFaultPoints(const std::vector<Point3>& points, double step);
 
 /// The fault's HBRBF in the model box of the map.
 Hbrbf solveFaultSurface(const Structure& fault, const MapFrame& map, int structureIndex = -1,
