@@ -88,8 +88,8 @@ struct Structure
   // the ends (`throw_profile`; see map-sketch.md and implicit-model.md).
   std::vector<std::array<double, 2>> throwProfile;
   // Faults known by points on their surface (picked from seismic, as
-  // GemPy's tables give a fault): the fault's surface passes through them,
-  // and is the plane of `trace` and `dip` only away from them
+  // GemPy's tables give a fault): the fault's surface follows them (their
+  // least-squares fit), and is the plane of `trace` and `dip` only away from them
   // (`surface_points`; see documents.md and implicit-model.md).
   std::vector<Point3> surfacePoints;
 };
