@@ -184,6 +184,12 @@ double normalizedAzimuth(double degrees)
   return a;
 }
 
+Point3 readPoint3(const JsonFields& f, const json& row, const std::string& ptr)
+{
+  return Point3(f.number(row[0], ptr + "/0"), f.number(row[1], ptr + "/1"),
+    f.number(row[2], ptr + "/2"));
+}
+
 void readStructures(const JsonFields& f, const json& root, MapDocument& doc)
 {
   const json* structures = f.optional(root, "structures");
@@ -289,8 +295,7 @@ void readStructures(const JsonFields& f, const json& root, MapDocument& doc)
             const json& row = f.array(points[e], here);
             if (row.size() != 3)
               f.fail(here, "expected [x, y, z]");
-            st.surfacePoints.push_back(Point3(f.number(row[0], here + "/0"), f.number(row[1], here + "/1"),
-              f.number(row[2], here + "/2")));
+            st.surfacePoints.push_back(readPoint3(f, row, here));
           }
         }
         break;
@@ -348,12 +353,6 @@ void readColumn(const JsonFields& f, const json& root, MapDocument& doc)
     if (overlies && *overlies == doc.column[i].series)
       f.fail(appendPointer("/column", i) + "/overlies", "a series cannot overlie itself");
   }
-}
-
-Point3 readPoint3(const JsonFields& f, const json& row, const std::string& ptr)
-{
-  return Point3(f.number(row[0], ptr + "/0"), f.number(row[1], ptr + "/1"),
-    f.number(row[2], ptr + "/2"));
 }
 
 void readObservations(const JsonFields& f, const json& root, MapDocument& doc)
