@@ -177,7 +177,7 @@ TEST(FaultThrows, GempyImportOfAGrowthFaultWritesItsProfile)
   EXPECT_NEAR(st.surfacePoints[3].x(), 500 + 240 / std::tan(Dip), 1e-3); // (as the table writes it)
   bool pointsReported = false;
   for (const std::string& w : warnings)
-    pointsReported = pointsReported || w.find("its surface through its 12 points") != std::string::npos;
+    pointsReported = pointsReported || w.find("its surface fitted to its 12 points") != std::string::npos;
   EXPECT_TRUE(pointsReported);
 }
 

@@ -354,7 +354,7 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
     {
       std::ostringstream line;
       line << std::fixed << std::setprecision(1) << "fault \"" << name << "\" (structure " << doc.structures.size() - 1
-           << "): its surface through its " << pts.size() << " points (surface_points), and beyond them the plane "
+           << "): its surface fitted to its " << pts.size() << " points (surface_points), and beyond them the plane "
            << (poles.empty() ? "fitted to them" : "of its orientations") << " (dip " << st.dip << ")";
       warnings->push_back(line.str());
     }
