@@ -23,10 +23,10 @@ namespace
 {
 const std::string Atlas = GEOSKETCH_TESTING_DATA_DIR "/mnist-heldout.png";
 // The shares read exactly must not fall below these. The target for the pen
-// is 97%; the shipped models read 92.9% of the held-out pen numbers (930 of
-// 1001, 31 of them read as another angle) and 94.3% of the scanned ones (944
+// is 97%; the shipped models read 93.2% of the held-out pen numbers (933 of
+// 1001, 37 of them read as another angle) and 94.3% of the scanned ones (944
 // of 1001): the floors are those figures less about one percent, and the
-// wrong values may grow by about a third, so that a retrained model that
+// wrong values may grow by about a fifth, so that a retrained model that
 // reads worse fails here (Documentation/handwritten-angles.md).
 constexpr double PenTarget = 0.97;
 constexpr double PenFloor = 0.92;

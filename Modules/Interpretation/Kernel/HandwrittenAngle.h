@@ -18,7 +18,7 @@ struct AngleReading
   std::optional<int> value; // the angle, 0-90; empty when unreadable or out of range
   std::string text;         // what was read (digits), for messages
   std::string problem;      // why there is no value ("no digits read", "91 is outside 0-90", ...)
-  double confidence = 0.0;  // 0-100: the digit network's probability of its least sure digit, or Tesseract's mean confidence where Tesseract read alone
+  double confidence = 0.0;  // 0-100: the probability of the least sure digit (the digit network's and Tesseract's together), or Tesseract's mean confidence where Tesseract read alone
 };
 
 /// Reads the handwritten angle drawn by these strokes (the `angle` pen), with the shipped digits model.
