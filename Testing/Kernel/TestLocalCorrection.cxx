@@ -182,3 +182,55 @@ TEST(LocalCorrection, GreedySolveStoppedAtItsLimitMeetsEveryPointOnceCorrected)
   }
   EXPECT_EQ(corrected.gradient(x), g);
 }
+
+TEST(LocalCorrection, LargeMissesCorrectedKeepTheFieldMonotone)
+{
+  // The same two folded surfaces, the greedy subsets kept to 300 unknowns:
+  // the greedy field misses points by about 18 m. Corrected with a support
+  // of 24 points' reach (64 m), the bumps that meet them turned the field
+  // back on itself on 3 of these 400 vertical lines; with the default
+  // support (48 points, 90 m) the field falls all the way down every line.
+  const Box3 box{ Point3(0, 0, -400), Point3(1000, 1000, 0) };
+  auto z = [](double x, double y, int s) { return -100.0 - 150.0 * s + 40.0 * std::sin(x / 70.0) * std::cos(y / 90.0); };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  std::vector<ValueConstraint> values;
+  std::vector<GradientConstraint> gradients;
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < 2000; ++i)
+    {
+      const double x = u(rng), y = u(rng);
+      values.push_back({ Point3(x, y, z(x, y, s)), 0.0, s - 1 });
+    }
+  for (int j = 0; j < 80; ++j)
+  {
+    const double x = u(rng), y = u(rng), h = 1e-4;
+    const Eigen::Vector3d g(-(z(x + h, y, 0) - z(x - h, y, 0)) / (2 * h), -(z(x, y + h, 0) - z(x, y - h, 0)) / (2 * h), 1);
+    gradients.push_back({ Point3(x, y, z(x, y, 0)), g.normalized() });
+  }
+  HbrbfOptions options;
+  options.unknowns = 1;
+  options.denseLimit = 300;
+  options.greedyLimit = 300;
+  HbrbfReport report;
+  const Hbrbf field = Hbrbf::solve(values, gradients, box, options, &report);
+  ASSERT_TRUE(field.corrected());
+  EXPECT_GT(report.maxValueResidualBeforeCorrection, 10.0);
+  EXPECT_LT(report.maxValueResidual, 1e-6);
+  std::mt19937 lines(5);
+  int turned = 0;
+  for (int k = 0; k < 400; ++k)
+  {
+    const double x = u(lines), y = u(lines);
+    double above = field.value(Point3(x, y, -20));
+    bool falls = true;
+    for (double depth = -25; depth > -380; depth -= 5)
+    {
+      const double v = field.value(Point3(x, y, depth));
+      falls = falls && v < above;
+      above = v;
+    }
+    turned += falls ? 0 : 1;
+  }
+  EXPECT_EQ(turned, 0) << "vertical lines on which the corrected field turns back";
+}

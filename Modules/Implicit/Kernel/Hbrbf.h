@@ -86,8 +86,10 @@ struct HbrbfOptions
   /// When greedy selection stops at greedyLimit with points still missed,
   /// a local correction (LocalCorrection.h) through every value constraint
   /// is added, its support wide enough for a point to see about this many
-  /// others; 0: none (the misses stay, and are reported).
-  std::size_t correctionNeighbours = 24;
+  /// others; 0: none (the misses stay, and are reported). (With 24 the
+  /// bumps meeting misses of tens of metres turned the field back on itself
+  /// in places: the correction's slope grows as its support narrows.)
+  std::size_t correctionNeighbours = 48;
 };
 
 /// What a solve says about itself.
