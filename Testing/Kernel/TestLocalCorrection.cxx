@@ -29,6 +29,37 @@ std::vector<Point3> twoSurfaces(int perSurface, std::mt19937& rng)
   return points;
 }
 
+/// 4,000 points on two folded surfaces 150 apart over 1000 x 1000 (the
+/// upper one at 0, the lower one's value unknown) and 80 normals of the
+/// upper one, in the box 400 deep.
+struct FoldedSurfaces
+{
+  Box3 box{ Point3(0, 0, -400), Point3(1000, 1000, 0) };
+  std::vector<ValueConstraint> values;
+  std::vector<GradientConstraint> gradients;
+};
+
+FoldedSurfaces foldedSurfaces()
+{
+  auto z = [](double x, double y, int s) { return -100.0 - 150.0 * s + 40.0 * std::sin(x / 70.0) * std::cos(y / 90.0); };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  FoldedSurfaces out;
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < 2000; ++i)
+    {
+      const double x = u(rng), y = u(rng);
+      out.values.push_back({ Point3(x, y, z(x, y, s)), 0.0, s - 1 });
+    }
+  for (int j = 0; j < 80; ++j)
+  {
+    const double x = u(rng), y = u(rng), h = 1e-4;
+    const Eigen::Vector3d g(-(z(x + h, y, 0) - z(x - h, y, 0)) / (2 * h), -(z(x, y + h, 0) - z(x, y - h, 0)) / (2 * h), 1);
+    out.gradients.push_back({ Point3(x, y, z(x, y, 0)), g.normalized() });
+  }
+  return out;
+}
+
 /// A residual in [-amplitude, amplitude] per point.
 std::vector<double> randomResiduals(std::size_t count, double amplitude, std::mt19937& rng)
 {
@@ -121,24 +152,10 @@ TEST(LocalCorrection, GreedySolveStoppedAtItsLimitMeetsEveryPointOnceCorrected)
   // 4,000 points on two folded surfaces (the lower one's value unknown)
   // and their normals, the greedy subsets kept to 700 unknowns: too few to
   // meet the points; the correction then meets every one.
-  const Box3 box{ Point3(0, 0, -400), Point3(1000, 1000, 0) };
-  auto z = [](double x, double y, int s) { return -100.0 - 150.0 * s + 40.0 * std::sin(x / 70.0) * std::cos(y / 90.0); };
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1000.0);
-  std::vector<ValueConstraint> values;
-  std::vector<GradientConstraint> gradients;
-  for (int s = 0; s < 2; ++s)
-    for (int i = 0; i < 2000; ++i)
-    {
-      const double x = u(rng), y = u(rng);
-      values.push_back({ Point3(x, y, z(x, y, s)), 0.0, s - 1 }); // (the upper surface at 0, the lower one's value solved)
-    }
-  for (int j = 0; j < 80; ++j)
-  {
-    const double x = u(rng), y = u(rng), h = 1e-4;
-    const Eigen::Vector3d g(-(z(x + h, y, 0) - z(x - h, y, 0)) / (2 * h), -(z(x, y + h, 0) - z(x, y - h, 0)) / (2 * h), 1);
-    gradients.push_back({ Point3(x, y, z(x, y, 0)), g.normalized() });
-  }
+  const FoldedSurfaces data = foldedSurfaces();
+  const Box3& box = data.box;
+  const std::vector<ValueConstraint>& values = data.values;
+  const std::vector<GradientConstraint>& gradients = data.gradients;
   HbrbfOptions options;
   options.unknowns = 1;
   options.denseLimit = 700;
@@ -190,33 +207,16 @@ TEST(LocalCorrection, LargeMissesCorrectedKeepTheFieldMonotone)
   // of 24 points' reach (64 m), the bumps that meet them turned the field
   // back on itself on 3 of these 400 vertical lines; with the default
   // support (48 points, 90 m) the field falls all the way down every line.
-  const Box3 box{ Point3(0, 0, -400), Point3(1000, 1000, 0) };
-  auto z = [](double x, double y, int s) { return -100.0 - 150.0 * s + 40.0 * std::sin(x / 70.0) * std::cos(y / 90.0); };
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1000.0);
-  std::vector<ValueConstraint> values;
-  std::vector<GradientConstraint> gradients;
-  for (int s = 0; s < 2; ++s)
-    for (int i = 0; i < 2000; ++i)
-    {
-      const double x = u(rng), y = u(rng);
-      values.push_back({ Point3(x, y, z(x, y, s)), 0.0, s - 1 });
-    }
-  for (int j = 0; j < 80; ++j)
-  {
-    const double x = u(rng), y = u(rng), h = 1e-4;
-    const Eigen::Vector3d g(-(z(x + h, y, 0) - z(x - h, y, 0)) / (2 * h), -(z(x, y + h, 0) - z(x, y - h, 0)) / (2 * h), 1);
-    gradients.push_back({ Point3(x, y, z(x, y, 0)), g.normalized() });
-  }
+  const FoldedSurfaces data = foldedSurfaces();
   HbrbfOptions options;
   options.unknowns = 1;
-  options.denseLimit = 300;
-  options.greedyLimit = 300;
+  options.denseLimit = options.greedyLimit = 300;
   HbrbfReport report;
-  const Hbrbf field = Hbrbf::solve(values, gradients, box, options, &report);
+  const Hbrbf field = Hbrbf::solve(data.values, data.gradients, data.box, options, &report);
   ASSERT_TRUE(field.corrected());
   EXPECT_GT(report.maxValueResidualBeforeCorrection, 10.0);
   EXPECT_LT(report.maxValueResidual, 1e-6);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
   std::mt19937 lines(5);
   int turned = 0;
   for (int k = 0; k < 400; ++k)
