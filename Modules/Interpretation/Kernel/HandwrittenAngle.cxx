@@ -96,9 +96,6 @@ tesseract::TessBaseAPI& engine()
     }
     api->SetPageSegMode(tesseract::PSM_RAW_LINE);
     api->SetVariable("tessedit_char_whitelist", "0123456789");
-    // Each symbol's alternatives with their probabilities (the LSTM's
-    // outputs over the symbol's time steps), for the digit network to weigh.
-    api->SetVariable("lstm_choice_mode", "2");
     current.api = std::move(api);
     current.folder = folder;
   }
@@ -170,7 +167,10 @@ struct LineReading
   std::vector<std::array<float, 10>> digits; // per digit read, the ten digits' probabilities
 };
 
-LineReading readLine(const GrayImage& image)
+// `withDigits`: each digit's alternatives with their probabilities too
+// (the LSTM's outputs over the symbol's time steps, lstm_choice_mode 2),
+// for the digit network to weigh; an image read alone does without them.
+LineReading readLine(const GrayImage& image, bool withDigits)
 {
   LineReading line;
   AngleReading& reading = line.reading;
@@ -180,11 +180,13 @@ LineReading readLine(const GrayImage& image)
     reading.problem = "no digits read (the image has no ink)";
     return line;
   }
+  api.SetVariable("lstm_choice_mode", withDigits ? "2" : "0");
   api.SetImage(image.pixels.data(), image.width, image.height, 1, image.width);
   api.SetSourceResolution(300);
   std::unique_ptr<char[]> text(api.GetUTF8Text());
   reading.confidence = std::max(0, api.MeanTextConf());
-  if (std::unique_ptr<tesseract::ResultIterator> symbol{ api.GetIterator() })
+  std::unique_ptr<tesseract::ResultIterator> symbol{ withDigits ? api.GetIterator() : nullptr };
+  if (symbol)
   {
     do
     {
@@ -236,13 +238,13 @@ LineReading readLine(const GrayImage& image)
 
 AngleReading readNormalised(const GrayImage& image)
 {
-  return readLine(image).reading;
+  return readLine(image, false).reading;
 }
 }
 
 AngleReading readHandwrittenAngle(const std::vector<Polyline2>& strokes)
 {
-  const LineReading tesseractLine = readLine(normaliseAngleImage(renderAngleImage(strokes)));
+  const LineReading tesseractLine = readLine(normaliseAngleImage(renderAngleImage(strokes)), true);
   const AngleReading& line = tesseractLine.reading;
   // Where the pen wrote one or two digits apart, the network reads each
   // (the mean of its ensemble's probabilities), weighed with Tesseract's
