@@ -33,6 +33,7 @@ add_executable(GeoSketchKernelTests
   TestLayerCakeMeshing.cxx
   TestLayerCakeModel.cxx
   TestLocalCorrection.cxx
+  TestMonotoneField.cxx
   TestLargeBuffer.cxx
   TestMapConstraints.cxx
   TestMapInterpretation.cxx

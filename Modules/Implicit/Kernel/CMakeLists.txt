@@ -2,8 +2,8 @@
 # fault surfaces and displacements, the geologic model (rock at a point).
 geosketch_add_kernel(Implicit
   SOURCES DisplacedSeries.cxx FaultDisplacement.cxx FaultSolution.cxx FaultSurface.cxx GeologicModel.cxx
-    GeologicModeller.cxx Hbrbf.cxx LocalCorrection.cxx MapConstraints.cxx MapModeller.cxx ModelLegend.cxx SeriesSolution.cxx
-  HEADERS DisplacedSeries.h FaultDisplacement.h FaultSolution.h FaultSurface.h GeologicModel.h GeologicModeller.h
+    GeologicModeller.cxx GradientLengths.cxx Hbrbf.cxx LocalCorrection.cxx MapConstraints.cxx MapModeller.cxx ModelLegend.cxx SeriesSolution.cxx
+  HEADERS DisplacedSeries.h FaultDisplacement.h FaultSolution.h FaultSurface.h GeologicModel.h GeologicModeller.h GradientLengths.h
     Hbrbf.h LocalCorrection.h MapConstraints.h MapModeller.h ModelLegend.h SeriesSolution.h
   PUBLIC_LINK GeoSketchCoreKernel GeoSketchInterpretationKernel)
 # Eigen runs its dense products (the bulk of the LU of a large system) on

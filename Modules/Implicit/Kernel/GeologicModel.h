@@ -78,6 +78,9 @@ struct GeologicModelOptions
   std::size_t denseLimit = HbrbfOptions().denseLimit;
   /// The largest subset greedy selection solves (HbrbfOptions::greedyLimit).
   std::size_t greedyLimit = HbrbfOptions().greedyLimit;
+  /// Probes along the box's larger side where a series' field is checked
+  /// for turning against its orientations (HbrbfOptions); 0: not checked.
+  std::size_t monotoneProbes = 40;
 };
 
 /// The model box of a map frame: its bounds from bottom to top.

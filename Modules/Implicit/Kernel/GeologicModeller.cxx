@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <iomanip>
 #include <optional>
 #include <sstream>
@@ -219,6 +220,27 @@ GeologicModel GeologicModeller::build(const MapDocument& given, const MapInterpr
              << sr.solve.correctionRadius << " m)";
       line << "; the largest miss is " << sr.solve.maxValueResidual << " m at a point and "
            << sr.solve.maxGradientResidual << " at an orientation";
+      report.warnings.push_back(line.str());
+    }
+    if (solution.ok && solution.lengths.lengthened > 0)
+    {
+      std::ostringstream line;
+      line << std::setprecision(3) << label << ": " << solution.lengths.lengthened << " of "
+           << constraints[s].gradients.size()
+           << " orientations' gradients lengthened by the local thickness of the rocks around them (factors "
+           << solution.lengths.smallest << " to " << solution.lengths.largest << "; median thickness";
+      for (std::size_t a = 0; a < solution.lengths.medianThickness.size(); ++a)
+        if (!std::isnan(solution.lengths.medianThickness[a]))
+          line << " " << in.series[s].rocks[a] << " " << solution.lengths.medianThickness[a] << " m";
+      line << ")";
+      report.warnings.push_back(line.str());
+    }
+    if (solution.ok && solution.report.turnedProbes > 0)
+    {
+      std::ostringstream line;
+      line << label << ": the field turned against its orientations at " << solution.report.turnedProbes
+           << " of its check points; " << solution.report.monotoneGradients
+           << " gradients were added there, in " << solution.report.monotoneSolves << " more solves";
       report.warnings.push_back(line.str());
     }
     sr.surfaceValues = solution.base;

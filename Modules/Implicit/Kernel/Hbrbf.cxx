@@ -153,6 +153,53 @@ std::vector<C> mergeNear(const std::vector<C>& input, double distance, std::size
 }
 }
 
+namespace
+{
+struct MonotoneProbe
+{
+  Point3 position;          // normalised coordinates
+  Eigen::Vector3d gradient; // the orientations' there (normalised units)
+};
+
+// A grid of about `perSide` probes along the box's larger side (normalised
+// coordinates), each with the orientations' gradient there: the
+// inverse-square-distance mean of its eight nearest gradient constraints,
+// kept only where they agree (the mean at least half their mean length;
+// not at a fold's hinge, where opposite limbs cancel).
+std::vector<MonotoneProbe> monotoneProbeGrid(const Point3& lo, const Point3& hi, std::size_t perSide,
+  const std::vector<GradientConstraint>& gradients)
+{
+  const double step = 1.0 / static_cast<double>(perSide);
+  int counts[3];
+  for (int a = 0; a < 3; ++a)
+    counts[a] = std::max(1, static_cast<int>(std::ceil((hi[a] - lo[a]) / step - 1e-9)));
+  const std::size_t k = std::min<std::size_t>(8, gradients.size());
+  std::vector<MonotoneProbe> probes;
+  std::vector<std::pair<double, std::size_t>> nearest(gradients.size());
+  for (int iz = 0; iz < counts[2]; ++iz)
+    for (int iy = 0; iy < counts[1]; ++iy)
+      for (int ix = 0; ix < counts[0]; ++ix)
+      {
+        const Point3 p(lo.x() + (ix + 0.5) * (hi.x() - lo.x()) / counts[0],
+          lo.y() + (iy + 0.5) * (hi.y() - lo.y()) / counts[1], lo.z() + (iz + 0.5) * (hi.z() - lo.z()) / counts[2]);
+        for (std::size_t j = 0; j < gradients.size(); ++j)
+          nearest[j] = { (gradients[j].position - p).squaredNorm(), j };
+        std::nth_element(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(k - 1), nearest.end());
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        double weights = 0.0, length = 0.0;
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          const double w = 1.0 / std::max(nearest[j].first, 1e-24);
+          const Eigen::Vector3d& g = gradients[nearest[j].second].gradient;
+          mean += w * g, weights += w, length += w * g.norm();
+        }
+        if (weights > 0 && mean.norm() >= 0.5 * length && length > 0)
+          probes.push_back({ p, mean / weights });
+      }
+  return probes;
+}
+}
+
 Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& values,
   const std::vector<GradientConstraint>& gradients, const Box3& box, double mergeDistance,
   HbrbfReport* report)
@@ -337,6 +384,46 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   std::vector<std::size_t> vi, gi;
   double rcond = 0.0;
   bool greedy = false;
+
+  // Where the field turns against its orientations (older rocks above
+  // younger between or beyond the data: nothing in the constraints forbids
+  // it), the orientations' gradient there becomes a constraint: an active
+  // set for the condition that the field's slope along the orientations be
+  // positive, checked on a grid of probes. Returns the number of gradients
+  // added (to `gradients` and the subset).
+  std::size_t turnedProbes = 0, monotoneGradients = 0;
+  int monotoneSolves = 0, monotoneChecks = 0;
+  std::vector<MonotoneProbe> probes;
+  if (options.monotoneProbes > 0 && m > 0 && options.monotoneRounds > 0)
+    probes = monotoneProbeGrid(h.normalise(box.min), h.normalise(box.max), options.monotoneProbes, gradients);
+  auto addTurned = [&]() -> std::size_t
+  {
+    std::vector<char> turned(probes.size(), 0);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < probes.size(); ++i)
+    {
+      const Eigen::Vector3d g = h.gradient(h.Centre + probes[i].position * scale) * scale;
+      if (!(g.dot(probes[i].gradient) > 0.0))
+        turned[i] = 1, ++count;
+    }
+    if (monotoneChecks++ == 0)
+      turnedProbes = count;
+    if (count == 0)
+      return 0;
+    std::vector<MonotoneProbe> kept;
+    kept.reserve(probes.size() - count);
+    for (std::size_t i = 0; i < probes.size(); ++i)
+      if (turned[i])
+      {
+        gradients.push_back({ probes[i].position, probes[i].gradient });
+        gi.push_back(gradients.size() - 1);
+      }
+      else
+        kept.push_back(probes[i]);
+    probes.swap(kept);
+    monotoneGradients += count;
+    return count;
+  };
   const std::size_t limit = std::max<std::size_t>(options.denseLimit, 64);
   const std::size_t greedyLimit = std::max(limit, options.greedyLimit);
   if (n + 3 * m + extra <= limit)
@@ -346,6 +433,13 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     for (std::size_t j = 0; j < m; ++j)
       gi.push_back(j);
     rcond = solveSubset(vi, gi);
+    for (int round = 0; round < options.monotoneRounds && !probes.empty(); ++round)
+    {
+      if (addTurned() == 0)
+        break;
+      rcond = solveSubset(vi, gi);
+      ++monotoneSolves;
+    }
   }
   else
   {
@@ -420,7 +514,16 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
         }
       const std::size_t size = vi.size() + 3 * gi.size() + extra;
       if (misses.empty() || size >= greedyLimit)
+      {
+        // The field's shape, once the subset is complete: where it turned
+        // against its orientations, solved once more with their gradients.
+        if (!probes.empty() && addTurned() > 0)
+        {
+          rcond = solveSubset(vi, gi);
+          ++monotoneSolves;
+        }
         break;
+      }
       const std::size_t room = greedyLimit - size;
       std::size_t add = std::min({ misses.size(), std::max<std::size_t>(64, size / 2), room });
       std::partial_sort(misses.begin(), misses.begin() + static_cast<std::ptrdiff_t>(add), misses.end(),
@@ -491,6 +594,9 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     report->greedy = greedy;
     report->merged = merged;
     report->reciprocalCondition = rcond;
+    report->turnedProbes = turnedProbes;
+    report->monotoneGradients = monotoneGradients;
+    report->monotoneSolves = monotoneSolves;
     report->maxValueResidual = 0.0;
     report->maxGradientResidual = 0.0;
     // Residuals at every (merged) constraint, chosen as a centre or not.

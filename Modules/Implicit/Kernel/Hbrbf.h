@@ -90,6 +90,16 @@ struct HbrbfOptions
   /// bumps meeting misses of tens of metres turned the field back on itself
   /// in places: the correction's slope grows as its support narrows.)
   std::size_t correctionNeighbours = 48;
+  /// Where the field turns against its orientations: after the solve, the
+  /// field's slope along the orientations (their gradients, averaged from
+  /// the nearest gradient constraints) is checked on a grid of this many
+  /// probes along the box's larger side (fewer along the others); where it
+  /// is not positive, that averaged gradient is added as a constraint and
+  /// the system solved again: at most monotoneRounds times for a dense
+  /// solve, once after greedy selection's last round (each solve there
+  /// takes seconds). 0: no check.
+  std::size_t monotoneProbes = 0;
+  int monotoneRounds = 3;
 };
 
 /// What a solve says about itself.
@@ -110,6 +120,11 @@ struct HbrbfReport
   std::size_t correctionPoints = 0;
   double maxGradientResidual = 0.0;    // |grad f(q) - g| at every gradient constraint
   double reciprocalCondition = 0.0;    // LU estimate of 1 / cond_1 of the system
+  // The monotonicity check: probes where the field turned against its
+  // orientations (first solve), gradients added for them, solves added.
+  std::size_t turnedProbes = 0;
+  std::size_t monotoneGradients = 0;
+  int monotoneSolves = 0;
 };
 
 class Hbrbf

@@ -109,6 +109,18 @@ SeriesSolution solveSeries(const std::string& label, const SeriesOutcome& series
     const auto& g = c.gradients[k];
     gradients.push_back({ c.gradientObserved[k] ? restore(g.position) : g.position, g.gradient });
   }
+  {
+    // Gradients as long as the rocks around them are thin (GradientLengths.h).
+    std::vector<Point3> positions;
+    std::vector<int> surfaces;
+    positions.reserve(values.size()), surfaces.reserve(values.size());
+    for (std::size_t i = 0, k = 0; k < c.points.size(); ++k)
+      if (c.points[k].surface >= first && c.points[k].surface < n)
+        positions.push_back(values[i++].position), surfaces.push_back(c.points[k].surface);
+    out.lengths = gradientLengths(positions, surfaces, n, gradients);
+    for (std::size_t k = 0; k < gradients.size(); ++k)
+      gradients[k].gradient *= out.lengths.factor[k];
+  }
   if (gradients.empty())
   {
     // Without gradients only known, distinct values fix the function.
@@ -128,6 +140,7 @@ SeriesSolution solveSeries(const std::string& label, const SeriesOutcome& series
   options.denseLimit = modelOptions.denseLimit;
   options.greedyLimit = modelOptions.greedyLimit;
   options.unknowns = unknowns;
+  options.monotoneProbes = modelOptions.monotoneProbes;
   for (const auto& d : drifts)
   {
     std::vector<double> column;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "GeologicModel.h"
+#include "GradientLengths.h"
 
 #include <functional>
 #include <optional>
@@ -29,6 +30,7 @@ struct SeriesSolution
   std::vector<bool> fromData; // false: v_a filled in (no contact of that rock)
   HbrbfReport report;
   std::vector<double> drift;  // the drifts' coefficients
+  GradientLengths lengths;    // the orientations' gradients lengthened by the rocks' thickness
 };
 
 /// "series 3 (A, B, C)": how messages name a series.
