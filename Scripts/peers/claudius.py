@@ -24,12 +24,17 @@ in age order downwards (A, B, C, D, basement; a rock seen again below an
 older one), with the first 40 of them as runs of rocks (`D*42`: 420 m of D).
 
 Standard library only; `--geosketch` names the executable (default
-build/bin/geosketch beside this script's source tree).
+build/bin/geosketch beside this script's source tree), with arguments before
+`query` if it has any: the choices of the model compared on the same data,
+
+    Scripts/peers/claudius.py --geosketch "build/bin/QueryModelVariant --unit-gradients --no-monotone-check" columns c.json
+
 """
 import argparse
 import csv
 import os
 import random
+import shlex
 import subprocess
 import sys
 from collections import defaultdict
@@ -41,7 +46,7 @@ ORDER = ['A', 'B', 'C', 'D', 'basement']  # young to old
 
 
 def query(geosketch, model, lines):
-    run = subprocess.run([geosketch, 'query', model], input='\n'.join(lines) + '\n',
+    run = subprocess.run(shlex.split(geosketch) + ['query', model], input='\n'.join(lines) + '\n',
                          capture_output=True, text=True)
     if run.returncode != 0:
         sys.exit('geosketch query %s failed: %s' % (model, run.stderr.strip()))

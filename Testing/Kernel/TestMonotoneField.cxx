@@ -198,15 +198,45 @@ TEST(MonotoneField, ThinningRocksKeepTheirOrder)
     unit, byLengths, byProbes, probed.turnedProbes, probed.monotoneGradients, probed.monotoneSolves, byBoth,
     both.turnedProbes);
   EXPECT_GT(unit, 40);
-  EXPECT_EQ(plain.turnedProbes, 0u); // (not checked)
   // Each remedy alone puts the rocks in order here; the check by solving
   // again with the orientations' gradient where the field turned.
   EXPECT_EQ(byLengths, 0);
   EXPECT_EQ(byProbes, 0);
   EXPECT_GT(probed.turnedProbes, 50u);
-  EXPECT_GE(probed.monotoneGradients, probed.turnedProbes);
+  EXPECT_GT(probed.monotoneGradients, 50u);
   EXPECT_GE(probed.monotoneSolves, 1);
+  EXPECT_EQ(probed.turnedProbesLeft, 0u);
   EXPECT_EQ(byBoth, 0);
   for (const HbrbfReport* r : { &lengthened, &probed, &both })
     EXPECT_LT(r->maxValueResidual, 1e-6); // still through every point
+}
+
+TEST(MonotoneField, OrientationsAgainstTheContactsCostBoundedSolves)
+{
+  // Three flat surfaces, older below younger, and dips that say the
+  // opposite (every gradient down): the field turns against them at every
+  // probe, whatever is added. A check adds at most 64 gradients here (as
+  // many as the data give, 64 at least), three checks at most, and keeps
+  // the solve that turns least: the field still passes through every point.
+  std::vector<ValueConstraint> values;
+  for (int s = 0; s < 3; ++s)
+    for (int i = 0; i < 100; ++i)
+      values.push_back({ Point3(50.0 + 100.0 * (i % 10), 50.0 + 100.0 * (i / 10), 100.0 + 150.0 * s), double(s) });
+  std::vector<GradientConstraint> gradients;
+  for (int j = 0; j < 20; ++j)
+    gradients.push_back({ Point3(100.0 + 200.0 * (j % 5), 125.0 + 250.0 * (j / 5), 175.0), Eigen::Vector3d(0, 0, -1) });
+  const Box3 box{ Point3(0, 0, 0), Point3(1000, 1000, 500) };
+  HbrbfOptions options;
+  options.monotoneProbes = 40;
+  HbrbfReport report;
+  const Hbrbf f = Hbrbf::solve(values, gradients, box, options, &report);
+  std::printf("probes turned %zu; %zu gradients kept of %d more solves; turned after %zu\n", report.turnedProbes,
+    report.monotoneGradients, report.monotoneSolves, report.turnedProbesLeft);
+  EXPECT_GT(report.turnedProbes, 1000u);
+  EXPECT_LE(report.monotoneSolves, 3);
+  EXPECT_LE(report.monotoneGradients, 3u * 64u);
+  EXPECT_LE(report.turnedProbesLeft, report.turnedProbes);
+  EXPECT_LT(report.maxValueResidual, 1e-6);
+  for (const auto& v : values)
+    EXPECT_NEAR(f.value(v.position), v.value, 1e-6);
 }

@@ -19,3 +19,9 @@ target_link_libraries(SketchStructures PRIVATE GeoSketchDigitCorpus GeoSketch::I
 # trained on traced MNIST digits (Scripts/angle-model).
 add_executable(TrainDigitNetwork TrainDigitNetwork.cxx)
 target_link_libraries(TrainDigitNetwork PRIVATE GeoSketchDigitCorpus GeoSketch::InterpretationKernel)
+
+# `geosketch query` for a model built with unit gradients or without the
+# check for a turned field: the comparison of those choices on the same
+# data (Scripts/peers/claudius.py --geosketch).
+add_executable(QueryModelVariant QueryModelVariant.cxx)
+target_link_libraries(QueryModelVariant PRIVATE GeoSketch::ImplicitKernel GeoSketch::InterpretationKernel)

@@ -81,6 +81,10 @@ struct GeologicModelOptions
   /// Probes along the box's larger side where a series' field is checked
   /// for turning against its orientations (HbrbfOptions); 0: not checked.
   std::size_t monotoneProbes = 40;
+  /// Orientations' gradients lengthened by the local thickness of the rocks
+  /// around them, where dense contact points measure it (GradientLengths.h);
+  /// false: unit normals.
+  bool thicknessGradients = true;
 };
 
 /// The model box of a map frame: its bounds from bottom to top.

@@ -237,10 +237,16 @@ GeologicModel GeologicModeller::build(const MapDocument& given, const MapInterpr
     }
     if (solution.ok && solution.report.turnedProbes > 0)
     {
+      const HbrbfReport& r = solution.report;
       std::ostringstream line;
-      line << label << ": the field turned against its orientations at " << solution.report.turnedProbes
-           << " of its check points; " << solution.report.monotoneGradients
-           << " gradients were added there, in " << solution.report.monotoneSolves << " more solves";
+      line << label << ": the field turned against its orientations at " << r.turnedProbes << " of its check points; ";
+      if (r.monotoneGradients > 0)
+        line << r.monotoneGradients << " gradients were added there (of " << r.monotoneSolves
+             << " more solves, the one turning least is kept); it now turns at " << r.turnedProbesLeft;
+      else
+        line << "gradients added there in " << r.monotoneSolves
+             << " more solves made it turn more (the orientations, carried there, disagree with the contacts), "
+                "and the field is kept as it was";
       report.warnings.push_back(line.str());
     }
     sr.surfaceValues = solution.base;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -389,40 +390,89 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
   // younger between or beyond the data: nothing in the constraints forbids
   // it), the orientations' gradient there becomes a constraint: an active
   // set for the condition that the field's slope along the orientations be
-  // positive, checked on a grid of probes. Returns the number of gradients
-  // added (to `gradients` and the subset).
-  std::size_t turnedProbes = 0, monotoneGradients = 0;
-  int monotoneSolves = 0, monotoneChecks = 0;
+  // positive, checked on a grid of probes, `rounds` times at most. A check
+  // adds at most as many gradients as the data gave, and 64 to 256: where
+  // more probes turned, a spread subset of them (every k-th in grid order),
+  // the others staying probes for the next check. Of the solves, the one
+  // that turns at the fewest probes is kept: where the orientations'
+  // gradient, carried to a probe, is not the bedding's there (one limb's
+  // dips carried across a hinge the contacts show), the added gradients
+  // make the field turn more, and the first solve stands. So orientations
+  // that contradict the contacts cost at most `rounds` solves, each at
+  // most 768 unknowns larger, and never a worse field.
+  std::size_t turnedProbes = 0, monotoneGradients = 0, turnedLeft = 0;
+  int monotoneSolves = 0;
   std::vector<MonotoneProbe> probes;
   if (options.monotoneProbes > 0 && m > 0 && options.monotoneRounds > 0)
     probes = monotoneProbeGrid(h.normalise(box.min), h.normalise(box.max), options.monotoneProbes, gradients);
-  auto addTurned = [&]() -> std::size_t
+  const std::size_t perCheck = std::clamp<std::size_t>(m, 64, 256);
+  auto findTurned = [&]()
   {
-    std::vector<char> turned(probes.size(), 0);
-    std::size_t count = 0;
+    std::vector<std::size_t> turned;
     for (std::size_t i = 0; i < probes.size(); ++i)
     {
       const Eigen::Vector3d g = h.gradient(h.Centre + probes[i].position * scale) * scale;
       if (!(g.dot(probes[i].gradient) > 0.0))
-        turned[i] = 1, ++count;
+        turned.push_back(i);
     }
-    if (monotoneChecks++ == 0)
-      turnedProbes = count;
-    if (count == 0)
-      return 0;
-    std::vector<MonotoneProbe> kept;
-    kept.reserve(probes.size() - count);
-    for (std::size_t i = 0; i < probes.size(); ++i)
-      if (turned[i])
+    return turned;
+  };
+  auto checkMonotone = [&](int rounds)
+  {
+    if (probes.empty())
+      return;
+    struct Kept
+    {
+      Hbrbf field;
+      double rcond;
+      std::size_t subsetGradients, gradients, added;
+    };
+    std::optional<Kept> best;
+    std::size_t bestTurned = 0;
+    for (int round = 0;; ++round)
+    {
+      const std::vector<std::size_t> turned = findTurned();
+      if (round == 0)
+        turnedProbes = turned.size();
+      if (!best || turned.size() < bestTurned)
       {
-        gradients.push_back({ probes[i].position, probes[i].gradient });
-        gi.push_back(gradients.size() - 1);
+        best = Kept{ h, rcond, gi.size(), gradients.size(), monotoneGradients };
+        bestTurned = turned.size();
       }
-      else
-        kept.push_back(probes[i]);
-    probes.swap(kept);
-    monotoneGradients += count;
-    return count;
+      if (turned.empty() || round == rounds)
+        break;
+      const std::size_t take = std::min(turned.size(), perCheck);
+      std::vector<char> added(probes.size(), 0);
+      for (std::size_t k = 0; k < take; ++k)
+        added[turned[k * turned.size() / take]] = 1;
+      std::vector<MonotoneProbe> kept;
+      kept.reserve(probes.size() - take);
+      for (std::size_t i = 0; i < probes.size(); ++i)
+        if (added[i])
+        {
+          gradients.push_back({ probes[i].position, probes[i].gradient });
+          gi.push_back(gradients.size() - 1);
+        }
+        else
+          kept.push_back(probes[i]);
+      probes.swap(kept);
+      monotoneGradients += take;
+      ++monotoneSolves;
+      try
+      {
+        rcond = solveSubset(vi, gi);
+      }
+      catch (const std::runtime_error&)
+      {
+        break; // a probe's gradient the system cannot take: the best so far stands
+      }
+    }
+    h = std::move(best->field);
+    rcond = best->rcond;
+    gi.resize(best->subsetGradients);
+    gradients.resize(best->gradients);
+    monotoneGradients = best->added;
+    turnedLeft = bestTurned;
   };
   const std::size_t limit = std::max<std::size_t>(options.denseLimit, 64);
   const std::size_t greedyLimit = std::max(limit, options.greedyLimit);
@@ -433,13 +483,7 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     for (std::size_t j = 0; j < m; ++j)
       gi.push_back(j);
     rcond = solveSubset(vi, gi);
-    for (int round = 0; round < options.monotoneRounds && !probes.empty(); ++round)
-    {
-      if (addTurned() == 0)
-        break;
-      rcond = solveSubset(vi, gi);
-      ++monotoneSolves;
-    }
+    checkMonotone(options.monotoneRounds);
   }
   else
   {
@@ -517,11 +561,7 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
       {
         // The field's shape, once the subset is complete: where it turned
         // against its orientations, solved once more with their gradients.
-        if (!probes.empty() && addTurned() > 0)
-        {
-          rcond = solveSubset(vi, gi);
-          ++monotoneSolves;
-        }
+        checkMonotone(1);
         break;
       }
       const std::size_t room = greedyLimit - size;
@@ -597,13 +637,15 @@ Hbrbf Hbrbf::solve(const std::vector<ValueConstraint>& valuesIn,
     report->turnedProbes = turnedProbes;
     report->monotoneGradients = monotoneGradients;
     report->monotoneSolves = monotoneSolves;
+    report->turnedProbesLeft = turnedLeft;
     report->maxValueResidual = 0.0;
     report->maxGradientResidual = 0.0;
-    // Residuals at every (merged) constraint, chosen as a centre or not.
+    // Residuals at every (merged) constraint, chosen as a centre or not
+    // (the data's: not at the gradients the monotonicity check added).
     for (const auto& v : values)
       report->maxValueResidual = std::max(report->maxValueResidual, valueResidual(v));
-    for (const auto& g : gradients)
-      report->maxGradientResidual = std::max(report->maxGradientResidual, gradientResidual(g));
+    for (std::size_t j = 0; j < m; ++j)
+      report->maxGradientResidual = std::max(report->maxGradientResidual, gradientResidual(gradients[j]));
   }
   return h;
 }

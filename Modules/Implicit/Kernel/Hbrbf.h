@@ -97,7 +97,9 @@ struct HbrbfOptions
   /// is not positive, that averaged gradient is added as a constraint and
   /// the system solved again: at most monotoneRounds times for a dense
   /// solve, once after greedy selection's last round (each solve there
-  /// takes seconds). 0: no check.
+  /// takes seconds). A check adds at most as many gradients as there are
+  /// gradient constraints, and 64 to 256 (a spread subset of the turned
+  /// probes, where more turned). 0: no check.
   std::size_t monotoneProbes = 0;
   int monotoneRounds = 3;
 };
@@ -121,10 +123,12 @@ struct HbrbfReport
   double maxGradientResidual = 0.0;    // |grad f(q) - g| at every gradient constraint
   double reciprocalCondition = 0.0;    // LU estimate of 1 / cond_1 of the system
   // The monotonicity check: probes where the field turned against its
-  // orientations (first solve), gradients added for them, solves added.
+  // orientations (first solve), gradients added for them, solves added,
+  // and the probes still turned after the last solve.
   std::size_t turnedProbes = 0;
   std::size_t monotoneGradients = 0;
   int monotoneSolves = 0;
+  std::size_t turnedProbesLeft = 0;
 };
 
 class Hbrbf

@@ -109,6 +109,7 @@ SeriesSolution solveSeries(const std::string& label, const SeriesOutcome& series
     const auto& g = c.gradients[k];
     gradients.push_back({ c.gradientObserved[k] ? restore(g.position) : g.position, g.gradient });
   }
+  if (modelOptions.thicknessGradients)
   {
     // Gradients as long as the rocks around them are thin (GradientLengths.h).
     std::vector<Point3> positions;
