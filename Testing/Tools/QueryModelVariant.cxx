@@ -23,6 +23,11 @@
 int main(int argc, char** argv)
 {
   using namespace geosketch;
+  const auto usage = [&]()
+  {
+    std::cerr << "usage: " << argv[0] << " [--unit-gradients] [--no-monotone-check] query MAP.json < points\n";
+    return 2;
+  };
   GeologicModelOptions options;
   std::string path;
   bool query = false;
@@ -37,16 +42,10 @@ int main(int argc, char** argv)
     else if (query && path.empty())
       path = argv[a];
     else
-    {
-      std::cerr << "usage: " << argv[0] << " [--unit-gradients] [--no-monotone-check] query MAP.json < points\n";
-      return 2;
-    }
+      return usage();
   }
   if (path.empty())
-  {
-    std::cerr << "usage: " << argv[0] << " [--unit-gradients] [--no-monotone-check] query MAP.json < points\n";
-    return 2;
-  }
+    return usage();
   try
   {
     std::vector<Point3> points;

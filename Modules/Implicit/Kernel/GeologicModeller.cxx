@@ -245,8 +245,8 @@ GeologicModel GeologicModeller::build(const MapDocument& given, const MapInterpr
              << " more solves, the one turning least is kept); it now turns at " << r.turnedProbesLeft;
       else
         line << "gradients added there in " << r.monotoneSolves
-             << " more solves made it turn more (the orientations, carried there, disagree with the contacts), "
-                "and the field is kept as it was";
+             << " more solves did not make it turn less (the orientations, carried there, disagree with the "
+                "contacts), and the field is kept as it was";
       report.warnings.push_back(line.str());
     }
     sr.surfaceValues = solution.base;
