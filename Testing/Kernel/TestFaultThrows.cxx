@@ -1,8 +1,10 @@
 // Throws that change with depth: the profile's throw at a point's depth
 // restores it, the throws measured on horizons across a fault are the ones
 // the data were made with, and a GemPy import of a growth fault writes them
-// as the fault's throw profile.
+// as the fault's throw profile. A fault known by points ends where the
+// horizons it offsets contradict it.
 #include "FaultDisplacement.h"
+#include "FaultExtent.h"
 #include "FaultSurface.h"
 #include "FaultThrows.h"
 #include "GempyImport.h"
@@ -244,4 +246,130 @@ TEST(FaultThrows, ARoughHorizonMeasuresAlikeDenseOrSparse)
     EXPECT_LT(a[k].error, b[k].error) << "more picks, a smaller error";
   }
   EXPECT_GT(a[0].measured, 40.0);
+}
+
+namespace
+{
+/// Horizons at `depths` dipping 2% east over 1000 x 1000, about `count`
+/// points each, offset by the fault above by `offset(y)` (the hanging wall
+/// lowered; negative: raised).
+template <class Offset>
+std::vector<ContactObservation> horizonsOffsetAlongStrike(
+  const std::vector<double>& depths, Offset offset, int count, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  std::vector<ContactObservation> out;
+  for (std::size_t h = 0; h < depths.size(); ++h)
+    for (int i = 0; i < count; ++i)
+    {
+      const double x = u(rng), y = u(rng);
+      const Point3 footwall(x, y, depths[h] + 0.02 * x), hangingWall(x, y, footwall.z() - offset(y));
+      if (Normal.dot(footwall - Centre) < 0)
+        out.push_back({ footwall, "R" + std::to_string(h) });
+      else if (Normal.dot(hangingWall - Centre) > 0)
+        out.push_back({ hangingWall, "R" + std::to_string(h) });
+    }
+  return out;
+}
+
+/// The fault's points over y = 0-400 (its southern part), on its plane.
+std::vector<Point3> southernFaultPoints()
+{
+  std::vector<Point3> points;
+  for (int i = 0; i <= 8; ++i)
+    for (const double z : { -100.0, -450.0, -800.0 })
+      points.emplace_back(500 - z / std::tan(Dip), 50.0 * i, z);
+  return points;
+}
+}
+
+TEST(FaultExtent, EndsWhereTheHorizonsItOffsetsContradictIt)
+{
+  // The fault lowers its hanging wall by 70 m as far as y = 600; north of
+  // that the plane, followed on, has the "hanging wall" 60 m higher: no
+  // normal fault does that, so the fault has ended at y = 600 (the windows
+  // past its points, 200 m long, start at y = 400).
+  std::mt19937 rng(31);
+  MapDocument doc;
+  doc.map.bounds = { 0, 0, 1000, 1000 };
+  doc.map.top = 0, doc.map.bottom = -1000;
+  doc.contactObservations =
+    horizonsOffsetAlongStrike({ -300.0, -600.0 }, [](double y) { return y < 600 ? 70.0 : -60.0; }, 4000, rng);
+  const std::vector<Point3> points = southernFaultPoints();
+  const FaultExtent e = measureFaultExtent(doc, Centre, Normal, points, { "R0", "R1" }, +1.0);
+  ASSERT_TRUE(e.after.ends);
+  EXPECT_NEAR(e.strike.y(), 1.0, 1e-12); // (north, for this normal)
+  EXPECT_NEAR(Centre.y() + e.after.strike, 600.0, 1e-9);
+  EXPECT_NEAR(e.after.beyond, 200.0, 1e-9);
+  EXPECT_NEAR(e.after.contradiction.measured, cutoffSeparation(-60.0), 3.0);
+  EXPECT_FALSE(e.before.ends) << "its points reach the map's southern edge";
+  // Where the horizons go on showing its offset, it runs to the edge; so it
+  // does where they say nothing (a few picks, none measured), and when
+  // none of the horizons it offsets is given.
+  MapDocument throughout = doc;
+  throughout.contactObservations = horizonsOffsetAlongStrike({ -300.0, -600.0 }, [](double) { return 70.0; }, 4000, rng);
+  EXPECT_FALSE(measureFaultExtent(throughout, Centre, Normal, points, { "R0", "R1" }, +1.0).after.ends);
+  MapDocument sparse = doc;
+  sparse.contactObservations.resize(40);
+  EXPECT_FALSE(measureFaultExtent(sparse, Centre, Normal, points, { "R0", "R1" }, +1.0).after.ends);
+  EXPECT_FALSE(measureFaultExtent(doc, Centre, Normal, points, {}, +1.0).after.ends);
+  // A horizon the fault does not offset (its throw 0 there) says nothing
+  // about where it ends.
+  EXPECT_FALSE(measureFaultExtent(doc, Centre, Normal, points, { "Other" }, +1.0).after.ends);
+  // A reverse fault is contradicted by a lowered hanging wall.
+  MapDocument reverse = doc;
+  reverse.contactObservations =
+    horizonsOffsetAlongStrike({ -300.0, -600.0 }, [](double y) { return y < 600 ? -70.0 : 60.0; }, 4000, rng);
+  const FaultExtent r = measureFaultExtent(reverse, Centre, Normal, points, { "R0", "R1" }, -1.0);
+  ASSERT_TRUE(r.after.ends);
+  EXPECT_NEAR(Centre.y() + r.after.strike, 600.0, 1e-9);
+}
+
+TEST(FaultExtent, GempyImportEndsTheTraceAndSaysWhere)
+{
+  std::mt19937 rng(32);
+  const std::vector<ContactObservation> horizons =
+    horizonsOffsetAlongStrike({ -300.0, -600.0 }, [](double y) { return y < 600 ? 70.0 : -60.0; }, 2000, rng);
+  const auto folder = std::filesystem::temp_directory_path() / ("geosketch-fault-extent-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  {
+    std::ofstream table(folder / "points.csv"), orientations(folder / "orientations.csv");
+    table << "X,Y,Z,formation\n";
+    const char* names[] = { "Top", "Deep" }; // R0, R1
+    for (const ContactObservation& o : horizons)
+      table << o.position.x() << "," << o.position.y() << "," << o.position.z() << "," << names[o.rock.back() - '0']
+            << "\n";
+    for (const Point3& p : southernFaultPoints())
+      table << p.x() << "," << p.y() << "," << p.z() << ",F\n";
+    orientations << "X,Y,Z,G_x,G_y,G_z,formation\n500,500,-100,0.02,0,1,Top\n";
+  }
+  GempyImportOptions options;
+  options.column = "Deep,Top";
+  options.faults = { "F" };
+  options.bounds = std::array<double, 6>{ 0, 0, -1000, 1000, 1000, 0 };
+  std::vector<std::string> warnings;
+  const MapDocument doc =
+    importGempy((folder / "points.csv").string(), (folder / "orientations.csv").string(), options, &warnings);
+  std::filesystem::remove_all(folder);
+  ASSERT_EQ(doc.structures.size(), 1u);
+  const Structure& st = doc.structures[0];
+  ASSERT_EQ(st.trace.size(), 2u);
+  // The trace, x = 500 on the map's top, from the southern edge to the tip.
+  const double south = std::min(st.trace[0].y(), st.trace[1].y()), north = std::max(st.trace[0].y(), st.trace[1].y());
+  EXPECT_NEAR(south, 0.0, 0.01); // (the table rounds to 6 digits)
+  EXPECT_NEAR(north, 600.0, 0.01);
+  EXPECT_NEAR(st.trace[0].x(), 500.0, 0.01);
+  bool reported = false;
+  for (const std::string& w : warnings)
+    reported = reported || (w.find("fault \"F\"") != std::string::npos && w.find("so it ends there") != std::string::npos &&
+                             w.find("tapers to 0") != std::string::npos);
+  EXPECT_TRUE(reported);
+  // Restored: a hanging-wall point moves by the throw where the fault is
+  // whole (its points' stretch), and nothing moves beyond the tip.
+  ASSERT_TRUE(st.throwValue.has_value());
+  const FaultDisplacement fault(st, doc.map, solveFaultSurface(st, doc.map), *st.throwValue, st.throwProfile);
+  const double z = -500.0, x = 500.0 - z / std::tan(Dip) + 60.0; // (60 m into the hanging wall)
+  EXPECT_NEAR(fault.restore(Point3(x, 150.0, z)).z() - z, fault.throwAt(z), 1.0);
+  EXPECT_GT(fault.throwAt(z), 50.0);
+  EXPECT_EQ(fault.restore(Point3(x, 800.0, z)), Point3(x, 800.0, z));
 }

@@ -33,6 +33,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,4 +66,17 @@ struct FaultThrowOptions
 /// along the strike where the fault is known.
 std::vector<HorizonThrow> measureFaultThrows(const MapDocument& document, const Point3& centre,
   const Eigen::Vector3d& normal, const std::vector<Point3>& faultPoints, const FaultThrowOptions& options = {});
+
+/// A horizon's point spacing: the square root of its map area (the box of
+/// its points) per point.
+double horizonSpacing(const std::vector<Point3>& points);
+
+/// One horizon's throw across the fault over the stretch [lo, hi] of the
+/// strike (coordinates along `strike` from `centre`), from its points within
+/// `band` of the plane through `centre` with normal `n` (the upward normal,
+/// into the hanging wall): the fit above, or nothing when a wall has too few
+/// points or the fit is too loose for a model `height` high.
+std::optional<HorizonThrow> measureHorizonThrow(const std::string& rock, const std::vector<Point3>& points,
+  const Point3& centre, const Eigen::Vector3d& n, const Eigen::Vector3d& strike, double lo, double hi, double band,
+  double height, const FaultThrowOptions& options = {});
 }

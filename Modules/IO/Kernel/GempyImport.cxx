@@ -1,5 +1,6 @@
 #include "GempyImport.h"
 
+#include "FaultExtent.h"
 #include "FaultThrows.h"
 
 #include "SurfaceOrientations.h"
@@ -71,17 +72,25 @@ std::vector<std::vector<std::string>> parseColumnOption(const std::string& colum
   return series;
 }
 
+/// The horizons a fault's measured throw offsets, and its sense (+1 normal, -1 reverse).
+struct MeasuredOffset
+{
+  std::set<std::string> rocks;
+  double sense = 1.0;
+};
+
 /// The fault's throw from the horizons measured across it (FaultThrows.h):
 /// one horizon gives the throw, several a profile with depth; the sense is
 /// that of their sum (a few metres either way on the shallow horizons, noise
-/// of their picks, do not outvote 70 m on a deep one). Nothing is set when no
-/// horizon is measured.
-void measureThrows(MapDocument& doc, std::size_t structure, const std::string& name, const Point3& centre,
+/// of their picks, do not outvote 70 m on a deep one). Nothing is set (and
+/// no horizon returned) when no horizon is measured.
+MeasuredOffset measureThrows(MapDocument& doc, std::size_t structure, const std::string& name, const Point3& centre,
   const Eigen::Vector3d& normal, const std::vector<Point3>& points, std::vector<std::string>* warnings)
 {
+  MeasuredOffset offset;
   const std::vector<HorizonThrow> horizons = measureFaultThrows(doc, centre, normal, points);
   if (horizons.empty())
-    return;
+    return offset;
   Structure& st = doc.structures.at(structure);
   std::vector<double> values;
   double sum = 0.0;
@@ -134,6 +143,64 @@ void measureThrows(MapDocument& doc, std::size_t structure, const std::string& n
     line << " (" << h.hangingWallPoints << " and " << h.footwallPoints << " points within " << h.band << " m);";
   }
   line << " " << structureTypeName(st.type);
+  if (warnings)
+    warnings->push_back(line.str());
+  offset.sense = sense;
+  for (const HorizonThrow& h : horizons)
+    if (sense * h.measured > 0)
+      offset.rocks.insert(h.rock);
+  return offset;
+}
+
+/// A fault known by points ends where the horizons it offsets contradict it
+/// beyond its points (FaultExtent.h): its trace is cut there, a tip inside
+/// the map, where its throw tapers to nothing (FaultDisplacement.h).
+void endFault(MapDocument& doc, std::size_t structure, const std::string& name, const Point3& centre,
+  const Eigen::Vector3d& normal, const std::vector<Point3>& points, const MeasuredOffset& offset,
+  std::vector<std::string>* warnings)
+{
+  const FaultExtent extent = measureFaultExtent(doc, centre, normal, points, offset.rocks, offset.sense);
+  Structure& st = doc.structures.at(structure);
+  if (st.trace.size() < 2 || !(extent.before.ends || extent.after.ends))
+    return;
+  const Point2 strike(extent.strike.x(), extent.strike.y());
+  auto along = [&](const Point2& p) { return strike.dot(p - Point2(centre.x(), centre.y())); };
+  const Box2& box = doc.map.bounds;
+  const double tolerance = 1e-3 * box.diagonal();
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(1) << "fault \"" << name << "\" (structure " << structure << "):";
+  bool cut = false;
+  for (const FaultEnd* end : { &extent.before, &extent.after })
+  {
+    if (!end->ends)
+      continue;
+    // The trace is the plane's line on the map's top, along the strike: its
+    // end beyond the tip moves back along it to the tip.
+    const bool front = (along(st.trace.front()) > along(st.trace.back())) == (end == &extent.after);
+    Point2& p = front ? st.trace.front() : st.trace.back();
+    const Point2 tip = p + (end->strike - along(p)) * strike;
+    const bool inside = tip.x() > box.xmin + tolerance && tip.x() < box.xmax - tolerance &&
+      tip.y() > box.ymin + tolerance && tip.y() < box.ymax - tolerance;
+    const HorizonThrow& h = end->contradiction;
+    line << " " << h.rock << " is offset " << std::abs(h.measured) << " m the other way (" << (h.measured > 0 ? "normal" : "reverse")
+         << ", standard error " << h.error << " m, misfit " << h.misfit << " m, " << h.hangingWallPoints << " and "
+         << h.footwallPoints << " points) " << end->beyond << " m beyond its last point along the strike, ";
+    if (inside)
+    {
+      p = tip;
+      cut = true;
+      line << "so it ends there, at (" << tip.x() << ", " << tip.y() << ");";
+    }
+    else
+      line << "but its trace meets the map's top outside the map there, so it runs on;";
+  }
+  if (cut)
+  {
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < st.trace.size(); ++i)
+      length += (st.trace[i + 1] - st.trace[i]).norm();
+    line << " its throw tapers to 0 over the last " << 0.25 * length << " m of its trace (" << length << " m)";
+  }
   if (warnings)
     warnings->push_back(line.str());
 }
@@ -373,10 +440,15 @@ MapDocument importGempy(const std::string& pointsPath, const std::string& orient
       warnings->push_back(line.str());
     }
   // Throws measured on the horizons across each fault where the data have
-  // them (the rest inferred from the whole series below).
+  // them (the rest inferred from the whole series below), and where a
+  // fault known by points ends, as the horizons it offsets say.
   for (std::size_t f = 0; f < faultStructures.size(); ++f)
-    measureThrows(doc, faultStructures[f].second, faultStructures[f].first, faultPlanes[f].first, faultPlanes[f].second,
-      faultPoints[faultStructures[f].first], warnings);
+  {
+    const auto& [name, structure] = faultStructures[f];
+    const MeasuredOffset offset = measureThrows(
+      doc, structure, name, faultPlanes[f].first, faultPlanes[f].second, faultPoints[name], warnings);
+    endFault(doc, structure, name, faultPlanes[f].first, faultPlanes[f].second, faultPoints[name], offset, warnings);
+  }
   inferThrows(doc, warnings);
   return doc;
 }
