@@ -37,7 +37,8 @@ FaultExtent measureFaultExtent(const MapDocument& doc, const Point3& centre, con
     const double s = strike.dot(Point3(corner.x(), corner.y(), centre.z()) - centre);
     first = std::min(first, s), last = std::max(last, s);
   }
-  const double window = options.stretchShare * (to - from);
+  // (At most a hundred windows across the map, however short the stretch.)
+  const double window = std::max(options.stretchShare * (to - from), 0.01 * (last - first));
   if (!(window > 0))
     return out;
   std::map<std::string, std::vector<Point3>> horizons;
