@@ -316,6 +316,20 @@ TEST(FaultExtent, EndsWhereTheHorizonsItOffsetsContradictIt)
   // A horizon the fault does not offset (its throw 0 there) says nothing
   // about where it ends.
   EXPECT_FALSE(measureFaultExtent(doc, Centre, Normal, points, { "Other" }, +1.0).after.ends);
+  // Picked in the middle (y = 400-600; windows of 100 m), it ends on both
+  // sides, where the offset turns at y = 200 and y = 800.
+  std::vector<Point3> middle;
+  for (const Point3& p : points)
+    middle.emplace_back(p.x(), 400.0 + p.y() / 2.0, p.z());
+  MapDocument both = doc;
+  both.contactObservations = horizonsOffsetAlongStrike(
+    { -300.0, -600.0 }, [](double y) { return y > 200 && y < 800 ? 70.0 : -60.0; }, 4000, rng);
+  const FaultExtent m = measureFaultExtent(both, Centre, Normal, middle, { "R0", "R1" }, +1.0);
+  ASSERT_TRUE(m.before.ends);
+  ASSERT_TRUE(m.after.ends);
+  EXPECT_NEAR(Centre.y() + m.before.strike, 200.0, 1e-9);
+  EXPECT_NEAR(Centre.y() + m.after.strike, 800.0, 1e-9);
+  EXPECT_NEAR(m.before.beyond, 200.0, 1e-9);
   // A reverse fault is contradicted by a lowered hanging wall.
   MapDocument reverse = doc;
   reverse.contactObservations =
