@@ -4,8 +4,8 @@
 // tip. Beyond its last point the fault's plane is followed in windows along
 // the strike, each as long as the band its throw was measured in (half its
 // points' stretch; at least a hundredth of the map along the strike), and
-// the horizons it offsets (those its measured throw
-// moves) are fitted there as they were at the fault (FaultThrows.h). The
+// the horizons it offsets (those its measured throw moves) are fitted there
+// as they were at the fault (FaultThrows.h). The
 // fault runs on through a window where none of them contradicts it, and
 // ends at the first window where one of them is offset the other way (the
 // hanging wall higher than the footwall, for a normal fault) by more than
