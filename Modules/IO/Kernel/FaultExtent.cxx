@@ -12,23 +12,14 @@ FaultExtent measureFaultExtent(const MapDocument& doc, const Point3& centre, con
   const FaultThrowOptions& options)
 {
   FaultExtent out;
-  Eigen::Vector3d n = normalIn.normalized();
-  if (!n.allFinite() || faultPoints.empty() || offsetRocks.empty())
+  const std::optional<FaultFrame> frame = faultFrame(normalIn);
+  if (!frame || faultPoints.empty() || offsetRocks.empty())
     return out;
-  if (n.z() < 0)
-    n = -n; // (into the hanging wall)
-  Eigen::Vector3d strike(-n.y(), n.x(), 0.0);
-  if (!(strike.norm() > 1e-9))
-    return out;
-  strike.normalize();
+  const Eigen::Vector3d &n = frame->normal, &strike = frame->strike;
   out.strike = strike;
   // The fault's own stretch, and the map's extent, along the strike.
-  double from = strike.dot(faultPoints.front() - centre), to = from;
-  for (const Point3& p : faultPoints)
-  {
-    const double s = strike.dot(p - centre);
-    from = std::min(from, s), to = std::max(to, s);
-  }
+  const std::pair<double, double> stretch = stretchAlong(faultPoints, centre, strike);
+  const double from = stretch.first, to = stretch.second;
   const Box2& b = doc.map.bounds;
   double first = std::numeric_limits<double>::infinity(), last = -first;
   for (const Point2& corner : { Point2(b.xmin, b.ymin), Point2(b.xmax, b.ymin), Point2(b.xmin, b.ymax),

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <tuple>
 
 namespace geosketch
 {
@@ -80,6 +81,30 @@ std::optional<HorizonThrow> measureHorizonThrow(const std::string& rock, const s
   return h;
 }
 
+std::optional<FaultFrame> faultFrame(const Eigen::Vector3d& normal)
+{
+  Eigen::Vector3d n = normal.normalized();
+  if (!n.allFinite())
+    return std::nullopt;
+  if (n.z() < 0)
+    n = -n; // (into the hanging wall)
+  Eigen::Vector3d strike(-n.y(), n.x(), 0.0);
+  if (!(strike.norm() > 1e-9))
+    return std::nullopt;
+  return FaultFrame{ n, strike.normalized() };
+}
+
+std::pair<double, double> stretchAlong(const std::vector<Point3>& points, const Point3& centre, const Eigen::Vector3d& strike)
+{
+  double from = strike.dot(points.front() - centre), to = from;
+  for (const Point3& p : points)
+  {
+    const double s = strike.dot(p - centre);
+    from = std::min(from, s), to = std::max(to, s);
+  }
+  return { from, to };
+}
+
 double horizonSpacing(const std::vector<Point3>& points)
 {
   if (points.empty())
@@ -94,26 +119,14 @@ std::vector<HorizonThrow> measureFaultThrows(const MapDocument& doc, const Point
   const std::vector<Point3>& faultPoints, const FaultThrowOptions& options)
 {
   std::vector<HorizonThrow> out;
-  Eigen::Vector3d n = normalIn.normalized();
-  if (!n.allFinite())
+  const std::optional<FaultFrame> frame = faultFrame(normalIn);
+  if (!frame)
     return out;
-  if (n.z() < 0)
-    n = -n; // (into the hanging wall)
-  Eigen::Vector3d strike(-n.y(), n.x(), 0.0);
-  if (!(strike.norm() > 1e-9))
-    return out; // a horizontal plane: no walls side by side
-  strike.normalize();
+  const Eigen::Vector3d &n = frame->normal, &strike = frame->strike;
   // The stretch along the strike where the fault is known.
   double from = -std::numeric_limits<double>::infinity(), to = -from;
   if (!faultPoints.empty())
-  {
-    from = to = strike.dot(faultPoints.front() - centre);
-    for (const Point3& p : faultPoints)
-    {
-      const double s = strike.dot(p - centre);
-      from = std::min(from, s), to = std::max(to, s);
-    }
-  }
+    std::tie(from, to) = stretchAlong(faultPoints, centre, strike);
   std::map<std::string, std::vector<Point3>> horizons;
   for (const ContactObservation& o : doc.contactObservations)
     horizons[o.rock].push_back(o.position);

@@ -35,6 +35,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace geosketch
@@ -66,6 +67,19 @@ struct FaultThrowOptions
 /// along the strike where the fault is known.
 std::vector<HorizonThrow> measureFaultThrows(const MapDocument& document, const Point3& centre,
   const Eigen::Vector3d& normal, const std::vector<Point3>& faultPoints, const FaultThrowOptions& options = {});
+
+/// A fault plane's frame: its unit normal turned up (into the hanging
+/// wall) and its unit strike, horizontal, (-n_y, n_x, 0). Nothing for a
+/// normal that is not finite or a horizontal plane (no walls side by side).
+struct FaultFrame
+{
+  Eigen::Vector3d normal, strike;
+};
+std::optional<FaultFrame> faultFrame(const Eigen::Vector3d& normal);
+
+/// The stretch [first, second] of `points` along `strike`, from `centre`
+/// (points must not be empty).
+std::pair<double, double> stretchAlong(const std::vector<Point3>& points, const Point3& centre, const Eigen::Vector3d& strike);
 
 /// A horizon's point spacing: the square root of its map area (the box of
 /// its points) per point.

@@ -1,5 +1,6 @@
 #include "GempyImport.h"
 
+#include "FaultDisplacement.h"
 #include "FaultExtent.h"
 #include "FaultThrows.h"
 
@@ -10,6 +11,7 @@
 #include "GeologicModel.h"
 #include "ImportGeometry.h"
 #include "MapInterpretation.h"
+#include "PolylineFilters.h"
 
 #include <algorithm>
 #include <cmath>
@@ -165,8 +167,6 @@ void endFault(MapDocument& doc, std::size_t structure, const std::string& name, 
     return;
   const Point2 strike(extent.strike.x(), extent.strike.y());
   auto along = [&](const Point2& p) { return strike.dot(p - Point2(centre.x(), centre.y())); };
-  const Box2& box = doc.map.bounds;
-  const double tolerance = 1e-3 * box.diagonal();
   std::ostringstream line;
   line << std::fixed << std::setprecision(1) << "fault \"" << name << "\" (structure " << structure << "):";
   bool cut = false;
@@ -179,13 +179,11 @@ void endFault(MapDocument& doc, std::size_t structure, const std::string& name, 
     const bool front = (along(st.trace.front()) > along(st.trace.back())) == (end == &extent.after);
     Point2& p = front ? st.trace.front() : st.trace.back();
     const Point2 tip = p + (end->strike - along(p)) * strike;
-    const bool inside = tip.x() > box.xmin + tolerance && tip.x() < box.xmax - tolerance &&
-      tip.y() > box.ymin + tolerance && tip.y() < box.ymax - tolerance;
     const HorizonThrow& h = end->contradiction;
     line << " " << h.rock << " is offset " << std::abs(h.measured) << " m the other way (" << (h.measured > 0 ? "normal" : "reverse")
          << ", standard error " << h.error << " m, misfit " << h.misfit << " m, " << h.hangingWallPoints << " and "
          << h.footwallPoints << " points) " << end->beyond << " m beyond its last point along the strike, ";
-    if (inside)
+    if (isFaultTip(tip, doc.map.bounds))
     {
       p = tip;
       cut = true;
@@ -196,9 +194,7 @@ void endFault(MapDocument& doc, std::size_t structure, const std::string& name, 
   }
   if (cut)
   {
-    double length = 0.0;
-    for (std::size_t i = 0; i + 1 < st.trace.size(); ++i)
-      length += (st.trace[i + 1] - st.trace[i]).norm();
+    const double length = polylineLength(st.trace);
     line << " its throw tapers to 0 over the last " << 0.25 * length << " m of its trace (" << length << " m)";
   }
   if (warnings)

@@ -14,6 +14,12 @@ double smoothstep(double t)
 }
 }
 
+bool isFaultTip(const Point2& p, const Box2& b)
+{
+  const double tol = 1e-3 * b.diagonal();
+  return p.x() > b.xmin + tol && p.x() < b.xmax - tol && p.y() > b.ymin + tol && p.y() < b.ymax - tol;
+}
+
 FaultDisplacement::FaultDisplacement(const Structure& fault, const MapFrame& map, Hbrbf surface, double throwValue,
   std::vector<std::array<double, 2>> profile)
   : Surface(std::move(surface))
@@ -32,17 +38,10 @@ FaultDisplacement::FaultDisplacement(const Structure& fault, const MapFrame& map
   for (std::size_t i = 0; i + 1 < Trace.size(); ++i)
     Arc.push_back(Arc.back() + (Trace[i + 1] - Trace[i]).norm());
   Length = Arc.back();
-  // An end is a tip when it lies inside the map, away from its edge.
-  const Box2& b = map.bounds;
-  const double tol = 1e-3 * b.diagonal();
-  auto inside = [&](const Point2& p)
-  {
-    return p.x() > b.xmin + tol && p.x() < b.xmax - tol && p.y() > b.ymin + tol && p.y() < b.ymax - tol;
-  };
   if (!Trace.empty())
   {
-    TaperStart = inside(Trace.front());
-    TaperEnd = inside(Trace.back());
+    TaperStart = isFaultTip(Trace.front(), map.bounds);
+    TaperEnd = isFaultTip(Trace.back(), map.bounds);
   }
 }
 

@@ -18,6 +18,10 @@
 
 namespace geosketch
 {
+/// Whether a trace's end is a fault tip: inside the map, away from its edge
+/// (by a thousandth of its diagonal). The throw tapers toward a tip.
+bool isFaultTip(const Point2& end, const Box2& map);
+
 class FaultDisplacement
 {
 public:
